@@ -1,0 +1,1 @@
+# protocol: targets are added as the module is built (see SPEC §7).

@@ -1,0 +1,1 @@
+# server/analysis: targets are added as the module is built (see SPEC §7).

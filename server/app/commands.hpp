@@ -1,0 +1,18 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace synopset::app {
+
+/// Options every subcommand takes (SPEC §5).
+struct CommonOptions {
+  std::string cache_dir;  ///< empty: the default cache location
+  int threads = 0;        ///< 0: all cores
+};
+
+/// Adds --cache-dir and --threads to a subcommand.
+void add_common_options(CLI::App& cmd, CommonOptions& common);
+
+/// Each registers one subcommand on the application; the callback runs it and sets the exit status.
+void add_info_command(CLI::App& app, int& exit_code);
+
+}  // namespace synopset::app

@@ -1,0 +1,24 @@
+#include <iostream>
+
+#include "commands.hpp"
+
+namespace synopset::app {
+void add_common_options(CLI::App& cmd, CommonOptions& common) {
+  cmd.add_option("--cache-dir", common.cache_dir, "Directory for index and analysis caches (default: beside the "
+                                                  "trajectory when writable, else $XDG_CACHE_HOME/synopset)");
+  cmd.add_option("--threads", common.threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+}
+}  // namespace synopset::app
+
+int main(int argc, char** argv) {
+  CLI::App app{"SynopSet: explanatory analysis of oxDNA trajectories (render, bond statistics, streaming server)"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  synopset::app::add_info_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return exit_code;
+}

@@ -1,0 +1,1 @@
+# server/net: targets are added as the module is built (see SPEC §7).

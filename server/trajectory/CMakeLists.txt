@@ -1,0 +1,9 @@
+add_library(synopset_trajectory
+  src/parse_error.cpp
+  src/topology.cpp
+  src/frame_parser.cpp
+  src/trajectory_store.cpp
+)
+add_library(synopset::trajectory ALIAS synopset_trajectory)
+target_include_directories(synopset_trajectory PUBLIC include PRIVATE src)
+target_link_libraries(synopset_trajectory PUBLIC glm::glm Threads::Threads)

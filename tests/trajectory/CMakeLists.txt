@@ -1,0 +1,6 @@
+add_executable(test_trajectory
+  topology_test.cpp
+  frame_parser_test.cpp
+)
+target_link_libraries(test_trajectory PRIVATE synopset::trajectory synopset_test_main)
+catch_discover_tests(test_trajectory)

@@ -1,0 +1,58 @@
+#include <catch2/catch.hpp>
+
+#include "synopset/trajectory/parse_error.hpp"
+#include "synopset/trajectory/topology.hpp"
+
+using namespace synopset::trajectory;
+
+TEST_CASE("classic topology of the Snodin plane", "[topology]") {
+  const Topology t = read_topology(SYNOPSET_SHARED_DATA "/snodin-plane-37C/generated.top");
+  REQUIRE(t.size() == 768);
+  REQUIRE(t.strand_count() == 13);
+  CHECK(t.strands[0].nucleotides.size() == 384);
+  CHECK(t.strands[1].nucleotides.size() == 32);
+  // Classic rows run 3'->5': the first row of a strand is its 3' end.
+  CHECK(t.n3[0] == -1);
+  CHECK(t.n5[0] == 1);
+  CHECK(t.strands[0].five_to_three.front() == 383);
+  CHECK(t.strands[0].five_to_three.back() == 0);
+}
+
+TEST_CASE("new 5->3 topology with capitalised tokens", "[topology]") {
+  const Topology t = read_topology(SYNOPSET_SHARED_DATA "/oxdna-runs/duplex20-pbc/new_generated.top");
+  REQUIRE(t.size() == 40);
+  REQUIRE(t.strand_count() == 2);
+  CHECK(t.new_format);
+  CHECK(t.sequence_5to3(0) == "ACGTTCGAATCGATGCCGTA");
+  CHECK(t.n3[0] == 1);  // rows run 5'->3'
+  CHECK(t.n5[0] == -1);
+  CHECK(t.n3[19] == -1);
+  CHECK(t.strand_of[20] == 1);
+}
+
+TEST_CASE("circular classic strands close the loop", "[topology]") {
+  const Topology t = read_topology(SYNOPSET_SHARED_DATA "/oxdna-runs/tetrahedron-25C/tetra.top");
+  REQUIRE(t.strand_count() == 4);
+  for (const auto& s : t.strands) {
+    CHECK(s.circular);
+    CHECK(s.five_to_three.size() == 60);
+  }
+}
+
+TEST_CASE("new format: custom bases, circular, type tokens in any case", "[topology]") {
+  const Topology t = parse_topology("7 2 5->3\nAA(-10)G Circular=TRUE TYPE=dna\r\nCGT\n", "x.top");
+  REQUIRE(t.size() == 7);
+  CHECK(t.base_type[2] == -10);
+  CHECK(t.base_letter[2] == '?');
+  CHECK(t.strands[0].circular);
+  CHECK(t.n5[0] == 3);
+  CHECK(t.n3[3] == 0);
+  CHECK_FALSE(t.strands[1].circular);
+}
+
+TEST_CASE("topology errors name file and line", "[topology]") {
+  CHECK_THROWS_WITH(parse_topology("", "e.top"), Catch::Contains("e.top:1"));
+  CHECK_THROWS_WITH(parse_topology("3 1\n1 A -1 1\n1 X 0 2\n1 T 1 -1\n", "b.top"), Catch::Contains("b.top:3"));
+  CHECK_THROWS_WITH(parse_topology("3 1\n1 A -1 1\n1 T 0 2\n", "s.top"), Catch::Contains("announces 3"));
+  CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n1 T 0\n", "c.top"), Catch::Contains("c.top:3"));
+}
