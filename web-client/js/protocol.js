@@ -1,0 +1,341 @@
+// SynopSet WebSocket protocol (SPEC §5): encoding of client → server JSON messages, validation of
+// server → client JSON messages, and the 40-byte little-endian binary frame header.
+// Pure module: no DOM, no sockets; runs in the browser and in node (tests/web/protocol.test.mjs).
+
+export const FRAME_MAGIC = 'SYNF';
+export const FRAME_VERSION = 1;
+export const FRAME_HEADER_LENGTH = 40;
+
+/** Binary frame kinds (header offset 36). */
+export const FrameKind = Object.freeze({ STREAM_JPEG: 0, SCREENSHOT_JPEG: 1, SCREENSHOT_PNG: 2 });
+
+export const SPEED_MIN = 0.1;
+export const SPEED_MAX = 1e4;
+export const LEVEL_MIN = 1;
+export const LEVEL_MAX = 7;
+
+/** The seven SynoPoints by level (SPEC §4). */
+export const LEVEL_NAMES = Object.freeze([
+  'Progress Bar', 'Heatbar Array', 'Schematic-2D', 'Schematic-3D', 'Precise Snakes', 'All-NT', 'Atomistic',
+]);
+
+/** Error thrown for malformed messages; `field` names what was wrong. */
+export class ProtocolError extends Error {
+  constructor(message, field = '') {
+    super(message);
+    this.name = 'ProtocolError';
+    this.field = field;
+  }
+}
+
+const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
+const isInt = (v) => Number.isInteger(v);
+
+function need(cond, msg, field) {
+  if (!cond) throw new ProtocolError(msg, field);
+}
+function needNum(obj, key, where, { int = false, min = -Infinity, max = Infinity } = {}) {
+  const v = obj[key];
+  need(int ? isInt(v) : isNum(v), `${where}: '${key}' must be ${int ? 'an integer' : 'a number'}`, key);
+  need(v >= min && v <= max, `${where}: '${key}' = ${v} is outside [${min}, ${max}]`, key);
+  return v;
+}
+function needBool(obj, key, where) {
+  need(typeof obj[key] === 'boolean', `${where}: '${key}' must be true or false`, key);
+  return obj[key];
+}
+function needStr(obj, key, where) {
+  need(typeof obj[key] === 'string', `${where}: '${key}' must be a string`, key);
+  return obj[key];
+}
+function needOneOf(obj, key, where, values) {
+  need(values.includes(obj[key]), `${where}: '${key}' must be one of ${values.join('|')}`, key);
+  return obj[key];
+}
+function needArray(obj, key, where) {
+  need(Array.isArray(obj[key]), `${where}: '${key}' must be an array`, key);
+  return obj[key];
+}
+
+// ---------------------------------------------------------------------------------------------
+// Client → server
+
+const CAMERA_OPS = ['orbit', 'zoom', 'pan', 'reset'];
+const EASINGS = ['linear', 'smooth'];
+const SHOT_FORMATS = ['png', 'jpeg'];
+
+/**
+ * Validators for every client → server message type; each throws ProtocolError on bad fields.
+ * The same table is used to build messages (encode) and to check fixtures.
+ */
+const CLIENT_CHECKS = {
+  hello: (m, w) => {
+    needNum(m, 'width', w, { int: true, min: 1 });
+    needNum(m, 'height', w, { int: true, min: 1 });
+    needNum(m, 'quality', w, { int: true, min: 1, max: 100 });
+  },
+  play: () => {},
+  pause: () => {},
+  seek: (m, w) => needNum(m, 'frame', w, { int: true, min: 0 }),
+  step: (m, w) => needNum(m, 'delta', w, { int: true }),
+  speed: (m, w) => needNum(m, 'frames_per_second', w, { min: SPEED_MIN }),
+  level: (m, w) => {
+    needNum(m, 'target', w, { min: LEVEL_MIN, max: LEVEL_MAX });
+    needNum(m, 'duration_ms', w, { min: 0 });
+    needOneOf(m, 'easing', w, EASINGS);
+  },
+  camera: (m, w) => {
+    const op = needOneOf(m, 'op', w, CAMERA_OPS);
+    if (op === 'orbit' || op === 'pan') {
+      needNum(m, 'dx', w);
+      needNum(m, 'dy', w);
+    }
+    if (op === 'zoom') needNum(m, 'factor', w, { min: Number.MIN_VALUE });
+  },
+  auto_camera: (m, w) => needBool(m, 'enabled', w),
+  auto_level: (m, w) => needBool(m, 'enabled', w),
+  resize: (m, w) => {
+    needNum(m, 'width', w, { int: true, min: 1 });
+    needNum(m, 'height', w, { int: true, min: 1 });
+  },
+  quality: (m, w) => needNum(m, 'jpeg', w, { int: true, min: 1, max: 100 }),
+  strand_order: (m, w) => {
+    const order = needArray(m, 'order', w);
+    need(order.every((s) => isInt(s) && s >= 1), `${w}: 'order' must list strand ids (integers >= 1)`, 'order');
+    need(new Set(order).size === order.length, `${w}: 'order' lists a strand twice`, 'order');
+  },
+  screenshot: (m, w) => {
+    needOneOf(m, 'format', w, SHOT_FORMATS);
+    needNum(m, 'width', w, { int: true, min: 1 });
+    needNum(m, 'height', w, { int: true, min: 1 });
+  },
+  take_control: () => {},
+  give_control: (m, w) => needStr(m, 'to', w),
+  ack: (m, w) => needNum(m, 'seq', w, { int: true, min: 0, max: 0xffffffff }),
+};
+
+/** Names of all client → server message types. */
+export const CLIENT_TYPES = Object.freeze(Object.keys(CLIENT_CHECKS));
+
+/** Throws ProtocolError unless `msg` is a well-formed client → server message. Returns msg. */
+export function validateClientMessage(msg) {
+  need(msg && typeof msg === 'object' && !Array.isArray(msg), 'message must be a JSON object', 'type');
+  const check = CLIENT_CHECKS[msg.type];
+  need(check !== undefined, `unknown client message type '${msg.type}'`, 'type');
+  check(msg, msg.type);
+  return msg;
+}
+
+/** Builds a client message {type, ...fields}, validates it and returns its JSON text. */
+export function encodeClient(type, fields = {}) {
+  const msg = { type, ...fields };
+  validateClientMessage(msg);
+  return JSON.stringify(msg);
+}
+
+// Convenience builders; each returns the JSON text to send.
+export const msg = Object.freeze({
+  hello: (width, height, quality) => encodeClient('hello', { width, height, quality }),
+  play: () => encodeClient('play'),
+  pause: () => encodeClient('pause'),
+  seek: (frame) => encodeClient('seek', { frame }),
+  step: (delta) => encodeClient('step', { delta }),
+  speed: (fps) => encodeClient('speed', { frames_per_second: fps }),
+  level: (target, durationMs = 1000, easing = 'smooth') =>
+    encodeClient('level', { target, duration_ms: durationMs, easing }),
+  orbit: (dx, dy) => encodeClient('camera', { op: 'orbit', dx, dy }),
+  pan: (dx, dy) => encodeClient('camera', { op: 'pan', dx, dy }),
+  zoom: (factor) => encodeClient('camera', { op: 'zoom', factor }),
+  resetCamera: () => encodeClient('camera', { op: 'reset' }),
+  autoCamera: (enabled) => encodeClient('auto_camera', { enabled }),
+  autoLevel: (enabled) => encodeClient('auto_level', { enabled }),
+  resize: (width, height) => encodeClient('resize', { width, height }),
+  quality: (jpeg) => encodeClient('quality', { jpeg }),
+  strandOrder: (order) => encodeClient('strand_order', { order }),
+  screenshot: (format, width, height) => encodeClient('screenshot', { format, width, height }),
+  takeControl: () => encodeClient('take_control'),
+  giveControl: (to) => encodeClient('give_control', { to }),
+  ack: (seq) => encodeClient('ack', { seq }),
+});
+
+// ---------------------------------------------------------------------------------------------
+// Server → client JSON
+
+const SERVER_CHECKS = {
+  state: (m, w) => {
+    needBool(m, 'playing', w);
+    needNum(m, 'frame', w, { int: true, min: 0 });
+    needNum(m, 'step', w, { int: true });
+    needNum(m, 'frames', w, { int: true, min: 0 });
+    needNum(m, 'speed', w, { min: 0 });
+    needNum(m, 'level', w, { min: LEVEL_MIN, max: LEVEL_MAX });
+    needBool(m, 'auto_camera', w);
+    needBool(m, 'auto_level', w);
+    needBool(m, 'follow', w);
+    needOneOf(m, 'role', w, ['control', 'watch']);
+    needStr(m, 'session', w);
+    need(typeof m.controller === 'string' || m.controller === null, `${w}: 'controller' must be a string`,
+      'controller');
+  },
+  synopbond: (m, w) => {
+    const total = needNum(m, 'frames_total', w, { int: true, min: 0 });
+    const columns = needNum(m, 'columns', w, { int: true, min: 0 });
+    const from = needNum(m, 'col_from', w, { int: true, min: 0, max: columns });
+    const to = needNum(m, 'col_to', w, { int: true, min: from, max: columns });
+    const lengths = needArray(m, 'strand_lengths', w);
+    need(lengths.every((n) => isInt(n) && n >= 0), `${w}: 'strand_lengths' must be integers`, 'strand_lengths');
+    const ranges = needArray(m, 'frame_ranges', w);
+    const bonded = needArray(m, 'bonded', w);
+    need(bonded.length === to - from, `${w}: 'bonded' has ${bonded.length} columns, col_to - col_from = ${to - from}`,
+      'bonded');
+    need(ranges.length === to - from,
+      `${w}: 'frame_ranges' has ${ranges.length} entries, col_to - col_from = ${to - from}`, 'frame_ranges');
+    ranges.forEach((r, i) => {
+      need(Array.isArray(r) && r.length === 2 && isInt(r[0]) && isInt(r[1]) && r[0] >= 0 && r[0] <= r[1] &&
+        r[1] <= total, `${w}: frame_ranges[${i}] must be [from, to] with 0 <= from <= to <= frames_total`,
+      'frame_ranges');
+    });
+    bonded.forEach((col, i) => {
+      need(Array.isArray(col) && col.length === lengths.length,
+        `${w}: bonded[${i}] must have one fraction per strand (${lengths.length})`, 'bonded');
+      need(col.every((f) => isNum(f) && f >= 0 && f <= 1), `${w}: bonded[${i}] fractions must lie in [0, 1]`,
+        'bonded');
+    });
+  },
+  progress: (m, w) => {
+    needOneOf(m, 'stage', w, ['index', 'bonds']);
+    needNum(m, 'done', w, { min: 0 });
+    needNum(m, 'total', w, { min: 0 });
+    needNum(m, 'per_second', w, { min: 0 });
+    need(isNum(m.eta_s) || m.eta_s === null, `${w}: 'eta_s' must be a number`, 'eta_s');
+  },
+  events: (m, w) => {
+    needArray(m, 'events', w).forEach((e, i) => {
+      const at = `${w}.events[${i}]`;
+      need(e && typeof e === 'object', `${at} must be an object`, 'events');
+      needNum(e, 'frame', at, { int: true, min: 0 });
+      needStr(e, 'kind', at);
+      need(isInt(e.strand) || e.strand === null, `${at}: 'strand' must be an integer`, 'strand');
+      needStr(e, 'text', at);
+    });
+  },
+  error: (m, w) => {
+    needStr(m, 'code', w);
+    needStr(m, 'message', w);
+  },
+};
+
+/** Names of all server → client JSON message types. */
+export const SERVER_TYPES = Object.freeze(Object.keys(SERVER_CHECKS));
+
+/** Throws ProtocolError unless `msg` is a well-formed server → client JSON message. Returns msg. */
+export function validateServerMessage(msg) {
+  need(msg && typeof msg === 'object' && !Array.isArray(msg), 'message must be a JSON object', 'type');
+  const check = SERVER_CHECKS[msg.type];
+  need(check !== undefined, `unknown server message type '${msg.type}'`, 'type');
+  check(msg, msg.type);
+  return msg;
+}
+
+/** Parses and validates one server text message. Throws ProtocolError (also for bad JSON). */
+export function decodeServerText(text) {
+  let msg;
+  try {
+    msg = JSON.parse(text);
+  } catch (e) {
+    throw new ProtocolError(`server sent invalid JSON: ${e.message}`, 'json');
+  }
+  return validateServerMessage(msg);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Binary frames
+
+/**
+ * Decodes a binary frame (ArrayBuffer or a typed-array view). Returns
+ * {seq, frame, step, level, width, height, kind, payload (Uint8Array view, no copy)}; `level` is the
+ * header's level × 1000 divided back. `step` is a Number (exact below 2^53) . Throws ProtocolError.
+ */
+export function decodeFrame(data) {
+  const bytes = data instanceof ArrayBuffer ? new Uint8Array(data)
+    : new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
+  need(bytes.byteLength >= FRAME_HEADER_LENGTH,
+    `binary frame of ${bytes.byteLength} bytes is shorter than the ${FRAME_HEADER_LENGTH}-byte header`, 'length');
+  const dv = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const magic = String.fromCharCode(bytes[0], bytes[1], bytes[2], bytes[3]);
+  need(magic === FRAME_MAGIC, `binary frame magic is '${magic}', expected '${FRAME_MAGIC}'`, 'magic');
+  const version = dv.getUint16(4, true);
+  need(version === FRAME_VERSION, `binary frame version ${version} is not supported (expected ${FRAME_VERSION})`,
+    'version');
+  const headerLength = dv.getUint16(6, true);
+  need(headerLength >= FRAME_HEADER_LENGTH && headerLength <= bytes.byteLength,
+    `binary frame header length ${headerLength} is invalid`, 'header_length');
+  const payloadLength = dv.getUint32(32, true);
+  need(headerLength + payloadLength === bytes.byteLength,
+    `binary frame payload length ${payloadLength} disagrees with the message size ${bytes.byteLength}`,
+    'payload_length');
+  const kind = dv.getUint16(36, true);
+  need(kind <= FrameKind.SCREENSHOT_PNG, `binary frame kind ${kind} is unknown`, 'kind');
+  return {
+    seq: dv.getUint32(8, true),
+    frame: dv.getUint32(12, true),
+    step: Number(dv.getBigInt64(16, true)),
+    level: dv.getUint32(24, true) / 1000,
+    width: dv.getUint16(28, true),
+    height: dv.getUint16(30, true),
+    kind,
+    payload: bytes.subarray(headerLength, headerLength + payloadLength),
+  };
+}
+
+/** Builds a binary frame (header + payload) — the inverse of decodeFrame; used by tests and mocks. */
+export function encodeFrame({ seq, frame, step, level, width, height, kind = 0, payload = new Uint8Array(0) }) {
+  const out = new Uint8Array(FRAME_HEADER_LENGTH + payload.byteLength);
+  const dv = new DataView(out.buffer);
+  for (let i = 0; i < 4; ++i) out[i] = FRAME_MAGIC.charCodeAt(i);
+  dv.setUint16(4, FRAME_VERSION, true);
+  dv.setUint16(6, FRAME_HEADER_LENGTH, true);
+  dv.setUint32(8, seq, true);
+  dv.setUint32(12, frame, true);
+  dv.setBigInt64(16, BigInt(step), true);
+  dv.setUint32(24, Math.round(level * 1000), true);
+  dv.setUint16(28, width, true);
+  dv.setUint16(30, height, true);
+  dv.setUint32(32, payload.byteLength, true);
+  dv.setUint16(36, kind, true);
+  dv.setUint16(38, 0, true);
+  out.set(payload, FRAME_HEADER_LENGTH);
+  return out;
+}
+
+/** MIME type of a binary frame's payload. */
+export function frameMime(kind) {
+  return kind === FrameKind.SCREENSHOT_PNG ? 'image/png' : 'image/jpeg';
+}
+
+// ---------------------------------------------------------------------------------------------
+// Pure UI mappings shared by the controls and tested in node
+
+/** Slider position in [0, 1] → playback speed on the log scale SPEED_MIN..SPEED_MAX frames/s. */
+export function speedFromSlider(t) {
+  const lo = Math.log10(SPEED_MIN);
+  const hi = Math.log10(SPEED_MAX);
+  const clamped = Math.min(1, Math.max(0, t));
+  return Number((10 ** (lo + clamped * (hi - lo))).toPrecision(3));
+}
+
+/** Inverse of speedFromSlider (speeds outside the range clamp to the ends). */
+export function sliderFromSpeed(fps) {
+  const lo = Math.log10(SPEED_MIN);
+  const hi = Math.log10(SPEED_MAX);
+  const v = Math.log10(Math.min(SPEED_MAX, Math.max(SPEED_MIN, fps)));
+  return (v - lo) / (hi - lo);
+}
+
+/** Human name of a (possibly fractional) level: "Schematic-2D" or "Schematic-2D → Schematic-3D 40 %". */
+export function levelLabel(level) {
+  const lo = Math.floor(level);
+  const frac = level - lo;
+  if (frac < 1e-3 || lo >= LEVEL_MAX) return LEVEL_NAMES[Math.min(LEVEL_MAX, Math.max(LEVEL_MIN, lo)) - 1];
+  return `${LEVEL_NAMES[lo - 1]} → ${LEVEL_NAMES[lo]} ${Math.round(frac * 100)} %`;
+}
