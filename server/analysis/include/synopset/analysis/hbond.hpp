@@ -1,0 +1,69 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "synopset/analysis/model.hpp"
+#include "synopset/trajectory/frame.hpp"
+#include "synopset/trajectory/topology.hpp"
+
+namespace synopset::analysis {
+
+/// One base pair of a frame: nucleotides i < j (global 0-based indices) with E_HB(i, j) < -0.1.
+struct Pair {
+  std::int32_t i = 0;
+  std::int32_t j = 0;
+  double energy = 0.0;  ///< E_HB in oxDNA energy units (negative)
+  friend bool operator==(const Pair& a, const Pair& b) { return a.i == b.i && a.j == b.j; }
+};
+
+/// The cut: a pair is bonded when E_HB < kHbCut.
+inline constexpr double kHbCut = -0.1;
+
+/// E_HB of a nucleotide with centre r_p, vectors a1, a3 and one with r_q, b1, b3 in a periodic box
+/// (minimum image of r_q - r_p), for well depth eps; no base-type or neighbour check. Exact formulas
+/// of hbond.md (oxDNA itself tabulates the angular factors: differences up to ~2e-3).
+double hb_energy_geometry(const glm::dvec3& r_p, const glm::dvec3& a1, const glm::dvec3& a3,
+                          const glm::dvec3& r_q, const glm::dvec3& b1, const glm::dvec3& b3,
+                          const glm::dvec3& box, double eps);
+
+/// E_HB of nucleotides p and q in `frame`: 0 when the bases are not complementary (types add to 3) or
+/// p and q are backbone neighbours. p and q are global indices.
+double hb_energy(const trajectory::Topology& topology, const trajectory::Frame& frame, std::int32_t p,
+                 std::int32_t q, const PairingSettings& settings);
+
+/// True when bases of these types can pair (types add up to 3: A-T, G-C, custom types likewise).
+inline bool complementary(int type_p, int type_q) {
+  return type_p + type_q == 3;
+}
+
+/// Finds all pairs of a frame with a periodic cell list (minimum image, never all pairs). Keeps its
+/// workspace between calls, so find_into allocates nothing once warmed up. Not thread-safe: use one per
+/// thread. Throws AnalysisError when the topology has RNA strands (pairing of RNA is refused).
+class PairFinder {
+ public:
+  PairFinder(const trajectory::Topology& topology, PairingSettings settings);
+  ~PairFinder();
+  PairFinder(PairFinder&&) noexcept;
+  PairFinder& operator=(PairFinder&&) noexcept;
+
+  /// Replaces `out` with the frame's pairs sorted by (i, j). The frame must have the topology's N rows.
+  void find_into(const trajectory::Frame& frame, std::vector<Pair>& out);
+  const PairingSettings& settings() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Allocating convenience: the frame's pairs sorted by (i, j).
+std::vector<Pair> find_pairs(const trajectory::Topology& topology, const trajectory::Frame& frame,
+                             const PairingSettings& settings = {});
+
+/// Reference O(N^2) search (minimum image), for tests only.
+std::vector<Pair> find_pairs_brute_force(const trajectory::Topology& topology, const trajectory::Frame& frame,
+                                         const PairingSettings& settings = {});
+
+}  // namespace synopset::analysis

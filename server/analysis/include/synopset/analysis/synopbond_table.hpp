@@ -1,0 +1,136 @@
+#pragma once
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "synopset/analysis/bond_counts.hpp"
+#include "synopset/analysis/design.hpp"
+#include "synopset/analysis/model.hpp"
+#include "synopset/analysis/status.hpp"
+#include "synopset/trajectory/topology.hpp"
+#include "synopset/trajectory/trajectory_store.hpp"
+
+namespace synopset::analysis {
+
+/// Progress of the background computation.
+struct BondProgress {
+  std::size_t done = 0;            ///< frames computed (loaded from cache included)
+  std::size_t total = 0;           ///< frames known (the store's count at the last update())
+  double fraction = 0.0;           ///< done / total (1 when total is 0)
+  double frames_per_second = 0.0;  ///< computing rate since start() (cache loads excluded)
+  double eta_s = 0.0;              ///< seconds to completion at that rate (0 when complete)
+  bool complete = false;
+  std::string error;  ///< non-empty when the computation stopped on an error (e.g. a ParseError)
+};
+
+/// How a table is computed.
+struct BondTableOptions {
+  PairingSettings settings;
+  int threads = 0;  ///< worker threads; 0 = all cores
+  /// Cache directory; empty: beside the trajectory when writable, else $XDG_CACHE_HOME/synopset
+  /// (default ~/.cache/synopset).
+  std::filesystem::path cache_dir;
+  bool use_cache = true;
+  /// Called from a background thread about 5 times a second while computing and once on completion
+  /// or error. Must not call back into the table's start/stop/update.
+  std::function<void(const BondProgress&)> progress;
+};
+
+/// Per-strand aggregate over a range of computed frames (REST `synopbond` bucket).
+struct BondBucket {
+  std::size_t frame_from = 0;             ///< first frame of the bucket
+  std::size_t frame_to = 0;               ///< last frame of the bucket (inclusive)
+  std::size_t frames_counted = 0;         ///< computed frames inside it (aggregates use only these)
+  std::vector<double> mean_bonded;        ///< per strand, nucleotides
+  std::vector<std::uint32_t> min_bonded;  ///< per strand
+  std::vector<std::uint32_t> max_bonded;  ///< per strand
+  std::vector<double> mean_correct;       ///< per strand, nucleotides
+};
+
+/// Per-strand statistics over a frame range (REST `stats`).
+struct StrandStats {
+  double mean_fraction = 0.0;  ///< mean bonded nucleotides / strand length
+  double min_fraction = 0.0;
+  double max_fraction = 0.0;
+  double mean_correct_fraction = 0.0;  ///< mean correct / strand length
+  /// First frame in the range where the strand has no pair with another strand; -1 when none.
+  std::int64_t first_fully_detached = -1;
+  std::size_t frames_counted = 0;
+};
+
+/// The SynopBond table (SPEC §3): for every frame, per strand, bonded, correct and inter-strand-bonded
+/// nucleotide counts. Computed in the background on `threads` threads (a coarse evenly spaced preview
+/// pass first, then the rest in order), cached in a file keyed by a hash of topology, design and
+/// settings, validated against the trajectory (head checksum, steps, last cached frame), and extended
+/// when the trajectory grows (update()). All const queries are thread-safe and may run while computing;
+/// they see only computed frames. The store and topology must outlive the table.
+class SynopBondTable {
+ public:
+  /// Loads a valid cache (no computing yet). Throws AnalysisError when the design does not fit.
+  SynopBondTable(const trajectory::TrajectoryStore& store, const trajectory::Topology& topology,
+                 Design design, BondTableOptions options = {});
+  /// Stops the workers and saves the computed prefix to the cache.
+  ~SynopBondTable();
+  SynopBondTable(const SynopBondTable&) = delete;
+  SynopBondTable& operator=(const SynopBondTable&) = delete;
+
+  /// Starts (or resumes) the background computation of all frames not yet computed. Returns at once.
+  void start();
+  /// Takes in frames appended to the store since the last call (call after store.refresh()) and computes
+  /// them in the background if started. After a refresh that re-indexed the file, make a new table.
+  void update();
+  /// Blocks until every known frame is computed, an error stopped the work, or the timeout passes.
+  /// Returns true when complete.
+  bool wait(std::chrono::milliseconds timeout = std::chrono::milliseconds::max());
+  /// Stops the background workers (computed frames stay; start() resumes).
+  void stop();
+  /// start() + wait(); rethrows a computing error as AnalysisError.
+  void run();
+
+  BondProgress progress() const;
+  std::size_t frames_total() const;
+  std::size_t frames_done() const;
+  bool complete() const;
+  const Design& design() const { return design_; }
+  const PairingSettings& settings() const { return options_.settings; }
+  std::size_t strand_count() const { return strand_lengths_.size(); }
+  const std::vector<std::uint32_t>& strand_lengths() const { return strand_lengths_; }
+  const std::vector<std::uint32_t>& designed_per_strand() const { return designed_; }
+  /// The cache file used (empty when caching is off).
+  const std::filesystem::path& cache_path() const { return cache_path_; }
+  /// Frames taken from the cache when the table was made.
+  std::size_t frames_from_cache() const { return frames_from_cache_; }
+
+  /// Whether frame f is computed.
+  bool frame_done(std::size_t frame) const;
+  /// Counts of frame f; false (out untouched) when it is not computed yet.
+  bool counts(std::size_t frame, StrandCounts& out) const;
+  /// Buckets [from, from+stride), ... covering [from, to) (to clipped to frames_total()); stride >= 1.
+  std::vector<BondBucket> range(std::size_t from, std::size_t to, std::size_t stride) const;
+  /// `columns` buckets of near-equal width covering [from, to) (fewer when the range is shorter).
+  std::vector<BondBucket> columns(std::size_t from, std::size_t to, std::size_t columns) const;
+  /// Per-strand statistics over [from, to).
+  std::vector<StrandStats> stats(std::size_t from, std::size_t to) const;
+  /// Copy of the computed prefix (frames 0 .. n-1 where all are computed), for find_events.
+  BondCounts snapshot() const;
+
+ private:
+  struct State;
+  void worker_loop();
+  const trajectory::TrajectoryStore& store_;
+  const trajectory::Topology& topology_;
+  Design design_;
+  BondTableOptions options_;
+  std::vector<std::uint32_t> strand_lengths_;
+  std::vector<std::uint32_t> designed_;
+  std::filesystem::path cache_path_;
+  std::size_t frames_from_cache_ = 0;
+  std::unique_ptr<State> state_;
+};
+
+}  // namespace synopset::analysis
