@@ -1,0 +1,85 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "synopset/renderer/view.hpp"
+
+namespace synopset::renderer {
+
+/// Packed colour, R in the lowest byte (GL_RGBA8 / GL_UNSIGNED_BYTE order).
+using Rgba8 = std::uint32_t;
+/// Packs a [0,1] colour (clamped) and alpha.
+Rgba8 pack_rgba(glm::vec3 rgb, float alpha = 1.0f);
+glm::vec4 unpack_rgba(Rgba8 c);
+
+/// One impostor sphere. `c` is the sphere centre's nucleotide coordinate along its chain and
+/// `dc_dworld` how fast it grows per world unit along the chain; the fragment shader evaluates
+/// c + dot(hit - centre, dc_dworld) per pixel, so colour stripes and the sequential bar scheme have
+/// pixel-exact boundaries whatever the sphere spacing. Layout matches the GPU buffer (std430).
+struct SphereInstance {
+  glm::vec4 centre_radius{0.0f};  ///< world xyz, radius
+  glm::vec4 dc_dworld_c{0.0f};    ///< xyz: dc/dworld, w: c
+  std::uint32_t chain = 0;        ///< index into DrawLayer::chains
+  std::uint32_t pad_[3] = {0, 0, 0};
+};
+
+/// Per-chain colouring and shading, read by the fragment shaders (std430, 48 bytes).
+struct ChainParams {
+  std::uint32_t colour_offset = 0;  ///< first entry of this chain in inside/contour_colours
+  std::uint32_t colour_count = 1;   ///< entries; the colour index is clamp(round(c), 0, count-1)
+  float c_min = 0.0f;               ///< centre-line c range, for the sequential coordinate
+  float c_max = 0.0f;
+  float cap = 0.0f;             ///< sphere radius in c units (the caps count in the sequential extent)
+  float sequential_mix = 0.0f;  ///< 0: per-nucleotide colours, 1: sequential progress-bar scheme
+  float u0 = 0.0f;              ///< this chain's part [u0, u1] of the sequential bar
+  float u1 = 1.0f;
+  float shade3d = 1.0f;  ///< 0: flat colour, 1: full screen-space 3D shading and AO
+  float halo = 1.0f;     ///< 0: no contour band, 1: full band in the contour colour
+  float pad_[2] = {0.0f, 0.0f};
+};
+
+/// Unit meshes for instanced triangle geometry: sphere of radius 1 at the origin (an ellipsoid
+/// under a non-uniform transform), cylinder of radius 1 from z = 0 to z = 1.
+enum class MeshKind : std::uint8_t { sphere, cylinder };
+
+/// One mesh instance: unit mesh -> world transform and colours.
+struct MeshInstance {
+  glm::mat4 model{1.0f};
+  Rgba8 colour = 0xffffffffu;
+  Rgba8 contour = 0xffffffffu;  ///< drawn as the halo band (same as colour for none)
+  float halo = 0.0f;
+  float pad_ = 0.0f;
+};
+
+struct MeshBatch {
+  MeshKind kind = MeshKind::sphere;
+  std::vector<MeshInstance> instances;
+};
+
+/// One opaque layer: drawn into its own G-buffer, post-processed (normal smoothing, shading, AO,
+/// halo) and composited over the layers before it with `opacity` (cross-fades of transitions).
+struct DrawLayer {
+  float opacity = 1.0f;
+  std::vector<SphereInstance> spheres;
+  std::vector<ChainParams> chains;
+  std::vector<Rgba8> inside_colours;   ///< per chain entry (identity colour)
+  std::vector<Rgba8> contour_colours;  ///< per chain entry (status colour)
+  std::vector<MeshBatch> meshes;
+  /// Sequential scheme (Progress Bar): u in [0, e.x) correct, [e.x, e.y) single, [e.y, e.z)
+  /// unbonded, [e.z, 1] incorrect.
+  glm::vec4 sequential_edges{1.0f};
+  float halo_width_px = 3.0f;  ///< contour band width in output pixels
+};
+
+/// Everything drawn for one image: plain data built by the pure representation code.
+struct DrawList {
+  View view;
+  glm::vec3 background{1.0f};
+  std::vector<DrawLayer> layers;
+};
+
+}  // namespace synopset::renderer

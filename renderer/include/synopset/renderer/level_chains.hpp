@@ -1,0 +1,49 @@
+#pragma once
+#include <array>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "synopset/renderer/ballchain.hpp"
+#include "synopset/renderer/scene.hpp"
+#include "synopset/renderer/view.hpp"
+
+namespace synopset::renderer {
+
+/// A strand's centre line with one point per nucleotide (5'->3', c = index), in world units. Every
+/// level 1-5 can produce one per strand, so transitions interpolate point by point (SPEC §4).
+struct StrandChain {
+  std::vector<glm::vec3> points;  ///< one per nucleotide of the strand
+  float radius = 1.0f;            ///< world units
+  bool smooth = false;
+};
+
+/// Progress Bar (level 1): the whole bar as one chain over all nucleotides (strands end to end in
+/// heatbar order), centred on screen at the view's target plane. `view` must be the front view.
+StrandChain progress_bar_chain(const Scene& scene, const View& view);
+/// Heatbar Array (level 2): one straight bar per strand (index = Scene::strands), placed in a 2D grid
+/// in Scene::strand_order, by inverse projection onto the target plane.
+std::vector<StrandChain> heatbar_chains(const Scene& scene, const View& view);
+/// Schematic-2D (level 3): the 2D layout fitted into the viewport and inverse-projected onto the
+/// target plane, so each layout point lands exactly on its pixel.
+std::vector<StrandChain> schematic2d_chains(const Scene& scene, const View& view);
+/// Schematic-3D (level 4): the 3D layout in world units.
+std::vector<StrandChain> schematic3d_chains(const Scene& scene, const View& view);
+
+/// Colours (SPEC §4).
+glm::vec3 status_colour(Status s);
+glm::vec3 identity_colour(int strand_index);  ///< categorical palette, cycles
+glm::vec3 base_colour(Base b);
+
+/// Heatbar colouring of strand s: inside = identity colour, contour = status per nucleotide.
+void heatbar_colours(const Scene& scene, int s, std::vector<Rgba8>& inside, std::vector<Rgba8>& contour);
+/// Status counts in SPEC order (correct, incorrect, unbonded, single, single_bonded).
+std::array<int, 5> status_counts(const Scene& scene);
+/// Sequential progress-bar edges from the counts (single_bonded counts as incorrect).
+glm::vec4 sequential_edges(const Scene& scene);
+
+/// Makes a Ballchain input from a strand chain and colours.
+ChainSpec chain_spec(const StrandChain& chain, std::vector<Rgba8> inside, std::vector<Rgba8> contour,
+                     float shade3d, float sequential_mix);
+
+}  // namespace synopset::renderer
