@@ -9,3 +9,4 @@ target_compile_definitions(synopset_test_main PUBLIC
   SYNOPSET_BINARY="$<TARGET_FILE:synopset>")
 
 add_subdirectory(trajectory)
+add_subdirectory(protocol)

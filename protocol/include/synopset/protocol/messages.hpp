@@ -1,0 +1,175 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace synopset::protocol {
+
+// Client -> server messages (SPEC §5). JSON objects with a "type"; field names are those below.
+
+/// `hello` {width, height, quality}: the first message; the viewport in device pixels, JPEG quality 1..100.
+struct Hello {
+  int width = 1280;
+  int height = 720;
+  int quality = 80;
+};
+struct Play {};
+struct Pause {};
+/// `seek` {frame}: 0-based frame index.
+struct Seek {
+  std::int64_t frame = 0;
+};
+/// `step` {delta}: move by delta frames and pause.
+struct Step {
+  std::int64_t delta = 1;
+};
+/// `speed` {frames_per_second}: 0.1 and more (no upper bound; frames are skipped at high speed).
+struct Speed {
+  double frames_per_second = 30.0;
+};
+enum class Easing { linear, smooth };
+/// `level` {target, duration_ms, easing}: animate the continuous level to target in [1, 7].
+struct Level {
+  double target = 1.0;
+  double duration_ms = 0.0;
+  Easing easing = Easing::smooth;
+};
+enum class CameraOp { orbit, zoom, pan, reset };
+/// `camera` {op, dx, dy, factor}: dx, dy in CSS pixels (orbit, pan); factor > 1 zooms in.
+struct Camera {
+  CameraOp op = CameraOp::orbit;
+  double dx = 0.0;
+  double dy = 0.0;
+  double factor = 1.0;
+};
+/// `auto_camera` {enabled}
+struct AutoCamera {
+  bool enabled = true;
+};
+/// `auto_level` {enabled}
+struct AutoLevel {
+  bool enabled = false;
+};
+/// `follow` {enabled}: keep playing into frames appended to a growing trajectory (beyond SPEC's list;
+/// `state.follow` reports it).
+struct Follow {
+  bool enabled = false;
+};
+/// `resize` {width, height}: device pixels, 1..8192.
+struct Resize {
+  int width = 1280;
+  int height = 720;
+};
+/// `quality` {jpeg}: JPEG quality 1..100 for the stream.
+struct Quality {
+  int jpeg = 80;
+};
+/// `strand_order` {order}: 1-based strand ids in the order the heatbar array shows them.
+struct StrandOrder {
+  std::vector<int> order;
+};
+enum class ImageFormat { png, jpeg };
+/// `screenshot` {format, width, height}: a full-quality image; width/height 0 = the current view size.
+struct Screenshot {
+  ImageFormat format = ImageFormat::png;
+  int width = 0;
+  int height = 0;
+};
+struct TakeControl {};
+/// `give_control` {to}: the client id (as listed in `state.controller` / viewers) to hand control to.
+struct GiveControl {
+  std::string to;
+};
+/// `ack` {seq}: the frame with this sequence number has been drawn.
+struct Ack {
+  std::uint32_t seq = 0;
+};
+
+using ClientMessage =
+    std::variant<Hello, Play, Pause, Seek, Step, Speed, Level, Camera, AutoCamera, AutoLevel, Follow, Resize,
+                 Quality, StrandOrder, Screenshot, TakeControl, GiveControl, Ack>;
+
+// Server -> client JSON messages.
+
+enum class Role { control, watch };
+/// `state`: the playback state of the session the client is in.
+struct State {
+  bool playing = false;
+  std::int64_t frame = 0;
+  std::int64_t step = 0;
+  std::int64_t frames = 0;
+  double speed = 30.0;
+  double level = 1.0;
+  bool auto_camera = true;
+  bool auto_level = false;
+  bool follow = false;
+  Role role = Role::control;
+  std::string session;     ///< session name (shared) or the private session's id
+  std::string controller;  ///< client id of the controlling client
+  std::string client;      ///< this client's id (beyond SPEC's list: needed for give_control)
+  std::string dataset;     ///< dataset id (beyond SPEC's list)
+};
+/// `synopbond`: the SynopBond figure aggregated to `columns` columns; this message carries columns
+/// [col_from, col_to), each with its frame range and per-strand bonded fraction (0..1).
+struct SynopBond {
+  std::int64_t frames_total = 0;
+  int columns = 0;
+  int col_from = 0;
+  int col_to = 0;
+  std::vector<std::pair<std::int64_t, std::int64_t>> frame_ranges;  ///< [from, to) per column
+  std::vector<int> strand_lengths;
+  std::vector<std::vector<double>> bonded;  ///< one row per column, one fraction per strand
+};
+enum class Stage { index, bonds };
+/// `progress` {stage, done, total, per_second, eta_s}
+struct Progress {
+  Stage stage = Stage::index;
+  double done = 0;
+  double total = 0;
+  double per_second = 0;
+  double eta_s = 0;
+};
+struct Event {
+  std::int64_t frame = 0;
+  std::string kind;
+  int strand = 0;  ///< 1-based strand id, 0 when the event concerns the whole structure
+  std::string text;
+};
+/// `events` {events: [...]}
+struct Events {
+  std::vector<Event> events;
+};
+/// `error` {code, message}
+struct Error {
+  std::string code;
+  std::string message;
+};
+
+using ServerMessage = std::variant<State, SynopBond, Progress, Events, Error>;
+
+/// The outcome of parsing a message: the message, or an error code (`bad_json`, `bad_message`,
+/// `unknown_type`) with a human-readable message.
+template <typename T>
+struct ParseResult {
+  std::optional<T> message;
+  Error error;
+  explicit operator bool() const { return message.has_value(); }
+};
+
+/// Parses one client message. Never throws; out-of-range or mistyped fields give `bad_message`.
+ParseResult<ClientMessage> parse_client_message(std::string_view text);
+/// Parses one server JSON message (used by clients, tests and benchmarks). Never throws.
+ParseResult<ServerMessage> parse_server_message(std::string_view text);
+
+/// Serialises a message as a compact JSON object with its "type".
+std::string to_json(const ClientMessage& message);
+std::string to_json(const ServerMessage& message);
+
+/// The `type` string of a message.
+const char* type_name(const ClientMessage& message);
+const char* type_name(const ServerMessage& message);
+
+}  // namespace synopset::protocol

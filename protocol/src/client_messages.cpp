@@ -1,0 +1,158 @@
+// Client -> server messages: JSON parsing with validation, and serialisation.
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "field_reader.hpp"
+#include "synopset/protocol/messages.hpp"
+
+namespace synopset::protocol {
+namespace {
+
+using nlohmann::json;
+
+constexpr int kMaxPixels = 8192;
+constexpr std::size_t kMaxStrands = 1 << 20;
+
+ClientMessage read_hello(FieldReader& r) {
+  Hello m;
+  m.width = r.integer("width", 1, kMaxPixels, m.width);
+  m.height = r.integer("height", 1, kMaxPixels, m.height);
+  m.quality = r.integer("quality", 1, 100, m.quality);
+  return m;
+}
+
+ClientMessage read_level(FieldReader& r) {
+  Level m;
+  m.target = r.number("target", 1.0, 7.0);
+  m.duration_ms = r.number("duration_ms", 0.0, 600000.0, 0.0);
+  const std::string e = r.choice("easing", {"linear", "smooth"}, "smooth");
+  m.easing = e == "linear" ? Easing::linear : Easing::smooth;
+  return m;
+}
+
+ClientMessage read_camera(FieldReader& r) {
+  Camera m;
+  const std::string op = r.choice("op", {"orbit", "zoom", "pan", "reset"});
+  m.op = op == "orbit"  ? CameraOp::orbit
+         : op == "zoom" ? CameraOp::zoom
+         : op == "pan"  ? CameraOp::pan
+                        : CameraOp::reset;
+  m.dx = r.number("dx", -1e6, 1e6, 0.0);
+  m.dy = r.number("dy", -1e6, 1e6, 0.0);
+  m.factor = r.number("factor", 1e-3, 1e3, 1.0);
+  return m;
+}
+
+ClientMessage read_strand_order(FieldReader& r) {
+  StrandOrder m;
+  const json& order = r.array("order", kMaxStrands);
+  for (const auto& v : order) {
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 1 || v.get<std::int64_t>() > 1 << 30)
+      throw FieldError("order: strand ids must be integers >= 1");
+    m.order.push_back(v.get<int>());
+  }
+  return m;
+}
+
+ClientMessage read_screenshot(FieldReader& r) {
+  Screenshot m;
+  m.format = r.choice("format", {"png", "jpeg"}, "png") == "png" ? ImageFormat::png : ImageFormat::jpeg;
+  m.width = r.integer("width", 0, kMaxPixels, 0);
+  m.height = r.integer("height", 0, kMaxPixels, 0);
+  return m;
+}
+
+ClientMessage read_by_type(const std::string& type, FieldReader& r) {
+  if (type == "hello") return read_hello(r);
+  if (type == "play") return Play{};
+  if (type == "pause") return Pause{};
+  if (type == "seek") return Seek{r.integer64("frame", 0, std::int64_t{1} << 40)};
+  if (type == "step") return Step{r.integer64("delta", -(std::int64_t{1} << 40), std::int64_t{1} << 40, 1)};
+  if (type == "speed") return Speed{r.number("frames_per_second", 0.1, 1e9)};
+  if (type == "level") return read_level(r);
+  if (type == "camera") return read_camera(r);
+  if (type == "auto_camera") return AutoCamera{r.boolean("enabled")};
+  if (type == "auto_level") return AutoLevel{r.boolean("enabled")};
+  if (type == "follow") return Follow{r.boolean("enabled")};
+  if (type == "resize") return Resize{r.integer("width", 1, kMaxPixels), r.integer("height", 1, kMaxPixels)};
+  if (type == "quality") return Quality{r.integer("jpeg", 1, 100)};
+  if (type == "strand_order") return read_strand_order(r);
+  if (type == "screenshot") return read_screenshot(r);
+  if (type == "take_control") return TakeControl{};
+  if (type == "give_control") return GiveControl{r.string("to", 256)};
+  if (type == "ack")
+    return Ack{static_cast<std::uint32_t>(r.integer64("seq", 0, std::numeric_limits<std::uint32_t>::max()))};
+  throw UnknownType("unknown message type '" + type.substr(0, 64) + "'");
+}
+
+const char* easing_name(Easing e) {
+  return e == Easing::linear ? "linear" : "smooth";
+}
+const char* op_name(CameraOp op) {
+  switch (op) {
+    case CameraOp::orbit:
+      return "orbit";
+    case CameraOp::zoom:
+      return "zoom";
+    case CameraOp::pan:
+      return "pan";
+    case CameraOp::reset:
+      return "reset";
+  }
+  return "orbit";
+}
+
+struct ClientJson {
+  json operator()(const Hello& m) const {
+    return {{"width", m.width}, {"height", m.height}, {"quality", m.quality}};
+  }
+  json operator()(const Play&) const { return json::object(); }
+  json operator()(const Pause&) const { return json::object(); }
+  json operator()(const Seek& m) const { return {{"frame", m.frame}}; }
+  json operator()(const Step& m) const { return {{"delta", m.delta}}; }
+  json operator()(const Speed& m) const { return {{"frames_per_second", m.frames_per_second}}; }
+  json operator()(const Level& m) const {
+    return {{"target", m.target}, {"duration_ms", m.duration_ms}, {"easing", easing_name(m.easing)}};
+  }
+  json operator()(const Camera& m) const {
+    return {{"op", op_name(m.op)}, {"dx", m.dx}, {"dy", m.dy}, {"factor", m.factor}};
+  }
+  json operator()(const AutoCamera& m) const { return {{"enabled", m.enabled}}; }
+  json operator()(const AutoLevel& m) const { return {{"enabled", m.enabled}}; }
+  json operator()(const Follow& m) const { return {{"enabled", m.enabled}}; }
+  json operator()(const Resize& m) const { return {{"width", m.width}, {"height", m.height}}; }
+  json operator()(const Quality& m) const { return {{"jpeg", m.jpeg}}; }
+  json operator()(const StrandOrder& m) const { return {{"order", m.order}}; }
+  json operator()(const Screenshot& m) const {
+    return {
+        {"format", m.format == ImageFormat::png ? "png" : "jpeg"}, {"width", m.width}, {"height", m.height}};
+  }
+  json operator()(const TakeControl&) const { return json::object(); }
+  json operator()(const GiveControl& m) const { return {{"to", m.to}}; }
+  json operator()(const Ack& m) const { return {{"seq", m.seq}}; }
+};
+
+constexpr const char* kClientTypes[] = {
+    "hello",   "play",         "pause",       "seek",         "step",         "speed",
+    "level",   "camera",       "auto_camera", "auto_level",   "follow",       "resize",
+    "quality", "strand_order", "screenshot",  "take_control", "give_control", "ack"};
+static_assert(std::size(kClientTypes) == std::variant_size_v<ClientMessage>);
+
+}  // namespace
+
+ParseResult<ClientMessage> parse_client_message(std::string_view text) {
+  return parse_with<ClientMessage>(text, read_by_type);
+}
+
+const char* type_name(const ClientMessage& message) {
+  return kClientTypes[message.index()];
+}
+
+std::string to_json(const ClientMessage& message) {
+  json j = std::visit(ClientJson{}, message);
+  j["type"] = type_name(message);
+  return j.dump();
+}
+
+}  // namespace synopset::protocol

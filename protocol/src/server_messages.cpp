@@ -1,0 +1,159 @@
+// Server -> client JSON messages: serialisation, and parsing for clients, tests and benchmarks.
+#include <nlohmann/json.hpp>
+
+#include "field_reader.hpp"
+#include "synopset/protocol/messages.hpp"
+
+namespace synopset::protocol {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::int64_t kMaxFrame = std::int64_t{1} << 50;
+constexpr std::size_t kMaxItems = 1 << 24;
+
+struct ServerJson {
+  json operator()(const State& m) const {
+    return {{"playing", m.playing},
+            {"frame", m.frame},
+            {"step", m.step},
+            {"frames", m.frames},
+            {"speed", m.speed},
+            {"level", m.level},
+            {"auto_camera", m.auto_camera},
+            {"auto_level", m.auto_level},
+            {"follow", m.follow},
+            {"role", m.role == Role::control ? "control" : "watch"},
+            {"session", m.session},
+            {"controller", m.controller},
+            {"client", m.client},
+            {"dataset", m.dataset}};
+  }
+  json operator()(const SynopBond& m) const {
+    json ranges = json::array();
+    for (const auto& [from, to] : m.frame_ranges) ranges.push_back({from, to});
+    return {{"frames_total", m.frames_total},
+            {"columns", m.columns},
+            {"col_from", m.col_from},
+            {"col_to", m.col_to},
+            {"frame_ranges", ranges},
+            {"strand_lengths", m.strand_lengths},
+            {"bonded", m.bonded}};
+  }
+  json operator()(const Progress& m) const {
+    return {{"stage", m.stage == Stage::index ? "index" : "bonds"},
+            {"done", m.done},
+            {"total", m.total},
+            {"per_second", m.per_second},
+            {"eta_s", m.eta_s}};
+  }
+  json operator()(const Events& m) const {
+    json list = json::array();
+    for (const auto& e : m.events)
+      list.push_back({{"frame", e.frame}, {"kind", e.kind}, {"strand", e.strand}, {"text", e.text}});
+    return {{"events", list}};
+  }
+  json operator()(const Error& m) const { return {{"code", m.code}, {"message", m.message}}; }
+};
+
+constexpr const char* kServerTypes[] = {"state", "synopbond", "progress", "events", "error"};
+static_assert(std::size(kServerTypes) == std::variant_size_v<ServerMessage>);
+
+State read_state(FieldReader& r) {
+  State m;
+  m.playing = r.boolean("playing");
+  m.frame = r.integer64("frame", 0, kMaxFrame);
+  m.step = r.integer64("step", std::numeric_limits<std::int64_t>::min() / 2, kMaxFrame * 1024);
+  m.frames = r.integer64("frames", 0, kMaxFrame);
+  m.speed = r.number("speed", 0.0, 1e12);
+  m.level = r.number("level", 1.0, 7.0);
+  m.auto_camera = r.boolean("auto_camera");
+  m.auto_level = r.boolean("auto_level");
+  m.follow = r.boolean("follow");
+  m.role = r.choice("role", {"control", "watch"}) == "control" ? Role::control : Role::watch;
+  m.session = r.string("session", 256);
+  m.controller = r.string("controller", 256);
+  m.client = r.string("client", 256, "");
+  m.dataset = r.string("dataset", 256, "");
+  return m;
+}
+
+std::vector<double> read_fractions(const json& row) {
+  if (!row.is_array()) throw FieldError("bonded: expected arrays of fractions");
+  std::vector<double> out;
+  for (const auto& x : row) {
+    if (!x.is_number()) throw FieldError("bonded: expected numbers");
+    out.push_back(x.get<double>());
+  }
+  return out;
+}
+
+SynopBond read_synopbond(FieldReader& r) {
+  SynopBond m;
+  m.frames_total = r.integer64("frames_total", 0, kMaxFrame);
+  m.columns = r.integer("columns", 0, 1 << 20);
+  m.col_from = r.integer("col_from", 0, 1 << 20);
+  m.col_to = r.integer("col_to", 0, 1 << 20);
+  for (const auto& pr : r.array("frame_ranges", kMaxItems)) {
+    if (!pr.is_array() || pr.size() != 2 || !pr[0].is_number_integer() || !pr[1].is_number_integer())
+      throw FieldError("frame_ranges: expected [from, to] pairs");
+    m.frame_ranges.emplace_back(pr[0].get<std::int64_t>(), pr[1].get<std::int64_t>());
+  }
+  for (const auto& n : r.array("strand_lengths", kMaxItems)) {
+    if (!n.is_number_integer()) throw FieldError("strand_lengths: expected integers");
+    m.strand_lengths.push_back(n.get<int>());
+  }
+  for (const auto& row : r.array("bonded", kMaxItems)) m.bonded.push_back(read_fractions(row));
+  if (m.col_to < m.col_from || m.frame_ranges.size() != static_cast<std::size_t>(m.col_to - m.col_from) ||
+      m.bonded.size() != m.frame_ranges.size())
+    throw FieldError("col_from/col_to disagree with frame_ranges/bonded");
+  return m;
+}
+
+Progress read_progress(FieldReader& r) {
+  Progress m;
+  m.stage = r.choice("stage", {"index", "bonds"}) == "index" ? Stage::index : Stage::bonds;
+  m.done = r.number("done", 0, 1e18);
+  m.total = r.number("total", 0, 1e18);
+  m.per_second = r.number("per_second", 0, 1e18, 0.0);
+  m.eta_s = r.number("eta_s", 0, 1e18, 0.0);
+  return m;
+}
+
+Events read_events(FieldReader& r) {
+  Events m;
+  for (const auto& e : r.array("events", kMaxItems)) {
+    if (!e.is_object()) throw FieldError("events: expected objects");
+    FieldReader er(e);
+    m.events.push_back({er.integer64("frame", 0, kMaxFrame), er.string("kind", 64),
+                        er.integer("strand", 0, 1 << 30, 0), er.string("text", 4096, "")});
+  }
+  return m;
+}
+
+ServerMessage read_by_type(const std::string& type, FieldReader& r) {
+  if (type == "state") return read_state(r);
+  if (type == "synopbond") return read_synopbond(r);
+  if (type == "progress") return read_progress(r);
+  if (type == "events") return read_events(r);
+  if (type == "error") return Error{r.string("code", 64), r.string("message", 1 << 16, "")};
+  throw UnknownType("unknown message type '" + type.substr(0, 64) + "'");
+}
+
+}  // namespace
+
+ParseResult<ServerMessage> parse_server_message(std::string_view text) {
+  return parse_with<ServerMessage>(text, read_by_type);
+}
+
+const char* type_name(const ServerMessage& message) {
+  return kServerTypes[message.index()];
+}
+
+std::string to_json(const ServerMessage& message) {
+  json j = std::visit(ServerJson{}, message);
+  j["type"] = type_name(message);
+  return j.dump();
+}
+
+}  // namespace synopset::protocol

@@ -1,0 +1,108 @@
+#include <filesystem>
+#include <set>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "fixture_io.hpp"
+#include "synopset/protocol/messages.hpp"
+
+using namespace synopset::protocol;
+using nlohmann::json;
+
+namespace {
+const std::set<std::string> kServerTypes = {"state", "synopbond", "progress", "events", "error"};
+}  // namespace
+
+TEST_CASE("every fixture parses and serialises back to itself", "[protocol]") {
+  int client = 0, server = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SYNOPSET_PROTOCOL_FIXTURES)) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string name = entry.path().stem().string();
+    INFO(name);
+    const std::string text = read_fixture(entry.path().filename().string());
+    const json expected = json::parse(text);
+    REQUIRE(expected.at("type") == name);
+    if (kServerTypes.count(name)) {
+      auto r = parse_server_message(text);
+      INFO(r.error.message);
+      REQUIRE(r);
+      CHECK(type_name(*r.message) == name);
+      CHECK(json::parse(to_json(*r.message)) == expected);
+      ++server;
+    } else {
+      auto r = parse_client_message(text);
+      INFO(r.error.message);
+      REQUIRE(r);
+      CHECK(type_name(*r.message) == name);
+      CHECK(json::parse(to_json(*r.message)) == expected);
+      ++client;
+    }
+  }
+  // One fixture per message type.
+  CHECK(client == static_cast<int>(std::variant_size_v<ClientMessage>));
+  CHECK(server == static_cast<int>(std::variant_size_v<ServerMessage>));
+}
+
+TEST_CASE("fixtures carry the values of their files", "[protocol]") {
+  auto hello = parse_client_message(read_fixture("hello.json"));
+  REQUIRE(hello);
+  const auto& h = std::get<Hello>(*hello.message);
+  CHECK(h.width == 1280);
+  CHECK(h.height == 720);
+  CHECK(h.quality == 80);
+  auto level = parse_client_message(read_fixture("level.json"));
+  REQUIRE(level);
+  CHECK(std::get<Level>(*level.message).target == 4.0);
+  CHECK(std::get<Level>(*level.message).easing == Easing::smooth);
+  auto sb = parse_server_message(read_fixture("synopbond.json"));
+  REQUIRE(sb);
+  const auto& s = std::get<SynopBond>(*sb.message);
+  CHECK(s.frame_ranges.size() == 2);
+  CHECK(s.frame_ranges[1] == std::pair<std::int64_t, std::int64_t>{5, 10});
+  CHECK(s.bonded[1][1] == Approx(0.25));
+}
+
+TEST_CASE("malformed client messages give the listed error code", "[protocol]") {
+  const json cases = json::parse(read_fixture("other/invalid_client_messages.json"));
+  REQUIRE(cases.size() >= 10);
+  for (const auto& c : cases) {
+    const std::string text = c.at("text");
+    INFO(text);
+    auto r = parse_client_message(text);
+    CHECK_FALSE(r);
+    CHECK(r.error.code == c.at("code").get<std::string>());
+    CHECK_FALSE(r.error.message.empty());
+  }
+}
+
+TEST_CASE("optional fields take defaults; JavaScript integral doubles are integers", "[protocol]") {
+  auto r = parse_client_message(R"({"type":"level","target":3})");
+  REQUIRE(r);
+  CHECK(std::get<Level>(*r.message).duration_ms == 0.0);
+  auto s = parse_client_message(R"({"type":"seek","frame":12.0})");
+  REQUIRE(s);
+  CHECK(std::get<Seek>(*s.message).frame == 12);
+  CHECK_FALSE(parse_client_message(R"({"type":"seek","frame":12.5})"));
+  auto sp = parse_client_message(R"({"type":"speed","frames_per_second":100000})");
+  REQUIRE(sp);
+  CHECK(std::get<Speed>(*sp.message).frames_per_second == 100000.0);
+}
+
+TEST_CASE("garbage never throws", "[protocol]") {
+  const char* inputs[] = {"",
+                          "null",
+                          "{}",
+                          "{\"type\":5}",
+                          "{\"type\":\"hello\",\"width\":1e400}",
+                          "{\"type\":\"strand_order\",\"order\":[1,\"x\"]}",
+                          "{\"type\":\"give_control\",\"to\":7}",
+                          "\xff\xfe",
+                          "{\"type\":\"seek\",\"frame\":1e300}"};
+  for (const char* in : inputs) {
+    INFO(in);
+    CHECK_NOTHROW(parse_client_message(in));
+    CHECK_FALSE(parse_client_message(in));
+    CHECK_NOTHROW(parse_server_message(in));
+  }
+}
