@@ -10,7 +10,7 @@ packages=(
   catch2
 )
 if [[ "${SYNOPSET_TEST_DEPS:-0}" == 1 ]]; then
-  packages+=(chromium shellcheck systemd python3-yaml)
+  packages+=(chromium shellcheck systemd python3-yaml curl iproute2)
   # Node.js may come from outside Debian (with its own npm); only install Debian's when none is there.
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)
