@@ -64,6 +64,7 @@ test('builders produce the documented field names', () => {
   assert.deepEqual(JSON.parse(P.msg.resetCamera()), { type: 'camera', op: 'reset' });
   assert.deepEqual(JSON.parse(P.msg.autoCamera(false)), { type: 'auto_camera', enabled: false });
   assert.deepEqual(JSON.parse(P.msg.autoLevel(true)), { type: 'auto_level', enabled: true });
+  assert.deepEqual(JSON.parse(P.msg.follow(true)), { type: 'follow', enabled: true });
   assert.deepEqual(JSON.parse(P.msg.resize(800, 600)), { type: 'resize', width: 800, height: 600 });
   assert.deepEqual(JSON.parse(P.msg.quality(70)), { type: 'quality', jpeg: 70 });
   assert.deepEqual(JSON.parse(P.msg.strandOrder([2, 1, 3])), { type: 'strand_order', order: [2, 1, 3] });
@@ -110,6 +111,33 @@ test('bad server messages are refused', () => {
   assert.throws(() => P.validateServerMessage({ ...sb, bonded: [[0, 1]] }), P.ProtocolError);
   assert.throws(() => P.validateServerMessage({ ...sb, bonded: [[0, 1], [0.5, 1.5]] }), P.ProtocolError);
   assert.throws(() => P.validateServerMessage({ ...sb, frame_ranges: [[0, 5], [5, 11]] }), P.ProtocolError);
+});
+
+test('the shared frame_header fixture decodes to its fields', () => {
+  const fx = JSON.parse(readFileSync(join(fixtureDir, 'other', 'frame_header.json'), 'utf8'));
+  const header = Uint8Array.from(fx.hex.match(/../g).map((h) => parseInt(h, 16)));
+  assert.equal(header.length, 40);
+  const whole = new Uint8Array(40 + fx.fields.payload_length);
+  whole.set(header);
+  const f = P.decodeFrame(whole);
+  assert.equal(f.seq, fx.fields.sequence);
+  assert.equal(f.frame, fx.fields.frame);
+  assert.equal(f.step, fx.fields.step);
+  assert.equal(f.level * 1000, fx.fields.level_milli);
+  assert.equal(f.width, fx.fields.width);
+  assert.equal(f.height, fx.fields.height);
+  assert.equal(f.payload.length, fx.fields.payload_length);
+  assert.equal(f.kind, fx.fields.kind);
+  const again = P.encodeFrame({ ...f, level: fx.fields.level_milli / 1000, payload: f.payload });
+  assert.deepEqual([...again.subarray(0, 40)], [...header]);
+});
+
+test('the shared invalid client messages are refused by the client too', () => {
+  const cases = JSON.parse(readFileSync(join(fixtureDir, 'other', 'invalid_client_messages.json'), 'utf8'));
+  assert.ok(cases.length > 0);
+  for (const { text } of cases) {
+    assert.throws(() => P.decodeClientText(text), P.ProtocolError, text);
+  }
 });
 
 // A header written byte by byte from the table in SPEC §5, independent of encodeFrame.

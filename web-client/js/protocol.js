@@ -94,6 +94,7 @@ const CLIENT_CHECKS = {
   },
   auto_camera: (m, w) => needBool(m, 'enabled', w),
   auto_level: (m, w) => needBool(m, 'enabled', w),
+  follow: (m, w) => needBool(m, 'enabled', w),
   resize: (m, w) => {
     needNum(m, 'width', w, { int: true, min: 1 });
     needNum(m, 'height', w, { int: true, min: 1 });
@@ -126,6 +127,17 @@ export function validateClientMessage(msg) {
   return msg;
 }
 
+/** Parses and validates one client text message (what the server receives). Throws ProtocolError. */
+export function decodeClientText(text) {
+  let m;
+  try {
+    m = JSON.parse(text);
+  } catch (e) {
+    throw new ProtocolError(`invalid JSON: ${e.message}`, 'json');
+  }
+  return validateClientMessage(m);
+}
+
 /** Builds a client message {type, ...fields}, validates it and returns its JSON text. */
 export function encodeClient(type, fields = {}) {
   const msg = { type, ...fields };
@@ -149,6 +161,7 @@ export const msg = Object.freeze({
   resetCamera: () => encodeClient('camera', { op: 'reset' }),
   autoCamera: (enabled) => encodeClient('auto_camera', { enabled }),
   autoLevel: (enabled) => encodeClient('auto_level', { enabled }),
+  follow: (enabled) => encodeClient('follow', { enabled }),
   resize: (width, height) => encodeClient('resize', { width, height }),
   quality: (jpeg) => encodeClient('quality', { jpeg }),
   strandOrder: (order) => encodeClient('strand_order', { order }),
