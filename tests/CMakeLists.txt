@@ -10,5 +10,6 @@ target_compile_definitions(synopset_test_main PUBLIC
 
 add_subdirectory(trajectory)
 add_subdirectory(protocol)
+add_subdirectory(playback)
 add_subdirectory(deploy)
 add_subdirectory(web)

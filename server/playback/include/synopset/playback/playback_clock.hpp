@@ -1,0 +1,54 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+namespace synopset::playback {
+
+/// A session's playback clock. Time is continuous: position() is a frame time in [0, frames - 1]
+/// (fractions are sub-frame interpolation weights). Times are seconds on any monotonic clock, passed
+/// in by the caller so the clock is a pure, testable object. At high speed many frames pass between
+/// two renders: the renderer shows the position at render time (frames are skipped, never queued).
+/// Not thread-safe; one per session.
+class PlaybackClock {
+ public:
+  static constexpr double kMinSpeed = 0.1;  ///< frames per second
+
+  /// The trajectory has `frames` complete frames (it may grow; it never shrinks below the position).
+  void set_frame_count(std::size_t frames, double now_s);
+  std::size_t frame_count() const { return frames_; }
+
+  /// Starts playing; at the last frame (without follow) playback restarts from frame 0.
+  void play(double now_s);
+  void pause(double now_s);
+  /// Jumps to frame (clamped) and keeps playing or pausing as before.
+  void seek(std::int64_t frame, double now_s);
+  /// Moves by delta whole frames from the current frame and pauses.
+  void step(std::int64_t delta, double now_s);
+  /// Frames per second, at least kMinSpeed.
+  void set_speed(double frames_per_second, double now_s);
+  /// With follow on, playback waits at the last frame for new frames instead of stopping.
+  void set_follow(bool follow, double now_s);
+
+  /// Brings the clock to now_s: stops at the last frame unless following. Call before reading.
+  void update(double now_s);
+  /// Continuous frame time at now_s (does not change the clock).
+  double position(double now_s) const;
+  /// Whole frame shown at now_s.
+  std::int64_t frame(double now_s) const;
+
+  bool playing() const { return playing_; }
+  double speed() const { return speed_; }
+  bool follow() const { return follow_; }
+
+ private:
+  void anchor(double now_s);
+  double last() const { return frames_ == 0 ? 0.0 : static_cast<double>(frames_ - 1); }
+  std::size_t frames_ = 0;
+  bool playing_ = false;
+  bool follow_ = false;
+  double speed_ = 30.0;
+  double anchor_time_s_ = 0.0;
+  double anchor_position_ = 0.0;
+};
+
+}  // namespace synopset::playback

@@ -1,0 +1,59 @@
+#pragma once
+#include <optional>
+
+#include "synopset/playback/level_animation.hpp"
+#include "synopset/playback/playback_clock.hpp"
+#include "synopset/playback/view_state.hpp"
+#include "synopset/protocol/messages.hpp"
+
+namespace synopset::playback {
+
+/// What applying a client message did.
+struct Applied {
+  bool state_changed = false;                      ///< the `state` message changed: send it to every client
+  bool view_changed = false;                       ///< the image may change: render when possible
+  std::optional<protocol::Screenshot> screenshot;  ///< a screenshot was asked for
+  std::optional<protocol::Error> error;            ///< the message was refused
+};
+
+/// The playback state of one stream (a private session or a shared one): clock, level animation,
+/// camera, auto camera / auto level, size and quality, strand order. Pure: time comes in as seconds.
+/// Control commands (play, seek, level, camera, ...) are applied here; session membership, `hello`,
+/// `ack` and control hand-over are the network layer's business. Not thread-safe.
+class PlaybackSession {
+ public:
+  static constexpr double kMaxSubFrameSpeed = 60.0;  ///< above this, whole frames only
+
+  explicit PlaybackSession(std::size_t frames = 0, double now_s = 0.0);
+
+  /// Applies one client message.
+  Applied apply(const protocol::ClientMessage& message, double now_s);
+  /// The trajectory grew (or is known to have this many frames).
+  void set_frame_count(std::size_t frames, double now_s);
+  /// Brings the clock to now (stops at the end, auto level follows speed).
+  void update(double now_s);
+
+  /// What to draw at now_s (step and data_version are for the caller to fill in).
+  ViewState view(double now_s) const;
+  /// The `state` message at now_s, without role/session/controller/client/dataset.
+  protocol::State state(double now_s) const;
+  /// True when the image changes by itself after now_s (playing, level animating).
+  bool moving(double now_s) const;
+
+  const PlaybackClock& clock() const { return clock_; }
+  bool auto_level() const { return auto_level_; }
+
+ private:
+  Applied apply_camera(const protocol::Camera& c);
+  PlaybackClock clock_;
+  LevelAnimation level_;
+  CameraControl camera_;
+  bool auto_camera_ = true;
+  bool auto_level_ = false;
+  int width_ = 1280;
+  int height_ = 720;
+  int jpeg_quality_ = 80;
+  std::vector<int> strand_order_;
+};
+
+}  // namespace synopset::playback

@@ -1,0 +1,147 @@
+#include "synopset/playback/playback_session.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace synopset::playback {
+namespace {
+
+constexpr double kOrbitRadiansPerPixel = 0.01;
+constexpr double kPanPerPixel = 0.0015;  ///< fraction of the camera distance per CSS pixel
+constexpr double kMaxPitch = 1.55;
+constexpr double kAutoLevelDurationMs = 600.0;
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+}  // namespace
+
+PlaybackSession::PlaybackSession(std::size_t frames, double now_s) {
+  clock_.set_frame_count(frames, now_s);
+}
+
+void PlaybackSession::set_frame_count(std::size_t frames, double now_s) {
+  clock_.set_frame_count(frames, now_s);
+}
+
+void PlaybackSession::update(double now_s) {
+  clock_.update(now_s);
+  if (auto_level_) {
+    const double want = auto_level_for_speed(clock_.playing() ? clock_.speed() : 0.0);
+    if (want != level_.target()) level_.retarget(want, kAutoLevelDurationMs, LevelEasing::smooth, now_s);
+  }
+}
+
+Applied PlaybackSession::apply_camera(const protocol::Camera& c) {
+  using protocol::CameraOp;
+  switch (c.op) {
+    case CameraOp::orbit:
+      camera_.yaw -= c.dx * kOrbitRadiansPerPixel;
+      camera_.pitch = std::clamp(camera_.pitch + c.dy * kOrbitRadiansPerPixel, -kMaxPitch, kMaxPitch);
+      break;
+    case CameraOp::zoom:
+      camera_.zoom = std::clamp(camera_.zoom * c.factor, 0.01, 100.0);
+      break;
+    case CameraOp::pan:
+      camera_.pan_x -= c.dx * kPanPerPixel / camera_.zoom;
+      camera_.pan_y += c.dy * kPanPerPixel / camera_.zoom;
+      break;
+    case CameraOp::reset:
+      camera_ = CameraControl{};
+      break;
+  }
+  return {false, true, {}, {}};
+}
+
+Applied PlaybackSession::apply(const protocol::ClientMessage& message, double now_s) {
+  update(now_s);
+  namespace p = protocol;
+  const Applied both{true, true, {}, {}};
+  Applied applied = std::visit(
+      Overloaded{
+          [&](const p::Play&) { return clock_.play(now_s), both; },
+          [&](const p::Pause&) { return clock_.pause(now_s), both; },
+          [&](const p::Seek& m) { return clock_.seek(m.frame, now_s), both; },
+          [&](const p::Step& m) { return clock_.step(m.delta, now_s), both; },
+          [&](const p::Speed& m) { return clock_.set_speed(m.frames_per_second, now_s), both; },
+          [&](const p::Follow& m) { return clock_.set_follow(m.enabled, now_s), both; },
+          [&](const p::Level& m) {
+            auto_level_ = false;  // an explicit level choice ends auto level
+            level_.retarget(m.target, m.duration_ms,
+                            m.easing == p::Easing::linear ? LevelEasing::linear : LevelEasing::smooth, now_s);
+            return both;
+          },
+          [&](const p::Camera& m) { return apply_camera(m); },
+          [&](const p::AutoCamera& m) { return auto_camera_ = m.enabled, both; },
+          [&](const p::AutoLevel& m) {
+            auto_level_ = m.enabled;
+            update(now_s);
+            return both;
+          },
+          [&](const p::Hello& m) {
+            width_ = m.width;
+            height_ = m.height;
+            jpeg_quality_ = m.quality;
+            return Applied{false, true, {}, {}};
+          },
+          [&](const p::Resize& m) {
+            width_ = m.width;
+            height_ = m.height;
+            return Applied{false, true, {}, {}};
+          },
+          [&](const p::Quality& m) {
+            return jpeg_quality_ = m.jpeg, Applied{false, true, {}, {}};
+          },
+          [&](const p::StrandOrder& m) {
+            return strand_order_ = m.order, Applied{false, true, {}, {}};
+          },
+          [&](const p::Screenshot& m) {
+            return Applied{false, false, m, {}};
+          },
+          [&](const auto&) {
+            return Applied{false, false, {}, p::Error{"not_playback", "not a playback command"}};
+          },
+      },
+      message);
+  update(now_s);  // auto level reacts to play/pause/speed at once
+  return applied;
+}
+
+ViewState PlaybackSession::view(double now_s) const {
+  ViewState v;
+  const double pos = clock_.position(now_s);
+  v.frame = static_cast<std::int64_t>(std::floor(pos));
+  if (clock_.playing() && clock_.speed() <= kMaxSubFrameSpeed)
+    v.sub_frame = static_cast<float>(std::floor((pos - std::floor(pos)) * 64.0) / 64.0);
+  v.level = std::round(level_.value(now_s) * 1000.0) / 1000.0;
+  v.camera = camera_;
+  v.auto_camera = auto_camera_;
+  v.width = width_;
+  v.height = height_;
+  v.jpeg_quality = jpeg_quality_;
+  v.strand_order = strand_order_;
+  return v;
+}
+
+protocol::State PlaybackSession::state(double now_s) const {
+  protocol::State s;
+  s.playing = clock_.playing();
+  s.frame = clock_.frame(now_s);
+  s.frames = static_cast<std::int64_t>(clock_.frame_count());
+  s.speed = clock_.speed();
+  s.level = level_.target();
+  s.auto_camera = auto_camera_;
+  s.auto_level = auto_level_;
+  s.follow = clock_.follow();
+  return s;
+}
+
+bool PlaybackSession::moving(double now_s) const {
+  return clock_.playing() || level_.animating(now_s);
+}
+
+}  // namespace synopset::playback

@@ -1,0 +1,99 @@
+#include <catch2/catch.hpp>
+
+#include "synopset/playback/level_animation.hpp"
+#include "synopset/playback/playback_clock.hpp"
+
+using namespace synopset::playback;
+
+TEST_CASE("a paused clock stays put; playing advances at the speed", "[playback]") {
+  PlaybackClock c;
+  c.set_frame_count(100, 0.0);
+  CHECK(c.frame(10.0) == 0);
+  c.set_speed(10.0, 0.0);
+  c.play(1.0);
+  CHECK(c.position(1.5) == Approx(5.0));
+  CHECK(c.frame(2.0) == 10);
+  c.set_speed(20.0, 2.0);
+  CHECK(c.frame(2.5) == 20);
+  c.pause(2.5);
+  CHECK(c.frame(100.0) == 20);
+}
+
+TEST_CASE("high speeds skip frames instead of queueing them", "[playback]") {
+  PlaybackClock c;
+  c.set_frame_count(1'000'000, 0.0);
+  c.set_speed(1e4, 0.0);
+  c.play(0.0);
+  // Whatever the render rate, the frame shown is where the clock is: 0.05 s later, 500 frames on.
+  CHECK(c.frame(0.05) == 500);
+  CHECK(c.frame(0.1) == 1000);
+}
+
+TEST_CASE("playback stops at the last frame unless following", "[playback]") {
+  PlaybackClock c;
+  c.set_frame_count(10, 0.0);
+  c.set_speed(100.0, 0.0);
+  c.play(0.0);
+  c.update(1.0);
+  CHECK_FALSE(c.playing());
+  CHECK(c.frame(1.0) == 9);
+  // Play at the end restarts from the beginning.
+  c.play(2.0);
+  CHECK(c.playing());
+  CHECK(c.frame(2.0) == 0);
+}
+
+TEST_CASE("follow waits at the end and plays new frames from there", "[playback]") {
+  PlaybackClock c;
+  c.set_frame_count(10, 0.0);
+  c.set_follow(true, 0.0);
+  c.set_speed(10.0, 0.0);
+  c.play(0.0);
+  c.update(5.0);  // reached frame 9 at t = 0.9 and waited
+  CHECK(c.playing());
+  CHECK(c.frame(5.0) == 9);
+  c.set_frame_count(20, 5.0);
+  CHECK(c.frame(5.5) == 14);
+}
+
+TEST_CASE("seek and step clamp to the trajectory; step pauses", "[playback]") {
+  PlaybackClock c;
+  c.set_frame_count(50, 0.0);
+  c.seek(1000, 0.0);
+  CHECK(c.frame(0.0) == 49);
+  c.seek(-5, 0.0);
+  CHECK(c.frame(0.0) == 0);
+  c.play(0.0);
+  c.step(3, 0.0);
+  CHECK_FALSE(c.playing());
+  CHECK(c.frame(0.0) == 3);
+  c.step(-10, 1.0);
+  CHECK(c.frame(1.0) == 0);
+  c.set_speed(0.0, 1.0);
+  CHECK(c.speed() == PlaybackClock::kMinSpeed);
+}
+
+TEST_CASE("level animation runs from the shown level to the target", "[playback]") {
+  LevelAnimation a(1.0);
+  a.retarget(3.0, 1000.0, LevelEasing::linear, 0.0);
+  CHECK(a.value(0.0) == Approx(1.0));
+  CHECK(a.value(0.5) == Approx(2.0));
+  CHECK(a.value(1.0) == Approx(3.0));
+  CHECK(a.animating(0.5));
+  CHECK_FALSE(a.animating(1.0));
+  a.retarget(1.0, 1000.0, LevelEasing::smooth, 2.0);
+  CHECK(a.value(2.5) == Approx(2.0));  // smoothstep is symmetric about the midpoint
+  CHECK(a.value(2.25) > 2.5);          // and slow at the start
+  a.retarget(9.0, 0.0, LevelEasing::smooth, 3.0);
+  CHECK(a.value(3.0) == 7.0);
+}
+
+TEST_CASE("auto level picks less detail for faster playback", "[playback]") {
+  CHECK(auto_level_for_speed(1.0) == 7.0);
+  CHECK(auto_level_for_speed(1e4) == 1.0);
+  double prev = 8.0;
+  for (double fps = 0.1; fps < 1e5; fps *= 2) {
+    CHECK(auto_level_for_speed(fps) <= prev);
+    prev = auto_level_for_speed(fps);
+  }
+}

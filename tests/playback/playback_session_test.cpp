@@ -1,0 +1,62 @@
+#include <catch2/catch.hpp>
+
+#include "synopset/playback/playback_session.hpp"
+
+using namespace synopset::playback;
+namespace p = synopset::protocol;
+
+TEST_CASE("commands change the view; nothing changes while paused", "[playback]") {
+  PlaybackSession s(100, 0.0);
+  const ViewState v0 = s.view(0.0);
+  CHECK(s.view(10.0) == v0);
+  CHECK_FALSE(s.moving(10.0));
+  auto a = s.apply(p::Seek{42}, 1.0);
+  CHECK(a.state_changed);
+  CHECK(s.view(1.0).frame == 42);
+  CHECK(s.state(1.0).frame == 42);
+  s.apply(p::Camera{p::CameraOp::orbit, 10, 0, 1}, 2.0);
+  CHECK(s.view(2.0).camera.yaw != 0.0);
+  s.apply(p::Camera{p::CameraOp::reset, 0, 0, 1}, 3.0);
+  CHECK(s.view(3.0).camera == CameraControl{});
+  s.apply(p::Resize{640, 480}, 3.0);
+  CHECK(s.view(3.0).width == 640);
+}
+
+TEST_CASE("play advances, speed changes the rate, sub-frames only when slow", "[playback]") {
+  PlaybackSession s(1000, 0.0);
+  s.apply(p::Speed{10.0}, 0.0);
+  s.apply(p::Play{}, 0.0);
+  CHECK(s.moving(0.5));
+  CHECK(s.view(1.05).frame == 10);
+  CHECK(s.view(1.05).sub_frame == Approx(0.5f).margin(1.0 / 64));
+  s.apply(p::Speed{1000.0}, 2.0);
+  CHECK(s.view(2.1).frame == 120);
+  CHECK(s.view(2.1005).sub_frame == 0.0f);
+  CHECK(s.state(2.1).speed == 1000.0);
+}
+
+TEST_CASE("level messages animate; auto level follows speed", "[playback]") {
+  PlaybackSession s(1'000'000, 0.0);
+  s.apply(p::Level{5.0, 1000.0, p::Easing::linear}, 0.0);
+  CHECK(s.view(0.5).level == Approx(3.0));
+  CHECK(s.state(0.5).level == 5.0);
+  CHECK(s.moving(0.5));
+  s.apply(p::AutoLevel{true}, 2.0);
+  s.apply(p::Speed{1e4}, 2.0);
+  s.apply(p::Play{}, 2.0);
+  s.update(3.0);
+  CHECK(s.view(10.0).level == Approx(1.0));
+  CHECK(s.state(10.0).auto_level);
+  s.apply(p::Pause{}, 10.0);  // paused: time to read the most detailed level
+  CHECK(s.view(20.0).level == Approx(7.0));
+}
+
+TEST_CASE("screenshots are passed up; non-playback messages are refused", "[playback]") {
+  PlaybackSession s(10, 0.0);
+  auto a = s.apply(p::Screenshot{p::ImageFormat::png, 100, 50}, 0.0);
+  REQUIRE(a.screenshot);
+  CHECK(a.screenshot->width == 100);
+  CHECK_FALSE(a.view_changed);
+  auto b = s.apply(p::Ack{3}, 0.0);
+  CHECK(b.error);
+}
