@@ -14,6 +14,7 @@ namespace {
 
 struct InfoArgs {
   std::string topology, trajectory;
+  bool quick = false;  // check only the first and the last frame
   CommonOptions common;
 };
 
@@ -25,12 +26,19 @@ int run_info(const InfoArgs& args) {
     opts.cache_dir = args.common.cache_dir;
     opts.threads = args.common.threads;
     auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), opts);
-    if (auto w = store->tail_warning(); !w.empty()) std::cerr << args.trajectory << ": warning: " << w << "\n";
+    if (auto w = store->tail_warning(); !w.empty())
+      std::cerr << args.trajectory << ": warning: " << w << "\n";
     tr::Frame first;
     store->read_frame(0, first);
-    nlohmann::json lengths = nlohmann::json::array();
+    if (args.quick) {
+      tr::Frame last;
+      store->read_frame(store->frame_count() - 1, last);
+    } else {
+      store->validate(args.common.threads);  // every frame parses: rows == N, constant columns, finite
+    }
+    nlohmann::ordered_json lengths = nlohmann::ordered_json::array();
     for (const auto& s : top.strands) lengths.push_back(s.nucleotides.size());
-    nlohmann::json out = {
+    nlohmann::ordered_json out = {
         {"nucleotides", top.size()},
         {"strands", top.strand_count()},
         {"strand_lengths", lengths},
@@ -45,6 +53,9 @@ int run_info(const InfoArgs& args) {
   } catch (const tr::ParseError& e) {
     std::cerr << e.what() << "\n";
     return 1;
+  } catch (const std::exception& e) {  // I/O errors
+    std::cerr << args.trajectory << ": " << e.what() << "\n";
+    return 1;
   }
 }
 
@@ -55,6 +66,8 @@ void add_info_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand("info", "Print a JSON summary of a topology and its trajectory");
   cmd->add_option("topology", args->topology, "oxDNA topology (classic or 5->3 format)")->required();
   cmd->add_option("trajectory", args->trajectory, "oxDNA trajectory (9 or 15 columns)")->required();
+  cmd->add_flag("--quick", args->quick,
+                "Parse only the first and the last frame (default: check every frame)");
   add_common_options(*cmd, args->common);
   cmd->callback([args, &exit_code] { exit_code = run_info(*args); });
 }

@@ -2,6 +2,9 @@ add_library(synopset_trajectory
   src/parse_error.cpp
   src/topology.cpp
   src/frame_parser.cpp
+  src/frame_scan.cpp
+  src/frame_index.cpp
+  src/index_extend.cpp
   src/trajectory_store.cpp
 )
 add_library(synopset::trajectory ALIAS synopset_trajectory)

@@ -2,6 +2,12 @@
 
 #include <charconv>
 #include <cmath>
+#include <string>
+
+#if __has_include(<fast_float/fast_float.h>)
+#include <fast_float/fast_float.h>
+#define SYNOPSET_HAVE_FAST_FLOAT 1
+#endif
 
 #include "synopset/trajectory/parse_error.hpp"
 #include "text_lines.hpp"
@@ -9,9 +15,26 @@
 namespace synopset::trajectory {
 namespace {
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
+inline bool is_blank(char c) {
+  return c == ' ' || c == '\t';
+}
+inline bool is_eol(char c) {
+  return c == '\n' || c == '\r';
+}
 
-// Parses up to `max` numbers from a line into `out`; returns how many, or -1 on a bad token.
+// One number at p (an optional leading '+' is accepted, as oxDNA tools sometimes write it).
+inline const char* parse_double(const char* p, const char* end, double& v) {
+  if (p < end && *p == '+') ++p;
+#ifdef SYNOPSET_HAVE_FAST_FLOAT
+  auto r = fast_float::from_chars(p, end, v);
+#else
+  auto r = std::from_chars(p, end, v);
+#endif
+  return r.ec == std::errc() ? r.ptr : nullptr;
+}
+
+// Parses up to `max` numbers from a line into `out`; returns how many, max + 1 when there are more, or
+// -1 on a bad token.
 int parse_numbers(std::string_view s, double* out, int max) {
   const char* p = s.data();
   const char* end = p + s.size();
@@ -20,9 +43,8 @@ int parse_numbers(std::string_view s, double* out, int max) {
     while (p < end && is_blank(*p)) ++p;
     if (p == end) return n;
     if (n == max) return max + 1;
-    if (*p == '+') ++p;
-    auto [q, ec] = std::from_chars(p, end, out[n]);
-    if (ec != std::errc() || (q < end && !is_blank(*q))) return -1;
+    const char* q = parse_double(p, end, out[n]);
+    if (q == nullptr || (q < end && !is_blank(*q))) return -1;
     ++n;
     p = q;
   }
@@ -38,6 +60,100 @@ bool header_value(std::string_view line, char key, std::string_view& rest) {
   return true;
 }
 
+// The nucleotide rows of a frame, parsed in one pass over the text without splitting it into lines
+// first (this loop is the hot path of every frame read).
+class RowParser {
+ public:
+  RowParser(const char* p, const char* end, std::size_t line, const FrameSource& src)
+      : p_(p), end_(end), line_(line), src_(src) {}
+
+  void parse_into(std::size_t expected_n, Frame& out) {
+    double v[16];
+    std::size_t row = 0;
+    while (next_line_start()) {
+      const std::size_t at = line_;
+      int k = 0;
+      while (true) {
+        if (k == 15) fail(at, "expected 9 or 15 columns, got more than 15");
+        const char* q = parse_double(p_, end_, v[k]);
+        if (q == nullptr || (q < end_ && !is_blank(*q) && !is_eol(*q)))
+          fail(at, "not a number in row " + std::to_string(row + 1) + ": '" + token() + "'");
+        ++k;
+        p_ = q;
+        while (p_ < end_ && is_blank(*p_)) ++p_;
+        if (p_ == end_ || is_eol(*p_)) break;
+      }
+      if (row == expected_n)
+        fail(at, "more nucleotide rows than the topology's " + std::to_string(expected_n) +
+                     " (do topology and trajectory belong together?)");
+      check_columns(k, at, out);
+      for (int i = 0; i < 9; ++i)
+        if (!std::isfinite(v[i]))
+          fail(at,
+               "non-finite number in row " + std::to_string(row + 1) + ", column " + std::to_string(i + 1));
+      out.r[row] = {v[0], v[1], v[2]};
+      out.a1[row] = {v[3], v[4], v[5]};
+      out.a3[row] = {v[6], v[7], v[8]};
+      ++row;
+    }
+    if (row != expected_n)
+      throw ParseError(src_.file, line_,
+                       "expected " + std::to_string(expected_n) +
+                           " nucleotide rows (the topology's N), got " + std::to_string(row) +
+                           " (truncated frame, or a topology that does not belong to it?)",
+                       src_.index, ParseError::Kind::kTruncated);
+  }
+
+  std::size_t line() const { return line_; }
+
+ private:
+  // Skips line ends and blank lines; leaves p_ on the first character of the next non-blank line.
+  bool next_line_start() {
+    while (p_ < end_) {
+      const char c = *p_;
+      if (c == '\n') {
+        ++p_;
+        ++line_;
+      } else if (c == '\r') {
+        ++p_;
+        if (p_ < end_ && *p_ == '\n') ++p_;
+        ++line_;
+      } else if (is_blank(c)) {
+        ++p_;
+      } else {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  void check_columns(int k, std::size_t at, Frame& out) {
+    if (k != 9 && k != 15) fail(at, "expected 9 or 15 columns, got " + std::to_string(k));
+    if (out.columns == 0) out.columns = k;
+    if (k != out.columns)
+      fail(at, "expected " + std::to_string(out.columns) + " columns like the frame's first row, got " +
+                   std::to_string(k));
+  }
+
+  std::string token() const {
+    const char* e = p_;
+    while (e < end_ && !is_blank(*e) && !is_eol(*e) && e - p_ < 32) ++e;
+    std::string t(p_, e);
+    for (char& c : t)
+      if (static_cast<unsigned char>(c) < 32 || static_cast<unsigned char>(c) > 126) c = '?';
+    return t;
+  }
+
+  [[noreturn]] void fail(std::size_t at, const std::string& msg) const {
+    throw ParseError(src_.file, at, msg, src_.index);
+  }
+
+  const char* p_;
+  const char* end_;
+  std::size_t line_;  // line number of the line p_ is on
+  const FrameSource& src_;
+};
+
 }  // namespace
 
 bool parse_step_line(std::string_view text, std::int64_t& step) {
@@ -45,9 +161,16 @@ bool parse_step_line(std::string_view text, std::int64_t& step) {
   std::string_view rest;
   if (!header_value(LineReader::trim(text.substr(0, end)), 't', rest)) return false;
   rest = LineReader::trim(rest);
-  double v = 0;
-  auto [p, ec] = std::from_chars(rest.data(), rest.data() + rest.size(), v);
-  if (ec != std::errc() || p != rest.data() + rest.size() || !std::isfinite(v)) return false;
+  if (rest.empty()) return false;
+  std::int64_t i = 0;
+  auto [ip, iec] = std::from_chars(rest.data(), rest.data() + rest.size(), i);
+  if (iec == std::errc() && ip == rest.data() + rest.size()) {
+    step = i;
+    return true;
+  }
+  double v = 0;  // some tools write the step as a float ("t = 1e+06")
+  const char* p = parse_double(rest.data(), rest.data() + rest.size(), v);
+  if (p != rest.data() + rest.size() || !std::isfinite(v) || std::fabs(v) > 9.2e18) return false;
   step = static_cast<std::int64_t>(std::llround(v));
   return true;
 }
@@ -55,52 +178,39 @@ bool parse_step_line(std::string_view text, std::int64_t& step) {
 void parse_frame(std::string_view text, std::size_t expected_n, const FrameSource& src, Frame& out) {
   LineReader lines(text, src.first_line);
   LineReader::Line line;
-  auto fail = [&](std::size_t at, const std::string& msg) -> void { throw ParseError(src.file, at, msg, src.index); };
+  auto fail = [&](std::size_t at, const std::string& msg) -> void {
+    throw ParseError(src.file, at, msg, src.index);
+  };
   if (!lines.next_nonblank(line) || !parse_step_line(line.text, out.step))
-    fail(line.number ? line.number : src.first_line, "expected 't = STEP'");
+    fail(line.number ? line.number : src.first_line,
+         "expected 't = STEP', got '" + std::string(line.text.substr(0, 40)) + "'");
   std::string_view rest;
   double v[16];
-  if (!lines.next_nonblank(line) || !header_value(line.text, 'b', rest) || parse_numbers(rest, v, 3) != 3)
-    fail(line.number, "expected 'b = Lx Ly Lz'");
+  if (!lines.next_nonblank(line))
+    throw ParseError(src.file, lines.line_number(), "frame ends after its 't = ' line", src.index,
+                     ParseError::Kind::kTruncated);
+  if (!header_value(line.text, 'b', rest) || parse_numbers(rest, v, 3) != 3)
+    fail(line.number, "expected 'b = Lx Ly Lz', got '" + std::string(line.text.substr(0, 40)) + "'");
   out.box = {v[0], v[1], v[2]};
-  if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && v[0] > 0 && v[1] > 0 && v[2] > 0))
+  if (!(std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]) && v[0] > 0 && v[1] > 0 &&
+        v[2] > 0))
     fail(line.number, "box lengths must be finite and positive");
   out.resize(expected_n);
   out.has_energy = false;
   out.energy = {};
   out.columns = 0;
-  std::size_t row = 0;
-  bool first = true;
-  while (lines.next_nonblank(line)) {
-    if (first && header_value(line.text, 'E', rest)) {
-      first = false;
-      int k = parse_numbers(rest, v, 3);
-      if (k < 1) fail(line.number, "expected 'E = Etot U K'");
-      for (int i = 0; i < k && i < 3; ++i) out.energy[i] = v[i];
-      out.has_energy = true;
-      continue;
-    }
-    first = false;
-    if (row == expected_n)
-      fail(line.number, "more than the topology's " + std::to_string(expected_n) + " nucleotide rows");
-    int k = parse_numbers(line.text, v, 15);
-    if (k < 0) fail(line.number, "not a number in row " + std::to_string(row + 1));
-    if (k != 9 && k != 15)
-      fail(line.number, "expected 9 or 15 columns, got " + std::to_string(k > 15 ? 16 : k) + (k > 15 ? "+" : ""));
-    if (out.columns == 0) out.columns = k;
-    if (k != out.columns)
-      fail(line.number, "expected " + std::to_string(out.columns) + " columns like the frame's first row, got " +
-                            std::to_string(k));
-    for (int i = 0; i < 9; ++i)
-      if (!std::isfinite(v[i])) fail(line.number, "non-finite number in row " + std::to_string(row + 1));
-    out.r[row] = {v[0], v[1], v[2]};
-    out.a1[row] = {v[3], v[4], v[5]};
-    out.a3[row] = {v[6], v[7], v[8]};
-    ++row;
+  // The optional E line: peek at the next non-blank line.
+  LineReader peek = lines;
+  if (peek.next_nonblank(line) && header_value(line.text, 'E', rest)) {
+    int k = parse_numbers(rest, v, 3);
+    if (k < 1 || k > 3) fail(line.number, "expected 'E = Etot U K'");
+    for (int i = 0; i < k; ++i) out.energy[i] = v[i];
+    out.has_energy = true;
+    lines = peek;
   }
-  if (row != expected_n)
-    fail(lines.line_number(), "expected " + std::to_string(expected_n) + " nucleotide rows (the topology's N), got " +
-                                  std::to_string(row));
+  const std::size_t offset = lines.offset();
+  RowParser rows(text.data() + offset, text.data() + text.size(), lines.line_number() + 1, src);
+  rows.parse_into(expected_n, out);
 }
 
 }  // namespace synopset::trajectory

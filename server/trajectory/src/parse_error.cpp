@@ -2,7 +2,8 @@
 
 namespace synopset::trajectory {
 namespace {
-std::string format(const std::string& file, std::size_t line, const std::string& message, std::int64_t frame) {
+std::string format(const std::string& file, std::size_t line, const std::string& message,
+                   std::int64_t frame) {
   std::string out = file;
   if (line > 0) out += ":" + std::to_string(line);
   out += ": ";
@@ -11,11 +12,12 @@ std::string format(const std::string& file, std::size_t line, const std::string&
 }
 }  // namespace
 
-ParseError::ParseError(std::string file, std::size_t line, std::string message, std::int64_t frame)
+ParseError::ParseError(std::string file, std::size_t line, std::string message, std::int64_t frame, Kind kind)
     : std::runtime_error(format(file, line, message, frame)),
       file_(std::move(file)),
       line_(line),
       frame_(frame),
-      message_(std::move(message)) {}
+      message_(std::move(message)),
+      kind_(kind) {}
 
 }  // namespace synopset::trajectory

@@ -12,7 +12,8 @@ class LineReader {
     std::string_view text;   ///< without the line end, trimmed of leading and trailing blanks and tabs
     std::size_t number = 0;  ///< 1-based
   };
-  explicit LineReader(std::string_view text, std::size_t first_line = 1) : text_(text), line_(first_line - 1) {}
+  explicit LineReader(std::string_view text, std::size_t first_line = 1)
+      : text_(text), line_(first_line - 1) {}
 
   /// Next line; false at the end of the buffer.
   bool next(Line& out) {

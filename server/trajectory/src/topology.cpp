@@ -14,12 +14,18 @@ namespace {
 
 int base_code(char c) {
   switch (std::toupper(static_cast<unsigned char>(c))) {
-    case 'A': return kBaseA;
-    case 'G': return kBaseG;
-    case 'C': return kBaseC;
-    case 'T': return kBaseT;
-    case 'U': return kBaseT;
-    default: return -1000;
+    case 'A':
+      return kBaseA;
+    case 'G':
+      return kBaseG;
+    case 'C':
+      return kBaseC;
+    case 'T':
+      return kBaseT;
+    case 'U':
+      return kBaseT;
+    default:
+      return -1000;
   }
 }
 
@@ -35,7 +41,8 @@ std::string lower(std::string_view s) {
   return out;
 }
 
-void add_nucleotide(Topology& t, int type, char letter, std::int32_t strand, std::int32_t n3, std::int32_t n5) {
+void add_nucleotide(Topology& t, int type, char letter, std::int32_t strand, std::int32_t n3,
+                    std::int32_t n5) {
   t.base_type.push_back(type);
   t.base_letter.push_back(letter);
   t.strand_of.push_back(strand);
@@ -55,8 +62,9 @@ Header parse_header(const LineReader::Line& line, const std::string& file) {
       (fields.size() == 3 && fields[2] != "5->3"))
     throw ParseError(file, line.number, "expected a topology header 'N S' or 'N S 5->3'");
   if (h.n <= 0 || h.s <= 0 || h.s > h.n)
-    throw ParseError(file, line.number, "header says " + std::to_string(h.n) + " nucleotides in " +
-                                            std::to_string(h.s) + " strands");
+    throw ParseError(
+        file, line.number,
+        "header says " + std::to_string(h.n) + " nucleotides in " + std::to_string(h.s) + " strands");
   h.new_format = fields.size() == 3;
   return h;
 }
@@ -69,10 +77,12 @@ void parse_new_strand(Topology& t, const LineReader::Line& line, const std::stri
   st.id = strand + 1;
   for (std::size_t f = 1; f < fields.size(); ++f) {
     auto eq = fields[f].find('=');
-    if (eq == std::string_view::npos) throw ParseError(file, line.number, "expected key=value, got '" + std::string(fields[f]) + "'");
+    if (eq == std::string_view::npos)
+      throw ParseError(file, line.number, "expected key=value, got '" + std::string(fields[f]) + "'");
     std::string key = lower(fields[f].substr(0, eq)), value = lower(fields[f].substr(eq + 1));
     if (key == "circular") {
-      if (value != "true" && value != "false") throw ParseError(file, line.number, "circular must be true or false");
+      if (value != "true" && value != "false")
+        throw ParseError(file, line.number, "circular must be true or false");
       st.circular = value == "true";
     } else if (key == "type") {
       if (value != "dna" && value != "rna") throw ParseError(file, line.number, "type must be DNA or RNA");
@@ -111,7 +121,8 @@ void parse_new_strand(Topology& t, const LineReader::Line& line, const std::stri
 void parse_classic_row(Topology& t, const LineReader::Line& line, const std::string& file, long long n) {
   auto fields = split_fields(line.text);
   long long strand = 0, n3 = 0, n5 = 0;
-  if (fields.size() != 4 || !parse_int(fields[0], strand) || !parse_int(fields[2], n3) || !parse_int(fields[3], n5))
+  if (fields.size() != 4 || !parse_int(fields[0], strand) || !parse_int(fields[2], n3) ||
+      !parse_int(fields[3], n5))
     throw ParseError(file, line.number, "expected 'strand base n3 n5', got '" + std::string(line.text) + "'");
   if (strand < 1) throw ParseError(file, line.number, "strand id must be >= 1");
   if (n3 < -1 || n3 >= n || n5 < -1 || n5 >= n)
@@ -120,7 +131,8 @@ void parse_classic_row(Topology& t, const LineReader::Line& line, const std::str
   int type = fields[1].size() == 1 ? base_code(fields[1][0]) : -1000;
   char letter = type < -100 ? '?' : static_cast<char>(std::toupper(static_cast<unsigned char>(fields[1][0])));
   if (type < -100) {
-    if (!parse_int(fields[1], custom)) throw ParseError(file, line.number, "unknown base '" + std::string(fields[1]) + "'");
+    if (!parse_int(fields[1], custom))
+      throw ParseError(file, line.number, "unknown base '" + std::string(fields[1]) + "'");
     type = static_cast<int>(custom);
   }
   while (t.strands.size() < static_cast<std::size_t>(strand)) {
@@ -137,12 +149,14 @@ void parse_classic_row(Topology& t, const LineReader::Line& line, const std::str
 // Walks each strand from its 5' end along n3 links; checks the links form one chain (or ring).
 void order_strands(Topology& t, const std::string& file) {
   for (auto& st : t.strands) {
-    if (st.nucleotides.empty()) throw ParseError(file, 0, "strand " + std::to_string(st.id) + " has no nucleotides");
+    if (st.nucleotides.empty())
+      throw ParseError(file, 0, "strand " + std::to_string(st.id) + " has no nucleotides");
     std::int32_t start = -1;
     for (auto i : st.nucleotides)
       if (t.n5[i] < 0) start = i;
     st.circular = st.circular || start < 0;
-    if (start < 0) start = st.nucleotides.back();  // a ring: classic rows run 3'->5', so begin at the last row
+    if (start < 0)
+      start = st.nucleotides.back();  // a ring: classic rows run 3'->5', so begin at the last row
     std::int32_t cur = start;
     for (std::size_t k = 0; k < st.nucleotides.size(); ++k) {
       if (cur < 0 || t.strand_of[cur] != st.id - 1)
@@ -182,17 +196,19 @@ Topology parse_topology(std::string_view text, const std::string& file) {
   }
   if (lines.next_nonblank(line)) throw ParseError(file, line.number, "more lines than the header announces");
   if (got < rows)
-    throw ParseError(file, lines.line_number(), "header announces " + std::to_string(rows) +
-                                                     (h.new_format ? " strands" : " nucleotides") + ", file has " +
-                                                     std::to_string(got));
+    throw ParseError(file, lines.line_number(),
+                     "header announces " + std::to_string(rows) +
+                         (h.new_format ? " strands" : " nucleotides") + ", file has " + std::to_string(got));
   if (t.size() != static_cast<std::size_t>(h.n) || t.strands.size() != static_cast<std::size_t>(h.s))
-    throw ParseError(file, 1, "header announces " + std::to_string(h.n) + " nucleotides in " + std::to_string(h.s) +
-                                  " strands, file has " + std::to_string(t.size()) + " in " +
-                                  std::to_string(t.strands.size()));
+    throw ParseError(file, 1,
+                     "header announces " + std::to_string(h.n) + " nucleotides in " + std::to_string(h.s) +
+                         " strands, file has " + std::to_string(t.size()) + " in " +
+                         std::to_string(t.strands.size()));
   order_strands(t, file);
   t.index_in_strand.assign(t.size(), 0);
   for (auto& st : t.strands)
-    for (std::size_t k = 0; k < st.nucleotides.size(); ++k) t.index_in_strand[st.nucleotides[k]] = static_cast<std::int32_t>(k);
+    for (std::size_t k = 0; k < st.nucleotides.size(); ++k)
+      t.index_in_strand[st.nucleotides[k]] = static_cast<std::int32_t>(k);
   return t;
 }
 

@@ -4,58 +4,102 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <mutex>
+#include <system_error>
+#include <thread>
 
+#include "frame_index.hpp"
+#include "frame_scan.hpp"
+#include "index_extend.hpp"
 #include "synopset/trajectory/frame_parser.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 
 namespace synopset::trajectory {
 
-// offsets[i] is the byte offset of frame i's `t = ` line; offsets[frames] the end of the last complete frame.
-struct TrajectoryStore::Index {
-  std::vector<std::uint64_t> offsets;
-  std::vector<std::int64_t> steps;
-  std::vector<std::uint64_t> lines;  // 1-based line number of each frame's `t = ` line
+struct TrajectoryStore::Index : FrameIndex {
   std::string tail_warning;
+};
+
+/// The open file; replaced as a whole when the path points to another file.
+struct TrajectoryStore::File {
+  int fd = -1;
+  dev_t dev = 0;
+  ino_t ino = 0;
+  ~File() {
+    if (fd >= 0) ::close(fd);
+  }
 };
 
 namespace {
 
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+int thread_count(int requested) {
+  if (requested > 0) return requested;
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
 std::uint64_t file_size(int fd) {
   struct stat st {};
-  if (fstat(fd, &st) != 0) return 0;
+  if (::fstat(fd, &st) != 0) return 0;
   return static_cast<std::uint64_t>(st.st_size);
 }
 
-bool read_exact(int fd, std::uint64_t offset, char* buf, std::size_t n) {
-  std::size_t done = 0;
-  while (done < n) {
-    ssize_t k = pread(fd, buf + done, n - done, static_cast<off_t>(offset + done));
-    if (k <= 0) return false;
-    done += static_cast<std::size_t>(k);
-  }
-  return true;
+std::string hex64(std::uint64_t v) {
+  static const char* digits = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, v >>= 4) s[static_cast<std::size_t>(i)] = digits[v & 15];
+  return s;
+}
+
+std::filesystem::path user_cache_dir() {
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x)
+    return std::filesystem::path(x) / "synopset";
+  if (const char* h = std::getenv("HOME"); h != nullptr && *h)
+    return std::filesystem::path(h) / ".cache" / "synopset";
+  return std::filesystem::temp_directory_path() / "synopset-cache";
 }
 
 }  // namespace
 
-TrajectoryStore::TrajectoryStore(std::filesystem::path path, std::size_t nucleotides, StoreOptions options)
-    : path_(std::move(path)), nucleotides_(nucleotides), options_(std::move(options)), index_(std::make_unique<Index>()) {}
-
-TrajectoryStore::~TrajectoryStore() {
-  if (fd_ >= 0) close(fd_);
+std::filesystem::path TrajectoryStore::cache_path(const std::filesystem::path& trajectory,
+                                                  const StoreOptions& options) {
+  std::error_code ec;
+  std::filesystem::path abs = std::filesystem::absolute(trajectory, ec);
+  if (ec) abs = trajectory;
+  const std::string name = abs.filename().string();
+  const std::string key = abs.string();
+  const std::string hashed = name + "-" + hex64(hash_bytes(key.data(), key.size())) + ".synopset-index";
+  if (!options.cache_dir.empty()) return options.cache_dir / hashed;
+  const std::filesystem::path dir = abs.parent_path();
+  if (::access(dir.c_str(), W_OK) == 0) return dir / (name + ".synopset-index");
+  return user_cache_dir() / hashed;
 }
 
-std::unique_ptr<TrajectoryStore> TrajectoryStore::open(const std::filesystem::path& path, std::size_t nucleotides,
-                                                       StoreOptions options) {
+TrajectoryStore::TrajectoryStore(std::filesystem::path path, std::size_t nucleotides, StoreOptions options)
+    : path_(std::move(path)),
+      nucleotides_(nucleotides),
+      options_(std::move(options)),
+      index_(std::make_unique<Index>()) {}
+
+TrajectoryStore::~TrajectoryStore() = default;
+
+std::unique_ptr<TrajectoryStore> TrajectoryStore::open(const std::filesystem::path& path,
+                                                       std::size_t nucleotides, StoreOptions options) {
+  if (nucleotides == 0) throw ParseError(path.string(), 0, "the topology has no nucleotides");
   std::unique_ptr<TrajectoryStore> s(new TrajectoryStore(path, nucleotides, std::move(options)));
-  s->fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (s->fd_ < 0) throw ParseError(path.string(), 0, std::string("cannot open trajectory: ") + std::strerror(errno));
-  s->refresh();
+  RefreshResult r;
+  s->build(s->options_.use_cache, r);
   if (s->frame_count() == 0) {
-    std::string why = s->index_->tail_warning.empty() ? "no frame ('t = STEP' line) found" : s->index_->tail_warning;
-    throw ParseError(path.string(), 1, "no complete frame: " + why);
+    if (s->index_->tail_warning.empty()) throw ParseError(path.string(), 1, "empty trajectory file");
+    throw ParseError(path.string(), 1, "no complete frame: " + s->index_->tail_warning, 0,
+                     ParseError::Kind::kTruncated);
   }
   Frame f;
   s->read_frame(0, f);
@@ -63,9 +107,113 @@ std::unique_ptr<TrajectoryStore> TrajectoryStore::open(const std::filesystem::pa
   return s;
 }
 
+std::shared_ptr<TrajectoryStore::File> TrajectoryStore::file() const {
+  std::shared_lock lock(mutex_);
+  return file_;
+}
+
+// Brings the index up to date with the file: reopens a replaced file, starts over when indexed content
+// changed or the file shrank, loads the cache on first use, then indexes the tail.
+void TrajectoryStore::build(bool allow_cache, RefreshResult& result) {
+  const double t0 = now_s();
+  IndexStats stats;
+  const std::string name = path_.string();
+  std::shared_ptr<File> f = file();
+  struct stat st {};
+  const bool path_ok = ::stat(path_.c_str(), &st) == 0;
+  if (!f || (path_ok && (st.st_dev != f->dev || st.st_ino != f->ino))) {
+    auto nf = std::make_shared<File>();
+    nf->fd = ::open(path_.c_str(), O_RDONLY | O_CLOEXEC);
+    if (nf->fd < 0) throw ParseError(name, 0, std::string("cannot open trajectory: ") + std::strerror(errno));
+    struct stat fst {};
+    ::fstat(nf->fd, &fst);
+    nf->dev = fst.st_dev;
+    nf->ino = fst.st_ino;
+    if (f) {
+      result.reindexed = true;
+      result.warning = "the file was replaced: indexed again";
+    }
+    f = std::move(nf);
+  }
+  const std::uint64_t size = file_size(f->fd);
+  stats.file_bytes = size;
+  Index base;
+  if (!result.reindexed) {
+    std::shared_lock lock(mutex_);
+    static_cast<FrameIndex&>(base) = *index_;  // refresh: compared below; copied only to check and extend
+  }
+  if (base.frames() > 0) {
+    std::uint64_t head = 0, last = 0;
+    const bool readable = size >= base.end() && content_hashes(f->fd, base, head, last);
+    if (!readable || head != base.head_hash || last != base.last_hash) {
+      result.reindexed = true;
+      result.warning = size < base.end() ? "the file shrank from " + std::to_string(base.end()) + " to " +
+                                               std::to_string(size) + " bytes: indexed again"
+                                         : "the indexed content changed: indexed again";
+      base = Index{};
+    }
+  }
+  const std::filesystem::path cache = cache_path(path_, options_);
+  if (allow_cache && base.frames() == 0 && !result.reindexed) {
+    FrameIndex cached;
+    std::string why;
+    std::uint64_t head = 0, last = 0;
+    if (!load_index_cache(cache, nucleotides_, cached, why)) {
+      stats.cache_note = why;
+    } else if (size < cached.end() || !content_hashes(f->fd, cached, head, last) ||
+               head != cached.head_hash || last != cached.last_hash) {
+      stats.cache_note = "index cache stale (file shorter or changed)";
+    } else {
+      static_cast<FrameIndex&>(base) = std::move(cached);
+      stats.cache_loaded = true;
+    }
+  }
+  TailIndex tail =
+      index_tail(f->fd, name, base, size, nucleotides_, thread_count(options_.threads), options_.progress);
+  stats.bytes_scanned = tail.scanned;
+  const std::size_t before = base.frames();
+  if (!tail.added.offsets.empty()) {
+    if (!base.offsets.empty()) {
+      base.offsets.pop_back();
+      base.lines.pop_back();
+    }
+    base.offsets.insert(base.offsets.end(), tail.added.offsets.begin(), tail.added.offsets.end());
+    base.lines.insert(base.lines.end(), tail.added.lines.begin(), tail.added.lines.end());
+    base.steps.insert(base.steps.end(), tail.added.steps.begin(), tail.added.steps.end());
+  }
+  if (base.frames() != before || result.reindexed)
+    content_hashes(f->fd, base, base.head_hash, base.last_hash);
+  base.tail_warning = tail.warning;
+  result.new_frames = base.frames() - before;
+  if (!tail.warning.empty()) result.warning += (result.warning.empty() ? "" : "; ") + tail.warning;
+  const bool loaded_fresh = stats.cache_loaded && result.new_frames == 0;
+  const double t_save = now_s();
+  if (options_.use_cache && base.frames() > 0 && !loaded_fresh &&
+      (result.new_frames > 0 || result.reindexed) &&
+      (last_save_s_ == 0 || result.reindexed || t_save - last_save_s_ > 10 ||
+       result.new_frames > before / 16)) {
+    if (!save_index_cache(cache, nucleotides_, base))
+      stats.cache_note +=
+          (stats.cache_note.empty() ? "" : "; ") + std::string("cannot write ") + cache.string();
+    last_save_s_ = t_save;
+  }
+  if (options_.progress) options_.progress(1.0);
+  stats.seconds = now_s() - t0;
+  std::unique_lock lock(mutex_);
+  *index_ = std::move(base);
+  file_ = std::move(f);
+  stats_ = stats;
+}
+
+RefreshResult TrajectoryStore::refresh() {
+  RefreshResult r;
+  build(false, r);
+  return r;
+}
+
 std::size_t TrajectoryStore::frame_count() const {
   std::shared_lock lock(mutex_);
-  return index_->steps.size();
+  return index_->frames();
 }
 
 std::int64_t TrajectoryStore::step(std::size_t frame) const {
@@ -78,99 +226,79 @@ std::string TrajectoryStore::tail_warning() const {
   return index_->tail_warning;
 }
 
-void TrajectoryStore::read_frame(std::size_t frame, Frame& out) const {
-  std::uint64_t begin, end, line;
-  {
-    std::shared_lock lock(mutex_);
-    if (frame >= index_->steps.size())
-      throw ParseError(path_.string(), 0, "frame " + std::to_string(frame) + " out of range");
-    begin = index_->offsets[frame];
-    end = index_->offsets[frame + 1];
-    line = index_->lines[frame];
-  }
-  thread_local std::string buf;
-  buf.resize(end - begin);
-  if (!read_exact(fd_, begin, buf.data(), buf.size()))
-    throw ParseError(path_.string(), line, "file shrank under us while reading", static_cast<std::int64_t>(frame));
-  parse_frame(buf, nucleotides_, FrameSource{path_.string(), line, static_cast<std::int64_t>(frame)}, out);
+std::uint64_t TrajectoryStore::indexed_bytes() const {
+  std::shared_lock lock(mutex_);
+  return index_->end();
 }
 
-// Simple single-threaded scan for `t = ` at line starts from the end of the indexed part.
-RefreshResult TrajectoryStore::refresh() {
-  RefreshResult result;
-  const std::uint64_t size = file_size(fd_);
-  Index next;
+IndexStats TrajectoryStore::last_stats() const {
+  std::shared_lock lock(mutex_);
+  return stats_;
+}
+
+TrajectoryStore::FrameSpan TrajectoryStore::frame_span(std::size_t frame) const {
+  std::shared_lock lock(mutex_);
+  if (frame >= index_->frames())
+    throw ParseError(
+        path_.string(), 0,
+        "frame " + std::to_string(frame) + " out of range (" + std::to_string(index_->frames()) + " frames)");
+  return {index_->offsets[frame], index_->offsets[frame + 1], index_->lines[frame]};
+}
+
+void TrajectoryStore::read_frame(std::size_t frame, Frame& out) const {
+  FrameSpan span;
+  std::shared_ptr<File> f;
   {
     std::shared_lock lock(mutex_);
-    next = *index_;
+    if (frame >= index_->frames())
+      throw ParseError(path_.string(), 0,
+                       "frame " + std::to_string(frame) + " out of range (" +
+                           std::to_string(index_->frames()) + " frames)");
+    span = {index_->offsets[frame], index_->offsets[frame + 1], index_->lines[frame]};
+    f = file_;
   }
-  if (!next.offsets.empty() && size < next.offsets.back()) {
-    next = Index{};
-    result.reindexed = true;
-  }
-  std::uint64_t pos = next.offsets.empty() ? 0 : next.offsets.back();
-  std::uint64_t line = next.lines.empty() ? 1 : next.lines.back();
-  if (!next.offsets.empty()) {
-    next.offsets.pop_back();
-    next.lines.pop_back();
-  }
-  std::string buf(size - pos, '\0');
-  if (!read_exact(fd_, pos, buf.data(), buf.size())) buf.clear();
-  std::vector<std::uint64_t> starts, start_lines;
-  bool at_line_start = pos == 0 || true;
-  for (std::size_t i = 0; i < buf.size(); ++i) {
-    if (at_line_start && buf.compare(i, 1, "t") == 0) {
-      std::size_t j = i + 1;
-      while (j < buf.size() && (buf[j] == ' ' || buf[j] == '\t')) ++j;
-      if (j < buf.size() && buf[j] == '=') {
-        starts.push_back(pos + i);
-        start_lines.push_back(line);
+  thread_local std::string buf;
+  buf.resize(span.end - span.begin);
+  if (!read_exact(f->fd, span.begin, buf.data(), buf.size()))
+    throw ParseError(path_.string(), span.line,
+                     "the file changed while reading it (shrank?): refresh the index",
+                     static_cast<std::int64_t>(frame));
+  parse_frame(buf, nucleotides_, FrameSource{path_.string(), span.line, static_cast<std::int64_t>(frame)},
+              out);
+}
+
+void TrajectoryStore::validate(int threads, const std::function<void(double)>& progress) const {
+  const std::size_t n = frame_count();
+  const int t = static_cast<int>(
+      std::min<std::size_t>(static_cast<std::size_t>(thread_count(threads)), std::max<std::size_t>(n, 1)));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(t));
+  std::vector<std::size_t> failed_at(static_cast<std::size_t>(t), n);
+  auto work = [&](int k) {
+    Frame f;
+    for (std::size_t i = static_cast<std::size_t>(k); i < n; i += static_cast<std::size_t>(t)) {
+      try {
+        read_frame(i, f);
+      } catch (...) {
+        errors[static_cast<std::size_t>(k)] = std::current_exception();
+        failed_at[static_cast<std::size_t>(k)] = i;
+        return;
       }
+      if (k == 0 && progress && i % 256 == 0) progress(static_cast<double>(i) / static_cast<double>(n));
     }
-    at_line_start = buf[i] == '\n' || (buf[i] == '\r' && (i + 1 >= buf.size() || buf[i + 1] != '\n'));
-    if (at_line_start) ++line;
-  }
-  Frame scratch;
-  for (std::size_t k = 0; k < starts.size(); ++k) {
-    const std::uint64_t b = starts[k], e = k + 1 < starts.size() ? starts[k + 1] : size;
-    std::string_view text(buf.data() + (b - pos), e - b);
-    const bool last = k + 1 == starts.size();
-    if (last && (text.empty() || text.back() != '\n')) {
-      next.tail_warning = "incomplete last frame at line " + std::to_string(start_lines[k]) + " (not served until complete)";
-      next.offsets.push_back(b);
-      next.lines.push_back(start_lines[k]);
-      break;
+  };
+  std::vector<std::thread> workers;
+  for (int k = 1; k < t; ++k) workers.emplace_back(work, k);
+  work(0);
+  for (auto& w : workers) w.join();
+  std::size_t first = n;
+  std::exception_ptr err;
+  for (std::size_t k = 0; k < errors.size(); ++k)
+    if (errors[k] && failed_at[k] < first) {
+      first = failed_at[k];
+      err = errors[k];
     }
-    try {
-      parse_frame(text, nucleotides_, FrameSource{path_.string(), start_lines[k], static_cast<std::int64_t>(next.steps.size())}, scratch);
-    } catch (const ParseError& e) {
-      if (!last) throw;
-      next.tail_warning = std::string("incomplete last frame: ") + e.what();
-      next.offsets.push_back(b);
-      next.lines.push_back(start_lines[k]);
-      break;
-    }
-    next.offsets.push_back(b);
-    next.lines.push_back(start_lines[k]);
-    next.steps.push_back(scratch.step);
-    ++result.new_frames;
-    if (last) {
-      next.offsets.push_back(e);
-      next.lines.push_back(line);
-      next.tail_warning.clear();
-    }
-  }
-  if (starts.empty() && !next.offsets.empty() == false) {
-    next.offsets.push_back(pos);
-    next.lines.push_back(line);
-  }
-  if (next.offsets.size() == next.steps.size()) {
-    next.offsets.push_back(pos);
-    next.lines.push_back(line);
-  }
-  std::unique_lock lock(mutex_);
-  *index_ = std::move(next);
-  return result;
+  if (err) std::rethrow_exception(err);
+  if (progress) progress(1.0);
 }
 
 }  // namespace synopset::trajectory

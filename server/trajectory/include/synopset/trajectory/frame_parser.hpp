@@ -9,9 +9,9 @@ namespace synopset::trajectory {
 
 /// Where a frame's text comes from, for error messages.
 struct FrameSource {
-  std::string file;             ///< file name shown in errors
-  std::size_t first_line = 1;   ///< 1-based line number of the frame's `t = ` line
-  std::int64_t index = 0;       ///< 0-based frame number
+  std::string file;            ///< file name shown in errors
+  std::size_t first_line = 1;  ///< 1-based line number of the frame's `t = ` line
+  std::int64_t index = 0;      ///< 0-based frame number
 };
 
 /// Parses one frame: `t = STEP`, `b = Lx Ly Lz`, an optional `E = ...` line, then `expected_n` rows of

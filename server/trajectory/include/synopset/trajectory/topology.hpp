@@ -24,14 +24,14 @@ struct Strand {
 /// The topology model both formats read into. Every nucleotide index is the 0-based row index of the
 /// file ("global index"), the index used by trajectories, pairs files, outputs and the protocol.
 struct Topology {
-  std::vector<int> base_type;            ///< per nucleotide, see BaseType
-  std::vector<char> base_letter;         ///< per nucleotide: 'A','C','G','T','U', or '?' for custom
-  std::vector<std::int32_t> strand_of;   ///< per nucleotide: 0-based index into `strands`
+  std::vector<int> base_type;                 ///< per nucleotide, see BaseType
+  std::vector<char> base_letter;              ///< per nucleotide: 'A','C','G','T','U', or '?' for custom
+  std::vector<std::int32_t> strand_of;        ///< per nucleotide: 0-based index into `strands`
   std::vector<std::int32_t> index_in_strand;  ///< per nucleotide: position in Strand::nucleotides
-  std::vector<std::int32_t> n3;          ///< per nucleotide: 3' neighbour (global index) or -1
-  std::vector<std::int32_t> n5;          ///< per nucleotide: 5' neighbour (global index) or -1
+  std::vector<std::int32_t> n3;               ///< per nucleotide: 3' neighbour (global index) or -1
+  std::vector<std::int32_t> n5;               ///< per nucleotide: 5' neighbour (global index) or -1
   std::vector<Strand> strands;
-  bool new_format = false;               ///< true for the `N S 5->3` format
+  bool new_format = false;  ///< true for the `N S 5->3` format
 
   std::size_t size() const { return base_type.size(); }
   std::size_t strand_count() const { return strands.size(); }

@@ -18,25 +18,37 @@ struct StoreOptions {
   std::filesystem::path cache_dir;
   bool use_cache = true;
   int threads = 0;  ///< indexing threads; 0 = all cores
-  /// Called from the indexing thread with the fraction of bytes indexed so far (0..1).
+  /// Called from an indexing thread (never two calls at once) with the fraction of the bytes to index
+  /// that are done (0..1); the last call of an indexing pass is 1.
   std::function<void(double fraction)> progress;
 };
 
 /// What a refresh() found.
 struct RefreshResult {
   std::size_t new_frames = 0;  ///< complete frames added
-  bool reindexed = false;      ///< the file shrank or was replaced: indexed again from the start
-  std::string warning;         ///< e.g. an incomplete last frame; empty when none
+  bool reindexed = false;  ///< the file shrank, was replaced or its indexed content changed: indexed again
+  std::string warning;     ///< e.g. an incomplete last frame, or why it re-indexed; empty when none
 };
 
-/// A trajectory file: a frame index (byte offset and step of every complete frame) and frame access.
-/// Memory does not grow with the file beyond the index (16 bytes a frame). read_frame and the getters
-/// are safe to call from several threads; refresh() may run concurrently with them (it takes a
-/// writer lock while it swaps in the new index).
+/// How the last open() or refresh() built its index (for tests and benchmarks).
+struct IndexStats {
+  bool cache_loaded = false;        ///< a valid index cache was used
+  std::string cache_note;           ///< why the cache was not used (missing, stale, ...), empty when it was
+  std::uint64_t bytes_scanned = 0;  ///< bytes scanned for frame headers in this pass
+  std::uint64_t file_bytes = 0;     ///< file size seen by this pass
+  double seconds = 0;               ///< wall time of the pass
+};
+
+/// A trajectory file: a frame index (byte offset, line and step of every complete frame, 24 bytes a
+/// frame) and frame access by pread (no mapping: a file that shrinks cannot fault, it only makes the
+/// read report an error). Memory does not grow with the file beyond the index. read_frame and the
+/// getters are safe to call from several threads; refresh() may run concurrently with them (it builds
+/// the new index aside and swaps it in under a writer lock). refresh() itself is not reentrant.
 class TrajectoryStore {
  public:
-  /// Opens and indexes (or reuses a valid index cache). `nucleotides` is the topology's N: every frame
-  /// must have that many rows. Throws ParseError for a file that is not a trajectory or disagrees with N.
+  /// Opens and indexes (or reuses a valid index cache and indexes only the tail). `nucleotides` is the
+  /// topology's N: every frame must have that many rows. Throws ParseError for a file that is not a
+  /// trajectory or disagrees with N.
   static std::unique_ptr<TrajectoryStore> open(const std::filesystem::path& path, std::size_t nucleotides,
                                                StoreOptions options = {});
   ~TrajectoryStore();
@@ -47,7 +59,7 @@ class TrajectoryStore {
   std::size_t nucleotides() const { return nucleotides_; }
   /// Number of complete frames.
   std::size_t frame_count() const;
-  /// Step (`t`) of frame i.
+  /// Step (`t`) of frame i. Throws std::out_of_range past the end.
   std::int64_t step(std::size_t frame) const;
   /// Column count of the first frame (9 or 15).
   int columns() const { return columns_; }
@@ -56,20 +68,42 @@ class TrajectoryStore {
   /// Parses frame i into out (storage reused). Throws ParseError on malformed text or when the file
   /// changed under us (then call refresh()).
   void read_frame(std::size_t frame, Frame& out) const;
-  /// Indexes frames appended since the last call; re-indexes from scratch when the file shrank or its
-  /// indexed content changed.
+  /// Indexes frames appended since the last call; re-indexes from scratch when the file shrank, was
+  /// replaced (another inode at the path) or its indexed content changed. Throws ParseError when the new
+  /// content is malformed (the old index stays in place).
   RefreshResult refresh();
+
+  /// Byte range [begin, end) of frame i's text and the line number of its `t = ` line.
+  struct FrameSpan {
+    std::uint64_t begin = 0, end = 0, line = 0;
+  };
+  FrameSpan frame_span(std::size_t frame) const;
+  /// Bytes covered by complete frames (the end of the last complete frame).
+  std::uint64_t indexed_bytes() const;
+  /// How the last open() or refresh() went.
+  IndexStats last_stats() const;
+  /// Parses every frame (on `threads` threads, 0 = all cores) and throws the ParseError of the first bad
+  /// one. `progress` gets the fraction done.
+  void validate(int threads = 0, const std::function<void(double)>& progress = {}) const;
+  /// The index cache file used for `trajectory` with these options (SPEC §3 "Caches").
+  static std::filesystem::path cache_path(const std::filesystem::path& trajectory,
+                                          const StoreOptions& options);
 
  private:
   TrajectoryStore(std::filesystem::path path, std::size_t nucleotides, StoreOptions options);
   struct Index;
+  struct File;
+  std::shared_ptr<File> file() const;
+  void build(bool allow_cache, RefreshResult& result);
   std::filesystem::path path_;
   std::size_t nucleotides_;
   StoreOptions options_;
   int columns_ = 0;
-  int fd_ = -1;
   mutable std::shared_mutex mutex_;
   std::unique_ptr<Index> index_;
+  std::shared_ptr<File> file_;
+  IndexStats stats_;
+  double last_save_s_ = 0;
 };
 
 }  // namespace synopset::trajectory
