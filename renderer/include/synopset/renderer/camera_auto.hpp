@@ -1,0 +1,67 @@
+#pragma once
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "synopset/renderer/scene.hpp"
+
+namespace synopset::renderer {
+
+/// Tuning of the automatic camera (SPEC §4, paper "Automated Camera Management").
+struct AutoCameraSettings {
+  float centre_time_constant_s = 0.5f;  ///< exponential smoothing of the aim point
+  float shrink_time_constant_s = 2.0f;  ///< how slowly the framed radius shrinks (it grows at once)
+  float margin = 1.08f;                 ///< framed radius = margin * (farthest point + padding)
+  float padding = 1.0f;                 ///< world units added for the drawn size of nucleotides/atoms
+  float min_radius = 2.0f;              ///< never frame less than this (world units)
+};
+
+/// Smallest distance at which a sphere of `radius` around the target fits the view of a perspective
+/// camera with vertical field of view `fov_y_deg` and the given aspect (width / height).
+float fit_distance(float radius, float fov_y_deg, float aspect);
+
+/// Automatic camera: aims at the (smoothed) mean nucleotide position, keeps the orientation (yaw,
+/// pitch) the user chose, and sets the distance so that the sphere around the aim point that holds
+/// every nucleotide fits the view. The radius is measured from the smoothed aim point itself, so the
+/// framing holds every point in every frame; it grows at once and shrinks slowly. Manual orbit and
+/// zoom keep working while it is on (zoom scales the fitted distance); pan moves the aim point by
+/// an offset. Not thread-safe; one per playback session.
+class AutoCamera {
+ public:
+  explicit AutoCamera(AutoCameraSettings settings = {}) : settings_(settings) {}
+
+  /// Turns the automatic framing on or off. Off: update() leaves target and distance alone.
+  void set_enabled(bool on) { enabled_ = on; }
+  bool enabled() const { return enabled_; }
+  /// Forgets the smoothing history: the next update() frames the points at once.
+  void reset();
+
+  /// Feeds the display positions of this frame, `dt_s` seconds after the previous update; writes the
+  /// aim point and distance into `camera` (orientation and field of view are kept). Points may be empty
+  /// (nothing changes).
+  void update(const std::vector<glm::vec3>& points, float dt_s, float aspect, Camera& camera);
+  /// Frames a fixed sphere (used for the schematic levels and for transitions into them).
+  void update_sphere(glm::vec3 centre, float radius, float dt_s, float aspect, Camera& camera);
+
+  /// Manual controls (SPEC §5 `camera` op), in CSS pixels of a view `height_px` high.
+  void orbit(Camera& camera, float dx_px, float dy_px, float height_px) const;
+  /// factor > 1 zooms in. With the automatic camera on this scales the fitted distance.
+  void zoom(Camera& camera, float factor);
+  void pan(Camera& camera, float dx_px, float dy_px, float height_px);
+  /// Back to the automatic framing with no zoom or pan offset.
+  void reset_manual();
+
+  glm::vec3 smoothed_centre() const { return centre_; }
+  float framed_radius() const { return radius_; }
+
+ private:
+  AutoCameraSettings settings_;
+  bool enabled_ = true;
+  bool have_state_ = false;
+  glm::vec3 centre_{0.0f};
+  float radius_ = 0.0f;
+  float zoom_ = 1.0f;
+  glm::vec3 pan_{0.0f};
+};
+
+}  // namespace synopset::renderer
