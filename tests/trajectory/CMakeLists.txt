@@ -1,6 +1,11 @@
 add_executable(test_trajectory
   topology_test.cpp
   frame_parser_test.cpp
+  store_test.cpp
+  store_real_data_test.cpp
+  info_command_test.cpp
 )
 target_link_libraries(test_trajectory PRIVATE synopset::trajectory synopset_test_main)
+# info_command_test runs build/synopset as a process.
+add_dependencies(test_trajectory synopset)
 catch_discover_tests(test_trajectory)

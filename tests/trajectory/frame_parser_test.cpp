@@ -7,7 +7,8 @@ using namespace synopset::trajectory;
 
 TEST_CASE("frame with and without an energy line, 9 and 15 columns", "[frame]") {
   Frame f;
-  parse_frame("t = 100\nb = 10 10 10\nE = 1 2 3\n1 2 3 1 0 0 0 0 1\n4 5 6 0 1 0 0 0 1\n", 2, {"a.dat", 1, 0}, f);
+  parse_frame("t = 100\nb = 10 10 10\nE = 1 2 3\n1 2 3 1 0 0 0 0 1\n4 5 6 0 1 0 0 0 1\n", 2, {"a.dat", 1, 0},
+              f);
   CHECK(f.step == 100);
   CHECK(f.columns == 9);
   CHECK(f.has_energy);
@@ -23,7 +24,9 @@ TEST_CASE("frame errors carry file, line and frame", "[frame]") {
   const std::string head = "t = 1\nb = 1 1 1\nE = 0 0 0\n";
   CHECK_THROWS_WITH(parse_frame(head + "1 2 3 1 0 0 0 0 1 0 0 0 0 0\n", 1, {"f.dat", 10, 3}, f),
                     Catch::Contains("f.dat:13: frame 3:") && Catch::Contains("9 or 15"));
-  CHECK_THROWS_WITH(parse_frame(head + "1 2 nan 1 0 0 0 0 1\n", 1, {"f.dat", 1, 0}, f), Catch::Contains("non-finite"));
-  CHECK_THROWS_WITH(parse_frame(head + "1 2 3 1 0 0 0 0 1\n", 2, {"f.dat", 1, 0}, f), Catch::Contains("expected 2"));
+  CHECK_THROWS_WITH(parse_frame(head + "1 2 nan 1 0 0 0 0 1\n", 1, {"f.dat", 1, 0}, f),
+                    Catch::Contains("non-finite"));
+  CHECK_THROWS_WITH(parse_frame(head + "1 2 3 1 0 0 0 0 1\n", 2, {"f.dat", 1, 0}, f),
+                    Catch::Contains("expected 2"));
   CHECK_THROWS_WITH(parse_frame("t = 1\nc = 1 1 1\n", 1, {"f.dat", 1, 0}, f), Catch::Contains("f.dat:2"));
 }

@@ -52,7 +52,8 @@ TEST_CASE("new format: custom bases, circular, type tokens in any case", "[topol
 
 TEST_CASE("topology errors name file and line", "[topology]") {
   CHECK_THROWS_WITH(parse_topology("", "e.top"), Catch::Contains("e.top:1"));
-  CHECK_THROWS_WITH(parse_topology("3 1\n1 A -1 1\n1 X 0 2\n1 T 1 -1\n", "b.top"), Catch::Contains("b.top:3"));
+  CHECK_THROWS_WITH(parse_topology("3 1\n1 A -1 1\n1 X 0 2\n1 T 1 -1\n", "b.top"),
+                    Catch::Contains("b.top:3"));
   CHECK_THROWS_WITH(parse_topology("3 1\n1 A -1 1\n1 T 0 2\n", "s.top"), Catch::Contains("announces 3"));
   CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n1 T 0\n", "c.top"), Catch::Contains("c.top:3"));
 }
