@@ -1,0 +1,237 @@
+// End-to-end tests of the browser client in headless Chromium (Debian's /usr/bin/chromium driven by
+// playwright-core) against a real `synopset serve` on a free port (issue 8).
+//   SYNOPSET_BINARY=build/synopset SYNOPSET_DATASET=DIR node --test e2e.test.mjs
+//   SYNOPSET_E2E_MOCK=1 node --test e2e.test.mjs      (the node stand-in server, for client development)
+// Screenshots of each step go to $SYNOPSET_E2E_OUT (default: a temporary directory, printed).
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { tmpdir } from 'node:os';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const DEADLINE_MS = 60_000; // the machine sometimes runs at half speed: generous deadlines
+const CHROMIUM = process.env.SYNOPSET_CHROMIUM || '/usr/bin/chromium';
+const FLAGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run'];
+
+let server;
+let serverLog = '';
+let base;
+let datasetId;
+let context;
+let page;
+const tmp = mkdtempSync(join(tmpdir(), 'synopset-e2e-'));
+const shots = process.env.SYNOPSET_E2E_OUT || join(tmp, 'shots');
+mkdirSync(shots, { recursive: true });
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.once('error', reject);
+    s.listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
+}
+
+async function until(what, fn, ms = DEADLINE_MS) {
+  const end = Date.now() + ms;
+  let last;
+  for (;;) {
+    try {
+      last = await fn();
+      if (last) return last;
+    } catch (e) {
+      last = e;
+    }
+    if (Date.now() > end) {
+      throw new Error(`timed out after ${ms / 1000} s waiting for ${what} (last: ${last})\n--- server log:\n${serverLog.slice(-4000)}`);
+    }
+    await new Promise((r) => setTimeout(r, 200));
+  }
+}
+
+async function startServer() {
+  const port = await freePort();
+  let cmd;
+  let args;
+  if (process.env.SYNOPSET_E2E_MOCK === '1') {
+    cmd = process.execPath;
+    args = [join(here, 'mock-server.mjs'), '--port', String(port)];
+  } else {
+    const bin = process.env.SYNOPSET_BINARY;
+    const data = process.env.SYNOPSET_DATASET;
+    assert.ok(bin && data, 'set SYNOPSET_BINARY and SYNOPSET_DATASET (or SYNOPSET_E2E_MOCK=1)');
+    cmd = bin;
+    args = ['serve', data, '--host', '127.0.0.1', '--port', String(port), '--cache-dir', join(tmp, 'cache')];
+  }
+  server = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+  const log = (d) => { serverLog += d.toString(); };
+  server.stdout.on('data', log);
+  server.stderr.on('data', log);
+  let exited = null;
+  server.on('exit', (code, sig) => { exited = `exited with ${code ?? sig}`; });
+  base = `http://127.0.0.1:${port}/`;
+  await until('/api/health', async () => {
+    if (exited) throw new Error(`server ${exited}`);
+    const r = await fetch(`${base}api/health`);
+    return r.ok;
+  });
+  const body = await (await fetch(`${base}api/datasets`)).json();
+  const list = Array.isArray(body) ? body : body.datasets;
+  assert.ok(Array.isArray(list) && list.length > 0, `/api/datasets lists no dataset: ${JSON.stringify(body)}`);
+  datasetId = list[0].id;
+}
+
+async function openPage(url) {
+  const p = await context.newPage();
+  p.on('pageerror', (e) => { p.errors.push(String(e)); });
+  p.errors = [];
+  await p.goto(url);
+  return p;
+}
+
+/** Downsampled luminance signature of the view canvas (64 × 36 cells). */
+async function signature(p) {
+  return p.evaluate(() => {
+    const c = document.getElementById('view-canvas');
+    const small = document.createElement('canvas');
+    small.width = 64;
+    small.height = 36;
+    const ctx = small.getContext('2d');
+    ctx.drawImage(c, 0, 0, 64, 36);
+    const d = ctx.getImageData(0, 0, 64, 36).data;
+    const out = [];
+    for (let i = 0; i < d.length; i += 4) out.push(Math.round(0.299 * d[i] + 0.587 * d[i + 1] + 0.114 * d[i + 2]));
+    return out;
+  });
+}
+const meanAbsDiff = (a, b) => a.reduce((s, v, i) => s + Math.abs(v - b[i]), 0) / a.length;
+const readoutFrame = (p) => p.$eval('#frame-readout', (el) => Number(el.dataset.frame));
+
+before(async () => {
+  await startServer();
+  context = await chromium.launchPersistentContext(join(tmp, 'profile'), {
+    executablePath: CHROMIUM, headless: true, args: FLAGS, viewport: { width: 1100, height: 760 },
+  });
+  page = await openPage(`${base}?dataset=${encodeURIComponent(datasetId)}&session=e2e`);
+  console.log(`# e2e: server ${base}, dataset ${datasetId}, screenshots in ${shots}`);
+});
+
+after(async () => {
+  await context?.close().catch(() => {});
+  if (server && server.exitCode === null) server.kill('SIGTERM');
+  if (!process.env.SYNOPSET_E2E_OUT) rmSync(tmp, { recursive: true, force: true });
+});
+
+test('the view shows a non-blank image', async () => {
+  await until('a drawn, non-blank frame', async () => {
+    const n = await page.evaluate(() => window.synopset?.drawn ?? 0);
+    if (n === 0) return false;
+    const s = await page.evaluate(() => window.synopset.pixelStats());
+    return s.max - s.min > 20 ? s : false;
+  });
+  const s = await page.evaluate(() => window.synopset.pixelStats());
+  const box = await page.$eval('#view', (el) => ({ w: el.clientWidth, h: el.clientHeight, dpr: devicePixelRatio }));
+  assert.equal(s.width, Math.round(box.w * box.dpr), 'canvas matches the view width in device pixels');
+  assert.equal(s.height, Math.round(box.h * box.dpr), 'canvas matches the view height in device pixels');
+  const state = await page.evaluate(() => window.synopset.state);
+  assert.equal(state.role, 'control');
+  assert.equal(state.session, 'e2e');
+  await page.screenshot({ path: join(shots, '1-first-image.png') });
+  assert.deepEqual(page.errors, []);
+});
+
+test('play advances the frame readout', async () => {
+  await page.click('#btn-play'); // not yet known whether playing: the button toggles
+  const start = await readoutFrame(page);
+  if (!(await page.evaluate(() => window.synopset.state.playing))) {
+    await until('state.playing', () => page.evaluate(() => window.synopset.state.playing));
+  }
+  await until('the readout to advance', async () => (await readoutFrame(page)) > start);
+  await page.click('#btn-play');
+  await until('pause', async () => !(await page.evaluate(() => window.synopset.state.playing)));
+  await page.screenshot({ path: join(shots, '2-after-play.png') });
+});
+
+test('a click on the SynopBond figure seeks there', async () => {
+  await until('SynopBond data', () => page.evaluate(() => {
+    const c = document.getElementById('figure-canvas');
+    return c.width > 0 && document.getElementById('figure-body').getBoundingClientRect().width > 0;
+  }));
+  const frames = await page.evaluate(() => window.synopset.state.frames);
+  assert.ok(frames > 2, `dataset has ${frames} frames`);
+  const box = await page.$eval('#figure-body', (el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left, y: r.top, w: r.width, h: r.height };
+  });
+  const gutter = 36; // lane labels (synopbond.js GUTTER_CSS)
+  const cssX = gutter + 0.3 * (box.w - gutter);
+  const expected = Math.floor(((cssX - gutter) / (box.w - gutter)) * frames);
+  await page.mouse.click(box.x + cssX, box.y + box.h / 2);
+  await until(`state.frame == ${expected}`, () => page.evaluate((f) => window.synopset.state.frame === f, expected));
+  await until(`a drawn image of frame ${expected}`, () =>
+    page.evaluate((f) => window.synopset.lastFrame?.frame === f, expected));
+  assert.equal(await readoutFrame(page), expected);
+  await page.screenshot({ path: join(shots, '3-after-seek.png') });
+});
+
+test('a level click changes the image', async () => {
+  const before = await signature(page);
+  const level = await page.evaluate(() => window.synopset.state.level);
+  const target = Math.round(level) === 2 ? 1 : 2;
+  await page.click(`.level-name[data-level="${target}"]`);
+  await until(`a drawn image at level ${target}`, () =>
+    page.evaluate((t) => Math.abs((window.synopset.lastFrame?.level ?? 0) - t) < 1e-3, target));
+  await until('state level', () => page.evaluate((t) => Math.abs(window.synopset.state.level - t) < 1e-3, target));
+  await new Promise((r) => setTimeout(r, 300));
+  const afterSig = await signature(page);
+  const diff = meanAbsDiff(before, afterSig);
+  await page.screenshot({ path: join(shots, `4-level-${target}.png`) });
+  assert.ok(diff > 2, `image changed too little after the level click (mean |Δ| = ${diff.toFixed(2)})`);
+});
+
+test('a second page opened with the share link shows the same frame index', async () => {
+  await page.click('#btn-share');
+  const url = await page.$eval('#share-url', (el) => el.value);
+  assert.match(url, /[?&]session=e2e(&|$)/);
+  assert.match(url, new RegExp(`[?&]dataset=${encodeURIComponent(datasetId)}(&|$)`));
+  const viewer = await openPage(url);
+  try {
+    await until('viewer state', () => viewer.evaluate(() => window.synopset?.state?.role === 'watch'));
+    const frame = await page.evaluate(() => window.synopset.state.frame);
+    await until(`viewer frame ${frame}`, async () => (await readoutFrame(viewer)) === frame);
+    assert.equal(await viewer.$eval('#btn-play', (b) => b.disabled), true, 'viewer cannot steer');
+    assert.equal(await viewer.$eval('#watch-banner', (b) => !b.hidden), true, 'viewer is told it watches');
+    // The viewer follows the controller.
+    await page.click('#btn-step-fwd');
+    await until(`viewer frame ${frame + 1}`, async () => (await readoutFrame(viewer)) === frame + 1);
+    await until('viewer image', () => viewer.evaluate((f) => window.synopset.lastFrame?.frame === f, frame + 1));
+    await viewer.screenshot({ path: join(shots, '5-viewer.png') });
+    assert.deepEqual(viewer.errors, []);
+  } finally {
+    await viewer.close();
+  }
+});
+
+test('after a dropped connection the client resumes the same session and frame', async () => {
+  const before = await page.evaluate(() => window.synopset.state);
+  await page.evaluate(() => window.synopset.drop());
+  await until('reconnecting status', () => page.$eval('#conn', (el) => el.dataset.state !== 'open'), 10_000);
+  await until('reconnected', () => page.$eval('#conn', (el) => el.dataset.state === 'open'));
+  await until('state after reconnect', () => page.evaluate((f) => {
+    const s = window.synopset.state;
+    return s.role === 'control' && s.frame === f;
+  }, before.frame));
+  const s = await page.evaluate(() => window.synopset.state);
+  assert.equal(s.session, before.session);
+  assert.equal(s.playing, before.playing);
+  assert.ok(Math.abs(s.level - before.level) < 1e-3);
+  assert.deepEqual(page.errors, []);
+});

@@ -1,0 +1,204 @@
+// A small stand-in for `synopset serve` that speaks SPEC §5 (for developing the client without the
+// C++ server, and for testing client behaviour the real server makes hard to provoke: drops). Images are
+// PNGs coloured by level and frame (the browser sniffs the format). Not used by the real e2e test.
+// Usage: node mock-server.mjs [--port N] [--frames N]   (prints "listening on PORT")
+import { createServer } from 'node:http';
+import { readFile } from 'node:fs/promises';
+import { extname, join, normalize, dirname } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { deflateSync } from 'node:zlib';
+import { WebSocketServer } from 'ws';
+
+import { decodeClientText, encodeFrame, ProtocolError } from '../../web-client/js/protocol.js';
+
+const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..', 'web-client');
+const args = process.argv.slice(2);
+const opt = (name, def) => (args.includes(name) ? Number(args[args.indexOf(name) + 1]) : def);
+const PORT = opt('--port', 0);
+const FRAMES = opt('--frames', 200);
+const STRANDS = [20, 20, 12];
+
+// ---- PNG ----
+const crcTable = Array.from({ length: 256 }, (_, n) => {
+  let c = n;
+  for (let k = 0; k < 8; ++k) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+  return c >>> 0;
+});
+function crc32(buf) {
+  let c = 0xffffffff;
+  for (const b of buf) c = crcTable[(c ^ b) & 0xff] ^ (c >>> 8);
+  return (c ^ 0xffffffff) >>> 0;
+}
+function chunk(type, data) {
+  const out = Buffer.alloc(12 + data.length);
+  out.writeUInt32BE(data.length, 0);
+  out.write(type, 4, 'ascii');
+  data.copy(out, 8);
+  out.writeUInt32BE(crc32(out.subarray(4, 8 + data.length)), 8 + data.length);
+  return out;
+}
+function png(w, h, pixel) {
+  const raw = Buffer.alloc((w * 3 + 1) * h);
+  for (let y = 0; y < h; ++y) {
+    raw[y * (w * 3 + 1)] = 0;
+    for (let x = 0; x < w; ++x) {
+      const [r, g, b] = pixel(x, y);
+      const o = y * (w * 3 + 1) + 1 + x * 3;
+      raw[o] = r; raw[o + 1] = g; raw[o + 2] = b;
+    }
+  }
+  const ihdr = Buffer.alloc(13);
+  ihdr.writeUInt32BE(w, 0);
+  ihdr.writeUInt32BE(h, 4);
+  ihdr[8] = 8; ihdr[9] = 2;
+  return Buffer.concat([Buffer.from([137, 80, 78, 71, 13, 10, 26, 10]), chunk('IHDR', ihdr),
+    chunk('IDAT', deflateSync(raw, { level: 1 })), chunk('IEND', Buffer.alloc(0))]);
+}
+function renderImage(s, w, h) {
+  const bar = (s.frame / Math.max(1, FRAMES - 1)) * w;
+  const hue = (s.level - 1) / 6;
+  return png(w, h, (x, y) => (x < bar && y > h * 0.45 && y < h * 0.55 ? [61, 220, 132]
+    : [20 + hue * 200, 30, 60 + (y / h) * 60]));
+}
+
+// ---- sessions ----
+const sessions = new Map();
+let clientSeq = 0;
+function session(name) {
+  if (!sessions.has(name)) {
+    sessions.set(name, {
+      name, clients: new Set(), controller: null, playing: false, frame: 0, speed: 10, level: 1,
+      auto_camera: true, auto_level: false, follow: false, timer: null, width: 320, height: 200,
+    });
+  }
+  return sessions.get(name);
+}
+function stateOf(s, c) {
+  return {
+    type: 'state', playing: s.playing, frame: s.frame, step: (s.frame + 1) * 1000, frames: FRAMES, speed: s.speed,
+    level: s.level, auto_camera: s.auto_camera, auto_level: s.auto_level, follow: s.follow,
+    role: s.controller === c ? 'control' : 'watch', session: s.name, controller: s.controller?.id ?? '',
+  };
+}
+function broadcast(s) {
+  for (const c of s.clients) {
+    c.ws.send(JSON.stringify(stateOf(s, c)));
+    sendImage(s, c);
+  }
+}
+function sendImage(s, c) {
+  if (c.unacked >= 2) { c.dirty = true; return; }
+  c.dirty = false;
+  c.unacked += 1;
+  const w = Math.min(640, s.width);
+  const h = Math.min(400, s.height);
+  c.ws.send(encodeFrame({ seq: c.seq++, frame: s.frame, step: (s.frame + 1) * 1000, level: s.level, width: w, height: h,
+    kind: 0, payload: renderImage(s, w, h) }));
+}
+function setPlaying(s, on) {
+  s.playing = on;
+  clearInterval(s.timer);
+  if (on) {
+    s.timer = setInterval(() => {
+      if (s.frame >= FRAMES - 1) { setPlaying(s, false); broadcast(s); return; }
+      s.frame += 1;
+      broadcast(s);
+    }, Math.max(30, 1000 / s.speed));
+  }
+}
+function synopbond() {
+  const columns = 50;
+  const ranges = [];
+  const bonded = [];
+  for (let c = 0; c < columns; ++c) {
+    const from = Math.floor((c * FRAMES) / columns);
+    ranges.push([from, Math.floor(((c + 1) * FRAMES) / columns)]);
+    bonded.push(STRANDS.map((_, i) => Math.max(0, Math.min(1, 1 - c / columns + i * 0.1))));
+  }
+  return { type: 'synopbond', frames_total: FRAMES, columns, col_from: 0, col_to: columns, frame_ranges: ranges,
+    strand_lengths: STRANDS, bonded };
+}
+function handle(s, c, m) {
+  if (m.type === 'ack') {
+    c.unacked = Math.max(0, c.unacked - 1);
+    if (c.dirty) sendImage(s, c);
+    return;
+  }
+  if (m.type === 'hello') {
+    if (s.controller === c) { s.width = m.width; s.height = m.height; }
+    c.ws.send(JSON.stringify(stateOf(s, c)));
+    c.ws.send(JSON.stringify(synopbond()));
+    c.ws.send(JSON.stringify({ type: 'events', events: [{ frame: Math.floor(FRAMES / 2), kind: 'detached', strand: 3, text: 'strand 3 detached completely' }] }));
+    c.ws.send(JSON.stringify({ type: 'progress', stage: 'bonds', done: FRAMES, total: FRAMES, per_second: 5000, eta_s: 0 }));
+    sendImage(s, c);
+    return;
+  }
+  if (m.type === 'take_control' && !s.controller) s.controller = c;
+  if (s.controller !== c) {
+    c.ws.send(JSON.stringify({ type: 'error', code: 'not_controller', message: `this client watches session ${s.name}` }));
+    return;
+  }
+  switch (m.type) {
+    case 'play': setPlaying(s, true); break;
+    case 'pause': setPlaying(s, false); break;
+    case 'seek': s.frame = Math.min(FRAMES - 1, m.frame); break;
+    case 'step': s.frame = Math.max(0, Math.min(FRAMES - 1, s.frame + m.delta)); break;
+    case 'speed': s.speed = m.frames_per_second; if (s.playing) setPlaying(s, true); break;
+    case 'level': s.level = m.target; break;
+    case 'auto_camera': s.auto_camera = m.enabled; break;
+    case 'auto_level': s.auto_level = m.enabled; break;
+    case 'follow': s.follow = m.enabled; break;
+    case 'resize': s.width = m.width; s.height = m.height; break;
+    case 'screenshot':
+      c.ws.send(encodeFrame({ seq: c.seq++, frame: s.frame, step: 0, level: s.level, width: 64, height: 48,
+        kind: m.format === 'png' ? 2 : 1, payload: renderImage(s, 64, 48) }));
+      return;
+    default: break;
+  }
+  broadcast(s);
+}
+
+const MIME = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css' };
+const server = createServer(async (req, res) => {
+  const url = new URL(req.url, 'http://x');
+  const json = (code, body) => { res.writeHead(code, { 'content-type': 'application/json' }); res.end(JSON.stringify(body)); };
+  if (url.pathname === '/api/health') return json(200, { status: 'ok' });
+  if (url.pathname === '/api/datasets') return json(200, { datasets: [{ id: 'mock', name: 'Mock dataset' }] });
+  if (url.pathname === '/api/datasets/mock') return json(200, { id: 'mock', name: 'Mock dataset', frames: FRAMES });
+  if (url.pathname === '/api/datasets/mock/strands') return json(200, { strands: STRANDS.map((n, i) => ({ id: i + 1, name: `mock-${i + 1}`, length: n })) });
+  const rel = normalize(url.pathname === '/' ? '/index.html' : url.pathname).replace(/^(\.\.[/\\])+/, '');
+  try {
+    const body = await readFile(join(root, rel));
+    res.writeHead(200, { 'content-type': MIME[extname(rel)] || 'application/octet-stream' });
+    res.end(body);
+  } catch {
+    json(404, { error: { code: 'not_found', message: url.pathname } });
+  }
+});
+const wss = new WebSocketServer({ server, path: '/ws' });
+wss.on('connection', (ws, req) => {
+  const url = new URL(req.url, 'http://x');
+  if (url.searchParams.get('dataset') !== 'mock') {
+    ws.send(JSON.stringify({ type: 'error', code: 'unknown_dataset', message: `no dataset '${url.searchParams.get('dataset')}'` }));
+    ws.close(4404, 'unknown dataset');
+    return;
+  }
+  const s = session(url.searchParams.get('session') || `anon-${clientSeq}`);
+  const c = { ws, id: `c${++clientSeq}`, seq: 0, unacked: 0, dirty: false };
+  s.clients.add(c);
+  if (!s.controller) s.controller = c;
+  ws.on('message', (data, isBinary) => {
+    if (isBinary) return;
+    try {
+      handle(s, c, decodeClientText(data.toString()));
+    } catch (e) {
+      if (!(e instanceof ProtocolError)) throw e;
+      ws.send(JSON.stringify({ type: 'error', code: 'bad_message', message: e.message }));
+    }
+  });
+  ws.on('close', () => {
+    s.clients.delete(c);
+    if (s.controller === c) { s.controller = null; broadcast(s); }
+  });
+});
+server.listen(PORT, '127.0.0.1', () => console.log(`listening on ${server.address().port}`));

@@ -1,0 +1,176 @@
+// Playback and view controls plus the keyboard: every user action becomes one call on `actions`;
+// `show(state)` reflects the server's state without echoing it back.
+import { LEVEL_NAMES, levelLabel, sliderFromSpeed, speedFromSlider } from './protocol.js';
+
+const $ = (id) => document.getElementById(id);
+const LEVEL_TRANSITION_MS = 1200;
+const ZOOM_STEP = 1.25;
+
+export function formatSpeed(fps) {
+  if (fps >= 100) return `${Math.round(fps).toLocaleString('en-US')} fps`;
+  if (fps >= 10) return `${fps.toFixed(0)} fps`;
+  return `${fps.toFixed(1)} fps`;
+}
+
+export class Controls {
+  /** @param {object} actions play(), pause(), step(d), seek(f), speed(fps), level(t, ms, easing), ... */
+  constructor(actions) {
+    this.a = actions;
+    this.steer = true;
+    this.playing = false;
+    this.frames = 0;
+    this.scrubbing = false;
+    this.speedDragging = false;
+    this.levelDragging = false;
+    this.el = {
+      play: $('btn-play'), back: $('btn-step-back'), fwd: $('btn-step-fwd'), scrub: $('scrubber'),
+      readout: $('frame-readout'), speed: $('speed'), speedOut: $('speed-readout'), level: $('level'),
+      names: $('level-names'), autoCam: $('auto-camera'), autoLevel: $('auto-level'), follow: $('follow'),
+      quality: $('quality'), resolution: $('resolution'), shot: $('btn-screenshot'), shotFmt: $('shot-format'),
+      reset: $('btn-reset-camera'), strands: $('btn-strands'), note: $('controls-note'), help: $('help'),
+      viewLevel: $('view-level'),
+    };
+    this.buildLevelNames_();
+    this.bind_();
+  }
+
+  buildLevelNames_() {
+    this.nameButtons = LEVEL_NAMES.map((name, i) => {
+      const b = document.createElement('button');
+      b.className = 'level-name';
+      b.textContent = name;
+      b.dataset.level = String(i + 1);
+      b.title = `Animated transition to ${name} (${i + 1})`;
+      b.addEventListener('click', () => this.a.level(i + 1, LEVEL_TRANSITION_MS, 'smooth'));
+      this.el.names.append(b);
+      return b;
+    });
+  }
+
+  bind_() {
+    const e = this.el;
+    e.play.addEventListener('click', () => (this.playing ? this.a.pause() : this.a.play()));
+    e.back.addEventListener('click', () => this.a.step(-1));
+    e.fwd.addEventListener('click', () => this.a.step(1));
+    e.scrub.addEventListener('input', () => {
+      this.scrubbing = true;
+      this.a.seek(Number(e.scrub.value));
+    });
+    e.scrub.addEventListener('change', () => {
+      this.scrubbing = false;
+    });
+    e.speed.addEventListener('input', () => {
+      this.speedDragging = true;
+      const fps = speedFromSlider(Number(e.speed.value) / 1000);
+      e.speedOut.textContent = formatSpeed(fps);
+      this.a.speed(fps);
+    });
+    e.speed.addEventListener('change', () => {
+      this.speedDragging = false;
+    });
+    e.level.addEventListener('input', () => {
+      this.levelDragging = true;
+      this.a.level(Number(e.level.value), 0, 'linear');
+    });
+    e.level.addEventListener('change', () => {
+      this.levelDragging = false;
+    });
+    e.autoCam.addEventListener('change', () => this.a.autoCamera(e.autoCam.checked));
+    e.autoLevel.addEventListener('change', () => this.a.autoLevel(e.autoLevel.checked));
+    e.follow.addEventListener('change', () => this.a.follow(e.follow.checked));
+    e.quality.addEventListener('change', () => this.a.quality(Number(e.quality.value)));
+    e.resolution.addEventListener('change', () => this.a.resolution(Number(e.resolution.value)));
+    e.shot.addEventListener('click', () => this.a.screenshot(e.shotFmt.value));
+    e.reset.addEventListener('click', () => this.a.resetCamera());
+    e.strands.addEventListener('click', () => this.a.toggleStrands());
+    $('btn-help').addEventListener('click', () => this.toggleHelp());
+    $('btn-help-close').addEventListener('click', () => this.toggleHelp(false));
+    e.help.addEventListener('click', (ev) => {
+      if (ev.target === e.help) this.toggleHelp(false);
+    });
+    document.addEventListener('keydown', (ev) => this.onKey_(ev));
+  }
+
+  toggleHelp(force) {
+    const show = force ?? this.el.help.hidden;
+    this.el.help.hidden = !show;
+  }
+
+  onKey_(ev) {
+    const t = ev.target;
+    if (ev.ctrlKey || ev.metaKey) return;
+    if (t instanceof HTMLInputElement && t.type === 'text') return;
+    if (t instanceof HTMLSelectElement) return;
+    const k = ev.key;
+    if (k === '?') return this.consume_(ev, () => this.toggleHelp());
+    if (k === 'Escape') return this.consume_(ev, () => this.toggleHelp(false));
+    if (k === 'f' || k === 'F') return this.consume_(ev, () => this.a.fullscreen());
+    if (!this.steer) return;
+    if (k === ' ') return this.consume_(ev, () => (this.playing ? this.a.pause() : this.a.play()));
+    if (k === 'ArrowLeft' && !(t instanceof HTMLInputElement)) return this.consume_(ev, () => this.a.step(ev.shiftKey ? -10 : -1));
+    if (k === 'ArrowRight' && !(t instanceof HTMLInputElement)) return this.consume_(ev, () => this.a.step(ev.shiftKey ? 10 : 1));
+    if (/^[1-7]$/.test(k)) return this.consume_(ev, () => this.a.level(Number(k), LEVEL_TRANSITION_MS, 'smooth'));
+    if (k === '+' || k === '=') return this.consume_(ev, () => this.a.zoom(ZOOM_STEP));
+    if (k === '-' || k === '_') return this.consume_(ev, () => this.a.zoom(1 / ZOOM_STEP));
+    if (k === 'c' || k === 'C') return this.consume_(ev, () => this.a.autoCamera(!this.el.autoCam.checked));
+    if (k === 'r' || k === 'R') return this.consume_(ev, () => this.a.resetCamera());
+    return undefined;
+  }
+
+  consume_(ev, fn) {
+    ev.preventDefault();
+    fn();
+  }
+
+  /** Enables or locks the steering controls; `note` says why they are locked. */
+  setSteer(steer, note) {
+    this.steer = steer;
+    const e = this.el;
+    for (const x of [e.play, e.back, e.fwd, e.scrub, e.speed, e.level, e.autoCam, e.autoLevel, e.follow, e.reset,
+      e.quality, e.resolution, ...this.nameButtons]) {
+      x.disabled = !steer;
+      x.title = steer ? x.title.replace(/ — .*$/, '') : `${x.title.replace(/ — .*$/, '')} — ${note}`;
+    }
+    e.note.hidden = steer;
+    e.note.textContent = steer ? '' : note;
+    document.getElementById('controls').classList.toggle('locked', !steer);
+  }
+
+  /** Shows the frame readout (frame index 0-based, of `frames`). */
+  showFrame(frame, step) {
+    const e = this.el;
+    const total = this.frames > 0 ? this.frames : '–';
+    e.readout.textContent = `frame ${frame} / ${total} · step ${step ?? '–'}`;
+    e.readout.dataset.frame = String(frame);
+    e.readout.dataset.step = String(step ?? '');
+    if (!this.scrubbing) e.scrub.value = String(frame);
+  }
+
+  showLevel(level) {
+    const e = this.el;
+    if (!this.levelDragging) e.level.value = String(level);
+    e.viewLevel.textContent = levelLabel(level);
+    e.viewLevel.dataset.level = String(level);
+    const nearest = Math.round(level);
+    this.nameButtons.forEach((b, i) => b.classList.toggle('active', Math.abs(level - (i + 1)) < 1e-3 || i + 1 === nearest && Math.abs(level - nearest) < 0.05));
+  }
+
+  /** Reflects a `state` message. */
+  show(s) {
+    const e = this.el;
+    this.playing = s.playing;
+    this.frames = s.frames;
+    e.play.setAttribute('aria-label', s.playing ? 'Pause' : 'Play');
+    e.play.dataset.playing = String(s.playing);
+    e.scrub.max = String(Math.max(0, s.frames - 1));
+    this.showFrame(s.frame, s.step);
+    if (!this.speedDragging) {
+      e.speed.value = String(Math.round(sliderFromSpeed(Math.max(0.1, s.speed)) * 1000));
+      e.speedOut.textContent = formatSpeed(s.speed);
+    }
+    this.showLevel(s.level);
+    e.autoCam.checked = s.auto_camera;
+    e.autoLevel.checked = s.auto_level;
+    e.follow.checked = s.follow;
+  }
+}

@@ -1,0 +1,389 @@
+// SynopSet browser client: wires the connection, the view, the SynopBond figure and the controls.
+// The page URL names the dataset (?dataset=ID) and the session (&session=NAME); without a session a
+// fresh name is made and written into the URL so a reload resumes it. A shared link opens the same
+// session; the server makes later joiners watchers.
+import { FrameKind, frameMime, msg } from './protocol.js';
+import { Connection, wsUrl } from './connection.js';
+import { View } from './view.js';
+import { SynopBondFigure } from './synopbond.js';
+import { StrandPanel } from './strands.js';
+import { Controls } from './controls.js';
+
+const $ = (id) => document.getElementById(id);
+const TOAST_MS = 7000;
+
+function randomSession() {
+  const a = new Uint8Array(4);
+  crypto.getRandomValues(a);
+  return `s-${[...a].map((b) => b.toString(16).padStart(2, '0')).join('')}`;
+}
+
+async function fetchJson(path) {
+  const res = await fetch(new URL(path, location.href));
+  const body = await res.json().catch(() => null);
+  if (!res.ok) throw new Error(body?.error?.message || `${path}: HTTP ${res.status}`);
+  return body;
+}
+
+class App {
+  constructor(dataset, session) {
+    this.dataset = dataset;
+    this.session = session;
+    this.state = null;
+    this.lastOwnState = null; // last state while we controlled: restored after a reconnect if the server lost it
+    this.strandOrder = null;
+    this.names = new Map();
+    this.quality = 80;
+    this.drawn = 0;
+    this.lastFrame = null;
+    this.wasController = sessionStorage.getItem(`synopset.control.${session}`) === '1';
+    this.ui();
+    this.conn = new Connection(wsUrl(location.href, dataset, session), {
+      onOpen: (re) => this.onOpen(re),
+      onJson: (m) => this.onJson(m),
+      onFrame: (f) => this.onFrame(f),
+      onStatus: (s, text) => this.setConn(s, text),
+      onProtocolError: (e) => this.toast('protocol', e.message),
+    });
+    this.conn.start();
+    this.loadMeta();
+  }
+
+  ui() {
+    $('dataset-name').textContent = this.dataset;
+    $('session-name').textContent = this.session;
+    this.view = new View($('view'), $('view-canvas'), {
+      // Watchers see the controller's stream, scaled to their view: only the controller sets the size.
+      onResize: (w, h) => {
+        if (this.canSteer()) this.send(msg.resize(w, h));
+      },
+      onDrawn: (f) => this.onDrawn(f),
+      onDecodeError: (f, e) => this.toast('image', `frame ${f.frame} could not be decoded: ${e.message}`),
+      onCamera: (op, a, b) => this.camera(op, a, b),
+      canSteer: () => this.canSteer(),
+    });
+    this.figure = new SynopBondFigure($('figure-body'), $('figure-canvas'), {
+      onSeek: (f) => this.send(msg.seek(f)),
+      canSteer: () => this.canSteer(),
+      tooltip: (text, x, y) => this.tooltip(text, x, y),
+    });
+    this.strands = new StrandPanel($('strand-list'), (order) => this.setStrandOrder(order));
+    this.controls = new Controls({
+      play: () => this.send(msg.play()),
+      pause: () => this.send(msg.pause()),
+      step: (d) => this.send(msg.step(d)),
+      seek: (f) => this.send(msg.seek(f)),
+      speed: (fps) => this.send(msg.speed(fps)),
+      level: (t, ms, easing) => this.send(msg.level(t, ms, easing)),
+      autoCamera: (on) => this.send(msg.autoCamera(on)),
+      autoLevel: (on) => this.send(msg.autoLevel(on)),
+      follow: (on) => this.send(msg.follow(on)),
+      quality: (q) => {
+        this.quality = q;
+        this.send(msg.quality(q));
+      },
+      resolution: (s) => this.view.setScale(s),
+      screenshot: (fmt) => this.screenshot(fmt),
+      resetCamera: () => this.send(msg.resetCamera()),
+      zoom: (f) => this.view.zoom(f),
+      toggleStrands: () => {
+        $('strand-panel').hidden = !$('strand-panel').hidden;
+      },
+      fullscreen: () => this.fullscreen(),
+    });
+    $('btn-strands-close').addEventListener('click', () => {
+      $('strand-panel').hidden = true;
+    });
+    $('btn-strands-reset').addEventListener('click', () => {
+      this.setStrandOrder(this.figure.lengths.map((_, i) => i + 1));
+    });
+    $('btn-share').addEventListener('click', () => this.share());
+    $('btn-take-control').addEventListener('click', () => this.send(msg.takeControl()));
+    document.addEventListener('pointerdown', (e) => {
+      if (!$('share-pop').contains(e.target) && e.target !== $('btn-share')) $('share-pop').hidden = true;
+    });
+    $('share-url').value = this.shareUrl();
+    $('share-url').dataset.url = this.shareUrl();
+  }
+
+  async loadMeta() {
+    try {
+      const info = await fetchJson(`api/datasets/${encodeURIComponent(this.dataset)}`);
+      const name = info?.name || info?.dataset?.name;
+      if (name) $('dataset-name').textContent = name === this.dataset ? name : `${name} (${this.dataset})`;
+    } catch (e) {
+      /* the WebSocket reports unknown datasets itself */
+    }
+    try {
+      const body = await fetchJson(`api/datasets/${encodeURIComponent(this.dataset)}/strands`);
+      const list = Array.isArray(body) ? body : body?.strands;
+      if (Array.isArray(list)) {
+        list.forEach((s, i) => {
+          const id = s.id ?? s.strand ?? i + 1;
+          if (s.name) this.names.set(id, s.name);
+        });
+        this.figure.setNames(this.names);
+        this.strands.set(this.figure.lengths, this.strandOrder, this.names);
+      }
+    } catch (e) {
+      /* names are optional: lanes fall back to "strand N" */
+    }
+  }
+
+  canSteer() {
+    return this.state === null || this.state.role === 'control';
+  }
+
+  send(text) {
+    if (!this.conn.send(text)) this.setConn('reconnecting', 'not connected; the change is lost');
+  }
+
+  camera(op, a, b) {
+    if (op === 'orbit') this.send(msg.orbit(a, b));
+    else if (op === 'pan') this.send(msg.pan(a, b));
+    else if (op === 'zoom') this.send(msg.zoom(a));
+    else this.send(msg.resetCamera());
+  }
+
+  onOpen(reconnect) {
+    const { width, height } = this.view.targetSize();
+    this.send(msg.hello(width, height, this.quality));
+    this.resyncPending = reconnect;
+  }
+
+  onJson(m) {
+    switch (m.type) {
+      case 'state': return this.onState(m);
+      case 'synopbond':
+        this.figure.update(m);
+        this.strands.set(m.strand_lengths, this.strandOrder, this.names);
+        return undefined;
+      case 'progress': return this.onProgress(m);
+      case 'events': return this.figure.setEvents(m.events);
+      case 'error': return this.toast(m.code, m.message);
+      default: return undefined;
+    }
+  }
+
+  onState(s) {
+    const first = this.state === null;
+    this.state = s;
+    if (s.role === 'control') {
+      this.wasController = true;
+      sessionStorage.setItem(`synopset.control.${this.session}`, '1');
+    }
+    if (this.resyncPending) {
+      this.resyncPending = false;
+      if (this.resync(s)) return;
+    }
+    if (s.role === 'control') this.lastOwnState = { ...s };
+    this.controls.show(s);
+    this.figure.setFramesTotal(s.frames);
+    this.figure.setFrame(s.frame);
+    this.showRole(s);
+    if (first) this.strands.setEnabled(s.role === 'control');
+  }
+
+  /**
+   * After a reconnect: regain control if we had it, and restore our playback state when the server no
+   * longer has it (e.g. it restarted). Returns true when corrective messages were sent.
+   */
+  resync(s) {
+    if (s.role === 'watch' && this.wasController && this.lastOwnState && !s.controller) {
+      this.send(msg.takeControl());
+    }
+    const last = this.lastOwnState;
+    if (s.role !== 'control' || !last) return false;
+    const lost = s.playing !== last.playing || s.speed !== last.speed || Math.abs(s.level - last.level) > 1e-6 ||
+      (!s.playing && s.frame !== last.frame);
+    if (!lost) return false;
+    if (s.frame !== last.frame) this.send(msg.seek(last.frame));
+    if (s.speed !== last.speed && last.speed >= 0.1) this.send(msg.speed(last.speed));
+    if (Math.abs(s.level - last.level) > 1e-6) this.send(msg.level(last.level, 0, 'linear'));
+    if (s.auto_camera !== last.auto_camera) this.send(msg.autoCamera(last.auto_camera));
+    if (s.auto_level !== last.auto_level) this.send(msg.autoLevel(last.auto_level));
+    if (this.strandOrder) this.send(msg.strandOrder(this.strandOrder));
+    if (s.playing !== last.playing) this.send(last.playing ? msg.play() : msg.pause());
+    this.toast('info', 'reconnected: playback state restored', true);
+    return false;
+  }
+
+  showRole(s) {
+    const badge = $('session-badge');
+    badge.dataset.role = s.role;
+    $('session-role').textContent = s.role === 'control' ? 'controlling' : 'watching';
+    $('session-name').textContent = s.session;
+    const banner = $('watch-banner');
+    if (s.role === 'watch') {
+      const who = s.controller ? `${s.controller}'s` : 'an unattended';
+      const text = `Watching ${who} session “${s.session}” — only its controller can steer.`;
+      $('watch-text').textContent = text;
+      banner.hidden = false;
+      this.controls.setSteer(false, 'you are watching; the controller steers this session');
+    } else {
+      banner.hidden = true;
+      this.controls.setSteer(true, '');
+    }
+    this.strands.setEnabled(s.role === 'control');
+    $('figure-body').classList.toggle('disabled', s.role !== 'control');
+  }
+
+  onFrame(f) {
+    if (f.kind === FrameKind.STREAM_JPEG) {
+      this.view.push(f);
+      return;
+    }
+    const ext = f.kind === FrameKind.SCREENSHOT_PNG ? 'png' : 'jpg';
+    const url = URL.createObjectURL(new Blob([f.payload], { type: frameMime(f.kind) }));
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = `synopset-${this.dataset}-frame${f.frame}-L${f.level.toFixed(2)}.${ext}`;
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10000);
+    this.lastScreenshot = { kind: f.kind, width: f.width, height: f.height, bytes: f.payload.length, frame: f.frame };
+    this.toast('info', `screenshot saved: ${f.width}×${f.height} ${ext.toUpperCase()}`, true);
+  }
+
+  onDrawn(f) {
+    this.drawn += 1;
+    this.lastFrame = { seq: f.seq, frame: f.frame, step: f.step, level: f.level, width: f.width, height: f.height };
+    this.send(msg.ack(f.seq));
+    $('view-empty').hidden = true;
+    this.controls.showFrame(f.frame, f.step);
+    this.controls.showLevel(f.level);
+    this.figure.setFrame(f.frame);
+  }
+
+  onProgress(p) {
+    const el = p.stage === 'index' ? $('progress-index') : $('progress-bonds');
+    const pct = p.total > 0 ? Math.min(100, (100 * p.done) / p.total) : 0;
+    const done = p.total > 0 && p.done >= p.total;
+    const rate = p.per_second > 0 ? ` · ${Math.round(p.per_second).toLocaleString('en-US')} frames/s` : '';
+    const eta = !done && p.eta_s != null && p.eta_s > 0 ? ` · ${p.eta_s < 60 ? `${p.eta_s.toFixed(1)} s` : `${Math.round(p.eta_s / 60)} min`} left` : '';
+    const text = `${Math.floor(pct)} %${rate}${eta}`;
+    el.querySelector('.progress-text').textContent = text;
+    el.querySelector('.progress-fill').style.width = `${pct}%`;
+    el.hidden = done;
+    el.dataset.done = String(p.done);
+    if (p.stage === 'bonds') $('figure-progress').textContent = done ? '' : `analysis ${text}`;
+  }
+
+  setStrandOrder(order) {
+    this.strandOrder = order;
+    this.figure.setOrder(order);
+    this.strands.set(this.figure.lengths, order, this.names);
+    this.send(msg.strandOrder(order));
+  }
+
+  screenshot(format) {
+    const { width, height } = this.view.targetSize();
+    this.send(msg.screenshot(format, width, height));
+  }
+
+  shareUrl() {
+    const u = new URL(location.href);
+    u.search = '';
+    u.hash = '';
+    u.searchParams.set('dataset', this.dataset);
+    u.searchParams.set('session', this.session);
+    return u.toString();
+  }
+
+  async share() {
+    const url = this.shareUrl();
+    const pop = $('share-pop');
+    $('share-url').value = url;
+    pop.hidden = false;
+    $('share-url').select();
+    try {
+      await navigator.clipboard.writeText(url);
+      $('share-note').textContent = 'Copied. Anyone opening this link watches this session; only you steer it.';
+    } catch (e) {
+      $('share-note').textContent = 'Copy the link above (the browser refused clipboard access). Viewers can watch, not steer.';
+    }
+  }
+
+  fullscreen() {
+    if (document.fullscreenElement) document.exitFullscreen();
+    else $('view').requestFullscreen?.().catch(() => {});
+  }
+
+  setConn(state, text) {
+    $('conn').dataset.state = state;
+    $('conn-text').textContent = text;
+  }
+
+  toast(code, message, info = false) {
+    const t = document.createElement('div');
+    t.className = info ? 'toast info' : 'toast';
+    const b = document.createElement('b');
+    b.textContent = info ? '' : code;
+    t.append(b, document.createTextNode(message));
+    $('toasts').append(t);
+    while ($('toasts').children.length > 4) $('toasts').firstChild.remove();
+    setTimeout(() => t.remove(), TOAST_MS);
+  }
+
+  tooltip(text, x, y) {
+    const tip = $('tooltip');
+    tip.hidden = !text;
+    if (!text) return;
+    tip.textContent = text;
+    const w = tip.offsetWidth;
+    tip.style.left = `${Math.min(window.innerWidth - w - 8, x + 12)}px`;
+    tip.style.top = `${y - 30}px`;
+  }
+}
+
+/** Without ?dataset, pick the only dataset or show a chooser. */
+async function chooseDataset() {
+  try {
+    const body = await fetchJson('api/datasets');
+    const list = Array.isArray(body) ? body : body?.datasets ?? [];
+    if (list.length === 1) return list[0].id;
+    const card = document.createElement('div');
+    card.className = 'chooser';
+    const inner = document.createElement('div');
+    inner.className = 'chooser-card';
+    inner.innerHTML = `<h2>Choose a dataset</h2>${list.length === 0 ? '<p>The server has no datasets.</p>' : ''}`;
+    for (const d of list) {
+      const a = document.createElement('a');
+      a.href = `?dataset=${encodeURIComponent(d.id)}`;
+      a.textContent = d.name && d.name !== d.id ? `${d.id} — ${d.name}` : d.id;
+      inner.append(a);
+    }
+    card.append(inner);
+    $('view').append(card);
+  } catch (e) {
+    $('view-empty').textContent = `Cannot list datasets: ${e.message}`;
+  }
+  return null;
+}
+
+async function start() {
+  const params = new URLSearchParams(location.search);
+  let dataset = params.get('dataset');
+  if (!dataset) dataset = await chooseDataset();
+  if (!dataset) return;
+  let session = params.get('session');
+  if (!session) session = randomSession();
+  const u = new URL(location.href);
+  u.searchParams.set('dataset', dataset);
+  u.searchParams.set('session', session);
+  history.replaceState(null, '', u);
+  const app = new App(dataset, session);
+  // A small read-only hook for tests and debugging.
+  window.synopset = {
+    get state() { return app.state; },
+    get lastFrame() { return app.lastFrame; },
+    get drawn() { return app.drawn; },
+    get lastScreenshot() { return app.lastScreenshot; },
+    pixelStats: () => app.view.pixelStats(),
+    shareUrl: () => app.shareUrl(),
+    drop: () => app.conn.drop(),
+  };
+}
+
+start();

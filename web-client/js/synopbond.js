@@ -1,0 +1,273 @@
+// The SynopBond figure: one lane per strand, one column per frame range, colour depth = bonded fraction,
+// a red line at the current frame, event marks, click/drag to seek. Drawn from `synopbond` and `events`
+// messages; columns not analysed yet are drawn hatched so the figure fills in while analysis runs.
+
+const GUTTER_CSS = 36; // lane labels
+const EVENT_STRIP_CSS = 8; // marks of events that concern the whole structure
+const RAMP = [[26, 34, 46], [31, 111, 74], [61, 220, 132], [200, 255, 223]];
+
+/** Bonded fraction in [0, 1] → CSS colour on the figure's ramp. */
+export function rampColor(f) {
+  const t = Math.min(1, Math.max(0, f)) * (RAMP.length - 1);
+  const i = Math.min(RAMP.length - 2, Math.floor(t));
+  const u = t - i;
+  const c = RAMP[i].map((v, k) => Math.round(v + (RAMP[i + 1][k] - v) * u));
+  return `rgb(${c[0]},${c[1]},${c[2]})`;
+}
+
+export class SynopBondFigure {
+  /** @param {HTMLElement} body @param {HTMLCanvasElement} canvas @param {object} h onSeek(frame), canSteer(), tooltip */
+  constructor(body, canvas, h) {
+    this.body = body;
+    this.canvas = canvas;
+    this.ctx = canvas.getContext('2d');
+    this.h = h;
+    this.total = 0;
+    this.columns = 0;
+    this.lengths = [];
+    this.cols = []; // per column: {from, to, bonded: number[]} or undefined while pending
+    this.filled = 0;
+    this.events = [];
+    this.order = null; // strand ids (1-based) top to bottom
+    this.names = new Map();
+    this.frame = 0;
+    this.dragging = false;
+    this.raf = false;
+    new ResizeObserver(() => this.redraw()).observe(body);
+    this.installPointer_();
+  }
+
+  /** Applies a `synopbond` message (whole run first, then refined column ranges). */
+  update(m) {
+    const strandsChanged = m.strand_lengths.length !== this.lengths.length;
+    if (m.columns !== this.columns || m.frames_total !== this.total || strandsChanged) {
+      this.columns = m.columns;
+      this.total = m.frames_total;
+      this.cols = new Array(m.columns);
+      this.filled = 0;
+    }
+    this.lengths = m.strand_lengths.slice();
+    if (strandsChanged) this.fitHeight_();
+    for (let i = 0; i < m.bonded.length; ++i) {
+      const c = m.col_from + i;
+      if (this.cols[c] === undefined) this.filled += 1;
+      this.cols[c] = { from: m.frame_ranges[i][0], to: m.frame_ranges[i][1], bonded: m.bonded[i] };
+    }
+    this.redraw();
+  }
+
+  setEvents(events) {
+    this.events = events.slice().sort((a, b) => a.frame - b.frame);
+    this.redraw();
+  }
+
+  setFrame(frame) {
+    if (frame === this.frame) return;
+    this.frame = frame;
+    this.redraw();
+  }
+
+  setFramesTotal(n) {
+    if (this.total === 0 && n > 0) {
+      this.total = n;
+      this.redraw();
+    }
+  }
+
+  /** Lane order as strand ids (1-based); null = topology order. */
+  setOrder(order) {
+    this.order = order ? order.slice() : null;
+    this.redraw();
+  }
+
+  setNames(names) {
+    this.names = names;
+  }
+
+  strandIds() {
+    if (this.order && this.order.length === this.lengths.length) return this.order;
+    return this.lengths.map((_, i) => i + 1);
+  }
+
+  strandLabel(id) {
+    return this.names.get(id) || `strand ${id}`;
+  }
+
+  fitHeight_() {
+    const css = Math.max(60, Math.min(220, this.lengths.length * 10 + EVENT_STRIP_CSS + 4));
+    this.body.style.height = `${css}px`;
+  }
+
+  geometry_() {
+    const dpr = window.devicePixelRatio || 1;
+    const r = this.body.getBoundingClientRect();
+    return {
+      dpr, cssW: r.width, cssH: r.height, left: r.left, top: r.top,
+      plotX: GUTTER_CSS, plotW: Math.max(1, r.width - GUTTER_CSS),
+      laneY: EVENT_STRIP_CSS, laneH: Math.max(0.5, (r.height - EVENT_STRIP_CSS) / Math.max(1, this.lengths.length)),
+    };
+  }
+
+  frameToX_(g, frame) {
+    return g.plotX + ((frame + 0.5) / Math.max(1, this.total)) * g.plotW;
+  }
+
+  /** Frame index under a CSS x coordinate relative to the figure (clamped to the run). */
+  frameAt(cssX) {
+    const g = this.geometry_();
+    const f = Math.floor(((cssX - g.plotX) / g.plotW) * this.total);
+    return Math.max(0, Math.min(this.total - 1, f));
+  }
+
+  redraw() {
+    if (this.raf) return;
+    this.raf = true;
+    requestAnimationFrame(() => {
+      this.raf = false;
+      this.draw_();
+    });
+  }
+
+  draw_() {
+    const g = this.geometry_();
+    const w = Math.max(1, Math.round(g.cssW * g.dpr));
+    const h = Math.max(1, Math.round(g.cssH * g.dpr));
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+    }
+    const ctx = this.ctx;
+    ctx.setTransform(g.dpr, 0, 0, g.dpr, 0, 0);
+    ctx.clearRect(0, 0, g.cssW, g.cssH);
+    ctx.fillStyle = '#121822';
+    ctx.fillRect(g.plotX, g.laneY, g.plotW, g.cssH - g.laneY);
+    if (this.total === 0 || this.lengths.length === 0) {
+      ctx.fillStyle = '#8a96a8';
+      ctx.font = '12px system-ui, sans-serif';
+      ctx.fillText('waiting for the analysis…', g.plotX + 8, g.cssH / 2 + 4);
+      return;
+    }
+    this.drawLanes_(ctx, g);
+    this.drawEvents_(ctx, g);
+    const x = this.frameToX_(g, this.frame);
+    ctx.fillStyle = '#ff3b3b';
+    ctx.fillRect(Math.round(x) - 1, 0, 2, g.cssH);
+  }
+
+  drawLanes_(ctx, g) {
+    const ids = this.strandIds();
+    const pending = this.pendingPattern_(ctx);
+    for (let c = 0; c < this.columns; ++c) {
+      const col = this.cols[c];
+      const x0 = g.plotX + ((col ? col.from : (c * this.total) / this.columns) / this.total) * g.plotW;
+      const x1 = g.plotX + ((col ? col.to : ((c + 1) * this.total) / this.columns) / this.total) * g.plotW;
+      const cw = Math.max(1 / g.dpr, x1 - x0);
+      if (!col) {
+        ctx.fillStyle = pending;
+        ctx.fillRect(x0, g.laneY, cw, g.cssH - g.laneY);
+        continue;
+      }
+      for (let lane = 0; lane < ids.length; ++lane) {
+        ctx.fillStyle = rampColor(col.bonded[ids[lane] - 1] ?? 0);
+        ctx.fillRect(x0, g.laneY + lane * g.laneH, cw, Math.max(g.laneH - (g.laneH > 4 ? 1 : 0), 0.5));
+      }
+    }
+    if (g.laneH >= 8) {
+      ctx.fillStyle = '#8a96a8';
+      ctx.font = `${Math.min(11, g.laneH - 1)}px ui-monospace, monospace`;
+      ctx.textBaseline = 'middle';
+      ids.forEach((id, lane) => ctx.fillText(`s${id}`, 4, g.laneY + (lane + 0.5) * g.laneH));
+    }
+  }
+
+  pendingPattern_(ctx) {
+    if (this.pattern) return this.pattern;
+    const p = document.createElement('canvas');
+    p.width = p.height = 6;
+    const pc = p.getContext('2d');
+    pc.fillStyle = '#151b25';
+    pc.fillRect(0, 0, 6, 6);
+    pc.strokeStyle = '#232d3b';
+    pc.beginPath();
+    pc.moveTo(0, 6);
+    pc.lineTo(6, 0);
+    pc.stroke();
+    this.pattern = ctx.createPattern(p, 'repeat');
+    return this.pattern;
+  }
+
+  eventY_(g, e) {
+    const lane = e.strand ? this.strandIds().indexOf(e.strand) : -1;
+    return lane < 0 ? g.laneY / 2 : g.laneY + (lane + 0.5) * g.laneH;
+  }
+
+  drawEvents_(ctx, g) {
+    ctx.fillStyle = '#f5a524';
+    ctx.strokeStyle = '#0f131a';
+    for (const e of this.events) {
+      const x = this.frameToX_(g, e.frame);
+      const y = this.eventY_(g, e);
+      ctx.beginPath();
+      ctx.moveTo(x, y - 4);
+      ctx.lineTo(x + 4, y);
+      ctx.lineTo(x, y + 4);
+      ctx.lineTo(x - 4, y);
+      ctx.closePath();
+      ctx.fill();
+      ctx.stroke();
+    }
+  }
+
+  /** Text for the tooltip at CSS point (x, y) relative to the figure, or '' when nothing is there. */
+  describeAt(x, y) {
+    const g = this.geometry_();
+    if (this.total === 0) return '';
+    for (const e of this.events) {
+      if (Math.abs(this.frameToX_(g, e.frame) - x) <= 5 && Math.abs(this.eventY_(g, e) - y) <= 6) {
+        return `${e.text} — frame ${e.frame}${e.strand ? `, ${this.strandLabel(e.strand)}` : ''}`;
+      }
+    }
+    if (y < g.laneY || this.lengths.length === 0) return '';
+    const lane = Math.min(this.lengths.length - 1, Math.floor((y - g.laneY) / g.laneH));
+    const id = this.strandIds()[lane];
+    let text = `${this.strandLabel(id)} · ${this.lengths[id - 1]} nt`;
+    if (x >= g.plotX) {
+      const frame = this.frameAt(x);
+      const c = Math.min(this.columns - 1, Math.floor((frame / this.total) * this.columns));
+      const col = this.cols[c];
+      text += col ? ` — bonded ${Math.round(col.bonded[id - 1] * 100)} % (frames ${col.from}–${col.to - 1})`
+        : ` — frame ${frame}: not analysed yet`;
+    }
+    return text;
+  }
+
+  installPointer_() {
+    const el = this.body;
+    const seekTo = (e) => {
+      const r = el.getBoundingClientRect();
+      const f = this.frameAt(e.clientX - r.left);
+      if (f !== this.frame) {
+        this.setFrame(f);
+        this.h.onSeek(f);
+      }
+    };
+    el.addEventListener('pointerdown', (e) => {
+      if (!this.h.canSteer() || this.total === 0) return;
+      this.dragging = true;
+      el.setPointerCapture(e.pointerId);
+      seekTo(e);
+    });
+    el.addEventListener('pointermove', (e) => {
+      const r = el.getBoundingClientRect();
+      if (this.dragging) seekTo(e);
+      const text = this.describeAt(e.clientX - r.left, e.clientY - r.top);
+      this.h.tooltip(text, e.clientX, e.clientY);
+    });
+    const end = () => {
+      this.dragging = false;
+    };
+    el.addEventListener('pointerup', end);
+    el.addEventListener('pointercancel', end);
+    el.addEventListener('pointerleave', () => this.h.tooltip('', 0, 0));
+  }
+}
