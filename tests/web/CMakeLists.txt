@@ -12,6 +12,7 @@ endif()
 set(web_dir "${CMAKE_CURRENT_SOURCE_DIR}")
 
 add_test(NAME web.protocol COMMAND ${SYNOPSET_NODE} --test "${web_dir}/protocol.test.mjs")
+add_test(NAME web.client_units COMMAND ${SYNOPSET_NODE} --test "${web_dir}/client_units.test.mjs")
 
 # node_modules from the committed lock file (npm ci), shared by the browser tests below.
 add_test(NAME web.npm_ci COMMAND ${SYNOPSET_NPM} ci --no-audit --no-fund --loglevel=error WORKING_DIRECTORY "${web_dir}")

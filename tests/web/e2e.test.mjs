@@ -6,7 +6,7 @@
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
-import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { mkdtempSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
@@ -195,6 +195,58 @@ test('a level click changes the image', async () => {
   const diff = meanAbsDiff(before, afterSig);
   await page.screenshot({ path: join(shots, `4-level-${target}.png`) });
   assert.ok(diff > 2, `image changed too little after the level click (mean |Δ| = ${diff.toFixed(2)})`);
+});
+
+test('the keyboard steers: 1-7, space, arrows, ? overlay', async () => {
+  await page.focus('#view');
+  await page.keyboard.press('3');
+  await until('level 3 from the keyboard', () => page.evaluate(() => Math.abs(window.synopset.state.level - 3) < 1e-3));
+  const f0 = await page.evaluate(() => window.synopset.state.frame);
+  await page.keyboard.press('ArrowRight');
+  await until(`frame ${f0 + 1} after →`, () => page.evaluate((f) => window.synopset.state.frame === f, f0 + 1));
+  await page.keyboard.press('ArrowLeft');
+  await until(`frame ${f0} after ←`, () => page.evaluate((f) => window.synopset.state.frame === f, f0));
+  await page.keyboard.press(' ');
+  await until('playing after space', () => page.evaluate(() => window.synopset.state.playing));
+  await page.keyboard.press(' ');
+  await until('paused after space', () => page.evaluate(() => !window.synopset.state.playing));
+  await page.keyboard.press('?');
+  assert.equal(await page.$eval('#help', (el) => !el.hidden), true, '? opens the help overlay');
+  await page.screenshot({ path: join(shots, '6-help.png') });
+  await page.keyboard.press('Escape');
+  assert.equal(await page.$eval('#help', (el) => el.hidden), true, 'Esc closes it');
+});
+
+test('the screenshot button downloads a full-quality PNG from the server', async () => {
+  await page.selectOption('#shot-format', 'png');
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: DEADLINE_MS }),
+    page.click('#btn-screenshot')]);
+  assert.match(download.suggestedFilename(), /\.png$/);
+  const path = join(tmp, 'shot.png');
+  await download.saveAs(path);
+  const bytes = readFileSync(path);
+  assert.deepEqual([...bytes.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10], 'PNG signature');
+  const shot = await page.evaluate(() => window.synopset.lastScreenshot);
+  assert.equal(shot.kind, 2);
+  assert.equal(shot.bytes, bytes.length);
+  assert.equal(bytes.readUInt32BE(16), shot.width, 'PNG width matches the frame header');
+});
+
+test('reordering strands changes the heatbar array', async () => {
+  await page.keyboard.press('2');
+  await until('level 2', () => page.evaluate(() => Math.abs((window.synopset.lastFrame?.level ?? 0) - 2) < 1e-3));
+  await new Promise((r) => setTimeout(r, 500));
+  const before = await signature(page);
+  await page.click('#btn-strands');
+  const ids = await page.$$eval('#strand-list li', (li) => li.map((x) => Number(x.dataset.strand)));
+  assert.ok(ids.length >= 2, `strand list has ${ids.length} strands`);
+  await page.focus('#strand-list li:first-child');
+  await page.keyboard.press('Alt+ArrowDown');
+  const now = await page.$$eval('#strand-list li', (li) => li.map((x) => Number(x.dataset.strand)));
+  assert.deepEqual(now, [ids[1], ids[0], ...ids.slice(2)]);
+  await until('a changed image after strand_order', async () => meanAbsDiff(before, await signature(page)) > 1);
+  await page.screenshot({ path: join(shots, '7-strand-order.png') });
+  await page.click('#btn-strands-close');
 });
 
 test('a second page opened with the share link shows the same frame index', async () => {

@@ -57,8 +57,9 @@ function png(w, h, pixel) {
 function renderImage(s, w, h) {
   const bar = (s.frame / Math.max(1, FRAMES - 1)) * w;
   const hue = (s.level - 1) / 6;
+  const first = s.order ? s.order[0] * 40 : 0; // strand order shows as a tint
   return png(w, h, (x, y) => (x < bar && y > h * 0.45 && y < h * 0.55 ? [61, 220, 132]
-    : [20 + hue * 200, 30, 60 + (y / h) * 60]));
+    : [20 + hue * 200, 30 + first, 60 + (y / h) * 60]));
 }
 
 // ---- sessions ----
@@ -148,6 +149,7 @@ function handle(s, c, m) {
     case 'auto_camera': s.auto_camera = m.enabled; break;
     case 'auto_level': s.auto_level = m.enabled; break;
     case 'follow': s.follow = m.enabled; break;
+    case 'strand_order': s.order = m.order; break;
     case 'resize': s.width = m.width; s.height = m.height; break;
     case 'screenshot':
       c.ws.send(encodeFrame({ seq: c.seq++, frame: s.frame, step: 0, level: s.level, width: 64, height: 48,
