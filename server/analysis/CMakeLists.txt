@@ -7,6 +7,8 @@ add_library(synopset_analysis
   src/unwrap.cpp
   src/design.cpp
   src/status.cpp
+  src/bond_cache.cpp
+  src/synopbond_table.cpp
 )
 add_library(synopset::analysis ALIAS synopset_analysis)
 target_include_directories(synopset_analysis PUBLIC include PRIVATE src)

@@ -1,0 +1,440 @@
+#include "synopset/analysis/synopbond_table.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "bond_cache.hpp"
+#include "count_store.hpp"
+#include "hash.hpp"
+
+namespace synopset::analysis {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::size_t kBatchFrames = 32;
+constexpr std::size_t kPreviewBatch = 8;
+constexpr std::size_t kPreviewMinFrames = 8192;  // no preview pass for shorter runs
+constexpr std::size_t kPreviewFrames = 1024;
+constexpr auto kReportInterval = std::chrono::milliseconds(200);
+constexpr auto kSaveInterval = std::chrono::seconds(60);
+constexpr std::uint64_t kAlgorithmVersion = 1;  // bump when the counts' meaning changes
+
+std::uint64_t cache_key(const trajectory::Topology& top, const Design& design, const PairingSettings& s) {
+  detail::Hasher h;
+  h.word(kAlgorithmVersion);
+  h.values(top.base_type);
+  h.values(top.n3);
+  h.values(top.n5);
+  h.values(top.strand_of);
+  h.values(design.partner);
+  h.word(static_cast<std::uint64_t>(s.model));
+  h.word(s.sequence_dependent ? 1 : 0);
+  return h.value();
+}
+
+std::string hex64(std::uint64_t v) {
+  static const char* digits = "0123456789abcdef";
+  std::string s(16, '0');
+  for (int i = 15; i >= 0; --i, v >>= 4) s[static_cast<std::size_t>(i)] = digits[v & 15];
+  return s;
+}
+
+}  // namespace
+
+struct SynopBondTable::State {
+  State(std::size_t strands, bool narrow) : counts(strands, narrow) {}
+  detail::CountStore counts;
+  std::uint64_t key = 0;
+
+  std::mutex mutex;  // scheduling, lifecycle, error
+  std::condition_variable work_cv, done_cv;
+  std::vector<std::thread> workers;
+  bool stopping = false;
+  bool preview_planned = false;
+  std::vector<std::size_t> preview;
+  std::size_t preview_next = 0;
+  std::size_t seq_next = 0;
+  std::size_t prefix = 0;  // frames [0, prefix) are all done
+  std::string error;
+
+  std::atomic<std::size_t> total{0}, done{0}, computed{0};
+  Clock::time_point started = Clock::now();
+  std::size_t computed_at_start = 0;
+
+  std::mutex report_mutex;  // one progress callback / cache save at a time
+  Clock::time_point last_report{}, last_save = Clock::now();
+  std::size_t saved_frames = 0;
+  std::size_t completion_reported = std::numeric_limits<std::size_t>::max();  // total at the last one
+
+  bool has_work() const { return preview_next < preview.size() || seq_next < total.load(); }
+  std::size_t advance_prefix() {
+    const std::size_t t = total.load();
+    while (prefix < t && counts.done(prefix)) ++prefix;
+    return prefix;
+  }
+};
+
+SynopBondTable::SynopBondTable(const trajectory::TrajectoryStore& store, const trajectory::Topology& topology,
+                               Design design, BondTableOptions options)
+    : store_(store), topology_(topology), design_(std::move(design)), options_(std::move(options)) {
+  if (design_.partner.empty()) design_.partner.assign(topology.size(), -1);
+  if (design_.partner.size() != topology.size())
+    throw AnalysisError("design has " + std::to_string(design_.partner.size()) + " nucleotides, topology " +
+                        std::to_string(topology.size()));
+  if (store.nucleotides() != topology.size())
+    throw AnalysisError("trajectory has " + std::to_string(store.nucleotides()) + " nucleotides, topology " +
+                        std::to_string(topology.size()));
+  PairFinder check(topology, options_.settings);  // refuses RNA up front
+  std::uint32_t longest = 0;
+  for (const auto& s : topology.strands) {
+    strand_lengths_.push_back(static_cast<std::uint32_t>(s.nucleotides.size()));
+    longest = std::max(longest, strand_lengths_.back());
+  }
+  designed_ = design_.designed_per_strand(topology);
+  state_ =
+      std::make_unique<State>(strand_lengths_.size(), longest <= std::numeric_limits<std::uint16_t>::max());
+  state_->key = cache_key(topology, design_, options_.settings);
+  const std::size_t frames = store.frame_count();
+  if (!state_->counts.grow(frames))
+    throw AnalysisError("trajectory has too many frames for the SynopBond table");
+  state_->total = frames;
+  if (options_.use_cache) {
+    trajectory::StoreOptions so;
+    so.cache_dir = options_.cache_dir;
+    std::filesystem::path base = trajectory::TrajectoryStore::cache_path(store.path(), so);
+    base.replace_extension("");
+    cache_path_ = base;
+    cache_path_ += "-" + hex64(state_->key) + ".synopset-bonds";
+    std::string why;
+    frames_from_cache_ = detail::load_bond_cache(cache_path_, state_->key, store, state_->counts, why);
+    state_->done = frames_from_cache_;
+    state_->saved_frames = frames_from_cache_;
+    state_->seq_next = frames_from_cache_;
+    state_->prefix = frames_from_cache_;
+  }
+}
+
+SynopBondTable::~SynopBondTable() {
+  stop();
+  if (!options_.use_cache) return;
+  std::lock_guard lock(state_->report_mutex);
+  std::size_t prefix;
+  {
+    std::lock_guard l(state_->mutex);
+    prefix = state_->advance_prefix();
+  }
+  if (prefix > state_->saved_frames)
+    detail::save_bond_cache(cache_path_, state_->key, store_, state_->counts, prefix);
+}
+
+void SynopBondTable::start() {
+  std::lock_guard lock(state_->mutex);
+  if (!state_->workers.empty()) return;
+  state_->stopping = false;
+  state_->error.clear();
+  const std::size_t total = state_->total.load();
+  // A coarse, evenly spaced pass first, so the whole run can be drawn early (SPEC §5 `synopbond`).
+  if (!state_->preview_planned && total - state_->seq_next > kPreviewMinFrames) {
+    const std::size_t from = state_->seq_next, span = total - from;
+    for (std::size_t k = 0; k < kPreviewFrames; ++k)
+      state_->preview.push_back(from + k * span / kPreviewFrames);
+  }
+  state_->preview_planned = true;
+  state_->started = Clock::now();
+  state_->computed_at_start = state_->computed.load();
+  const int n = options_.threads > 0 ? options_.threads
+                                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  for (int i = 0; i < n; ++i) state_->workers.emplace_back([this] { worker_loop(); });
+}
+
+void SynopBondTable::stop() {
+  std::vector<std::thread> workers;
+  {
+    std::lock_guard lock(state_->mutex);
+    state_->stopping = true;
+    workers.swap(state_->workers);
+  }
+  state_->work_cv.notify_all();
+  for (auto& t : workers) t.join();
+  state_->done_cv.notify_all();
+}
+
+void SynopBondTable::update() {
+  const std::size_t frames = store_.frame_count();
+  {
+    std::lock_guard lock(state_->mutex);
+    if (frames <= state_->total.load()) return;
+    if (!state_->counts.grow(frames)) {
+      state_->error = "trajectory has too many frames for the SynopBond table";
+      return;
+    }
+    state_->total = frames;
+  }
+  state_->work_cv.notify_all();
+}
+
+bool SynopBondTable::wait(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(state_->mutex);
+  const auto ready = [&] {
+    return state_->done.load() >= state_->total.load() || !state_->error.empty() || state_->workers.empty();
+  };
+  if (timeout == std::chrono::milliseconds::max())
+    state_->done_cv.wait(lock, ready);
+  else
+    state_->done_cv.wait_for(lock, timeout, ready);
+  return state_->done.load() >= state_->total.load();
+}
+
+void SynopBondTable::run() {
+  start();
+  wait();
+  std::string error;
+  {
+    std::lock_guard lock(state_->mutex);
+    error = state_->error;
+  }
+  if (!error.empty()) throw AnalysisError(error);
+}
+
+void SynopBondTable::worker_loop() {
+  State& st = *state_;
+  PairFinder finder(topology_, options_.settings);
+  trajectory::Frame frame;
+  std::vector<Pair> pairs;
+  std::vector<Status> status;
+  std::vector<std::int32_t> scratch;
+  StrandCounts sc;
+  std::vector<std::size_t> batch;
+  const auto report = [&](bool force) {
+    std::unique_lock lock(st.report_mutex, std::try_to_lock);
+    if (!lock.owns_lock() && !force) return;
+    if (!lock.owns_lock()) lock.lock();
+    const auto now = Clock::now();
+    if (!force && now - st.last_report < kReportInterval) return;
+    if (force && st.done.load() >= st.total.load()) {
+      if (st.completion_reported == st.total.load()) return;
+      st.completion_reported = st.total.load();
+    }
+    st.last_report = now;
+    std::size_t prefix;
+    {
+      std::lock_guard l(st.mutex);
+      prefix = st.advance_prefix();
+    }
+    const bool save_now = options_.use_cache && prefix > st.saved_frames &&
+                          (prefix == st.total.load() || now - st.last_save > kSaveInterval);
+    if (save_now && detail::save_bond_cache(cache_path_, st.key, store_, st.counts, prefix)) {
+      st.saved_frames = prefix;
+      st.last_save = now;
+    }
+    if (options_.progress) options_.progress(progress());
+  };
+  while (true) {
+    batch.clear();
+    {
+      std::unique_lock lock(st.mutex);
+      st.work_cv.wait(lock, [&] { return st.stopping || st.has_work(); });
+      if (st.stopping) return;
+      if (st.preview_next < st.preview.size()) {
+        while (batch.size() < kPreviewBatch && st.preview_next < st.preview.size())
+          batch.push_back(st.preview[st.preview_next++]);
+      } else {
+        const std::size_t end = std::min(st.total.load(), st.seq_next + kBatchFrames);
+        for (; st.seq_next < end; ++st.seq_next) batch.push_back(st.seq_next);
+      }
+    }
+    for (std::size_t f : batch) {
+      if (st.counts.done(f)) continue;
+      try {
+        store_.read_frame(f, frame);
+        finder.find_into(frame, pairs);
+        compute_status_into(topology_, design_, pairs, status, scratch);
+        count_strands_into(topology_, status, pairs, sc);
+      } catch (const std::exception& e) {
+        {
+          std::lock_guard lock(st.mutex);
+          if (st.error.empty()) st.error = e.what();
+          st.stopping = true;
+        }
+        st.work_cv.notify_all();
+        st.done_cv.notify_all();
+        report(true);
+        return;
+      }
+      if (st.counts.write(f, frame.step, sc.bonded.data(), sc.correct.data(), sc.inter.data())) {
+        ++st.done;
+        ++st.computed;
+      }
+    }
+    const bool finished = st.done.load() >= st.total.load();
+    report(finished);
+    if (finished) {
+      std::lock_guard lock(st.mutex);
+      st.done_cv.notify_all();
+    }
+  }
+}
+
+BondProgress SynopBondTable::progress() const {
+  State& st = *state_;
+  BondProgress p;
+  p.done = st.done.load();
+  p.total = st.total.load();
+  p.fraction = p.total ? static_cast<double>(p.done) / static_cast<double>(p.total) : 1.0;
+  p.complete = p.done >= p.total;
+  {
+    std::lock_guard lock(st.mutex);
+    p.error = st.error;
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - st.started).count();
+  const std::size_t computed = st.computed.load() - st.computed_at_start;
+  p.frames_per_second = seconds > 0 ? static_cast<double>(computed) / seconds : 0.0;
+  p.eta_s = p.complete || p.frames_per_second <= 0
+                ? 0.0
+                : static_cast<double>(p.total - p.done) / p.frames_per_second;
+  return p;
+}
+
+std::size_t SynopBondTable::frames_total() const {
+  return state_->total.load();
+}
+std::size_t SynopBondTable::frames_done() const {
+  return state_->done.load();
+}
+bool SynopBondTable::complete() const {
+  return state_->done.load() >= state_->total.load();
+}
+
+bool SynopBondTable::frame_done(std::size_t frame) const {
+  return frame < state_->total.load() && state_->counts.done(frame);
+}
+
+bool SynopBondTable::counts(std::size_t frame, StrandCounts& out) const {
+  if (!frame_done(frame)) return false;
+  const std::size_t s = strand_count();
+  out.bonded.resize(s);
+  out.correct.resize(s);
+  out.inter.resize(s);
+  for (std::size_t k = 0; k < s; ++k) {
+    out.bonded[k] = state_->counts.get(frame, k, 0);
+    out.correct[k] = state_->counts.get(frame, k, 1);
+    out.inter[k] = state_->counts.get(frame, k, 2);
+  }
+  return true;
+}
+
+namespace {
+
+BondBucket aggregate(const detail::CountStore& counts, std::size_t strands, std::size_t from,
+                     std::size_t to) {
+  BondBucket b;
+  b.frame_from = from;
+  b.frame_to = to - 1;
+  b.mean_bonded.assign(strands, 0.0);
+  b.mean_correct.assign(strands, 0.0);
+  b.min_bonded.assign(strands, std::numeric_limits<std::uint32_t>::max());
+  b.max_bonded.assign(strands, 0);
+  for (std::size_t f = from; f < to; ++f) {
+    if (!counts.done(f)) continue;
+    ++b.frames_counted;
+    for (std::size_t s = 0; s < strands; ++s) {
+      const std::uint32_t v = counts.get(f, s, 0);
+      b.mean_bonded[s] += v;
+      b.mean_correct[s] += counts.get(f, s, 1);
+      b.min_bonded[s] = std::min(b.min_bonded[s], v);
+      b.max_bonded[s] = std::max(b.max_bonded[s], v);
+    }
+  }
+  for (std::size_t s = 0; s < strands; ++s) {
+    if (b.frames_counted == 0) {
+      b.min_bonded[s] = 0;
+      continue;
+    }
+    b.mean_bonded[s] /= static_cast<double>(b.frames_counted);
+    b.mean_correct[s] /= static_cast<double>(b.frames_counted);
+  }
+  return b;
+}
+
+}  // namespace
+
+std::vector<BondBucket> SynopBondTable::range(std::size_t from, std::size_t to, std::size_t stride) const {
+  std::vector<BondBucket> out;
+  to = std::min(to, frames_total());
+  stride = std::max<std::size_t>(stride, 1);
+  for (std::size_t b = from; b < to; b += stride)
+    out.push_back(aggregate(state_->counts, strand_count(), b, std::min(to, b + stride)));
+  return out;
+}
+
+std::vector<BondBucket> SynopBondTable::columns(std::size_t from, std::size_t to, std::size_t columns) const {
+  std::vector<BondBucket> out;
+  to = std::min(to, frames_total());
+  if (from >= to || columns == 0) return out;
+  const std::size_t span = to - from, n = std::min(columns, span);
+  for (std::size_t k = 0; k < n; ++k)
+    out.push_back(aggregate(state_->counts, strand_count(), from + k * span / n, from + (k + 1) * span / n));
+  return out;
+}
+
+std::vector<StrandStats> SynopBondTable::stats(std::size_t from, std::size_t to) const {
+  const std::size_t strands = strand_count();
+  std::vector<StrandStats> out(strands);
+  to = std::min(to, frames_total());
+  for (auto& s : out) s.min_fraction = std::numeric_limits<double>::max();
+  for (std::size_t f = from; f < to; ++f) {
+    if (!state_->counts.done(f)) continue;
+    for (std::size_t s = 0; s < strands; ++s) {
+      const double len = std::max<std::uint32_t>(strand_lengths_[s], 1);
+      const double frac = state_->counts.get(f, s, 0) / len;
+      StrandStats& st = out[s];
+      ++st.frames_counted;
+      st.mean_fraction += frac;
+      st.min_fraction = std::min(st.min_fraction, frac);
+      st.max_fraction = std::max(st.max_fraction, frac);
+      st.mean_correct_fraction += state_->counts.get(f, s, 1) / len;
+      if (st.first_fully_detached < 0 && state_->counts.get(f, s, 2) == 0)
+        st.first_fully_detached = static_cast<std::int64_t>(f);
+    }
+  }
+  for (auto& st : out) {
+    if (st.frames_counted == 0) {
+      st.min_fraction = 0.0;
+      continue;
+    }
+    st.mean_fraction /= static_cast<double>(st.frames_counted);
+    st.mean_correct_fraction /= static_cast<double>(st.frames_counted);
+  }
+  return out;
+}
+
+BondCounts SynopBondTable::snapshot() const {
+  std::size_t prefix;
+  {
+    std::lock_guard lock(state_->mutex);
+    prefix = state_->advance_prefix();
+  }
+  BondCounts c;
+  c.strands = strand_count();
+  c.strand_lengths = strand_lengths_;
+  c.designed = designed_;
+  c.steps.resize(prefix);
+  c.bonded.resize(prefix * c.strands);
+  c.correct.resize(prefix * c.strands);
+  c.inter.resize(prefix * c.strands);
+  for (std::size_t f = 0; f < prefix; ++f) {
+    c.steps[f] = state_->counts.step(f);
+    for (std::size_t s = 0; s < c.strands; ++s) {
+      c.bonded[f * c.strands + s] = state_->counts.get(f, s, 0);
+      c.correct[f * c.strands + s] = state_->counts.get(f, s, 1);
+      c.inter[f * c.strands + s] = state_->counts.get(f, s, 2);
+    }
+  }
+  return c;
+}
+
+}  // namespace synopset::analysis
