@@ -73,6 +73,10 @@ struct DrawLayer {
   /// unbonded, [e.z, 1] incorrect.
   glm::vec4 sequential_edges{1.0f};
   float halo_width_px = 3.0f;  ///< contour band width in output pixels
+  /// A neighbour this much farther away (world units) counts as an edge for the contour band.
+  float halo_depth_threshold = 1.0f;
+  /// World radius of the screen-space ambient occlusion.
+  float ao_radius = 2.0f;
 };
 
 /// Everything drawn for one image: plain data built by the pure representation code.

@@ -14,6 +14,7 @@ struct View {
   glm::mat4 proj{1.0f};
   glm::mat4 view_proj{1.0f};
   glm::vec3 eye{0.0f};
+  glm::vec3 target{0.0f};                 ///< the point the camera looks at
   glm::vec3 forward{0.0f, 0.0f, -1.0f};  ///< unit view direction
   int width = 1;                         ///< output pixels
   int height = 1;

@@ -1,0 +1,63 @@
+#version 450 core
+#extension GL_ARB_conservative_depth : enable
+// Ray-sphere intersection per fragment: exact depth, view-space normal, and the nucleotide
+// coordinate c at the hit point, which picks the per-nucleotide colours (stripes with pixel-exact
+// boundaries) and the progress-bar colour (sequential scheme).
+struct Chain {
+  uint colour_offset;
+  uint colour_count;
+  float c_min, c_max, cap, sequential_mix, u0, u1, shade3d, halo, pad0, pad1;
+};
+layout(std430, binding = 1) readonly buffer Chains { Chain chains[]; };
+layout(std430, binding = 2) readonly buffer Inside { uint inside[]; };
+layout(std430, binding = 3) readonly buffer Contour { uint contour[]; };
+
+uniform mat4 u_proj;
+uniform vec4 u_edges;           // sequential scheme edges (correct | single | unbonded | incorrect)
+uniform vec3 u_seq_colours[4];  // correct, single, unbonded, incorrect
+
+in vec3 v_pos_view;
+flat in vec3 v_centre_view;
+flat in float v_radius;
+flat in vec4 v_dc_c_view;
+flat in uint v_chain;
+
+layout(depth_greater) out float gl_FragDepth;
+layout(location = 0) out vec4 o_normal_id;
+layout(location = 1) out vec4 o_inside_halo;
+layout(location = 2) out vec4 o_contour_shade;
+
+vec3 sequential_colour(float u) {
+  if (u < u_edges.x) return u_seq_colours[0];
+  if (u < u_edges.y) return u_seq_colours[1];
+  if (u < u_edges.z) return u_seq_colours[2];
+  return u_seq_colours[3];
+}
+
+void main() {
+  vec3 dir = normalize(v_pos_view);
+  vec3 c = v_centre_view;
+  float b = dot(dir, c);
+  float disc = b * b - (dot(c, c) - v_radius * v_radius);
+  if (disc < 0.0) discard;
+  vec3 hit = (b - sqrt(disc)) * dir;
+  vec3 n = (hit - c) / v_radius;
+  vec4 clip = u_proj * vec4(hit, 1.0);
+  gl_FragDepth = clip.z / clip.w * 0.5 + 0.5;
+
+  Chain ch = chains[v_chain];
+  float cf = v_dc_c_view.w + dot(hit - c, v_dc_c_view.xyz);
+  uint idx = ch.colour_offset + uint(clamp(floor(cf + 0.5), 0.0, float(ch.colour_count - 1u)));
+  vec3 in_col = unpackUnorm4x8(inside[idx]).rgb;
+  vec3 ct_col = unpackUnorm4x8(contour[idx]).rgb;
+  if (ch.sequential_mix > 0.0) {
+    float span = max(ch.c_max - ch.c_min + 2.0 * ch.cap, 1e-6);
+    float u = mix(ch.u0, ch.u1, clamp((cf - ch.c_min + ch.cap) / span, 0.0, 1.0));
+    vec3 seq = sequential_colour(u);
+    in_col = mix(in_col, seq, ch.sequential_mix);
+    ct_col = mix(ct_col, seq, ch.sequential_mix);
+  }
+  o_normal_id = vec4(n * 0.5 + 0.5, float(v_chain & 255u) / 255.0);
+  o_inside_halo = vec4(in_col, ch.halo);
+  o_contour_shade = vec4(ct_col, ch.shade3d);
+}

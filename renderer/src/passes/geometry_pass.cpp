@@ -1,0 +1,138 @@
+#include <cmath>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "passes/passes.hpp"
+#include "passes/shaders.hpp"
+#include "synopset/renderer/level_chains.hpp"
+
+namespace synopset::renderer::passes {
+namespace {
+
+struct Vertex {
+  glm::vec3 p, n;
+};
+
+/// Unit sphere (UV, 16 x 10) or unit cylinder along +z (16 sides, open ends).
+void build_mesh(MeshKind kind, std::vector<Vertex>& v, std::vector<std::uint32_t>& idx) {
+  const int seg = 16, rings = 10;
+  if (kind == MeshKind::sphere) {
+    for (int r = 0; r <= rings; ++r)
+      for (int s = 0; s <= seg; ++s) {
+        const float th = float(r) / rings * 3.14159265f, ph = float(s) / seg * 6.2831853f;
+        const glm::vec3 p(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+        v.push_back({p, p});
+      }
+    for (int r = 0; r < rings; ++r)
+      for (int s = 0; s < seg; ++s) {
+        const std::uint32_t a = r * (seg + 1) + s, b = a + seg + 1;
+        idx.insert(idx.end(), {a, b, a + 1, a + 1, b, b + 1});
+      }
+  } else {
+    for (int z = 0; z <= 1; ++z)
+      for (int s = 0; s <= seg; ++s) {
+        const float ph = float(s) / seg * 6.2831853f;
+        const glm::vec3 n(std::cos(ph), std::sin(ph), 0.0f);
+        v.push_back({n + glm::vec3(0, 0, float(z)), n});
+      }
+    for (int s = 0; s < seg; ++s) {
+      const std::uint32_t a = s, b = s + seg + 1;
+      idx.insert(idx.end(), {a, a + 1, b, a + 1, b + 1, b});
+    }
+  }
+}
+
+}  // namespace
+
+void bind_texture(GLuint program, const char* name, int unit, const gl::Texture& t) {
+  glBindTextureUnit(GLuint(unit), t.get());
+  glProgramUniform1i(program, glGetUniformLocation(program, name), unit);
+}
+
+GeometryPass::GeometryPass()
+    : spheres_(gl::make_program("impostor", shaders::impostor_vert, shaders::impostor_frag)),
+      meshes_(gl::make_program("mesh", shaders::mesh_vert, shaders::mesh_frag)),
+      empty_vao_(gl::make_vertex_array()) {
+  for (MeshKind kind : {MeshKind::sphere, MeshKind::cylinder}) {
+    std::vector<Vertex> v;
+    std::vector<std::uint32_t> idx;
+    build_mesh(kind, v, idx);
+    UnitMesh& m = unit_meshes_[std::size_t(kind)];
+    m.vao = gl::make_vertex_array();
+    m.vertices = gl::make_buffer();
+    m.indices = gl::make_buffer();
+    glNamedBufferData(m.vertices.get(), GLsizeiptr(v.size() * sizeof(Vertex)), v.data(), GL_STATIC_DRAW);
+    glNamedBufferData(m.indices.get(), GLsizeiptr(idx.size() * 4), idx.data(), GL_STATIC_DRAW);
+    glVertexArrayVertexBuffer(m.vao.get(), 0, m.vertices.get(), 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(m.vao.get(), m.indices.get());
+    for (GLuint a = 0; a < 2; ++a) {
+      glEnableVertexArrayAttrib(m.vao.get(), a);
+      glVertexArrayAttribFormat(m.vao.get(), a, 3, GL_FLOAT, GL_FALSE, a * sizeof(glm::vec3));
+      glVertexArrayAttribBinding(m.vao.get(), a, 0);
+    }
+    m.index_count = int(idx.size());
+  }
+  seq_colours_ = {status_colour(Status::correct), status_colour(Status::single),
+                  status_colour(Status::unbonded), status_colour(Status::incorrect)};
+  gl::check_errors("GeometryPass()");
+}
+
+void GeometryPass::run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& t) {
+  glBindFramebuffer(GL_FRAMEBUFFER, t.geometry_fbo.get());
+  glViewport(0, 0, t.width, t.height);
+  const float zero[4] = {0.5f, 0.5f, 1.0f, 0.0f}, clear_colour[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, zero);
+  glClearBufferfv(GL_COLOR, 1, clear_colour);
+  glClearBufferfv(GL_COLOR, 2, clear_colour);
+  const float one = 1.0f;
+  glClearBufferfv(GL_DEPTH, 0, &one);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  const glm::mat4& view = frame.view->view;
+  const glm::mat4& proj = frame.view->proj;
+  if (!layer.spheres.empty() && !layer.chains.empty()) {
+    gl::upload(sphere_buf_, sphere_cap_, layer.spheres.data(), layer.spheres.size() * sizeof(SphereInstance));
+    gl::upload(chain_buf_, chain_cap_, layer.chains.data(), layer.chains.size() * sizeof(ChainParams));
+    gl::upload(inside_buf_, inside_cap_, layer.inside_colours.data(), layer.inside_colours.size() * 4);
+    gl::upload(contour_buf_, contour_cap_, layer.contour_colours.data(), layer.contour_colours.size() * 4);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, sphere_buf_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, chain_buf_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, inside_buf_.get());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, contour_buf_.get());
+    const GLuint p = spheres_.get();
+    glUseProgram(p);
+    glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
+    glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_proj"), 1, GL_FALSE, glm::value_ptr(proj));
+    glProgramUniform4fv(p, glGetUniformLocation(p, "u_edges"), 1, glm::value_ptr(layer.sequential_edges));
+    glProgramUniform3fv(p, glGetUniformLocation(p, "u_seq_colours"), 4, glm::value_ptr(seq_colours_[0]));
+    glBindVertexArray(empty_vao_.get());
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(layer.spheres.size()));
+  }
+  draw_meshes(layer, frame);
+  gl::check_errors("GeometryPass::run");
+}
+
+void GeometryPass::draw_meshes(const DrawLayer& layer, const FrameInfo& frame) {
+  const GLuint p = meshes_.get();
+  glUseProgram(p);
+  glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_view"), 1, GL_FALSE,
+                            glm::value_ptr(frame.view->view));
+  glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_proj"), 1, GL_FALSE,
+                            glm::value_ptr(frame.view->proj));
+  for (const MeshBatch& batch : layer.meshes) {
+    if (batch.instances.empty()) continue;
+    gl::upload(instance_buf_, instance_cap_, batch.instances.data(),
+               batch.instances.size() * sizeof(MeshInstance));
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, instance_buf_.get());
+    const UnitMesh& m = unit_meshes_[std::size_t(batch.kind)];
+    glBindVertexArray(m.vao.get());
+    glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr,
+                            GLsizei(batch.instances.size()));
+  }
+}
+
+}  // namespace synopset::renderer::passes

@@ -1,0 +1,87 @@
+#pragma once
+// The Ballchain post-processing chain, one pass per class (and file):
+// geometry -> normal smoothing -> ambient occlusion -> shading -> halo (composited into accum).
+#include <array>
+
+#include "gl/gl_objects.hpp"
+#include "passes/render_targets.hpp"
+#include "synopset/renderer/draw_list.hpp"
+#include "synopset/renderer/scene.hpp"
+
+namespace synopset::renderer::passes {
+
+/// Per-frame numbers the passes share.
+struct FrameInfo {
+  const View* view = nullptr;
+  QualitySettings quality;
+  float scale = 1.0f;  ///< internal / output pixels
+  glm::vec2 near_far{0.1f, 100.0f};
+  glm::vec2 tan_half_fov{0.5f, 0.5f};
+};
+
+/// Draws a layer's impostor spheres and meshes into the G-buffer (normal+id, inside+halo,
+/// contour+shade3d, depth).
+class GeometryPass {
+ public:
+  GeometryPass();
+  void run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& targets);
+
+ private:
+  void draw_meshes(const DrawLayer& layer, const FrameInfo& frame);
+  gl::Program spheres_, meshes_;
+  gl::VertexArray empty_vao_;
+  gl::Buffer sphere_buf_, chain_buf_, inside_buf_, contour_buf_, instance_buf_;
+  std::size_t sphere_cap_ = 0, chain_cap_ = 0, inside_cap_ = 0, contour_cap_ = 0, instance_cap_ = 0;
+  struct UnitMesh {
+    gl::VertexArray vao;
+    gl::Buffer vertices, indices;
+    int index_count = 0;
+  };
+  std::array<UnitMesh, 2> unit_meshes_;  // indexed by MeshKind
+  std::array<glm::vec3, 4> seq_colours_;
+};
+
+/// Trilateral filter of the normal buffer into targets.smoothed.
+class NormalSmoothingPass {
+ public:
+  NormalSmoothingPass();
+  void run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& targets, GLuint vao);
+
+ private:
+  gl::Program program_;
+};
+
+/// Screen-space ambient occlusion into targets.ao.
+class AmbientOcclusionPass {
+ public:
+  AmbientOcclusionPass();
+  void run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& targets, GLuint vao);
+
+ private:
+  gl::Program program_;
+};
+
+/// Lighting of the inside colour into targets.shaded.
+class ShadingPass {
+ public:
+  ShadingPass();
+  void run(const FrameInfo& frame, RenderTargets& targets, GLuint vao);
+
+ private:
+  gl::Program program_;
+};
+
+/// Contour band + composite with the layer's opacity into targets.accum.
+class HaloPass {
+ public:
+  HaloPass();
+  void run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& targets, GLuint vao);
+
+ private:
+  gl::Program program_;
+};
+
+/// Binds texture `t` to unit `unit` and sets sampler uniform `name`.
+void bind_texture(GLuint program, const char* name, int unit, const gl::Texture& t);
+
+}  // namespace synopset::renderer::passes
