@@ -9,6 +9,9 @@ add_library(synopset_analysis
   src/status.cpp
   src/bond_cache.cpp
   src/synopbond_table.cpp
+  src/events.cpp
+  src/display.cpp
+  src/smoothed_trajectory.cpp
 )
 add_library(synopset::analysis ALIAS synopset_analysis)
 target_include_directories(synopset_analysis PUBLIC include PRIVATE src)

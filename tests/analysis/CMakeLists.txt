@@ -1,6 +1,8 @@
 add_executable(test_analysis
   hbond_test.cpp
   synopbond_table_test.cpp
+  smoothing_test.cpp
+  events_test.cpp
 )
 target_link_libraries(test_analysis PRIVATE synopset::analysis synopset_test_main)
 catch_discover_tests(test_analysis)

@@ -13,8 +13,9 @@ namespace synopset::analysis {
 enum class EventKind {
   bond_change,       ///< a strand's bonded count changed sharply (value: signed change)
   detached,          ///< a strand lost its last pair with another strand (stays so for `detach_hold`)
-  design_reached,    ///< first frame where all designed nucleotides of a strand are correct
-  correct_fraction,  ///< the structure's correct fraction crossed 25/50/75/100 % (value: the level)
+  design_reached,    ///< first frame where all designed nucleotides of a strand are correct (not frame 0)
+  correct_fraction,  ///< the structure's correct fraction crossed 25/50/75/100 % (value: +level rising,
+                     ///< -level falling)
 };
 
 /// "bond_change", "detached", "design_reached", "correct_fraction".

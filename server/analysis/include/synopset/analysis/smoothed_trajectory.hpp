@@ -53,13 +53,13 @@ class SmoothedTrajectory {
   void at_time_into(double t, trajectory::Frame& out);
 
  private:
-  void seek_window(std::size_t lo, std::size_t hi);
-  void load_back(std::size_t frame);
-  void load_front(std::size_t frame);
-  void add_to_sums(const trajectory::Frame& f, double sign);
-  void rebuild_sums();
-  void move_window(std::size_t lo, std::size_t hi);
-  const trajectory::Frame& cached(std::size_t frame) const;
+  void ensure_cached(std::size_t lo, std::size_t hi);
+  void push_back_frame();
+  void push_front_frame();
+  void add_to_sums(std::size_t frame, double sign);
+  void set_window(std::size_t lo, std::size_t hi);
+  void trim_cache(std::size_t lo, std::size_t hi);
+  const trajectory::Frame& cached(std::size_t frame) const { return cache_[frame - cache_first_]; }
 
   const trajectory::Topology& topology_;
   FrameProvider provider_;
@@ -67,12 +67,11 @@ class SmoothedTrajectory {
   std::deque<trajectory::Frame> cache_;  // unwrapped frames cache_first_ .. cache_first_ + size - 1
   std::deque<std::vector<glm::dvec3>> cache_centres_;
   std::size_t cache_first_ = 0;
-  std::size_t win_lo_ = 0, win_hi_ = 0;  // window currently in the sums, inclusive; empty when !have_sums_
+  std::size_t win_lo_ = 0, win_hi_ = 0;  // window in the sums, inclusive; meaningless when !have_sums_
   bool have_sums_ = false;
   std::size_t updates_since_rebuild_ = 0;
   std::vector<glm::dvec3> sum_r_, sum_a1_, sum_a3_;
-  trajectory::Frame out_, tmp_a_, tmp_b_;
-  std::vector<glm::dvec3> centres_scratch_;
+  trajectory::Frame out_, unwrapped_out_, tmp_a_, tmp_b_, read_buf_;
 };
 
 }  // namespace synopset::analysis
