@@ -287,3 +287,15 @@ test('after a dropped connection the client resumes the same session and frame',
   assert.ok(Math.abs(s.level - before.level) < 1e-3);
   assert.deepEqual(page.errors, []);
 });
+
+test('an unknown dataset gives a readable error and no reconnect loop', async () => {
+  const p = await openPage(`${base}?dataset=no-such-dataset-42&session=e2e-missing`);
+  try {
+    await until('failed status', () => p.$eval('#conn', (el) => el.dataset.state === 'failed'));
+    const text = await p.$eval('#view-empty', (el) => (el.hidden ? '' : el.textContent));
+    assert.match(text, /no-such-dataset-42|no dataset/i);
+    await p.screenshot({ path: join(shots, '8-unknown-dataset.png') });
+  } finally {
+    await p.close();
+  }
+});

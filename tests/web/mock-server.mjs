@@ -168,6 +168,7 @@ const server = createServer(async (req, res) => {
   if (url.pathname === '/api/datasets') return json(200, { datasets: [{ id: 'mock', name: 'Mock dataset' }] });
   if (url.pathname === '/api/datasets/mock') return json(200, { id: 'mock', name: 'Mock dataset', frames: FRAMES });
   if (url.pathname === '/api/datasets/mock/strands') return json(200, { strands: STRANDS.map((n, i) => ({ id: i + 1, name: `mock-${i + 1}`, length: n })) });
+  if (url.pathname.startsWith('/api/')) return json(404, { error: { code: 'not_found', message: `no dataset or endpoint ${url.pathname}` } });
   const rel = normalize(url.pathname === '/' ? '/index.html' : url.pathname).replace(/^(\.\.[/\\])+/, '');
   try {
     const body = await readFile(join(root, rel));

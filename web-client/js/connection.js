@@ -44,6 +44,15 @@ export class Connection {
     if (this.ws) this.ws.close(1000, 'client closed');
   }
 
+  /** Closes for good after the server refused this connection (unknown dataset, ...): no reconnect. */
+  refuse(text) {
+    this.closedByUs = true;
+    this.refused = true;
+    clearTimeout(this.timer);
+    this.h.onStatus('failed', text);
+    if (this.ws) this.ws.close(1000, 'refused');
+  }
+
   /** Drops the socket as if the network failed; the client reconnects (used by tests and "retry now"). */
   drop() {
     if (this.ws) this.ws.close(4000, 'client dropped');
@@ -62,6 +71,7 @@ export class Connection {
 
   open_() {
     clearTimeout(this.timer);
+    if (this.refused) return;
     this.h.onStatus(this.opens === 0 ? 'connecting' : 'reconnecting', this.opens === 0 ? 'connecting…' : 'reconnecting…');
     let ws;
     try {
@@ -73,6 +83,10 @@ export class Connection {
     ws.binaryType = 'arraybuffer';
     this.ws = ws;
     ws.onopen = () => {
+      if (this.refused) {
+        ws.close(1000, 'refused');
+        return;
+      }
       const reconnect = this.opens > 0;
       this.opens += 1;
       this.attempt = 0;
@@ -84,7 +98,7 @@ export class Connection {
       if (this.ws !== ws) return;
       this.ws = null;
       if (this.closedByUs) {
-        this.h.onStatus('closed', 'disconnected');
+        if (!this.refused) this.h.onStatus('closed', 'disconnected');
         return;
       }
       this.attempt += 1;

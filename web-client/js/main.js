@@ -21,7 +21,12 @@ function randomSession() {
 async function fetchJson(path) {
   const res = await fetch(new URL(path, location.href));
   const body = await res.json().catch(() => null);
-  if (!res.ok) throw new Error(body?.error?.message || `${path}: HTTP ${res.status}`);
+  if (!res.ok) {
+    const err = new Error(body?.error?.message || `${path}: HTTP ${res.status}`);
+    err.status = res.status;
+    err.code = body?.error?.code || `http_${res.status}`;
+    throw err;
+  }
   return body;
 }
 
@@ -112,7 +117,13 @@ class App {
       const name = info?.name || info?.dataset?.name;
       if (name) $('dataset-name').textContent = name === this.dataset ? name : `${name} (${this.dataset})`;
     } catch (e) {
-      /* the WebSocket reports unknown datasets itself */
+      if (e.status === 404) {
+        this.conn.refuse(`no dataset '${this.dataset}'`);
+        $('view-empty').textContent = `No dataset '${this.dataset}' on this server: ${e.message}`;
+        $('view-empty').hidden = false;
+        this.toast(e.code, e.message);
+        return;
+      }
     }
     try {
       const body = await fetchJson(`api/datasets/${encodeURIComponent(this.dataset)}/strands`);
@@ -135,7 +146,9 @@ class App {
   }
 
   send(text) {
-    if (!this.conn.send(text)) this.setConn('reconnecting', 'not connected; the change is lost');
+    if (!this.conn.send(text) && !this.conn.refused && this.conn.opens > 0) {
+      this.toast('offline', 'not connected: the change was not sent');
+    }
   }
 
   camera(op, a, b) {
@@ -149,6 +162,7 @@ class App {
     const { width, height } = this.view.targetSize();
     this.send(msg.hello(width, height, this.quality));
     this.resyncPending = reconnect;
+    this.stateOnThisConnection = false;
   }
 
   onJson(m) {
@@ -160,7 +174,14 @@ class App {
         return undefined;
       case 'progress': return this.onProgress(m);
       case 'events': return this.figure.setEvents(m.events);
-      case 'error': return this.toast(m.code, m.message);
+      case 'error':
+        // An error before any state on this connection means the server refused it: stop retrying.
+        if (!this.stateOnThisConnection) {
+          this.conn.refuse(`refused: ${m.message}`);
+          $('view-empty').textContent = `The server refused this view: ${m.message} (${m.code})`;
+          $('view-empty').hidden = false;
+        }
+        return this.toast(m.code, m.message);
       default: return undefined;
     }
   }
@@ -168,6 +189,7 @@ class App {
   onState(s) {
     const first = this.state === null;
     this.state = s;
+    this.stateOnThisConnection = true;
     if (s.role === 'control') {
       this.wasController = true;
       sessionStorage.setItem(`synopset.control.${this.session}`, '1');
@@ -215,8 +237,8 @@ class App {
     $('session-name').textContent = s.session;
     const banner = $('watch-banner');
     if (s.role === 'watch') {
-      const who = s.controller ? `${s.controller}'s` : 'an unattended';
-      const text = `Watching ${who} session “${s.session}” — only its controller can steer.`;
+      const who = s.controller ? `controlled by client ${s.controller}` : 'nobody controls it now';
+      const text = `Watching session “${s.session}” (${who}) — only its controller can steer.`;
       $('watch-text').textContent = text;
       banner.hidden = false;
       this.controls.setSteer(false, 'you are watching; the controller steers this session');

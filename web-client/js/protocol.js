@@ -106,9 +106,10 @@ const CLIENT_CHECKS = {
     need(new Set(order).size === order.length, `${w}: 'order' lists a strand twice`, 'order');
   },
   screenshot: (m, w) => {
+    // width/height 0 = the current view size
     needOneOf(m, 'format', w, SHOT_FORMATS);
-    needNum(m, 'width', w, { int: true, min: 1 });
-    needNum(m, 'height', w, { int: true, min: 1 });
+    needNum(m, 'width', w, { int: true, min: 0 });
+    needNum(m, 'height', w, { int: true, min: 0 });
   },
   take_control: () => {},
   give_control: (m, w) => needStr(m, 'to', w),
