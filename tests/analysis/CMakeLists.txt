@@ -3,6 +3,7 @@ add_executable(test_analysis
   synopbond_table_test.cpp
   smoothing_test.cpp
   events_test.cpp
+  design_status_test.cpp
 )
 target_link_libraries(test_analysis PRIVATE synopset::analysis synopset_test_main)
 catch_discover_tests(test_analysis)
