@@ -138,7 +138,10 @@ test('the view shows a non-blank image', async () => {
     return s.max - s.min > 20 ? s : false;
   });
   const s = await page.evaluate(() => window.synopset.pixelStats());
-  const box = await page.$eval('#view', (el) => ({ w: el.clientWidth, h: el.clientHeight, dpr: devicePixelRatio }));
+  const box = await page.$eval('#view', (el) => {
+    const r = el.getBoundingClientRect();
+    return { w: r.width, h: r.height, dpr: devicePixelRatio };
+  });
   assert.equal(s.width, Math.round(box.w * box.dpr), 'canvas matches the view width in device pixels');
   assert.equal(s.height, Math.round(box.h * box.dpr), 'canvas matches the view height in device pixels');
   const state = await page.evaluate(() => window.synopset.state);
@@ -247,6 +250,32 @@ test('reordering strands changes the heatbar array', async () => {
   await until('a changed image after strand_order', async () => meanAbsDiff(before, await signature(page)) > 1);
   await page.screenshot({ path: join(shots, '7-strand-order.png') });
   await page.click('#btn-strands-close');
+});
+
+test('the view follows the window size and device pixel ratio (resize)', async () => {
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Emulation.setDeviceMetricsOverride', { width: 900, height: 640, deviceScaleFactor: 2, mobile: false });
+  try {
+    const want = await until('the canvas at 2 device pixels per CSS pixel', () => page.evaluate(() => {
+      const v = document.getElementById('view').getBoundingClientRect();
+      const c = document.getElementById('view-canvas');
+      const w = Math.round(v.width * devicePixelRatio);
+      const h = Math.round(v.height * devicePixelRatio);
+      return devicePixelRatio === 2 && c.width === w && c.height === h ? { w, h } : false;
+    }));
+    await until(`a streamed frame of ${want.w}×${want.h}`, () => page.evaluate((s) => {
+      const f = window.synopset.lastFrame;
+      return f && f.width === s.w && f.height === s.h;
+    }, want));
+    await page.screenshot({ path: join(shots, '7b-dpr2.png') });
+  } finally {
+    await cdp.send('Emulation.clearDeviceMetricsOverride');
+    await cdp.detach();
+  }
+  await until('the canvas back at 1 device pixel per CSS pixel', () => page.evaluate(() => {
+    const v = document.getElementById('view').getBoundingClientRect();
+    return document.getElementById('view-canvas').width === Math.round(v.width * devicePixelRatio);
+  }));
 });
 
 test('a second page opened with the share link shows the same frame index', async () => {

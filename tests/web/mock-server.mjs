@@ -91,8 +91,8 @@ function sendImage(s, c) {
   if (c.unacked >= 2) { c.dirty = true; return; }
   c.dirty = false;
   c.unacked += 1;
-  const w = Math.min(640, s.width);
-  const h = Math.min(400, s.height);
+  const w = s.width;
+  const h = s.height;
   c.ws.send(encodeFrame({ seq: c.seq++, frame: s.frame, step: (s.frame + 1) * 1000, level: s.level, width: w, height: h,
     kind: 0, payload: renderImage(s, w, h) }));
 }
