@@ -31,7 +31,7 @@ done
 re='ssh -N -L 8080:127\.0\.0\.1:([0-9]+) -J alice@login1 alice@node17$'
 [[ "$line" =~ $re ]] || fail "unexpected ssh command: '$line'"
 port=${BASH_REMATCH[1]}
-echo "slurm_test: ssh command: ${line# *}"
+echo "slurm_test: ssh command: ${line#"${line%%[! ]*}"}"
 
 until curl -fsS "http://127.0.0.1:$port/api/health" >"$tmp/health" 2>/dev/null; do
   ((SECONDS < deadline)) || fail "no answer on 127.0.0.1:$port/api/health within 60 s"
