@@ -29,6 +29,22 @@ float fit_distance(float radius, float fov_y_deg, float aspect) {
   return radius / std::sin(std::min(half_y, half_x));
 }
 
+Camera fit_camera(const Camera& base, const std::vector<glm::vec3>& points, float aspect,
+                  const AutoCameraSettings& settings) {
+  AutoCamera cam(settings);
+  Camera c = base;
+  cam.update(points, 0.0f, aspect, c);
+  return c;
+}
+
+Camera fit_camera_sphere(const Camera& base, glm::vec3 centre, float radius, float aspect,
+                         const AutoCameraSettings& settings) {
+  AutoCamera cam(settings);
+  Camera c = base;
+  cam.update_sphere(centre, radius, 0.0f, aspect, c);
+  return c;
+}
+
 void AutoCamera::reset() {
   have_state_ = false;
 }

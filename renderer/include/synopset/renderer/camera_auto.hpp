@@ -20,6 +20,14 @@ struct AutoCameraSettings {
 /// camera with vertical field of view `fov_y_deg` and the given aspect (width / height).
 float fit_distance(float radius, float fov_y_deg, float aspect);
 
+/// One-shot automatic framing (no smoothing), the framing AutoCamera converges to: `base` with its
+/// target at the mean of `points` and the distance that fits every point (orientation kept).
+Camera fit_camera(const Camera& base, const std::vector<glm::vec3>& points, float aspect,
+                  const AutoCameraSettings& settings = {});
+/// One-shot framing of a sphere.
+Camera fit_camera_sphere(const Camera& base, glm::vec3 centre, float radius, float aspect,
+                         const AutoCameraSettings& settings = {});
+
 /// Automatic camera: aims at the (smoothed) mean nucleotide position, keeps the orientation (yaw,
 /// pitch) the user chose, and sets the distance so that the sphere around the aim point that holds
 /// every nucleotide fits the view. The radius is measured from the smoothed aim point itself, so the

@@ -1,0 +1,195 @@
+// The six transitions (SPEC §4, paper "Smooth Transitions Between SynoPoints") as draw-list builders.
+// Geometry and colour interpolation come from the pure functions in transition_math.hpp.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "level_common.hpp"
+#include "synopset/renderer/camera_auto.hpp"
+#include "synopset/renderer/level6_all_nt.hpp"
+#include "synopset/renderer/level7_atomistic.hpp"
+#include "synopset/renderer/transition_math.hpp"
+#include "transition_levels.hpp"
+
+namespace synopset::renderer::detail {
+namespace {
+
+float structure_radius_of(const Scene& scene) {
+  const float r = scene.structure_radius > 0.0f ? scene.structure_radius : bounding_radius(scene.positions);
+  return r > 0.0f ? r : 1.0f;
+}
+
+float heatbar_halo_px(const View& view, const std::vector<StrandChain>& chains) {
+  const float px = view.world_per_pixel(plane_depth(view));
+  const float d_px = chains.empty() || chains[0].points.empty() ? 10.0f : 2.0f * chains[0].radius / px;
+  return std::max(1.5f, 0.22f * d_px);
+}
+
+void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawList& out) {
+  const StrandChain bar = progress_bar_chain(scene, view);
+  const auto pieces = split_progress_bar(bar, scene);
+  const auto targets = heatbar_chains(scene, view);
+  const auto parts = progress_bar_parts(scene);
+  const BarToHeatbars blend = bar_to_heatbars(t);
+  DrawLayer layer;
+  layer.sequential_edges = sequential_edges(scene);
+  layer.halo_width_px = blend.shade3d * heatbar_halo_px(view, targets);
+  StrandChain chain;
+  for (std::size_t s = 0; s < targets.size(); ++s) {
+    if (pieces[s].points.size() != targets[s].points.size() || targets[s].points.empty()) continue;
+    crawl_into(pieces[s], targets[s], t, chain);
+    std::vector<Rgba8> inside, contour;
+    heatbar_colours(scene, int(s), inside, contour);
+    ChainSpec spec =
+        chain_spec(chain, std::move(inside), std::move(contour), blend.shade3d, blend.sequential_mix);
+    spec.u0 = parts[s].x;
+    spec.u1 = parts[s].y;
+    spec.halo = blend.shade3d;
+    append_ballchain(spec, view, layer);
+  }
+  layer.halo_depth_threshold = 0.5f * chain.radius;
+  layer.ao_radius = lerp_exact(bar.radius, 2.0f * chain.radius, t);
+  out.layers.push_back(std::move(layer));
+}
+
+void lerp_levels(const std::vector<StrandChain>& a, const std::vector<StrandChain>& b, float t, float halo_px,
+                 const Scene& scene, const View& view, DrawList& out) {
+  std::vector<StrandChain> chains(a.size());
+  for (std::size_t s = 0; s < a.size(); ++s) {
+    if (s < b.size() && a[s].points.size() == b[s].points.size()) {
+      lerp_chain_into(a[s], b[s], t, chains[s]);
+    } else {
+      chains[s] = t < 0.5f || s >= b.size() ? a[s] : b[s];
+    }
+  }
+  add_heatbar_layer(scene, view, chains, 1.0f, halo_px, out);
+}
+
+glm::vec3 mean_position(const Scene& scene) {
+  glm::dvec3 sum(0.0);
+  for (const glm::vec3& p : scene.positions) sum += glm::dvec3(p);
+  return scene.positions.empty() ? glm::vec3(0.0f) : glm::vec3(sum / double(scene.positions.size()));
+}
+
+void schematic_to_snakes(float t, const Scene& scene, const View& view, DrawList& out) {
+  const auto schematic = schematic3d_chains(scene, view);
+  const auto snakes = snake_chains(scene);
+  const glm::vec3 offset = schematic_offset(chains_centroid(schematic), mean_position(scene), t);
+  std::vector<StrandChain> chains(schematic.size());
+  for (std::size_t s = 0; s < schematic.size(); ++s) {
+    if (snakes[s].points.size() == schematic[s].points.size()) {
+      schematic_to_snake_into(schematic[s], offset, snakes[s], t, chains[s]);
+    } else {
+      chains[s] = schematic[s];
+    }
+  }
+  // The snakes' periodic crossings stay cut while the morph runs, so no tube spans the box.
+  const auto breaks = snake_breaks(snakes);
+  add_snake_layer(scene, view, chains, morph_weight(t) > 0.0f ? &breaks : nullptr, 1.0f, out);
+}
+
+void snakes_to_all_nt(float t, const Scene& scene, const View& view, DrawList& out) {
+  const SnakesToMeshes blend = snakes_to_meshes(t);
+  add_snake_layer(scene, view, snake_chains(scene), nullptr, blend.snake_opacity, out);
+  DrawLayer meshes;
+  meshes.opacity = blend.mesh_opacity;
+  meshes.halo_width_px = 0.0f;
+  meshes.ao_radius = 0.8f;
+  meshes.halo_depth_threshold = 0.3f;
+  append_all_nt(scene, view, blend.mesh_growth, meshes);
+  out.layers.push_back(std::move(meshes));
+}
+
+void all_nt_to_atoms(float t, const Scene& scene, const View& view, DrawList& out) {
+  const MeshesToAtoms blend = meshes_to_atoms(t);
+  atomistic_representation().build(scene, view, out);
+  all_nt_representation().build(scene, view, out);
+  // Atoms first, meshes over them: at t = 0 only the meshes show, at t = 1 only the atoms.
+  out.layers[out.layers.size() - 2].opacity = blend.atom_opacity;
+  out.layers.back().opacity = blend.mesh_opacity;
+}
+
+Camera lerp_camera(const Camera& a, const Camera& b, float t) {
+  Camera c = t < 0.5f ? a : b;
+  c.target = lerp_exact(a.target, b.target, t);
+  // Interpolate the distance in log space: zooming looks uniform.
+  c.distance = t <= 0.0f   ? a.distance
+               : t >= 1.0f ? b.distance
+                           : std::exp(lerp_exact(std::log(a.distance), std::log(b.distance), t));
+  const float two_pi = 6.28318530718f;
+  float dyaw = std::fmod(b.yaw - a.yaw, two_pi);
+  if (dyaw > 0.5f * two_pi) dyaw -= two_pi;
+  if (dyaw < -0.5f * two_pi) dyaw += two_pi;
+  c.yaw = t >= 1.0f ? b.yaw : a.yaw + dyaw * std::max(t, 0.0f);
+  c.pitch = lerp_exact(a.pitch, b.pitch, t);
+  c.fov_y_deg = lerp_exact(a.fov_y_deg, b.fov_y_deg, t);
+  return c;
+}
+
+}  // namespace
+
+void build_transition(int k, float t, const Scene& scene, const View& view, DrawList& out) {
+  switch (k) {
+    case 1:
+      progress_to_heatbars(t, scene, view, out);
+      return;
+    case 2: {
+      const auto a = heatbar_chains(scene, view);
+      const auto b = schematic2d_chains(scene, view);
+      lerp_levels(a, b, t, lerp_exact(heatbar_halo_px(view, a), heatbar_halo_px(view, b), t), scene, view,
+                  out);
+      return;
+    }
+    case 3: {
+      // Level 3 lives in the front view; its world points stay put while the camera moves to level 4's.
+      const float r = structure_radius_of(scene);
+      const View front = make_view(front_camera(r, scene.width, scene.height), scene.width, scene.height, r);
+      const auto a = schematic2d_chains(scene, front);
+      const auto b = schematic3d_chains(scene, view);
+      lerp_levels(a, b, t, lerp_exact(heatbar_halo_px(front, a), 4.0f, t), scene, view, out);
+      return;
+    }
+    case 4:
+      schematic_to_snakes(t, scene, view, out);
+      return;
+    case 5:
+      snakes_to_all_nt(t, scene, view, out);
+      return;
+    case 6:
+      all_nt_to_atoms(t, scene, view, out);
+      return;
+    default:
+      return;
+  }
+}
+
+View transition_view_3to4(const Scene& scene, float level) {
+  const float r = structure_radius_of(scene);
+  const Camera front = front_camera(r, scene.width, scene.height);
+  const Camera c = lerp_camera(front, scene.camera, level - 3.0f);
+  return make_view(c, scene.width, scene.height, std::max(r, glm::length(c.target) + r));
+}
+
+View transition_view_4to5(const Scene& scene, float level) {
+  const float t = std::clamp(level - 4.0f, 0.0f, 1.0f);
+  const float r = structure_radius_of(scene);
+  if (!scene.camera.auto_camera) return make_view(scene.camera, scene.width, scene.height, r);
+  // Automatic camera: frame the schematic at the start and the nucleotides at the end, moving the aim
+  // with the schematic's translation (camera_4to5).
+  const float aspect = float(std::max(scene.width, 1)) / float(std::max(scene.height, 1));
+  const View plain = make_view(scene.camera, scene.width, scene.height, r);
+  const auto schematic = schematic3d_chains(scene, plain);
+  const glm::vec3 centroid = chains_centroid(schematic);
+  float schematic_r = 0.0f;
+  for (const auto& c : schematic)
+    for (const glm::vec3& p : c.points)
+      schematic_r = std::max(schematic_r, glm::distance(p, centroid) + c.radius);
+  const Camera c4 = fit_camera_sphere(scene.camera, centroid, schematic_r, aspect);
+  const Camera c5 = fit_camera(scene.camera, scene.positions, aspect);
+  const Camera c = camera_4to5(c4, c5, centroid, mean_position(scene), t);
+  const float scene_r = std::max(r, glm::distance(c.target, mean_position(scene)) + r);
+  return make_view(c, scene.width, scene.height, scene_r);
+}
+
+}  // namespace synopset::renderer::detail

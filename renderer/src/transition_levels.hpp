@@ -1,0 +1,30 @@
+#pragma once
+// Levels 5-7 and the six transitions (private; dispatch.cpp maps levels to them). Engineer L.
+#include <vector>
+
+#include "synopset/renderer/draw_list.hpp"
+#include "synopset/renderer/level5_precise_snakes.hpp"
+#include "synopset/renderer/representation.hpp"
+
+namespace synopset::renderer::detail {
+
+const Representation& precise_snakes_representation();
+const Representation& all_nt_representation();
+const Representation& atomistic_representation();
+
+/// Transition k -> k+1 at progress t (TransitionBuilder).
+void build_transition(int k, float t, const Scene& scene, const View& view, DrawList& out);
+/// The 3 -> 4 view: from the fixed front camera to the orbit camera (ViewBuilder).
+View transition_view_3to4(const Scene& scene, float level);
+/// The 4 -> 5 view: camera aim and distance interpolated (ViewBuilder).
+View transition_view_4to5(const Scene& scene, float level);
+
+/// One Ballchain layer of snakes: per-strand chains (one point per nucleotide) cut at breaks, the
+/// heatbar colouring, `break_links` = the pairs broken in the target (flags per strand and point).
+void add_snake_layer(const Scene& scene, const View& view, const std::vector<StrandChain>& chains,
+                     const std::vector<std::vector<std::uint8_t>>* break_after, float opacity, DrawList& out);
+/// Break flags of the snakes' target geometry: flags[s][j] = 1 when the link j -> j+1 of strand s
+/// is longer than the break distance.
+std::vector<std::vector<std::uint8_t>> snake_breaks(const std::vector<StrandChain>& chains);
+
+}  // namespace synopset::renderer::detail

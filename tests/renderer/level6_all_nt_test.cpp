@@ -1,0 +1,79 @@
+// All-NT geometry (pure): instance counts, base colours only near the camera, growth from the backbone.
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include "level5_scene_fixture.hpp"
+#include "synopset/renderer/camera_auto.hpp"
+#include "synopset/renderer/level6_all_nt.hpp"
+#include "synopset/renderer/level_chains.hpp"
+#include "synopset/renderer/view.hpp"
+
+using namespace synopset;
+using namespace synopset::renderer;
+
+namespace {
+View view_at(const Scene& scene, float distance) {
+  Camera c = fit_camera(scene.camera, scene.positions, 16.0f / 9.0f);
+  c.distance = distance;
+  return make_view(c, 1280, 720, 30.0f);
+}
+}  // namespace
+
+TEST_CASE("All-NT: one backbone sphere, base ellipsoid and stick per nucleotide", "[allnt]") {
+  test::Dataset ds("oxdna-runs/duplex20-melt", "generated.top", "trajectory.dat");
+  const Scene scene = test::scene_of(ds, 0, analysis::PbcMode::center);
+  DrawLayer layer;
+  const AllNtCounts n = append_all_nt(scene, view_at(scene, 60.0f), 1.0f, layer);
+  CHECK(n.backbone_spheres == 40);
+  CHECK(n.base_ellipsoids == 40);
+  CHECK(n.base_sticks == 40);
+  CHECK(n.backbone_sticks == 38);  // two strands of 20, no crossing
+  REQUIRE(layer.meshes.size() == 2);
+  CHECK(layer.meshes[0].instances.size() == 80);
+  CHECK(layer.meshes[1].instances.size() == 78);
+}
+
+TEST_CASE("All-NT: base type colours appear only near the camera", "[allnt]") {
+  test::Dataset ds("oxdna-runs/duplex20-melt", "generated.top", "trajectory.dat");
+  Scene scene = test::scene_of(ds, 0, analysis::PbcMode::center);
+  scene.status.assign(scene.size(), Status::correct);
+  const AllNtStyle style;
+  DrawLayer far_layer, near_layer;
+  const AllNtCounts far =
+      append_all_nt(scene, view_at(scene, style.base_colour_distance * 3.0f), 1.0f, far_layer);
+  const AllNtCounts near =
+      append_all_nt(scene, view_at(scene, style.base_colour_distance * 0.4f), 1.0f, near_layer);
+  CHECK(far.base_coloured == 0);
+  CHECK(near.base_coloured > 0);
+  // Sticks keep the status colour even close up.
+  const Rgba8 green = pack_rgba(status_colour(Status::correct));
+  std::size_t green_sticks = 0;
+  for (const auto& inst : near_layer.meshes[1].instances) green_sticks += inst.colour == green ? 1 : 0;
+  CHECK(green_sticks == near.base_sticks);
+  std::size_t base_col = 0;
+  for (const auto& inst : near_layer.meshes[0].instances)
+    for (Base b : {Base::A, Base::C, Base::G, Base::T})
+      base_col += inst.colour == pack_rgba(base_colour(b)) ? 1 : 0;
+  CHECK(base_col == near.base_coloured);
+}
+
+TEST_CASE("All-NT: growth 0 puts every base on its backbone site", "[allnt][transition]") {
+  test::Dataset ds("oxdna-runs/duplex20-melt", "generated.top", "trajectory.dat");
+  const Scene scene = test::scene_of(ds, 0, analysis::PbcMode::center);
+  const View view = view_at(scene, 60.0f);
+  DrawLayer tiny, full;
+  append_all_nt(scene, view, 1e-4f, tiny);
+  append_all_nt(scene, view, 1.0f, full);
+  float max_off = 0.0f, min_full = 1e9f;
+  // Instances alternate: backbone sphere, base ellipsoid.
+  for (std::size_t i = 0; i + 1 < tiny.meshes[0].instances.size(); i += 2) {
+    const glm::vec3 b(tiny.meshes[0].instances[i].model[3]);
+    const glm::vec3 e(tiny.meshes[0].instances[i + 1].model[3]);
+    const glm::vec3 ef(full.meshes[0].instances[i + 1].model[3]);
+    max_off = std::max(max_off, glm::distance(b, e));
+    min_full = std::min(min_full, glm::distance(b, ef));
+  }
+  CHECK(max_off < 1e-3f);
+  CHECK(min_full > 0.3f);
+}
