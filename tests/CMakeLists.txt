@@ -9,6 +9,7 @@ target_compile_definitions(synopset_test_main PUBLIC
   SYNOPSET_BINARY="$<TARGET_FILE:synopset>")
 
 add_subdirectory(trajectory)
+add_subdirectory(demo)
 add_subdirectory(analysis)
 add_subdirectory(protocol)
 add_subdirectory(playback)
