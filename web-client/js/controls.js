@@ -5,6 +5,7 @@ import { LEVEL_NAMES, levelLabel, sliderFromSpeed, speedFromSlider } from './pro
 const $ = (id) => document.getElementById(id);
 const LEVEL_TRANSITION_MS = 1200;
 const ZOOM_STEP = 1.25;
+const LEVEL_SHORT = ['Bar', 'Heatbars', '2D', '3D', 'Snakes', 'NT', 'Atoms'];
 
 export function formatSpeed(fps) {
   if (fps >= 100) return `${Math.round(fps).toLocaleString('en-US')} fps`;
@@ -38,7 +39,13 @@ export class Controls {
     this.nameButtons = LEVEL_NAMES.map((name, i) => {
       const b = document.createElement('button');
       b.className = 'level-name';
-      b.textContent = name;
+      const long = document.createElement('span');
+      long.className = 'long';
+      long.textContent = name;
+      const short = document.createElement('span');
+      short.className = 'short';
+      short.textContent = LEVEL_SHORT[i];
+      b.append(long, short);
       b.dataset.level = String(i + 1);
       b.title = `Animated transition to ${name} (${i + 1})`;
       b.addEventListener('click', () => this.a.level(i + 1, LEVEL_TRANSITION_MS, 'smooth'));

@@ -157,21 +157,30 @@ export class SynopBondFigure {
   drawLanes_(ctx, g) {
     const ids = this.strandIds();
     const pending = this.pendingPattern_(ctx);
+    const d = g.dpr;
+    // Columns and lanes are snapped to device pixels so neighbouring cells leave no seams.
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    const laneTop = (lane) => Math.round((g.laneY + lane * g.laneH) * d);
+    const gap = g.laneH > 4 ? 1 : 0;
     for (let c = 0; c < this.columns; ++c) {
       const col = this.cols[c];
-      const x0 = g.plotX + ((col ? col.from : (c * this.total) / this.columns) / this.total) * g.plotW;
-      const x1 = g.plotX + ((col ? col.to : ((c + 1) * this.total) / this.columns) / this.total) * g.plotW;
-      const cw = Math.max(1 / g.dpr, x1 - x0);
+      const from = col ? col.from : (c * this.total) / this.columns;
+      const to = col ? col.to : ((c + 1) * this.total) / this.columns;
+      const x0 = Math.round((g.plotX + (from / this.total) * g.plotW) * d);
+      const x1 = Math.max(x0 + 1, Math.round((g.plotX + (to / this.total) * g.plotW) * d));
       if (!col) {
         ctx.fillStyle = pending;
-        ctx.fillRect(x0, g.laneY, cw, g.cssH - g.laneY);
+        ctx.fillRect(x0, laneTop(0), x1 - x0, Math.round(g.cssH * d) - laneTop(0));
         continue;
       }
       for (let lane = 0; lane < ids.length; ++lane) {
+        const y0 = laneTop(lane);
         ctx.fillStyle = rampColor(col.bonded[ids[lane] - 1] ?? 0);
-        ctx.fillRect(x0, g.laneY + lane * g.laneH, cw, Math.max(g.laneH - (g.laneH > 4 ? 1 : 0), 0.5));
+        ctx.fillRect(x0, y0, x1 - x0, Math.max(1, laneTop(lane + 1) - y0 - gap));
       }
     }
+    ctx.restore();
     if (g.laneH >= 8) {
       ctx.fillStyle = '#8a96a8';
       ctx.font = `${Math.min(11, g.laneH - 1)}px ui-monospace, monospace`;
