@@ -93,6 +93,10 @@ async function openPage(url) {
   const p = await context.newPage();
   p.on('pageerror', (e) => { p.errors.push(String(e)); });
   p.errors = [];
+  p.sent = []; // every JSON message the page sends on its WebSockets
+  p.on('websocket', (ws) => ws.on('framesent', (f) => {
+    if (typeof f.payload === 'string') p.sent.push(JSON.parse(f.payload));
+  }));
   await p.goto(url);
   return p;
 }
@@ -250,6 +254,55 @@ test('reordering strands changes the heatbar array', async () => {
   await until('a changed image after strand_order', async () => meanAbsDiff(before, await signature(page)) > 1);
   await page.screenshot({ path: join(shots, '7-strand-order.png') });
   await page.click('#btn-strands-close');
+});
+
+test('mouse drag orbits, wheel zooms and a touch pinch zooms the camera', async () => {
+  await page.keyboard.press('4');
+  await until('level 4', () => page.evaluate(() => Math.abs((window.synopset.lastFrame?.level ?? 0) - 4) < 1e-3));
+  if (await page.$eval('#auto-camera', (el) => el.checked)) await page.click('#auto-camera');
+  await until('auto camera off', () => page.evaluate(() => window.synopset.state.auto_camera === false));
+  const box = await page.$eval('#view', (el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
+  });
+  const changed = async (what, act, op, check) => {
+    await new Promise((r) => setTimeout(r, 400));
+    const before = await signature(page);
+    const mark = page.sent.length;
+    await act();
+    await until(`the image to change after ${what}`, async () => meanAbsDiff(before, await signature(page)) > 1);
+    const cams = page.sent.slice(mark).filter((m) => m.type === 'camera' && m.op === op);
+    assert.ok(cams.length > 0 && cams.every(check), `${what} sent camera ${op}: ${JSON.stringify(cams)}`);
+  };
+  await changed('an orbit drag', async () => {
+    await page.mouse.move(box.x, box.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; ++i) await page.mouse.move(box.x + i * 12, box.y + i * 3);
+    await page.mouse.up();
+  }, 'orbit', (m) => m.dx > 0 && m.dy > 0);
+  await changed('the wheel', async () => {
+    await page.mouse.move(box.x, box.y);
+    for (let i = 0; i < 5; ++i) await page.mouse.wheel(0, -120);
+  }, 'zoom', (m) => m.factor > 1);
+  const cdp = await context.newCDPSession(page);
+  await changed('a pinch', async () => {
+    const pts = (d) => [{ x: box.x - d, y: box.y, id: 1 }, { x: box.x + d, y: box.y, id: 2 }];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: pts(20) });
+    for (let d = 30; d <= 140; d += 10) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: pts(d) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  }, 'zoom', (m) => m.factor > 1);
+  await changed('a shift-drag', async () => {
+    await page.keyboard.down('Shift');
+    await page.mouse.move(box.x, box.y);
+    await page.mouse.down();
+    for (let i = 1; i <= 10; ++i) await page.mouse.move(box.x - i * 10, box.y);
+    await page.mouse.up();
+    await page.keyboard.up('Shift');
+  }, 'pan', (m) => m.dx < 0);
+  await cdp.detach();
+  await page.screenshot({ path: join(shots, '7c-camera.png') });
+  await page.click('#auto-camera');
+  await until('auto camera on', () => page.evaluate(() => window.synopset.state.auto_camera === true));
 });
 
 test('the view follows the window size and device pixel ratio (resize)', async () => {

@@ -58,7 +58,10 @@ function renderImage(s, w, h) {
   const bar = (s.frame / Math.max(1, FRAMES - 1)) * w;
   const hue = (s.level - 1) / 6;
   const first = s.order ? s.order[0] * 40 : 0; // strand order shows as a tint
-  return png(w, h, (x, y) => (x < bar && y > h * 0.45 && y < h * 0.55 ? [61, 220, 132]
+  const cam = s.cam ?? { x: 0, zoom: 1 };
+  const barY = h * 0.5 + ((cam.x % 200) / 200) * h * 0.3; // orbit and pan move the bar
+  const half = h * 0.05 * cam.zoom;
+  return png(w, h, (x, y) => (x < bar && y > barY - half && y < barY + half ? [61, 220, 132]
     : [20 + hue * 200, 30 + first, 60 + (y / h) * 60]));
 }
 
@@ -150,6 +153,13 @@ function handle(s, c, m) {
     case 'auto_level': s.auto_level = m.enabled; break;
     case 'follow': s.follow = m.enabled; break;
     case 'strand_order': s.order = m.order; break;
+    case 'camera': {
+      s.cam = s.cam ?? { x: 0, zoom: 1 };
+      if (m.op === 'orbit' || m.op === 'pan') s.cam.x += m.dx + m.dy;
+      if (m.op === 'zoom') s.cam.zoom = Math.min(8, Math.max(0.2, s.cam.zoom * m.factor));
+      if (m.op === 'reset') s.cam = { x: 0, zoom: 1 };
+      break;
+    }
     case 'resize': s.width = m.width; s.height = m.height; break;
     case 'screenshot':
       c.ws.send(encodeFrame({ seq: c.seq++, frame: s.frame, step: 0, level: s.level, width: 64, height: 48,
