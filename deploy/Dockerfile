@@ -36,13 +36,14 @@ RUN apt-get update \
  && mkdir -p /cache /data && chown synopset:synopset /cache
 COPY --from=build /build/synopset /usr/local/bin/synopset
 COPY web-client /usr/share/synopset/web-client
-ENV SYNOPSET_WEB_ROOT=/usr/share/synopset/web-client \
-    XDG_CACHE_HOME=/cache
+ENV XDG_CACHE_HOME=/cache
 USER synopset
 WORKDIR /usr/share/synopset
 VOLUME ["/cache"]
 EXPOSE 8080
 HEALTHCHECK --interval=30s --timeout=5s --start-period=20s --retries=3 \
   CMD curl -fsS http://127.0.0.1:8080/api/health || exit 1
-ENTRYPOINT ["/usr/local/bin/synopset", "serve", "--host", "0.0.0.0", "--port", "8080", "--cache-dir", "/cache"]
+# The binary's default web root is the build tree's web-client/, which this stage does not have.
+ENTRYPOINT ["/usr/local/bin/synopset", "serve", "--host", "0.0.0.0", "--port", "8080", "--cache-dir", "/cache", \
+            "--web-root", "/usr/share/synopset/web-client"]
 CMD []

@@ -8,7 +8,8 @@
 #                                            --export=ALL,SYNOPSET_RENDER=cpu deploy/slurm/synopset.sbatch /scratch/me/run1
 # Settings (environment): SYNOPSET_BIN (default: synopset on PATH, else ./build/synopset),
 #   SYNOPSET_LOGIN (login host users ssh to; default: $SLURM_SUBMIT_HOST), SYNOPSET_LOCAL_PORT (8080),
-#   SYNOPSET_CACHE_DIR (default: $TMPDIR or /tmp, per job), SYNOPSET_RENDER=gpu|cpu.
+#   SYNOPSET_CACHE_DIR (default: $TMPDIR or /tmp, per job), SYNOPSET_RENDER=gpu|cpu,
+#   SYNOPSET_WEB_ROOT (the web-client/ directory when the binary is installed away from its source tree).
 #SBATCH --job-name=synopset
 #SBATCH --time=04:00:00
 #SBATCH --nodes=1
@@ -55,5 +56,8 @@ On your laptop run:
 then open http://127.0.0.1:${local_port}/ . The server stops when the job ends (scancel ${SLURM_JOB_ID:-JOBID}).
 MSG
 
+web_root=()
+if [[ -n "${SYNOPSET_WEB_ROOT:-}" ]]; then web_root=(--web-root "$SYNOPSET_WEB_ROOT"); fi
+
 exec "$bin" serve --host 127.0.0.1 --port "$port" --cache-dir "$cache_dir" \
-  --threads "${SLURM_CPUS_PER_TASK:-0}" "$@"
+  --threads "${SLURM_CPUS_PER_TASK:-0}" "${web_root[@]}" "$@"

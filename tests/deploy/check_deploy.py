@@ -167,6 +167,11 @@ def check_dockerfile(repo, binary=None):
     check("HEALTHCHECK" in kws, path, "runtime stage needs a HEALTHCHECK")
     hc = " ".join(a for kw, a, _ in runtime["instructions"] if kw == "HEALTHCHECK")
     check("/api/health" in hc, path, "HEALTHCHECK must query /api/health")
+    entry = " ".join(a for kw, a, _ in runtime["instructions"] if kw == "ENTRYPOINT")
+    web_dest = [shlex.split(a)[-1] for kw, a, _ in runtime["instructions"]
+                if kw == "COPY" and shlex.split(a)[0] == "web-client"]
+    check(web_dest and f'"--web-root", "{web_dest[0]}"' in entry, path,
+          "ENTRYPOINT must pass --web-root pointing at the copied web-client/")
     runtime_pkgs = apt_packages(runtime)
     for p in ("libegl-mesa0", "libgl1-mesa-dri"):
         check(p in runtime_pkgs, path, f"runtime stage must install Mesa ({p}) for CPU rendering")
@@ -226,8 +231,10 @@ def check_systemd(repo, binary):
     check(keys.get("User", ["root"])[0] not in ("root", "0"), unit, "a dedicated non-root User= is required")
     ro = " ".join(keys.get("ReadOnlyPaths", []))
     exec_start = keys.get("ExecStart", [""])[0]
-    data_args = [a for a in shlex.split(exec_start)[1:] if a.startswith("/") and not a.startswith("--")]
-    data_dirs = [a for a in data_args if "cache" not in a]
+    argv = shlex.split(exec_start)
+    # Positional arguments (dataset directories): not a flag and not a flag's value.
+    data_dirs = [a for i, a in enumerate(argv[2:], 2) if not a.startswith("--") and not argv[i - 1].startswith("--")]
+    check("--web-root" in exec_start, unit, "ExecStart needs --web-root (the installed web-client/)")
     check(data_dirs and all(d in ro.split() for d in data_dirs), unit,
           f"dataset paths {data_dirs} must be listed in ReadOnlyPaths=")
     with tempfile.TemporaryDirectory() as tmp:
