@@ -5,6 +5,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "synopset/renderer/level_chains.hpp"
+#include "synopset/renderer/transition_math.hpp"
+#include "synopset/renderer/view.hpp"
+
 namespace synopset::renderer {
 
 namespace {
@@ -43,6 +47,26 @@ Camera fit_camera_sphere(const Camera& base, glm::vec3 centre, float radius, flo
   Camera c = base;
   cam.update_sphere(centre, radius, 0.0f, aspect, c);
   return c;
+}
+
+Camera camera_for_level(const Scene& scene, float level, const Camera& base) {
+  const float aspect = float(std::max(scene.width, 1)) / float(std::max(scene.height, 1));
+  Camera c = base;
+  c.auto_camera = true;
+  if (level >= 5.0f) return fit_camera(c, scene.positions, aspect);
+  const float r = scene.structure_radius > 0.0f ? scene.structure_radius
+                                                : std::max(bounding_radius(scene.positions), 1.0f);
+  if (level <= 3.0f) {
+    Camera front = front_camera(r, scene.width, scene.height);
+    front.auto_camera = true;
+    return front;
+  }
+  const auto chains = schematic3d_chains(scene, make_view(c, scene.width, scene.height, r));
+  const glm::vec3 centre = chains_centroid(chains);
+  float radius = 0.0f;
+  for (const auto& ch : chains)
+    for (const glm::vec3& p : ch.points) radius = std::max(radius, glm::distance(p, centre) + ch.radius);
+  return fit_camera_sphere(c, centre, radius, aspect);
 }
 
 void AutoCamera::reset() {

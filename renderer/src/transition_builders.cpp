@@ -175,19 +175,13 @@ View transition_view_4to5(const Scene& scene, float level) {
   const float t = std::clamp(level - 4.0f, 0.0f, 1.0f);
   const float r = structure_radius_of(scene);
   if (!scene.camera.auto_camera) return make_view(scene.camera, scene.width, scene.height, r);
-  // Automatic camera: frame the schematic at the start and the nucleotides at the end, moving the aim
-  // with the schematic's translation (camera_4to5).
+  // Automatic camera: from the caller's level-4 camera to the framing of every nucleotide, the aim
+  // moving with the schematic's translation (camera_4to5).
   const float aspect = float(std::max(scene.width, 1)) / float(std::max(scene.height, 1));
   const View plain = make_view(scene.camera, scene.width, scene.height, r);
-  const auto schematic = schematic3d_chains(scene, plain);
-  const glm::vec3 centroid = chains_centroid(schematic);
-  float schematic_r = 0.0f;
-  for (const auto& c : schematic)
-    for (const glm::vec3& p : c.points)
-      schematic_r = std::max(schematic_r, glm::distance(p, centroid) + c.radius);
-  const Camera c4 = fit_camera_sphere(scene.camera, centroid, schematic_r, aspect);
+  const glm::vec3 centroid = chains_centroid(schematic3d_chains(scene, plain));
   const Camera c5 = fit_camera(scene.camera, scene.positions, aspect);
-  const Camera c = camera_4to5(c4, c5, centroid, mean_position(scene), t);
+  const Camera c = camera_4to5(scene.camera, c5, centroid, mean_position(scene), t);
   const float scene_r = std::max(r, glm::distance(c.target, mean_position(scene)) + r);
   return make_view(c, scene.width, scene.height, scene_r);
 }

@@ -128,7 +128,9 @@ glm::vec3 schematic_offset(glm::vec3 schematic_centroid, glm::vec3 mean_position
 }
 
 float morph_weight(float t) {
-  return clamp01((t - kTranslatePhase) / (1.0f - kTranslatePhase));
+  // Eased: paired strands that share one schematic tube separate gently instead of at once.
+  const float u = clamp01((t - kTranslatePhase) / (1.0f - kTranslatePhase));
+  return u * u * (3.0f - 2.0f * u);
 }
 
 void schematic_to_snake_into(const StrandChain& schematic, glm::vec3 offset, const StrandChain& snake,

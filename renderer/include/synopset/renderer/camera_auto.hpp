@@ -28,6 +28,14 @@ Camera fit_camera(const Camera& base, const std::vector<glm::vec3>& points, floa
 Camera fit_camera_sphere(const Camera& base, glm::vec3 centre, float radius, float aspect,
                          const AutoCameraSettings& settings = {});
 
+/// The camera a caller with the automatic camera on uses at level L, without smoothing (`synopset
+/// render --camera auto`, REST images): the fixed front camera up to level 3 (the renderer ignores the
+/// camera there), the schematic's bounding sphere on (3, 5) (the 3 -> 4 view moves from the front
+/// camera to it), every nucleotide (scene.positions) from level 5 on; orientation and field of view from
+/// `base`. The renderer interpolates the view over the transitions 3 -> 4 and 4 -> 5 from these, so the image
+/// never jumps.
+Camera camera_for_level(const Scene& scene, float level, const Camera& base);
+
 /// Automatic camera: aims at the (smoothed) mean nucleotide position, keeps the orientation (yaw,
 /// pitch) the user chose, and sets the distance so that the sphere around the aim point that holds
 /// every nucleotide fits the view. The radius is measured from the smoothed aim point itself, so the

@@ -48,7 +48,7 @@ glm::vec3 chains_centroid(const std::vector<StrandChain>& chains);
 /// 4 -> 5 translation of the schematic at progress t: 0 at t = 0, the full offset from the schematic's
 /// centroid to `mean_position` for t >= kTranslatePhase.
 glm::vec3 schematic_offset(glm::vec3 schematic_centroid, glm::vec3 mean_position, float t);
-/// 4 -> 5 morph weight: 0 until kTranslatePhase, then linear to 1 at t = 1.
+/// 4 -> 5 morph weight: 0 until kTranslatePhase, then eased (smoothstep) to 1 at t = 1.
 float morph_weight(float t);
 /// 4 -> 5 geometry of one strand: schematic translated by `offset`, then morphed towards the (moving)
 /// snake target with morph_weight(t). Radius interpolated over the morph. Sizes must match.
