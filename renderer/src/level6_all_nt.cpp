@@ -70,6 +70,17 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
   for (std::size_t s = 0; s < scene.strands.size(); ++s) {
     const SceneStrand& strand = scene.strands[s];
     const Rgba8 strand_colour = pack_rgba(strand.colour);
+    // Backbone spheres are impostors (one chain per strand, one colour): exact spheres at a fraction of
+    // the triangles a mesh costs llvmpipe.
+    ChainParams chain;
+    chain.colour_offset = std::uint32_t(layer.inside_colours.size());
+    chain.colour_count = 1;
+    chain.shade3d = 1.0f;
+    chain.halo = 0.0f;
+    const std::uint32_t chain_id = std::uint32_t(layer.chains.size());
+    layer.chains.push_back(chain);
+    layer.inside_colours.push_back(strand_colour);
+    layer.contour_colours.push_back(strand_colour);
     for (std::size_t j = 0; j < strand.nucleotides.size(); ++j) {
       const auto i = std::size_t(strand.nucleotides[j]);
       if (i >= n) continue;
@@ -84,8 +95,10 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
         }
       }
       if (!view.sphere_visible(b, style.base_offset + 1.0f)) continue;
-      spheres.instances.push_back(instance(
-          ellipsoid(b, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, glm::vec3(style.backbone_radius)), strand_colour));
+      SphereInstance sphere;
+      sphere.centre_radius = glm::vec4(b, style.backbone_radius);
+      sphere.chain = chain_id;
+      layer.spheres.push_back(sphere);
       ++counts.backbone_spheres;
       if (!oriented || g <= 0.0f) continue;
       const glm::vec3 a3 = glm::normalize(scene.a3[i]);

@@ -65,11 +65,14 @@ double median(std::vector<double> v) {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::string images;
+  std::string images, only_case;
+  std::vector<float> only_levels;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
     if (a == "--images" && i + 1 < argc) images = argv[++i];
+    if (a == "--level" && i + 1 < argc) only_levels.push_back(std::stof(argv[++i]));
+    if (a == "--case" && i + 1 < argc) only_case = argv[++i];
   }
   auto renderer = Renderer::create();
   std::fprintf(stderr, "%s\n", renderer->description().c_str());
@@ -84,16 +87,21 @@ int main(int argc, char** argv) {
   cases.push_back({"100knt", generated_scene(100000)});
   const int reps = quick ? 3 : 7;
   for (auto& c : cases) {
+    if (!only_case.empty() && c.name != only_case) continue;
     for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}}) {
-      if (quick && w == 1920 && c.name == "100knt") continue;
+      if (quick && w == 1920) continue;
       Scene scene = c.scene;
       scene.width = w;
       scene.height = h;
       scene.camera.yaw = 0.5f;
       scene.camera.pitch = 0.35f;
-      scene.camera = fit_camera(scene.camera, scene.positions, float(w) / float(h));
+      const Camera base = scene.camera;
       for (float level : {4.5f, 5.0f, 5.5f, 6.0f, 6.5f, 7.0f}) {
+        if (!only_levels.empty() &&
+            std::find(only_levels.begin(), only_levels.end(), level) == only_levels.end())
+          continue;
         scene.level = level;
+        scene.camera = camera_for_level(scene, level, base);  // what `--camera auto` shows
         for (Quality q : {Quality::interactive, Quality::full}) {
           scene.quality = q;
           Image img;

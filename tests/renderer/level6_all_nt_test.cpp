@@ -30,8 +30,9 @@ TEST_CASE("All-NT: one backbone sphere, base ellipsoid and stick per nucleotide"
   CHECK(n.base_sticks == 40);
   CHECK(n.backbone_sticks == 38);  // two strands of 20, no crossing
   REQUIRE(layer.meshes.size() == 2);
-  CHECK(layer.meshes[0].instances.size() == 80);
-  CHECK(layer.meshes[1].instances.size() == 78);
+  CHECK(layer.spheres.size() == 40);              // backbone spheres
+  CHECK(layer.meshes[0].instances.size() == 40);  // base ellipsoids
+  CHECK(layer.meshes[1].instances.size() == 78);  // 38 backbone + 40 base sticks
 }
 
 TEST_CASE("All-NT: base type colours appear only near the camera", "[allnt]") {
@@ -66,11 +67,11 @@ TEST_CASE("All-NT: growth 0 puts every base on its backbone site", "[allnt][tran
   append_all_nt(scene, view, 1e-4f, tiny);
   append_all_nt(scene, view, 1.0f, full);
   float max_off = 0.0f, min_full = 1e9f;
-  // Instances alternate: backbone sphere, base ellipsoid.
-  for (std::size_t i = 0; i + 1 < tiny.meshes[0].instances.size(); i += 2) {
-    const glm::vec3 b(tiny.meshes[0].instances[i].model[3]);
-    const glm::vec3 e(tiny.meshes[0].instances[i + 1].model[3]);
-    const glm::vec3 ef(full.meshes[0].instances[i + 1].model[3]);
+  REQUIRE(tiny.spheres.size() == tiny.meshes[0].instances.size());
+  for (std::size_t i = 0; i < tiny.spheres.size(); ++i) {
+    const glm::vec3 b(tiny.spheres[i].centre_radius);
+    const glm::vec3 e(tiny.meshes[0].instances[i].model[3]);
+    const glm::vec3 ef(full.meshes[0].instances[i].model[3]);
     max_off = std::max(max_off, glm::distance(b, e));
     min_full = std::min(min_full, glm::distance(b, ef));
   }

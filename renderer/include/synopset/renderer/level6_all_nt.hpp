@@ -22,8 +22,9 @@ struct AllNtCounts {
   std::size_t base_coloured = 0;  ///< ellipsoids showing the base type colour
 };
 
-/// Appends All-NT meshes to `layer`: backbone spheres (strand colour), sticks along the backbone
-/// (strand colour, broken like the snakes), base ellipsoids oriented by a1/a3 and sticks to them
+/// Appends All-NT geometry to `layer`: backbone spheres (strand colour, impostor spheres with one chain
+/// per strand), then two mesh batches, ellipsoids (meshes[0]) and sticks (meshes[1]): sticks along the
+/// backbone (strand colour, broken like the snakes), base ellipsoids oriented by a1/a3 and sticks to them
 /// (status colour; ellipsoids near the eye show the base type colour). `growth` in [0, 1] scales the
 /// nucleotide parts out of the backbone (5 -> 6 transition; 1 = full size). Instances outside the view
 /// are culled.
