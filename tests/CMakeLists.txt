@@ -10,6 +10,7 @@ target_compile_definitions(synopset_test_main PUBLIC
 
 add_subdirectory(trajectory)
 add_subdirectory(demo)
+add_subdirectory(bench)
 add_subdirectory(analysis)
 add_subdirectory(protocol)
 add_subdirectory(playback)
