@@ -1,0 +1,212 @@
+// `synopset bonds`: the SynopBond table of a trajectory as CSV or JSON, optionally every frame's pairs.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "synopset/analysis/design.hpp"
+#include "synopset/analysis/hbond.hpp"
+#include "synopset/analysis/model.hpp"
+#include "synopset/analysis/synopbond_table.hpp"
+#include "synopset/trajectory/parse_error.hpp"
+#include "synopset/trajectory/topology.hpp"
+#include "synopset/trajectory/trajectory_store.hpp"
+
+namespace synopset::app {
+namespace {
+
+namespace an = synopset::analysis;
+namespace tr = synopset::trajectory;
+
+struct BondsArgs {
+  std::string topology, trajectory, design, model, format = "csv", pairs_out;
+  CommonOptions common;
+};
+
+int thread_count(int requested) {
+  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+an::PairingSettings settings_for(const BondsArgs& args) {
+  an::PairingSettings s;
+  if (!args.model.empty()) {
+    s.model = *an::parse_model(args.model);  // validated by CLI11
+    return s;
+  }
+  const auto dir = std::filesystem::path(args.trajectory).parent_path();
+  s.model = an::model_from_directory(dir.empty() ? "." : dir).value_or(an::Model::oxdna2);
+  return s;
+}
+
+// Progress on stderr, only once a run has taken more than a second.
+class ProgressPrinter {
+ public:
+  void operator()(const an::BondProgress& p) {
+    std::lock_guard lock(mutex_);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - start_ < std::chrono::seconds(1) && !printed_) return;
+    if (!p.complete && printed_ &&
+        now - last_ < (tty_ ? std::chrono::milliseconds(200) : std::chrono::seconds(5)))
+      return;
+    last_ = now;
+    printed_ = true;
+    std::fprintf(stderr, "%sbonds: %5.1f %% (%zu/%zu frames), %.0f frames/s, ETA %.0f s%s", tty_ ? "\r" : "",
+                 100.0 * p.fraction, p.done, p.total, p.frames_per_second, p.eta_s,
+                 tty_ && !p.complete ? "" : "\n");
+  }
+
+ private:
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
+  bool printed_ = false;
+  bool tty_ = ::isatty(STDERR_FILENO) != 0;
+};
+
+void write_csv(const an::SynopBondTable& table, const tr::TrajectoryStore& store, std::ostream& out) {
+  out << "frame,step";
+  for (std::size_t s = 0; s < table.strand_count(); ++s) out << ",s" << (s + 1);
+  out << "\n";
+  an::StrandCounts c;
+  for (std::size_t f = 0; f < table.frames_total(); ++f) {
+    table.counts(f, c);
+    out << f << "," << store.step(f);
+    for (auto b : c.bonded) out << "," << b;
+    out << "\n";
+  }
+}
+
+void write_json(const an::SynopBondTable& table, const tr::TrajectoryStore& store, std::ostream& out) {
+  // Streamed by hand: a run can have 10^6 frames.
+  const auto list = [&](const std::vector<std::uint32_t>& v) {
+    out << "[";
+    for (std::size_t k = 0; k < v.size(); ++k) out << (k ? "," : "") << v[k];
+    out << "]";
+  };
+  out << "{\"strands\":" << table.strand_count() << ",\"strand_lengths\":";
+  list(table.strand_lengths());
+  out << ",\"design_source\":" << nlohmann::json(table.design().source).dump()
+      << ",\"model\":" << nlohmann::json(std::string(an::to_string(table.settings().model))).dump()
+      << ",\"frames\":[";
+  an::StrandCounts c;
+  for (std::size_t f = 0; f < table.frames_total(); ++f) {
+    table.counts(f, c);
+    out << (f ? ",\n" : "\n") << "{\"frame\":" << f << ",\"step\":" << store.step(f) << ",\"bonded\":";
+    list(c.bonded);
+    out << ",\"correct\":";
+    list(c.correct);
+    out << "}";
+  }
+  out << "\n]}\n";
+}
+
+// Every frame's pairs, computed in parallel blocks and written in frame order.
+void write_pairs(const tr::TrajectoryStore& store, const tr::Topology& top,
+                 const an::PairingSettings& settings, int threads, std::ostream& out) {
+  const std::size_t frames = store.frame_count();
+  const std::size_t block = 64 * static_cast<std::size_t>(threads);
+  std::vector<std::vector<an::Pair>> pairs(block);
+  std::vector<std::int64_t> steps(block);
+  std::vector<an::PairFinder> finders;
+  for (int t = 0; t < threads; ++t) finders.emplace_back(top, settings);
+  std::vector<std::string> errors(static_cast<std::size_t>(threads));
+  for (std::size_t first = 0; first < frames; first += block) {
+    const std::size_t n = std::min(block, frames - first);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t)
+      pool.emplace_back([&, t] {
+        tr::Frame frame;
+        try {
+          for (std::size_t k = static_cast<std::size_t>(t); k < n; k += static_cast<std::size_t>(threads)) {
+            store.read_frame(first + k, frame);
+            finders[static_cast<std::size_t>(t)].find_into(frame, pairs[k]);
+            steps[k] = frame.step;
+          }
+        } catch (const std::exception& e) {
+          errors[static_cast<std::size_t>(t)] = e.what();
+        }
+      });
+    for (auto& th : pool) th.join();
+    for (const auto& e : errors)
+      if (!e.empty()) throw an::AnalysisError(e);
+    for (std::size_t k = 0; k < n; ++k) {
+      out << "# step " << steps[k] << "\n";
+      for (const auto& p : pairs[k]) out << p.i << " " << p.j << "\n";
+    }
+  }
+}
+
+int run_bonds(const BondsArgs& args) {
+  try {
+    const tr::Topology top = tr::read_topology(args.topology);
+    tr::StoreOptions so;
+    so.cache_dir = args.common.cache_dir;
+    so.threads = args.common.threads;
+    auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), so);
+    if (auto w = store->tail_warning(); !w.empty())
+      std::cerr << args.trajectory << ": warning: " << w << "\n";
+    const an::PairingSettings settings = settings_for(args);
+    an::Design design = args.design.empty() ? an::infer_design(*store, top, settings)
+                                            : an::load_design(args.design, top, settings);
+    ProgressPrinter printer;
+    an::BondTableOptions options;
+    options.settings = settings;
+    options.threads = args.common.threads;
+    options.cache_dir = args.common.cache_dir;
+    options.progress = [&printer](const an::BondProgress& p) { printer(p); };
+    an::SynopBondTable table(*store, top, std::move(design), options);
+    table.run();
+    std::ios::sync_with_stdio(false);
+    if (args.format == "json")
+      write_json(table, *store, std::cout);
+    else
+      write_csv(table, *store, std::cout);
+    std::cout.flush();
+    if (!args.pairs_out.empty()) {
+      std::ofstream out(args.pairs_out, std::ios::binary | std::ios::trunc);
+      if (!out) throw an::AnalysisError(args.pairs_out + ":0: cannot write pairs file");
+      write_pairs(*store, top, settings, thread_count(args.common.threads), out);
+      if (!out.flush()) throw an::AnalysisError(args.pairs_out + ":0: write failed");
+    }
+    return std::cout ? 0 : 1;
+  } catch (const tr::ParseError& e) {
+    std::cerr << e.what() << "\n";
+  } catch (const an::AnalysisError& e) {
+    std::cerr << e.what() << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "bonds: " << e.what() << "\n";
+  }
+  return 1;
+}
+
+}  // namespace
+
+void add_bonds_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<BondsArgs>();
+  auto* cmd =
+      app.add_subcommand("bonds", "Print the SynopBond table: bonded nucleotides per strand and frame");
+  cmd->add_option("topology", args->topology, "oxDNA topology (classic or 5->3 format)")->required();
+  cmd->add_option("trajectory", args->trajectory, "oxDNA trajectory (9 or 15 columns)")->required();
+  cmd->add_option("--design", args->design,
+                  "Design: pairs file, .dance file or design configuration (kind read from the content); "
+                  "default: inferred from the first/last frames");
+  cmd->add_option("--model", args->model,
+                  "oxdna2 or oxdna1 (default: from the dataset's input* file, else oxdna2)")
+      ->check(CLI::IsMember({"oxdna2", "oxdna1"}));
+  cmd->add_option("--format", args->format, "csv (default) or json")->check(CLI::IsMember({"csv", "json"}));
+  cmd->add_option("--pairs-out", args->pairs_out,
+                  "Also write every frame's pairs: '# step N' then 'i j' lines");
+  add_common_options(*cmd, args->common);
+  cmd->callback([args, &exit_code] { exit_code = run_bonds(*args); });
+}
+
+}  // namespace synopset::app
