@@ -1,1 +1,27 @@
-# server/net: targets are added as the module is built (see SPEC §7).
+# server/net: Beast HTTP + WebSocket on one port, sessions, shared sessions, REST, metrics, datasets
+# (SPEC §5). The only module that ties trajectory, analysis, renderer, playback and protocol together.
+# Beast lives in few translation units (beast.hpp is precompiled: each Beast TU costs ~50 s otherwise).
+add_library(synopset_net
+  src/http_types.cpp
+  src/dataset_files.cpp
+  src/dataset.cpp
+  src/dataset_registry.cpp
+  src/metrics.cpp
+  src/rest_dataset.cpp
+  src/handle_request.cpp
+  src/render_service.cpp
+  src/scene_builder.cpp
+  src/stream.cpp
+  src/stream_updates.cpp
+  src/shared_state.cpp
+  src/websocket_session.cpp
+  src/http_session.cpp
+  src/server.cpp
+)
+add_library(synopset::net ALIAS synopset_net)
+target_include_directories(synopset_net PUBLIC include PRIVATE src)
+target_link_libraries(synopset_net
+  PUBLIC synopset::trajectory synopset::analysis synopset::renderer synopset::playback synopset::protocol
+         Boost::headers Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+target_precompile_headers(synopset_net PRIVATE src/beast.hpp <nlohmann/json.hpp> <spdlog/spdlog.h>)

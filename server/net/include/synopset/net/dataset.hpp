@@ -1,0 +1,107 @@
+#pragma once
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "synopset/analysis/design.hpp"
+#include "synopset/analysis/events.hpp"
+#include "synopset/analysis/model.hpp"
+#include "synopset/analysis/status.hpp"
+#include "synopset/analysis/synopbond_table.hpp"
+#include "synopset/net/dataset_files.hpp"
+#include "synopset/renderer/scene.hpp"
+#include "synopset/trajectory/topology.hpp"
+#include "synopset/trajectory/trajectory_store.hpp"
+
+namespace synopset::net {
+
+/// How datasets are opened.
+struct DatasetOptions {
+  std::filesystem::path cache_dir;  ///< empty: the default cache location (SPEC §3)
+  int threads = 0;                  ///< indexing / analysis threads, 0 = all cores
+  std::string model;                ///< overrides the manifest and input* files when set
+};
+
+/// Where a dataset's background work stands.
+struct DatasetProgress {
+  enum class Phase { indexing, ready, failed };
+  Phase phase = Phase::indexing;
+  double index_fraction = 0.0;    ///< bytes indexed / file size while indexing
+  double index_per_second = 0.0;  ///< bytes per second
+  double index_eta_s = 0.0;
+  analysis::BondProgress bonds;  ///< valid once ready
+  std::string error;             ///< when failed
+};
+
+/// One served dataset: files, topology, trajectory store, design, the SynopBond table computed in the
+/// background, layouts and the static part of its scenes. start() returns at once; indexing, the
+/// design and the table run on a background thread, and the dataset plays as soon as its index exists
+/// (ready()). refresh() takes in frames appended to a growing trajectory. All public members are
+/// thread-safe; the objects returned by store()/table() stay valid while the Dataset lives (a
+/// re-indexed file replaces them only under refresh(), which keeps the old ones alive through the
+/// shared pointers handed out).
+class Dataset {
+ public:
+  Dataset(DatasetFiles files, DatasetOptions options);
+  ~Dataset();
+  Dataset(const Dataset&) = delete;
+  Dataset& operator=(const Dataset&) = delete;
+
+  /// Starts background loading (once).
+  void start();
+  /// Blocks until ready or failed, or the timeout passes; true when ready.
+  bool wait_ready(std::chrono::milliseconds timeout);
+  /// Re-indexes a growing file; returns the number of new frames (0 when not ready).
+  std::size_t refresh();
+
+  const DatasetFiles& files() const { return files_; }
+  const std::string& id() const { return files_.id; }
+  bool ready() const { return ready_.load(); }
+  DatasetProgress progress() const;
+
+  // Valid only when ready():
+  const trajectory::Topology& topology() const { return *topology_; }
+  std::shared_ptr<trajectory::TrajectoryStore> store() const;
+  std::shared_ptr<analysis::SynopBondTable> table() const;
+  const analysis::Design& design() const { return *design_; }
+  analysis::PairingSettings settings() const { return settings_; }
+  std::size_t frame_count() const;
+  std::int64_t step(std::size_t frame) const;
+  /// Static scene parts: strands with colours, base types, layouts (world units), structure radius.
+  std::shared_ptr<const renderer::Scene> scene_template() const { return scene_template_; }
+  /// Pairs, statuses and strand counts of one frame (reads and analyses it). Throws ParseError.
+  analysis::FrameBonds frame_bonds(std::size_t frame) const;
+  /// Events of the computed prefix of the table (recomputed when the table has grown).
+  std::vector<analysis::Event> events() const;
+  /// Strand ids (1-based) and lengths.
+  std::vector<int> strand_lengths() const;
+
+ private:
+  void load();
+  void build_scene_template();
+  DatasetFiles files_;
+  DatasetOptions options_;
+  std::thread loader_;
+  std::atomic<bool> started_{false}, ready_{false}, stopping_{false};
+  mutable std::mutex mutex_;  // guards progress_, store_, table_, events cache
+  DatasetProgress progress_;
+  std::chrono::steady_clock::time_point index_start_;
+  std::unique_ptr<trajectory::Topology> topology_;
+  std::optional<analysis::Design> design_;
+  analysis::PairingSettings settings_;
+  std::shared_ptr<trajectory::TrajectoryStore> store_;
+  std::shared_ptr<analysis::SynopBondTable> table_;
+  std::shared_ptr<const renderer::Scene> scene_template_;
+  mutable std::vector<analysis::Event> events_;
+  mutable std::size_t events_frames_ = static_cast<std::size_t>(-1);
+  std::condition_variable ready_cv_;
+};
+
+}  // namespace synopset::net

@@ -1,0 +1,42 @@
+#pragma once
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace synopset::net {
+
+/// A dataset directory cannot be served: no or several candidates for a role, a bad manifest, a bad
+/// id. what() names the directory (or manifest file) and lists the candidates.
+class DatasetError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The files of one dataset (SPEC §5), absolute or relative to the working directory.
+struct DatasetFiles {
+  std::filesystem::path dir;
+  std::string id;    ///< [A-Za-z0-9._-]: the manifest's id or the directory name
+  std::string name;  ///< display name (manifest `name`, else the id)
+  std::filesystem::path topology;
+  std::filesystem::path trajectory;
+  std::filesystem::path design;    ///< empty: infer from the trajectory
+  std::filesystem::path layout2d;  ///< empty: generate
+  std::filesystem::path layout3d;  ///< empty: generate
+  std::string model;               ///< "oxdna2" / "oxdna1", empty: from input* files, else oxdna2
+  std::vector<int> strand_order;   ///< 1-based strand ids, empty: topology order
+};
+
+/// Finds a dataset's files: from `dataset.json` when present (keys id, name, topology, trajectory,
+/// design, layout2d, layout3d, model, strand_order; paths relative to the directory), otherwise by
+/// name (topology *.top; trajectory = the .dat/.conf/.oxdna with more than one frame; a one-frame
+/// configuration = design configuration; *.dance or *pairs*.txt = design, preferred over a
+/// configuration; *.finalShape / *.finalShape3D = layouts; hb_*, frame_steps*, input*, energy*, log*,
+/// last_conf* ignored). Throws DatasetError on ambiguity, listing the candidates.
+DatasetFiles discover_dataset(const std::filesystem::path& dir);
+
+/// True when the configuration file holds more than one frame (reads only until the second `t =`).
+bool has_several_frames(const std::filesystem::path& configuration);
+
+}  // namespace synopset::net

@@ -1,0 +1,42 @@
+#pragma once
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <variant>
+
+#include "synopset/net/dataset_registry.hpp"
+#include "synopset/net/http_types.hpp"
+#include "synopset/net/metrics.hpp"
+
+namespace synopset::net {
+
+/// What a request handler needs; all of it outlives the handler call.
+struct ApiContext {
+  const DatasetRegistry& datasets;
+  const Metrics& metrics;
+  std::filesystem::path web_root;  ///< static files come only from here (web-client/)
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+};
+
+/// A request for `/api/datasets/{id}/frames/{n}/image`: the HTTP layer renders it on the render thread.
+struct ImageRequest {
+  std::shared_ptr<Dataset> dataset;
+  std::size_t frame = 0;
+  double level = 4.0;
+  int width = 1280;
+  int height = 720;
+  bool png = false;
+  int jpeg_quality = 90;
+};
+
+/// Answers one HTTP request: REST (SPEC §5), /metrics, or a static file from the web root. Pure apart
+/// from reading datasets and files; never throws (errors become JSON with a status code).
+std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& request,
+                                                        const ApiContext& context);
+
+/// A static file below `web_root` for the decoded path segments ("" or a directory: index.html).
+/// Only regular files inside the root are served (symlinks leaving it are refused).
+HttpResponse serve_static(const std::filesystem::path& web_root, const std::vector<std::string>& segments);
+
+}  // namespace synopset::net

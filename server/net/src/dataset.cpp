@@ -1,0 +1,261 @@
+#include "synopset/net/dataset.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "synopset/analysis/display.hpp"
+#include "synopset/analysis/unwrap.hpp"
+#include "synopset/renderer/layout.hpp"
+#include "synopset/trajectory/parse_error.hpp"
+
+namespace synopset::net {
+namespace fs = std::filesystem;
+namespace {
+
+/// Categorical identity colours (Tableau 10, then a lighter set).
+constexpr float kPalette[][3] = {
+    {0.306f, 0.475f, 0.655f}, {0.949f, 0.557f, 0.169f}, {0.463f, 0.718f, 0.698f}, {0.882f, 0.341f, 0.349f},
+    {0.929f, 0.788f, 0.282f}, {0.690f, 0.478f, 0.631f}, {1.000f, 0.616f, 0.655f}, {0.612f, 0.459f, 0.373f},
+    {0.729f, 0.690f, 0.675f}, {0.345f, 0.631f, 0.310f}, {0.635f, 0.784f, 0.925f}, {1.000f, 0.737f, 0.475f},
+    {0.651f, 0.851f, 0.804f}, {0.808f, 0.639f, 0.886f}, {0.812f, 0.812f, 0.475f}, {0.600f, 0.600f, 0.600f}};
+
+analysis::PairingSettings settings_for(const DatasetFiles& files, const DatasetOptions& options) {
+  analysis::PairingSettings s;
+  const std::string name = !options.model.empty() ? options.model : files.model;
+  if (!name.empty()) {
+    auto m = analysis::parse_model(name);
+    if (!m) throw DatasetError(files.dir.string() + ": unknown model '" + name + "'");
+    s.model = *m;
+  } else if (auto m = analysis::model_from_directory(files.dir)) {
+    s.model = *m;
+  }
+  return s;
+}
+
+bool is_configuration(const fs::path& p) {
+  const auto ext = p.extension().string();
+  return ext == ".dat" || ext == ".conf" || ext == ".oxdna";
+}
+
+std::vector<glm::vec3> display_positions(const trajectory::Topology& top, trajectory::Frame frame) {
+  analysis::make_strands_whole(top, frame);
+  analysis::wrap_for_display(frame.r, frame.box, analysis::PbcMode::center);
+  std::vector<glm::vec3> out(frame.size());
+  for (std::size_t i = 0; i < frame.size(); ++i) out[i] = glm::vec3(frame.r[i]);
+  return out;
+}
+
+}  // namespace
+
+Dataset::Dataset(DatasetFiles files, DatasetOptions options)
+    : files_(std::move(files)), options_(std::move(options)) {}
+
+Dataset::~Dataset() {
+  stopping_ = true;
+  if (loader_.joinable()) loader_.join();
+  std::shared_ptr<analysis::SynopBondTable> table;
+  {
+    std::lock_guard lock(mutex_);
+    table = table_;
+  }
+  if (table) table->stop();
+}
+
+void Dataset::start() {
+  if (started_.exchange(true)) return;
+  loader_ = std::thread([this] { load(); });
+}
+
+void Dataset::load() {
+  try {
+    topology_ = std::make_unique<trajectory::Topology>(trajectory::read_topology(files_.topology));
+    settings_ = settings_for(files_, options_);
+    trajectory::StoreOptions so;
+    so.cache_dir = options_.cache_dir;
+    so.threads = options_.threads;
+    index_start_ = std::chrono::steady_clock::now();
+    const double size = static_cast<double>(fs::file_size(files_.trajectory));
+    so.progress = [this, size](double fraction) {
+      std::lock_guard lock(mutex_);
+      progress_.index_fraction = fraction;
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - index_start_).count();
+      progress_.index_per_second = s > 0 ? fraction * size / s : 0.0;
+      progress_.index_eta_s = fraction > 0 ? s * (1.0 - fraction) / fraction : 0.0;
+    };
+    auto store = std::shared_ptr<trajectory::TrajectoryStore>(
+        trajectory::TrajectoryStore::open(files_.trajectory, topology_->size(), so));
+    if (store->frame_count() == 0) throw DatasetError(files_.trajectory.string() + ": no complete frame");
+    if (auto w = store->tail_warning(); !w.empty()) spdlog::warn("{}: {}", files_.trajectory.string(), w);
+    design_ = files_.design.empty() ? analysis::infer_design(*store, *topology_, settings_)
+                                    : analysis::load_design(files_.design, *topology_, settings_);
+    {
+      std::lock_guard lock(mutex_);
+      store_ = store;
+    }
+    build_scene_template();
+    analysis::BondTableOptions bo;
+    bo.settings = settings_;
+    bo.threads = options_.threads;
+    bo.cache_dir = options_.cache_dir;
+    auto table = std::make_shared<analysis::SynopBondTable>(*store, *topology_, *design_, bo);
+    {
+      std::lock_guard lock(mutex_);
+      table_ = table;
+      progress_.phase = DatasetProgress::Phase::ready;
+      progress_.index_fraction = 1.0;
+    }
+    if (!stopping_) table->start();
+    ready_ = true;
+    spdlog::info("dataset {}: {} nucleotides, {} strands, {} frames, design {}", id(), topology_->size(),
+                 topology_->strand_count(), store->frame_count(), design_->source);
+  } catch (const std::exception& e) {
+    std::lock_guard lock(mutex_);
+    progress_.phase = DatasetProgress::Phase::failed;
+    progress_.error = e.what();
+    spdlog::error("dataset {}: {}", id(), e.what());
+  }
+  ready_cv_.notify_all();
+}
+
+void Dataset::build_scene_template() {
+  auto scene = std::make_shared<renderer::Scene>();
+  const auto& top = *topology_;
+  std::vector<renderer::StrandShape> shapes;
+  std::vector<std::vector<std::int32_t>> strand_nts;
+  for (std::size_t s = 0; s < top.strand_count(); ++s) {
+    const auto& st = top.strands[s];
+    renderer::SceneStrand ss;
+    ss.id = st.id;
+    ss.nucleotides = st.five_to_three;
+    ss.circular = st.circular;
+    const auto& c = kPalette[s % std::size(kPalette)];
+    ss.colour = {c[0], c[1], c[2]};
+    scene->strands.push_back(ss);
+    shapes.push_back({st.id, static_cast<int>(st.nucleotides.size()), !top.new_format});
+    strand_nts.push_back(st.five_to_three);
+  }
+  scene->base.resize(top.size());
+  for (std::size_t i = 0; i < top.size(); ++i)
+    scene->base[i] = top.base_type[i] >= 0 && top.base_type[i] <= 3
+                         ? static_cast<renderer::Base>(top.base_type[i])
+                         : renderer::Base::other;
+  trajectory::Frame design_frame;
+  if (!files_.design.empty() && is_configuration(files_.design)) {
+    auto one =
+        trajectory::TrajectoryStore::open(files_.design, top.size(), {options_.cache_dir, false, 1, {}});
+    one->read_frame(0, design_frame);
+  } else {
+    store_->read_frame(0, design_frame);
+  }
+  const auto positions = display_positions(top, design_frame);
+  scene->structure_radius = renderer::bounding_radius(positions);
+  try {
+    if (!files_.layout3d.empty())
+      scene->layout3d = renderer::layout3d_to_world(
+          renderer::resolve_layout(renderer::read_layout(files_.layout3d), shapes), scene->structure_radius);
+  } catch (const std::exception& e) {
+    spdlog::warn("{} (generating a 3D layout instead)", e.what());
+  }
+  if (scene->layout3d.empty()) scene->layout3d = renderer::auto_layout3d(strand_nts, positions);
+  try {
+    if (!files_.layout2d.empty())
+      scene->layout2d = renderer::resolve_layout(renderer::read_layout(files_.layout2d), shapes);
+  } catch (const std::exception& e) {
+    spdlog::warn("{} (generating a 2D layout instead)", e.what());
+  }
+  if (scene->layout2d.empty()) scene->layout2d = renderer::auto_layout2d(scene->layout3d);
+  scene_template_ = scene;
+}
+
+bool Dataset::wait_ready(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  ready_cv_.wait_for(lock, timeout, [this] { return progress_.phase != DatasetProgress::Phase::indexing; });
+  return ready_;
+}
+
+std::size_t Dataset::refresh() {
+  if (!ready_) return 0;
+  auto st = store();
+  const auto result = st->refresh();
+  if (result.reindexed) {
+    // The file was replaced: the table's frames no longer apply.
+    analysis::BondTableOptions bo;
+    bo.settings = settings_;
+    bo.threads = options_.threads;
+    bo.cache_dir = options_.cache_dir;
+    auto table = std::make_shared<analysis::SynopBondTable>(*st, *topology_, *design_, bo);
+    std::shared_ptr<analysis::SynopBondTable> old;
+    {
+      std::lock_guard lock(mutex_);
+      old = table_;
+      table_ = table;
+      events_frames_ = static_cast<std::size_t>(-1);
+    }
+    old->stop();
+    table->start();
+    spdlog::warn("dataset {}: {} changed; re-indexed", id(), files_.trajectory.string());
+  } else if (result.new_frames > 0) {
+    table()->update();
+  }
+  return result.new_frames;
+}
+
+DatasetProgress Dataset::progress() const {
+  std::shared_ptr<analysis::SynopBondTable> t;
+  DatasetProgress p;
+  {
+    std::lock_guard lock(mutex_);
+    p = progress_;
+    t = table_;
+  }
+  if (t) p.bonds = t->progress();
+  return p;
+}
+
+std::shared_ptr<trajectory::TrajectoryStore> Dataset::store() const {
+  std::lock_guard lock(mutex_);
+  return store_;
+}
+
+std::shared_ptr<analysis::SynopBondTable> Dataset::table() const {
+  std::lock_guard lock(mutex_);
+  return table_;
+}
+
+std::size_t Dataset::frame_count() const {
+  auto s = store();
+  return s ? s->frame_count() : 0;
+}
+
+std::int64_t Dataset::step(std::size_t frame) const {
+  auto s = store();
+  return s && frame < s->frame_count() ? s->step(frame) : 0;
+}
+
+analysis::FrameBonds Dataset::frame_bonds(std::size_t frame) const {
+  trajectory::Frame f;
+  store()->read_frame(frame, f);
+  return analysis::analyse_frame(*topology_, *design_, f, static_cast<std::int64_t>(frame), settings_);
+}
+
+std::vector<analysis::Event> Dataset::events() const {
+  auto t = table();
+  if (!t) return {};
+  const std::size_t done = t->frames_done();
+  {
+    std::lock_guard lock(mutex_);
+    if (done == events_frames_) return events_;
+  }
+  auto ev = analysis::find_events(t->snapshot());
+  std::lock_guard lock(mutex_);
+  events_ = ev;
+  events_frames_ = done;
+  return ev;
+}
+
+std::vector<int> Dataset::strand_lengths() const {
+  std::vector<int> out;
+  for (const auto& s : topology_->strands) out.push_back(static_cast<int>(s.nucleotides.size()));
+  return out;
+}
+
+}  // namespace synopset::net

@@ -1,0 +1,171 @@
+#include "synopset/net/handle_request.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "rest_dataset.hpp"
+
+namespace synopset::net {
+namespace fs = std::filesystem;
+namespace {
+
+using nlohmann::json;
+
+constexpr std::size_t kMaxStaticFileBytes = 16 << 20;
+constexpr int kMaxImagePixels = 4096;
+
+const char* mime_type(const fs::path& p) {
+  const auto ext = p.extension().string();
+  if (ext == ".html") return "text/html; charset=utf-8";
+  if (ext == ".js" || ext == ".mjs") return "text/javascript; charset=utf-8";
+  if (ext == ".css") return "text/css; charset=utf-8";
+  if (ext == ".json") return "application/json";
+  if (ext == ".svg") return "image/svg+xml";
+  if (ext == ".png") return "image/png";
+  if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
+  if (ext == ".ico") return "image/x-icon";
+  if (ext == ".wasm") return "application/wasm";
+  return "application/octet-stream";
+}
+
+HttpResponse not_found(const std::string& what) {
+  return error_response(404, "not_found", what);
+}
+
+std::variant<HttpResponse, ImageRequest> image_request(const std::shared_ptr<Dataset>& d, std::size_t frame,
+                                                       const std::map<std::string, std::string>& q) {
+  ImageRequest r;
+  r.dataset = d;
+  r.frame = frame;
+  std::size_t w = 1280, h = 720;
+  std::string err;
+  if (!parse_size(q, "width", w, err) || !parse_size(q, "height", h, err))
+    return error_response(400, "bad_query", err);
+  if (w < 1 || h < 1 || w > kMaxImagePixels || h > kMaxImagePixels)
+    return error_response(400, "bad_query", "width and height must lie in [1, 4096]");
+  r.width = static_cast<int>(w);
+  r.height = static_cast<int>(h);
+  if (auto it = q.find("level"); it != q.end()) {
+    char* end = nullptr;
+    const double level = std::strtod(it->second.c_str(), &end);
+    if (it->second.empty() || *end != '\0' || !(level >= 1.0 && level <= 7.0))
+      return error_response(400, "bad_query", "'level' must be a number in [1, 7]");
+    r.level = level;
+  }
+  const std::string fmt = q.count("format") ? q.at("format") : "jpeg";
+  if (fmt != "jpeg" && fmt != "png") return error_response(400, "bad_query", "'format' must be jpeg or png");
+  r.png = fmt == "png";
+  if (frame >= d->frame_count())
+    return error_response(404, "no_such_frame",
+                          "frame " + std::to_string(frame) + " is beyond the last frame (" +
+                              std::to_string(d->frame_count()) + " frames)");
+  return r;
+}
+
+std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const ApiContext& ctx) {
+  const auto& seg = t.segments;  // api datasets {id} ...
+  auto d = ctx.datasets.find(seg[2]);
+  if (!d) return not_found("no dataset '" + seg[2] + "'");
+  if (seg.size() == 3) return dataset_metadata(*d);
+  if (!d->ready()) {
+    const auto p = d->progress();
+    if (p.phase == DatasetProgress::Phase::failed) return error_response(500, "dataset_failed", p.error);
+    auto r = error_response(503, "not_ready", "dataset '" + d->id() + "' is still being indexed");
+    r.headers.emplace_back("Retry-After", "1");
+    return r;
+  }
+  const std::string& what = seg[3];
+  if (seg.size() == 4) {
+    if (what == "strands") return dataset_strands(*d);
+    if (what == "synopbond") return synopbond(*d, t.query);
+    if (what == "stats") return stats(*d, t.query);
+    if (what == "events") return events(*d);
+  }
+  if (seg.size() == 6 && what == "frames") {
+    std::size_t frame = 0;
+    std::string err;
+    if (!parse_size({{"frame", seg[4]}}, "frame", frame, err))
+      return error_response(400, "bad_frame", "frame index must be a non-negative integer");
+    if (seg[5] == "bonds") return frame_bonds(*d, frame);
+    if (seg[5] == "image") return image_request(d, frame, t.query);
+  }
+  return not_found("no endpoint " + t.segments.back() + " for datasets");
+}
+
+HttpResponse health(const ApiContext& ctx) {
+  const double up = std::chrono::duration<double>(std::chrono::steady_clock::now() - ctx.started).count();
+  std::size_t ready = 0;
+  for (const auto& d : ctx.datasets.all()) ready += d->ready();
+  HttpResponse r;
+  r.body = json{{"status", "ok"}, {"datasets", ctx.datasets.all().size()}, {"ready", ready}, {"uptime_s", up}}
+               .dump();
+  return r;
+}
+
+HttpResponse dataset_list(const ApiContext& ctx) {
+  json list = json::array();
+  for (const auto& d : ctx.datasets.all()) list.push_back(dataset_summary(*d));
+  HttpResponse r;
+  r.body = json{{"datasets", list}}.dump();
+  return r;
+}
+
+}  // namespace
+
+HttpResponse serve_static(const fs::path& web_root, const std::vector<std::string>& segments) {
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(web_root, ec);
+  if (ec || !fs::is_directory(root)) return not_found("no web client here");
+  fs::path p = root;
+  for (const auto& s : segments) p /= s;
+  if (fs::is_directory(p, ec)) p /= "index.html";
+  const fs::path real = fs::weakly_canonical(p, ec);
+  // After resolving symlinks the file must still lie inside the root.
+  const auto rel = real.lexically_relative(root);
+  if (ec || rel.empty() || *rel.begin() == ".." || !fs::is_regular_file(real, ec))
+    return not_found("no such file");
+  if (fs::file_size(real, ec) > kMaxStaticFileBytes)
+    return error_response(403, "forbidden", "file too large");
+  std::ifstream in(real, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  HttpResponse r;
+  r.content_type = mime_type(real);
+  r.body = ss.str();
+  r.headers.emplace_back("Cache-Control", "no-cache");
+  return r;
+}
+
+std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& req, const ApiContext& ctx) {
+  try {
+    if (req.method != "GET" && req.method != "HEAD") {
+      auto r = error_response(405, "method_not_allowed", "only GET is supported");
+      r.headers.emplace_back("Allow", "GET, HEAD");
+      return r;
+    }
+    const Target t = parse_target(req.target);
+    if (!t.ok) return error_response(400, "bad_path", t.error);
+    const auto& seg = t.segments;
+    if (!seg.empty() && seg[0] == "metrics" && seg.size() == 1) {
+      HttpResponse r;
+      r.content_type = "text/plain; version=0.0.4";
+      r.body = ctx.metrics.prometheus_text(ctx.datasets);
+      return r;
+    }
+    if (seg.empty() || seg[0] != "api") return serve_static(ctx.web_root, seg);
+    if (seg.size() == 2 && seg[1] == "health") return health(ctx);
+    if (seg.size() == 2 && seg[1] == "datasets") return dataset_list(ctx);
+    if (seg.size() >= 3 && seg[1] == "datasets") {
+      if (!valid_dataset_id(seg[2]))
+        return error_response(400, "bad_dataset_id", "dataset ids are names of [A-Za-z0-9._-], never paths");
+      return dataset_route(t, ctx);
+    }
+    return not_found("no API endpoint " + req.target.substr(0, 200));
+  } catch (const std::exception& e) {
+    return error_response(500, "internal", e.what());
+  }
+}
+
+}  // namespace synopset::net

@@ -1,0 +1,179 @@
+#include "http_session.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include "synopset/renderer/image.hpp"
+#include "websocket_session.hpp"
+
+namespace synopset::net {
+
+HttpSession::HttpSession(tcp::socket&& socket, std::shared_ptr<SharedState> state)
+    : stream_(std::move(socket)), state_(std::move(state)) {}
+
+void HttpSession::run() {
+  asio::dispatch(stream_.get_executor(),
+                 beast::bind_front_handler(&HttpSession::do_read, shared_from_this()));
+}
+
+void HttpSession::do_read() {
+  parser_.emplace();
+  parser_->body_limit(state_->config().max_body_bytes);
+  parser_->header_limit(static_cast<std::uint32_t>(state_->config().max_header_bytes));
+  stream_.expires_after(state_->config().http_timeout);
+  http::async_read(stream_, buffer_, *parser_,
+                   beast::bind_front_handler(&HttpSession::on_read, shared_from_this()));
+}
+
+void HttpSession::on_read(beast::error_code ec, std::size_t) {
+  if (ec == http::error::end_of_stream || ec == beast::error::timeout || ec == asio::error::operation_aborted)
+    return do_close();
+  if (ec) {
+    // Oversized header or body, malformed request: answer once, then close.
+    const int status = ec == http::error::body_limit || ec == http::error::header_limit ? 413 : 400;
+    return answer(error_response(status, status == 413 ? "too_large" : "bad_request", ec.message()), false,
+                  false, 11);
+  }
+  auto req = parser_->release();
+  state_->metrics().http_requests_total++;
+  if (websocket::is_upgrade(req)) return upgrade(std::move(req));
+  const HttpRequest hr{std::string(req.method_string()), std::string(req.target())};
+  auto outcome = handle_request(hr, state_->api());
+  if (auto* ir = std::get_if<ImageRequest>(&outcome))
+    return render_image(*ir, req.keep_alive(), req.version());
+  answer(std::get<HttpResponse>(outcome), req.method() == http::verb::head, req.keep_alive(), req.version());
+}
+
+void HttpSession::upgrade(http::request<http::string_body> req) {
+  const auto& cfg = state_->config();
+  const Target t = parse_target(std::string(req.target()));
+  auto refuse = [&](int status, const char* code, const std::string& msg) {
+    answer(error_response(status, code, msg), false, false, req.version());
+  };
+  if (!t.ok) return refuse(400, "bad_path", t.error);
+  if (t.segments.size() != 1 || t.segments[0] != "ws")
+    return refuse(404, "not_found", "WebSocket endpoint is /ws");
+  // Origin: same origin as the Host header, or one of the configured origins. Non-browser clients
+  // send no Origin.
+  const std::string origin(req[http::field::origin]);
+  if (!origin.empty()) {
+    const std::string host(req[http::field::host]);
+    bool ok = origin == "http://" + host || origin == "https://" + host;
+    for (const auto& o : cfg.allowed_origins) ok = ok || origin == o || o == "*";
+    if (!ok) return refuse(403, "bad_origin", "origin " + origin + " may not open a WebSocket here");
+  }
+  std::string id = t.query.count("dataset") ? t.query.at("dataset") : "";
+  if (id.empty() && state_->datasets().all().size() == 1) id = state_->datasets().all().front()->id();
+  if (!valid_dataset_id(id))
+    return refuse(400, "bad_dataset_id", "give ?dataset=ID (a name of [A-Za-z0-9._-])");
+  auto dataset = state_->datasets().find(id);
+  if (!dataset) return refuse(404, "not_found", "no dataset '" + id + "'");
+  const std::string session = t.query.count("session") ? t.query.at("session") : "";
+  if (!session.empty() && !valid_dataset_id(session))
+    return refuse(400, "bad_session", "session names are 1-128 characters of [A-Za-z0-9._-]");
+  if (state_->stopping()) return refuse(503, "shutting_down", "the server is shutting down");
+  stream_.expires_never();
+  std::make_shared<WebsocketSession>(stream_.release_socket(), state_, dataset, session)->run(std::move(req));
+}
+
+void HttpSession::answer(const HttpResponse& r, bool head, bool keep_alive, unsigned version) {
+  auto res =
+      std::make_shared<http::response<http::string_body>>(static_cast<http::status>(r.status), version);
+  res->set(http::field::server, "synopset");
+  res->set(http::field::content_type, r.content_type);
+  for (const auto& [k, v] : r.headers) res->set(k, v);
+  res->keep_alive(keep_alive);
+  if (head) {
+    res->content_length(r.body.size());
+  } else {
+    res->body() = r.body;
+    res->prepare_payload();
+  }
+  response_ = res;
+  http::async_write(stream_, *res,
+                    beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), !keep_alive));
+}
+
+void HttpSession::render_image(const ImageRequest& ir, bool keep_alive, unsigned version) {
+  // Rendered on the render thread, answered back on this session's strand.
+  auto self = shared_from_this();
+  state_->render().post([self, ir, keep_alive, version](RenderContext& ctx) {
+    HttpResponse r;
+    if (!ctx.renderer) {
+      r = error_response(503, "renderer_unavailable", ctx.error);
+    } else {
+      try {
+        SceneBuilder builder(ir.dataset);
+        playback::ViewState v;
+        v.frame = static_cast<std::int64_t>(ir.frame);
+        v.level = ir.level;
+        v.width = ir.width;
+        v.height = ir.height;
+        renderer::Scene scene;
+        builder.build(v, renderer::Quality::full, scene);
+        ctx.renderer->render(scene, *ctx.image);
+        const auto bytes =
+            ir.png ? renderer::encode_png(*ctx.image) : ctx.jpeg->encode(*ctx.image, ir.jpeg_quality);
+        r.content_type = ir.png ? "image/png" : "image/jpeg";
+        r.body.assign(bytes.begin(), bytes.end());
+        self->state_->metrics().frames_rendered_total++;
+      } catch (const std::exception& e) {
+        r = error_response(500, "render_failed", e.what());
+      }
+    }
+    asio::post(self->stream_.get_executor(),
+               [self, r, keep_alive, version] { self->answer(r, false, keep_alive, version); });
+  });
+}
+
+void HttpSession::on_write(bool close, beast::error_code ec, std::size_t) {
+  response_.reset();
+  if (ec) return;
+  if (close) return do_close();
+  do_read();
+}
+
+void HttpSession::do_close() {
+  beast::error_code ec;
+  stream_.socket().shutdown(tcp::socket::shutdown_send, ec);
+}
+
+Listener::Listener(asio::io_context& ioc, tcp::endpoint endpoint, std::shared_ptr<SharedState> state)
+    : ioc_(ioc), acceptor_(asio::make_strand(ioc)), state_(std::move(state)) {
+  beast::error_code ec;
+  auto fail = [&](const char* what) {
+    throw std::runtime_error("cannot " + std::string(what) + " " + endpoint.address().to_string() + ":" +
+                             std::to_string(endpoint.port()) + ": " + ec.message());
+  };
+  acceptor_.open(endpoint.protocol(), ec);
+  if (ec) fail("open");
+  acceptor_.set_option(asio::socket_base::reuse_address(true), ec);
+  acceptor_.bind(endpoint, ec);
+  if (ec) fail("bind");
+  acceptor_.listen(asio::socket_base::max_listen_connections, ec);
+  if (ec) fail("listen on");
+  port_ = acceptor_.local_endpoint().port();
+}
+
+void Listener::run() {
+  do_accept();
+}
+
+void Listener::stop() {
+  asio::post(acceptor_.get_executor(), [self = shared_from_this()] {
+    beast::error_code ec;
+    self->acceptor_.close(ec);
+  });
+}
+
+void Listener::do_accept() {
+  acceptor_.async_accept(asio::make_strand(ioc_),
+                         beast::bind_front_handler(&Listener::on_accept, shared_from_this()));
+}
+
+void Listener::on_accept(beast::error_code ec, tcp::socket socket) {
+  if (ec == asio::error::operation_aborted || !acceptor_.is_open()) return;
+  if (!ec) std::make_shared<HttpSession>(std::move(socket), state_)->run();
+  do_accept();
+}
+
+}  // namespace synopset::net

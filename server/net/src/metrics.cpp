@@ -1,0 +1,58 @@
+#include "synopset/net/metrics.hpp"
+
+#include <sstream>
+
+#include "synopset/net/dataset_registry.hpp"
+
+namespace synopset::net {
+namespace {
+
+void metric(std::ostringstream& out, const char* name, const char* type, const char* help, double value) {
+  out << "# HELP " << name << " " << help << "\n# TYPE " << name << " " << type << "\n"
+      << name << " " << value << "\n";
+}
+
+}  // namespace
+
+std::string Metrics::prometheus_text(const DatasetRegistry& datasets) const {
+  std::ostringstream out;
+  metric(out, "synopset_sessions_active", "gauge", "WebSocket sessions open", double(sessions_active.load()));
+  metric(out, "synopset_sessions_total", "counter", "WebSocket sessions opened",
+         double(sessions_total.load()));
+  metric(out, "synopset_http_requests_total", "counter", "HTTP requests answered",
+         double(http_requests_total.load()));
+  metric(out, "synopset_ws_messages_received_total", "counter", "WebSocket messages received",
+         double(ws_messages_received_total.load()));
+  metric(out, "synopset_ws_errors_sent_total", "counter", "error messages sent",
+         double(ws_errors_sent_total.load()));
+  metric(out, "synopset_frames_rendered_total", "counter", "frames rendered",
+         double(frames_rendered_total.load()));
+  metric(out, "synopset_frames_sent_total", "counter", "frames sent to clients",
+         double(frames_sent_total.load()));
+  metric(out, "synopset_frames_skipped_total", "counter", "frames not sent: two unacknowledged",
+         double(frames_skipped_total.load()));
+  metric(out, "synopset_bytes_sent_total", "counter", "WebSocket bytes sent",
+         double(bytes_sent_total.load()));
+  metric(out, "synopset_render_ms_total", "counter", "milliseconds spent rendering (scene, GL, read-back)",
+         double(render_us_total.load()) / 1000.0);
+  metric(out, "synopset_encode_ms_total", "counter", "milliseconds spent encoding JPEG/PNG",
+         double(encode_us_total.load()) / 1000.0);
+  metric(out, "synopset_render_errors_total", "counter", "failed renders",
+         double(render_errors_total.load()));
+  out << "# HELP synopset_dataset_frames complete frames indexed\n# TYPE synopset_dataset_frames gauge\n";
+  for (const auto& d : datasets.all())
+    out << "synopset_dataset_frames{dataset=\"" << d->id() << "\"} " << d->frame_count() << "\n";
+  out << "# HELP synopset_dataset_index_fraction fraction of the trajectory indexed\n"
+         "# TYPE synopset_dataset_index_fraction gauge\n";
+  std::ostringstream bonds;
+  bonds << "# HELP synopset_dataset_bonds_fraction fraction of frames in the SynopBond table\n"
+           "# TYPE synopset_dataset_bonds_fraction gauge\n";
+  for (const auto& d : datasets.all()) {
+    const auto p = d->progress();
+    out << "synopset_dataset_index_fraction{dataset=\"" << d->id() << "\"} " << p.index_fraction << "\n";
+    bonds << "synopset_dataset_bonds_fraction{dataset=\"" << d->id() << "\"} " << p.bonds.fraction << "\n";
+  }
+  return out.str() + bonds.str();
+}
+
+}  // namespace synopset::net

@@ -1,0 +1,27 @@
+#pragma once
+// Private: the REST endpoints of one dataset (SPEC §5), called by handle_request once the dataset is
+// ready.
+#include <map>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "synopset/net/dataset.hpp"
+#include "synopset/net/http_types.hpp"
+
+namespace synopset::net {
+
+/// Reads an optional non-negative integer query parameter; false (with error) when malformed.
+bool parse_size(const std::map<std::string, std::string>& query, const char* key, std::size_t& out,
+                std::string& error);
+
+nlohmann::json dataset_summary(const Dataset& d);
+nlohmann::json events_json(const Dataset& d);
+HttpResponse dataset_metadata(const Dataset& d);
+HttpResponse dataset_strands(const Dataset& d);
+HttpResponse frame_bonds(const Dataset& d, std::size_t frame);
+HttpResponse synopbond(const Dataset& d, const std::map<std::string, std::string>& query);
+HttpResponse stats(const Dataset& d, const std::map<std::string, std::string>& query);
+HttpResponse events(const Dataset& d);
+
+}  // namespace synopset::net

@@ -1,0 +1,84 @@
+#include "shared_state.hpp"
+
+#include <algorithm>
+
+namespace synopset::net {
+
+SharedState::SharedState(ServerConfig config, DatasetRegistry& datasets, RenderService& render,
+                         asio::any_io_executor executor)
+    : config_(std::move(config)),
+      datasets_(datasets),
+      render_(render),
+      api_{datasets_, metrics_, config_.web_root},
+      executor_(std::move(executor)) {}
+
+std::string SharedState::next_client_id() {
+  return "c" + std::to_string(++next_id_);
+}
+
+bool SharedState::add_client(const std::shared_ptr<ClientLink>& client) {
+  std::lock_guard lock(mutex_);
+  for (auto it = clients_.begin(); it != clients_.end();)
+    it = it->second.expired() ? clients_.erase(it) : ++it;
+  if (stopping_ || clients_.size() >= config_.max_sessions) return false;
+  clients_[client->client_id()] = client;
+  metrics_.sessions_active = static_cast<std::int64_t>(clients_.size());
+  metrics_.sessions_total++;
+  return true;
+}
+
+void SharedState::remove_client(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  clients_.erase(id);
+  metrics_.sessions_active = static_cast<std::int64_t>(clients_.size());
+}
+
+std::shared_ptr<Stream> SharedState::stream_for(const std::shared_ptr<Dataset>& dataset,
+                                                const std::string& session) {
+  std::lock_guard lock(mutex_);
+  if (session.empty()) {
+    auto s = std::make_shared<Stream>(executor_, dataset, render_, metrics_, config_,
+                                      "private-" + std::to_string(next_id_.load()), false);
+    private_streams_.erase(std::remove_if(private_streams_.begin(), private_streams_.end(),
+                                          [](const auto& w) { return w.expired(); }),
+                           private_streams_.end());
+    private_streams_.push_back(s);
+    return s;
+  }
+  const std::string key = dataset->id() + "/" + session;
+  auto& slot = shared_streams_[key];
+  if (!slot) slot = std::make_shared<Stream>(executor_, dataset, render_, metrics_, config_, session, true);
+  return slot;
+}
+
+void SharedState::forget_stream(const std::shared_ptr<Stream>& stream) {
+  std::lock_guard lock(mutex_);
+  for (auto it = shared_streams_.begin(); it != shared_streams_.end(); ++it)
+    if (it->second == stream) {
+      // Only when no client still uses it (the map's reference and the caller's).
+      if (stream.use_count() <= 2) shared_streams_.erase(it);
+      break;
+    }
+}
+
+std::vector<std::shared_ptr<Stream>> SharedState::streams() {
+  std::lock_guard lock(mutex_);
+  std::vector<std::shared_ptr<Stream>> out;
+  for (auto& [k, s] : shared_streams_) out.push_back(s);
+  for (auto& w : private_streams_)
+    if (auto s = w.lock()) out.push_back(s);
+  return out;
+}
+
+void SharedState::close_all(const std::string& reason) {
+  stopping_ = true;
+  std::vector<std::shared_ptr<ClientLink>> live;
+  {
+    std::lock_guard lock(mutex_);
+    for (auto& [id, w] : clients_)
+      if (auto c = w.lock()) live.push_back(c);
+  }
+  for (auto& c : live) c->close(reason);
+}
+
+}  // namespace synopset::net

@@ -1,0 +1,63 @@
+#pragma once
+// Private: what every session shares — datasets, render thread, metrics, config, live streams.
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "beast.hpp"
+#include "client_link.hpp"
+#include "stream.hpp"
+#include "synopset/net/dataset_registry.hpp"
+#include "synopset/net/handle_request.hpp"
+#include "synopset/net/metrics.hpp"
+#include "synopset/net/render_service.hpp"
+#include "synopset/net/server_config.hpp"
+
+namespace synopset::net {
+
+/// Shared by listener and sessions (the chat-multi example's shared_state). Thread-safe.
+class SharedState {
+ public:
+  SharedState(ServerConfig config, DatasetRegistry& datasets, RenderService& render,
+              asio::any_io_executor executor);
+
+  const ServerConfig& config() const { return config_; }
+  DatasetRegistry& datasets() { return datasets_; }
+  RenderService& render() { return render_; }
+  Metrics& metrics() { return metrics_; }
+  const ApiContext& api() const { return api_; }
+
+  /// A fresh client id ("c1", "c2", ...).
+  std::string next_client_id();
+  /// Registers a client; false when the session limit is reached.
+  bool add_client(const std::shared_ptr<ClientLink>& client);
+  void remove_client(const std::string& id);
+  /// The stream for a new client: the named shared session's (created on first use) or a new private one.
+  std::shared_ptr<Stream> stream_for(const std::shared_ptr<Dataset>& dataset, const std::string& session);
+  /// Drops streams without members.
+  void forget_stream(const std::shared_ptr<Stream>& stream);
+  /// Every live stream (for the periodic tick).
+  std::vector<std::shared_ptr<Stream>> streams();
+  /// Closes every client with `reason` (copies the list under the lock, closes after releasing it).
+  void close_all(const std::string& reason);
+  bool stopping() const { return stopping_; }
+
+ private:
+  ServerConfig config_;
+  DatasetRegistry& datasets_;
+  RenderService& render_;
+  Metrics metrics_;
+  ApiContext api_;
+  asio::any_io_executor executor_;
+  std::mutex mutex_;
+  std::map<std::string, std::weak_ptr<ClientLink>> clients_;
+  std::map<std::string, std::shared_ptr<Stream>> shared_streams_;  // by dataset/session name
+  std::vector<std::weak_ptr<Stream>> private_streams_;
+  std::atomic<std::uint64_t> next_id_{0};
+  std::atomic<bool> stopping_{false};
+};
+
+}  // namespace synopset::net
