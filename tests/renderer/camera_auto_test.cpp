@@ -91,7 +91,7 @@ TEST_CASE("auto camera keeps every nucleotide of the melting duplex in view", "[
   std::filesystem::remove_all(tmp);
 }
 
-TEST_CASE("auto camera radius grows at once and shrinks slowly; centre smoothed", "[camera]") {
+TEST_CASE("auto camera radius grows at once and shrinks slowly, centre smoothed", "[camera]") {
   AutoCamera cam;
   Camera c;
   const float aspect = 1.0f;

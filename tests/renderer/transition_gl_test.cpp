@@ -105,7 +105,7 @@ int blobs(const Image& img, glm::vec3 background, int min_pixels) {
 
 }  // namespace
 
-TEST_CASE("L = k renders level k; the transitions start and end on their levels", "[gl][transition]") {
+TEST_CASE("L = k renders level k, and each transition starts and ends on its levels", "[gl][transition]") {
   const Scene scene = plane_scene();
   for (int k = 1; k <= 6; ++k) {
     const Image level_k = render_at(scene, float(k));
