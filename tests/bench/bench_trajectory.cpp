@@ -131,7 +131,7 @@ void bench_parse(const trajectory::TrajectoryStore& store, const std::string& la
   const auto span = store.frame_span(k);
   std::string text(span.end - span.begin, '\0');
   const int fd = ::open(store.path().c_str(), O_RDONLY);
-  std::vector<double> parse_ms, read_ms;
+  std::vector<double> parse_ms, read_ms, cpu_ms;
   trajectory::Frame f;
   const int reps = store.nucleotides() > 10000 ? 20 : 300;
   for (int r = 0; r < reps; ++r) {
@@ -141,7 +141,9 @@ void bench_parse(const trajectory::TrajectoryStore& store, const std::string& la
       throw std::runtime_error("pread");
     read_ms.push_back(1000 * (now_s() - t0));
     t0 = now_s();
+    const double c0 = bench::thread_cpu_ms();
     trajectory::parse_frame(text, store.nucleotides(), {store.path().string(), span.line, 0}, f);
+    cpu_ms.push_back(bench::thread_cpu_ms() - c0);
     parse_ms.push_back(1000 * (now_s() - t0));
   }
   ::close(fd);
@@ -152,6 +154,10 @@ void bench_parse(const trajectory::TrajectoryStore& store, const std::string& la
   fig.note = std::to_string(text.size() / 1024) + " KB of text, " +
              std::to_string(static_cast<int>(text.size() / 1e6 / (p.median / 1000))) + " MB/s";
   print_figure(fig);
+  const auto c = stats_of(cpu_ms);
+  Figure cf{"frame_parse_" + label + "_cpu", "ms", "", "", "", c.median, NAN, c};
+  cf.note = "CPU time of the parsing thread (wall time above also counts waiting for a shared core)";
+  print_figure(cf);
 }
 
 // Random frames: pread + parse (what the store does) against parsing straight from an mmap, interleaved.

@@ -1,6 +1,8 @@
 #pragma once
 // Small helpers shared by bench programs: timing, medians, /proc/self/status, BENCH lines, calibration.
+#include <time.h>
 #include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +16,14 @@ namespace synopset::bench {
 
 inline double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// CPU time of the calling thread (ms): unlike wall time, it does not grow when other processes share the
+/// cores.
+inline double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
 struct Stats {

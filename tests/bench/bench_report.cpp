@@ -1,0 +1,139 @@
+// Collects the BENCH lines of bench programs into one table and a JSON file (tests/bench/run), and
+// measures the machine's state (`bench_report calibrate`).
+//   bench_report calibrate                      -> one JSON object on stdout
+//   bench_report report OUT.json CAL_BEFORE CAL_AFTER NAME=FILE...   (FILE: a program's stdout)
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "bench_util.hpp"
+
+using nlohmann::ordered_json;
+
+namespace {
+
+double loop_ms(int threads) {
+  auto work = [] {
+    volatile std::uint64_t sink = 0;
+    std::uint64_t x = 88172645463325252ull;
+    for (int i = 0; i < 60'000'000; ++i) {
+      x ^= x << 13;
+      x ^= x >> 7;
+      x ^= x << 17;
+    }
+    sink = x;
+    (void)sink;
+  };
+  const double t0 = synopset::bench::now_s();
+  std::vector<std::thread> ts;
+  for (int i = 0; i < threads; ++i) ts.emplace_back(work);
+  for (auto& t : ts) t.join();
+  return 1000 * (synopset::bench::now_s() - t0);
+}
+
+// The same fixed loop on one thread and on two at once: equal times mean two real cores, twice the time
+// means the machine is in its one-core state.
+ordered_json calibrate() {
+  std::vector<double> one, two;
+  for (int r = 0; r < 3; ++r) {
+    one.push_back(loop_ms(1));
+    two.push_back(loop_ms(2));
+  }
+  const double a = synopset::bench::stats_of(one).median, b = synopset::bench::stats_of(two).median;
+  return {{"one_thread_ms", a},
+          {"two_threads_ms", b},
+          {"ratio", b / a},
+          {"state", b / a < 1.4 ? "two-core" : "one-core"}};
+}
+
+std::string fmt(const ordered_json& v, int prec = 3) {
+  if (!v.is_number()) return v.is_null() ? "-" : v.dump();
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", prec, v.get<double>());
+  return buf;
+}
+
+std::string pad(std::string s, std::size_t w) {
+  if (s.size() < w) s += std::string(w - s.size(), ' ');
+  return s;
+}
+
+int report(int argc, char** argv) {
+  if (argc < 5) {
+    std::cerr << "usage: bench_report report OUT.json CAL_BEFORE.json CAL_AFTER.json NAME=FILE...\n";
+    return 2;
+  }
+  ordered_json out;
+  auto read_json = [](const std::string& p) {
+    std::ifstream in(p);
+    ordered_json j;
+    try {
+      in >> j;
+    } catch (...) {
+      j = nullptr;
+    }
+    return j;
+  };
+  out["calibration_before"] = read_json(argv[3]);
+  out["calibration_after"] = read_json(argv[4]);
+  out["programs"] = ordered_json::array();
+  out["figures"] = ordered_json::array();
+  for (int i = 5; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto eq = arg.find('=');
+    const std::string name = arg.substr(0, eq), file = arg.substr(eq + 1);
+    std::ifstream in(file);
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      if (line.rfind("BENCH ", 0) != 0) continue;
+      try {
+        ordered_json f = ordered_json::parse(line.substr(6));
+        f["program"] = name;
+        out["figures"].push_back(f);
+        ++n;
+      } catch (...) {
+        std::cerr << name << ": unparsable BENCH line: " << line << "\n";
+      }
+    }
+    out["programs"].push_back({{"name", name}, {"figures", n}});
+  }
+  std::ofstream(argv[2]) << out.dump(2) << "\n";
+  const std::vector<std::pair<std::string, std::size_t>> cols = {
+      {"figure", 34},      {"value", 10},   {"unit", 8}, {"goal", 26},
+      {"vs baseline", 12}, {"min-max", 20}, {"n", 5},    {"program", 18}};
+  std::string header;
+  for (const auto& [c, w] : cols) header += pad(c, w);
+  std::cout << header << "\n" << std::string(header.size(), '-') << "\n";
+  for (const auto& f : out["figures"]) {
+    const std::string minmax = f.contains("min") ? fmt(f["min"]) + " - " + fmt(f["max"]) : "-";
+    std::cout << pad(f.value("figure", "?"), 34) << pad(fmt(f.value("value", ordered_json())), 10)
+              << pad(f.value("unit", ""), 8) << pad(f.value("goal", ""), 26)
+              << pad(f.contains("baseline_ratio") ? fmt(f["baseline_ratio"]) : "-", 12) << pad(minmax, 20)
+              << pad(f.contains("n") ? fmt(f["n"]) : "-", 5) << pad(f.value("program", ""), 18) << "\n";
+  }
+  for (const char* k : {"calibration_before", "calibration_after"})
+    if (out[k].is_object())
+      std::cout << k << ": " << out[k].value("state", "?") << " (1 thread " << fmt(out[k]["one_thread_ms"])
+                << " ms, 2 threads " << fmt(out[k]["two_threads_ms"]) << " ms)\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "calibrate") {
+    std::cout << calibrate().dump() << "\n";
+    return 0;
+  }
+  if (mode == "report") return report(argc, argv);
+  std::cerr << "usage: bench_report calibrate | report OUT.json CAL_BEFORE CAL_AFTER NAME=FILE...\n";
+  return 2;
+}
