@@ -4,5 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh --target synopset
-D=../shared/data/snodin-plane-37C
-exec build/synopset info "$D/generated.top" "$D/trajectory_sim_10Frame.dat"
+# The bundled demo (768 nt, 2000 frames, seed 1) is generated once into the cache directory.
+D="${XDG_CACHE_HOME:-$HOME/.cache}/synopset/demo"
+if [[ ! -f "$D/dataset.json" ]]; then
+  build/synopset demo "$D" --nucleotides 768 --frames 2000 --seed 1
+fi
+exec build/synopset info "$D/demo.top" "$D/trajectory.dat"
