@@ -6,7 +6,7 @@
 struct Chain {
   uint colour_offset;
   uint colour_count;
-  float c_min, c_max, cap, sequential_mix, u0, u1, shade3d, halo, pad0, pad1;
+  float c_min, c_max, cap, sequential_mix, u0, u1, shade3d, halo, depth_scale, pad0;
 };
 layout(std430, binding = 1) readonly buffer Chains { Chain chains[]; };
 layout(std430, binding = 2) readonly buffer Inside { uint inside[]; };
@@ -35,18 +35,32 @@ vec3 sequential_colour(float u) {
 }
 
 void main() {
+  Chain ch = chains[v_chain];
+  // Ray / ellipsoid (radius r across the view, r * depth_scale along it): a sphere in the space where
+  // view z is divided by depth_scale.
   vec3 dir = normalize(v_pos_view);
   vec3 c = v_centre_view;
-  float b = dot(dir, c);
-  float disc = b * b - (dot(c, c) - v_radius * v_radius);
+  vec3 squash = vec3(1.0, 1.0, 1.0 / ch.depth_scale);
+  vec3 ds = dir * squash, cs = c * squash;
+  float a = dot(ds, ds);
+  float b = dot(ds, cs);
+  float disc = b * b - a * (dot(cs, cs) - v_radius * v_radius);
   if (disc < 0.0) discard;
-  vec3 hit = (b - sqrt(disc)) * dir;
-  vec3 n = (hit - c) / v_radius;
+  float t = (b - sqrt(disc)) / a;
+  vec3 hit = t * dir;
+  vec3 n = normalize((hit - c) * squash * squash);
   vec4 clip = u_proj * vec4(hit, 1.0);
   gl_FragDepth = clip.z / clip.w * 0.5 + 0.5;
 
-  Chain ch = chains[v_chain];
   float cf = v_dc_c_view.w + dot(hit - c, v_dc_c_view.xyz);
+  // Inside a chain (not in its end caps) the surface is a tube: dropping the normal's component along
+  // the chain hides the individual spheres.
+  float dc_len = length(v_dc_c_view.xyz);
+  if (dc_len > 0.0 && cf > ch.c_min && cf < ch.c_max) {
+    vec3 t = v_dc_c_view.xyz / dc_len;
+    vec3 radial = n - dot(n, t) * t;
+    if (dot(radial, radial) > 1e-6) n = normalize(radial);
+  }
   uint idx = ch.colour_offset + uint(clamp(floor(cf + 0.5), 0.0, float(ch.colour_count - 1u)));
   vec3 in_col = unpackUnorm4x8(inside[idx]).rgb;
   vec3 ct_col = unpackUnorm4x8(contour[idx]).rgb;

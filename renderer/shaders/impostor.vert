@@ -8,6 +8,12 @@ struct Sphere {
   uint pad0, pad1, pad2;
 };
 layout(std430, binding = 0) readonly buffer Spheres { Sphere spheres[]; };
+struct Chain {
+  uint colour_offset;
+  uint colour_count;
+  float c_min, c_max, cap, sequential_mix, u0, u1, shade3d, halo, depth_scale, pad0;
+};
+layout(std430, binding = 1) readonly buffer Chains { Chain chains[]; };
 
 uniform mat4 u_view;
 uniform mat4 u_proj;
@@ -25,7 +31,7 @@ void main() {
   float r = s.centre_radius.w;
   float d = max(length(c), r * 1.0001);
   float zc = min(c.z, -1e-4);
-  float zf = min(zc + r, -1e-4);          // the sphere's front plane (view space looks down -z)
+  float zf = min(zc + r * chains[s.chain].depth_scale, -1e-4);  // the front plane (view space looks down -z)
   float tan_a = r / sqrt(d * d - r * r);  // half-angle of the silhouette cone
   float cos_t = -zc / d;                  // angle between the view axis and the centre's direction
   float h = 1.05 * (-zf) * tan_a / (cos_t * cos_t);

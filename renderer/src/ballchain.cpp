@@ -14,8 +14,9 @@ glm::vec3 catmull_rom(glm::vec3 p0, glm::vec3 p1, glm::vec3 p2, glm::vec3 p3, fl
                  (-p0 + 3.0f * p1 - 3.0f * p2 + p3) * t3);
 }
 
-/// Samples the chain segment by segment; `step_for(p)` gives the wanted spacing near p. Calls
-/// emit(position, c, tangent, dc_ds) for every sample, the last control point included.
+/// Walks the chain by arc length, emitting a sample about every `step_for(p)` world units (carried
+/// across control points, so dense control points do not mean dense spheres); the first and last
+/// points are always emitted. Calls emit(position, c, tangent, dc_ds).
 template <class StepFn, class Emit>
 void walk_chain(const ChainSpec& chain, StepFn step_for, Emit emit) {
   const auto& p = chain.points;
@@ -27,26 +28,33 @@ void walk_chain(const ChainSpec& chain, StepFn step_for, Emit emit) {
   }
   glm::vec3 last_tangent(1, 0, 0);
   float last_dc_ds = 0.0f;
+  float to_next = 0.0f;  // arc length left until the next sample
   for (std::size_t i = 0; i + 1 < n; ++i) {
     const glm::vec3 a = p[i], b = p[i + 1];
     const float len = glm::length(b - a);
     if (len <= 1e-7f) continue;
     const float dc_ds = (chain.c[i + 1] - chain.c[i]) / len;
-    const int m = std::max(1, int(std::ceil(len / std::max(step_for(a), 1e-6f))));
     const glm::vec3 p0 = i > 0 ? p[i - 1] : 2.0f * a - b;
     const glm::vec3 p3 = i + 2 < n ? p[i + 2] : 2.0f * b - a;
-    glm::vec3 prev = a;
-    for (int j = 0; j < m; ++j) {
-      const float t = float(j) / float(m);
-      const glm::vec3 q = chain.smooth ? catmull_rom(p0, a, b, p3, t) : glm::mix(a, b, t);
-      const glm::vec3 ahead = chain.smooth ? catmull_rom(p0, a, b, p3, t + 0.5f / float(m)) : b;
-      glm::vec3 tan = ahead - (j == 0 ? q : prev);
-      tan = glm::length(tan) > 1e-9f ? glm::normalize(tan) : (b - a) / len;
+    const glm::vec3 straight = (b - a) / len;
+    // A sharp bend (straight chains) always gets a sphere at its corner.
+    if (!chain.smooth && i > 0 && glm::dot(straight, last_tangent) < 0.985f) to_next = 0.0f;
+    const float step = std::max(step_for(a), 1e-6f);
+    float s = to_next;
+    for (; s < len; s += step) {
+      const float t = s / len;
+      glm::vec3 q = glm::mix(a, b, t), tan = straight;
+      if (chain.smooth) {
+        q = catmull_rom(p0, a, b, p3, t);
+        const glm::vec3 d = catmull_rom(p0, a, b, p3, std::min(t + 0.01f, 1.0f)) -
+                            catmull_rom(p0, a, b, p3, std::max(t - 0.01f, 0.0f));
+        if (glm::length(d) > 1e-9f) tan = glm::normalize(d);
+      }
       emit(q, glm::mix(chain.c[i], chain.c[i + 1], t), tan, dc_ds);
-      prev = q;
-      last_tangent = tan;
     }
+    to_next = s - len;
     last_dc_ds = dc_ds;
+    last_tangent = straight;
   }
   emit(p[n - 1], chain.c[n - 1], last_tangent, last_dc_ds);
 }
@@ -88,13 +96,16 @@ void append_ballchain(const ChainSpec& chain, const View& view, DrawLayer& out,
   params.u1 = chain.u1;
   params.shade3d = chain.shade3d;
   params.halo = chain.halo;
+  params.depth_scale = std::clamp(chain.depth_scale, 0.02f, 1.0f);
   const std::uint32_t id = std::uint32_t(out.chains.size());
   out.chains.push_back(params);
 
   const float r = chain.radius;
   auto step_for = [&](glm::vec3 p) {
     const float px = view.world_per_pixel(std::max(view.depth_of(p), view.near_plane));
-    return std::max(options.spacing * r, options.min_spacing_px * px);
+    // Flat chains show every dip of their silhouette: pack their spheres closer.
+    const float spacing = chain.shade3d < 0.5f ? std::min(options.spacing, 0.3f) : options.spacing;
+    return std::max(spacing * r, options.min_spacing_px * px);
   };
   walk_chain(chain, step_for, [&](glm::vec3 p, float c, glm::vec3 tangent, float dc_ds) {
     if (options.cull && !view.sphere_visible(p, r)) return;

@@ -67,6 +67,10 @@ std::array<glm::dvec3, 3> principal_axes(glm::dmat3 a) {
   return {v[order[0]], v[order[1]], v[order[2]]};
 }
 
+std::int64_t cell_key(std::int64_t x, std::int64_t y) {
+  return (x << 32) ^ (y + (std::int64_t(1) << 30));
+}
+
 struct Sample {
   glm::vec2 p;
   int strand;
@@ -83,7 +87,7 @@ std::unordered_map<std::int64_t, std::vector<Sample>> sample_grid(const Layout& 
       for (int j = 0; j <= n; ++j) {
         const glm::vec2 p = glm::mix(a, b, float(j) / float(n));
         const std::int64_t key =
-            (std::int64_t(std::floor(p.x / cell)) << 32) ^ std::int64_t(std::floor(p.y / cell) + (1 << 30));
+            cell_key(std::int64_t(std::floor(p.x / cell)), std::int64_t(std::floor(p.y / cell)));
         grid[key].push_back({p, s});
       }
     }
@@ -106,7 +110,7 @@ void push_apart_once(Layout& l, float d) {
       const std::int64_t cx = std::int64_t(std::floor(p.x / d)), cy = std::int64_t(std::floor(p.y / d));
       for (std::int64_t gx = cx - 1; gx <= cx + 1; ++gx)
         for (std::int64_t gy = cy - 1; gy <= cy + 1; ++gy) {
-          auto it = grid.find((gx << 32) ^ (gy + (1 << 30)));
+          auto it = grid.find(cell_key(gx, gy));
           if (it == grid.end()) continue;
           for (const auto& q : it->second) {
             if (q.strand == s) continue;

@@ -44,6 +44,7 @@ class ProgressBar final : public Representation {
     layer.ao_radius = chain.radius;
     ChainSpec spec = chain_spec(chain, {}, {}, /*shade3d=*/0.0f, /*sequential_mix=*/1.0f);
     spec.halo = 0.0f;
+    spec.depth_scale = 0.02f;  // flat: a 2D bar whose outline and colour edges are exact in pixels
     append_ballchain(spec, view, layer);
     out.layers.push_back(std::move(layer));
   }

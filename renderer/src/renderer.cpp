@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
+
+#include <glm/glm.hpp>
 
 #include "gl/egl_context.hpp"
 #include "gl/gl_objects.hpp"
@@ -24,6 +28,30 @@ void APIENTRY debug_callback(GLenum, GLenum type, GLuint, GLenum severity, GLsiz
     auto* last = static_cast<std::string*>(const_cast<void*>(user));
     *last = message;
   }
+}
+
+/// Output-pixel rectangle (x0, y0, x1, y1) that the layer's primitives can cover, expanded by
+/// `margin` pixels; the whole image when it has meshes (their extent is not tracked).
+glm::ivec4 layer_rect(const DrawLayer& layer, const View& view, float margin) {
+  if (!layer.meshes.empty()) return {0, 0, view.width, view.height};
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  const float ty = std::tan(0.5f * view.fov_y);
+  for (const SphereInstance& s : layer.spheres) {
+    const glm::vec3 c(s.centre_radius);
+    const float depth = view.depth_of(c);
+    if (depth <= view.near_plane) return {0, 0, view.width, view.height};
+    const glm::vec2 p = view.project(c);
+    // Silhouette bound: radius over depth, stretched off-axis (the same bound the vertex shader uses).
+    const float d = glm::length(c - view.eye);
+    const float cos_t = depth / d;
+    const float r_px = 1.1f * s.centre_radius.w / (cos_t * cos_t) * float(view.height) / (2.0f * ty * depth);
+    lo = glm::min(lo, p - r_px);
+    hi = glm::max(hi, p + r_px);
+  }
+  if (lo.x > hi.x) return {0, 0, 0, 0};
+  lo = glm::max(glm::floor(lo - margin), glm::vec2(0.0f));
+  hi = glm::min(glm::ceil(hi + margin), glm::vec2(float(view.width), float(view.height)));
+  return {int(lo.x), int(lo.y), int(std::max(hi.x, lo.x)), int(std::max(hi.y, lo.y))};
 }
 
 }  // namespace
@@ -118,13 +146,36 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
 
   const float bg[4] = {list.background.r, list.background.g, list.background.b, 1.0f};
   glClearNamedFramebufferfv(m.targets.accum_fbo.get(), GL_COLOR, 0, bg);
+  static const bool pass_timing = std::getenv("SYNOPSET_PASS_TIMING") != nullptr;
+  auto mark = [&](const char* what) {
+    if (!pass_timing) return;
+    static auto last = std::chrono::steady_clock::now();
+    glFinish();
+    std::fprintf(stderr, "  %-10s %7.2f ms\n", what, ms_since(last));
+    last = std::chrono::steady_clock::now();
+  };
+  mark("start");
   for (const DrawLayer& layer : list.layers) {
     if (layer.opacity <= 0.0f) continue;
+    const glm::ivec4 r = layer_rect(layer, view, 2.0f);
+    if (r.z <= r.x || r.w <= r.y) continue;
     m.geometry->run(layer, frame, m.targets);
+    mark("geometry");
+    // Post-processing touches only the pixels the layer can cover (levels 1-3 cover little).
+    const int x0 = int(std::floor(float(r.x) * frame.scale)), y0 = int(std::floor(float(r.y) * frame.scale));
+    const int x1 = std::min(iw, int(std::ceil(float(r.z) * frame.scale)) + 1);
+    const int y1 = std::min(ih, int(std::ceil(float(r.w) * frame.scale)) + 1);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, y0, x1 - x0, y1 - y0);
     m.smoothing->run(layer, frame, m.targets, m.empty_vao.get());
+    mark("smoothing");
     m.ao->run(layer, frame, m.targets, m.empty_vao.get());
+    mark("ao");
     m.shading->run(frame, m.targets, m.empty_vao.get());
+    mark("shading");
     m.halo->run(layer, frame, m.targets, m.empty_vao.get());
+    mark("halo");
+    glDisable(GL_SCISSOR_TEST);
   }
   GLuint read_fbo = m.targets.accum_fbo.get();
   if (m.targets.scaled()) {

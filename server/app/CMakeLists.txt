@@ -1,11 +1,13 @@
 add_executable(synopset
   main.cpp
   cmd_info.cpp
+  cmd_render.cpp
   cmd_bonds.cpp
   cmd_demo.cpp
 )
 target_link_libraries(synopset PRIVATE synopset::demo)
 target_link_libraries(synopset PRIVATE synopset::analysis)
+target_link_libraries(synopset PRIVATE synopset::renderer synopset::analysis)
 target_link_libraries(synopset PRIVATE synopset::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)
 # The executable is build/synopset (SPEC §5), whatever the build tree layout.
 set_target_properties(synopset PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -23,11 +23,12 @@ struct ChainSpec {
   float sequential_mix = 0.0f;    ///< 0 per-nucleotide .. 1 progress-bar scheme
   float u0 = 0.0f, u1 = 1.0f;     ///< this chain's part of the sequential bar
   float halo = 1.0f;
+  float depth_scale = 1.0f;  ///< 1 round spheres .. 0.02 flat discs (see ChainParams)
 };
 
 /// Sphere density and culling.
 struct BallchainOptions {
-  float spacing = 0.5f;          ///< sphere spacing as a fraction of the radius
+  float spacing = 0.6f;          ///< sphere spacing as a fraction of the radius
   float min_spacing_px = 0.75f;  ///< never closer than this on screen (tiny, far-away chains)
   bool cull = true;              ///< drop spheres outside the view frustum
 };

@@ -39,7 +39,10 @@ struct ChainParams {
   float u1 = 1.0f;
   float shade3d = 1.0f;  ///< 0: flat colour, 1: full screen-space 3D shading and AO
   float halo = 1.0f;     ///< 0: no contour band, 1: full band in the contour colour
-  float pad_[2] = {0.0f, 0.0f};
+  /// Depth extent of the spheres relative to their radius: 1 round; small values flatten them into
+  /// discs facing the camera, whose outline is exact in pixels (the flat Progress Bar).
+  float depth_scale = 1.0f;
+  float pad_ = 0.0f;
 };
 
 /// Unit meshes for instanced triangle geometry: sphere of radius 1 at the origin (an ellipsoid
