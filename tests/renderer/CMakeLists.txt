@@ -2,6 +2,7 @@
 # GL; GL tests render with llvmpipe through headless EGL and carry the CTest label `gl`.
 add_library(synopset_renderer_test_scenes STATIC test_scenes.cpp)
 target_link_libraries(synopset_renderer_test_scenes PUBLIC synopset::renderer synopset::trajectory synopset_test_main)
+target_include_directories(synopset_renderer_test_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(test_renderer
   layout_test.cpp
