@@ -257,10 +257,10 @@ test('reordering strands changes the heatbar array', async () => {
 });
 
 test('mouse drag orbits, wheel zooms and a touch pinch zooms the camera', async () => {
-  await page.keyboard.press('4');
-  await until('level 4', () => page.evaluate(() => Math.abs((window.synopset.lastFrame?.level ?? 0) - 4) < 1e-3));
-  if (await page.$eval('#auto-camera', (el) => el.checked)) await page.click('#auto-camera');
-  await until('auto camera off', () => page.evaluate(() => window.synopset.state.auto_camera === false));
+  await page.keyboard.press('6'); // All-NT: an orbit camera on the simulated structure
+  await until('level 6', () => page.evaluate(() => Math.abs((window.synopset.lastFrame?.level ?? 0) - 6) < 1e-3));
+  if (!(await page.$eval('#auto-camera', (el) => el.checked))) await page.click('#auto-camera');
+  await until('auto camera on', () => page.evaluate(() => window.synopset.state.auto_camera === true));
   const box = await page.$eval('#view', (el) => {
     const r = el.getBoundingClientRect();
     return { x: r.left + r.width / 2, y: r.top + r.height / 2 };
@@ -280,22 +280,26 @@ test('mouse drag orbits, wheel zooms and a touch pinch zooms the camera', async 
     for (let i = 1; i <= 10; ++i) await page.mouse.move(box.x + i * 12, box.y + i * 3);
     await page.mouse.up();
   }, 'orbit', (m) => m.dx > 0 && m.dy > 0);
+  // Orbit above ran with the auto camera keeping the structure in view; zoom and pan need it off.
+  if (await page.$eval('#auto-camera', (el) => el.checked)) await page.click('#auto-camera');
+  await until('auto camera off', () => page.evaluate(() => window.synopset.state.auto_camera === false));
   await changed('the wheel', async () => {
     await page.mouse.move(box.x, box.y);
     for (let i = 0; i < 5; ++i) await page.mouse.wheel(0, -120);
   }, 'zoom', (m) => m.factor > 1);
   const cdp = await context.newCDPSession(page);
+  // The wheel zoomed in; pinch the fingers together to zoom out (away from any near limit).
   await changed('a pinch', async () => {
     const pts = (d) => [{ x: box.x - d, y: box.y, id: 1 }, { x: box.x + d, y: box.y, id: 2 }];
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: pts(20) });
-    for (let d = 30; d <= 140; d += 10) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: pts(d) });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: pts(160) });
+    for (let d = 150; d >= 30; d -= 10) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: pts(d) });
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  }, 'zoom', (m) => m.factor > 1);
+  }, 'zoom', (m) => m.factor < 1);
   await changed('a shift-drag', async () => {
     await page.keyboard.down('Shift');
     await page.mouse.move(box.x, box.y);
     await page.mouse.down();
-    for (let i = 1; i <= 10; ++i) await page.mouse.move(box.x - i * 10, box.y);
+    for (let i = 1; i <= 6; ++i) await page.mouse.move(box.x - i * 8, box.y);
     await page.mouse.up();
     await page.keyboard.up('Shift');
   }, 'pan', (m) => m.dx < 0);
