@@ -62,7 +62,7 @@ function renderImage(s, w, h) {
   const barY = h * 0.5 + ((cam.x % 200) / 200) * h * 0.3; // orbit and pan move the bar
   const half = h * 0.05 * cam.zoom;
   return png(w, h, (x, y) => (x < bar && y > barY - half && y < barY + half ? [61, 220, 132]
-    : [20 + hue * 200, 30 + first, 60 + (y / h) * 60]));
+    : [20 + hue * 200, 30 + first + (((cam.x % 100) + 100) % 100), 60 + (y / h) * 60]));
 }
 
 // ---- sessions ----
