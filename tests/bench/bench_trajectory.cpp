@@ -170,12 +170,14 @@ void bench_seek(const trajectory::TrajectoryStore& store, const Args& a, double&
   const int fd = ::open(store.path().c_str(), O_RDONLY);
   const std::size_t len = fs::file_size(store.path());
   void* map = ::mmap(nullptr, len, PROT_READ, MAP_SHARED, fd, 0);
-  std::vector<double> pread_ms, mmap_ms;
+  std::vector<double> pread_ms, mmap_ms, cpu_ms;
   trajectory::Frame f;
   for (std::size_t s = 0; s < samples; ++s) {
     std::size_t k = pick(rng);
     double t0 = now_s();
+    const double c0 = bench::thread_cpu_ms();
     store.read_frame(k, f);
+    cpu_ms.push_back(bench::thread_cpu_ms() - c0);
     pread_ms.push_back(1000 * (now_s() - t0));
     k = pick(rng);
     const auto span = store.frame_span(k);
@@ -193,6 +195,11 @@ void bench_seek(const trajectory::TrajectoryStore& store, const Args& a, double&
   print_figure(f50);
   Figure f99{"seek_parse_p99", "ms", "< 5 ms", "", "", p.p99, NAN, p};
   print_figure(f99);
+  const auto c = stats_of(cpu_ms);
+  Figure fc{"seek_parse_cpu_p99", "ms", "", "", "", c.p99, NAN, c};
+  fc.note = "CPU time of the reading thread (p50 " + std::to_string(c.median).substr(0, 5) +
+            " ms): wall p99 also counts waiting for a shared core";
+  print_figure(fc);
   Figure fm{"seek_parse_mmap_p50", "ms", "", "pread + parse p50", "", m.median, m.median / p.median, m};
   fm.note = "parse straight from a shared mapping; p99 " + std::to_string(m.p99).substr(0, 5) + " ms";
   print_figure(fm);
@@ -220,10 +227,15 @@ int main(int argc, char** argv) {
     o.kind = demo::Kind::kDisassembly;
     std::cerr << "bench_trajectory: generating " << o.frames << " frames (~" << size_gb << " GB) in " << dir
               << "\n";
+    const double cpu0 = bench::process_cpu_s();
     const auto gen = demo::write_demo(dir, o);
+    const double cpu_s = bench::process_cpu_s() - cpu0;
     Figure g{"demo_write", "MB/s", ">= 300 MB/s", "", "", gen.trajectory_bytes / 1e6 / gen.seconds, NAN, {}};
     g.note = "synopset demo, 768 nt, to " + a.tmp_dir.string() + " (disk write speed included)";
     print_figure(g);
+    Figure gc{"demo_write_per_cpu_second", "MB/s", "", "", "", gen.trajectory_bytes / 1e6 / cpu_s, NAN, {}};
+    gc.note = "bytes per second of process CPU time (all threads): the rate without disk or core contention";
+    print_figure(gc);
     const fs::path traj = dir / demo::kTrajectoryFile;
     bench_index(traj, gen.nucleotides, a);
     bench_reopen(traj, gen.nucleotides, dir / "cache", a);

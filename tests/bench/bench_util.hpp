@@ -26,6 +26,13 @@ inline double thread_cpu_ms() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
+/// CPU time (user + system) of the whole process so far, in seconds.
+inline double process_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 struct Stats {
   double median = 0, min = 0, max = 0, p99 = 0;
   std::size_t n = 0;

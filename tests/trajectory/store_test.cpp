@@ -261,3 +261,47 @@ TEST_CASE("a file that shrinks or is replaced while open never crashes", "[store
     CHECK(s->frame_count() == 6);
   }
 }
+
+TEST_CASE("multi-threaded scan over chunk borders finds the same frames as one thread", "[store][scan]") {
+  TempDir dir;
+  const auto path = dir / "big.dat";
+  // ~45 MB: several 4 MiB chunks per thread and two 16 MiB+ parts; CRLF in every other frame, blank lines.
+  {
+    std::ofstream out(path, std::ios::binary);
+    for (std::size_t f = 0; f < 380; ++f) {
+      std::string text = frames_text(f, 1, 1000);
+      if (f % 2 == 1) {
+        std::string crlf;
+        for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+        text = crlf;
+      }
+      if (f % 7 == 3) text += "\n  \n";
+      out << text;
+    }
+  }
+  StoreOptions one = options_in(dir), two = options_in(dir);
+  one.use_cache = two.use_cache = false;
+  one.threads = 1;
+  two.threads = 2;
+  auto a = TrajectoryStore::open(path, 1000, one);
+  auto b = TrajectoryStore::open(path, 1000, two);
+  REQUIRE(a->frame_count() == 380);
+  REQUIRE(b->frame_count() == 380);
+  for (std::size_t k = 0; k < 380; ++k) {
+    REQUIRE(a->step(k) == static_cast<std::int64_t>(100 * (k + 1)));
+    REQUIRE(b->step(k) == a->step(k));
+    REQUIRE(b->frame_span(k).begin == a->frame_span(k).begin);
+    REQUIRE(b->frame_span(k).line == a->frame_span(k).line);
+  }
+  // Line numbers are true line numbers: frame k starts after k frames of 1003 lines (+2 blank lines
+  // after every frame with k % 7 == 3).
+  std::size_t line = 1;
+  for (std::size_t k = 0; k < 380; ++k) {
+    CHECK(b->frame_span(k).line == line);
+    line += 1003 + (k % 7 == 3 ? 2 : 0);
+  }
+  CHECK_NOTHROW(b->validate(2));
+  Frame f;
+  b->read_frame(379, f);
+  CHECK(f.r[999].x == 379.5);
+}
