@@ -101,9 +101,12 @@ void append_frame_text(const Script& script, std::size_t f, const DemoOptions& o
   script.frame(f, nts, attached);
   Random rng(script.seed(), f, 0xe0e0e0e0ull);
   const double u = -0.1 - 1.45 * attached + 0.01 * rng.normal(), k = 0.145 + 0.003 * rng.normal();
-  const std::size_t start = out.size();
-  out.resize(start + 128 + nts.size() * kRowBytesMax);
-  char* p = out.data() + start;
+  // Format into a per-thread scratch buffer, then append only the bytes written (resizing `out` to the
+  // worst case would zero-fill 2.5x the output).
+  thread_local std::vector<char> scratch;
+  scratch.resize(std::max(scratch.size(), 256 + nts.size() * kRowBytesMax));
+  char* const begin = scratch.data();
+  char* p = begin;
   const char* t = "t = ";
   p = std::copy(t, t + 4, p);
   p = put_uint(p, o.first_step + o.step_interval * f);
@@ -130,7 +133,7 @@ void append_frame_text(const Script& script, std::size_t f, const DemoOptions& o
     }
     *p++ = '\n';
   }
-  out.resize(static_cast<std::size_t>(p - out.data()));
+  out.append(begin, static_cast<std::size_t>(p - begin));
 }
 
 DemoResult write_demo(const std::filesystem::path& out_dir, const DemoOptions& o) {

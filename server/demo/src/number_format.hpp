@@ -13,7 +13,9 @@ inline char* put_fixed(char* p, double v) {
     for (int i = 0; i < Decimals; ++i) s *= 10;
     return s;
   }();
-  std::int64_t q = std::llround(v * static_cast<double>(kScale));
+  // Round half away from zero without a libm call (llround was a visible share of the writer's time).
+  const double scaled = v * static_cast<double>(kScale);
+  std::int64_t q = static_cast<std::int64_t>(scaled + (scaled >= 0 ? 0.5 : -0.5));
   if (q < 0) {
     *p++ = '-';
     q = -q;
