@@ -11,6 +11,7 @@ uniform vec2 u_near_far;
 uniform float u_width;           // internal pixels
 uniform float u_depth_threshold; // world units
 uniform float u_opacity;
+uniform int u_inner_ring;        // also probe at half the width
 
 layout(location = 0) out vec4 o_colour;
 
@@ -43,7 +44,7 @@ void main() {
                                 vec2(-0.7071, 0.7071), vec2(0.7071, -0.7071), vec2(-0.7071, -0.7071));
     for (int i = 0; i < 8 && !edge; ++i) {
       edge = is_edge(p + ivec2(round(dirs[i] * u_width)), size, id0, z0) ||
-             (u_width >= 2.0 && is_edge(p + ivec2(round(dirs[i] * u_width * 0.5)), size, id0, z0));
+             (u_inner_ring != 0 && u_width >= 2.0 && is_edge(p + ivec2(round(dirs[i] * u_width * 0.5)), size, id0, z0));
     }
     if (edge) {
       vec4 cs = texelFetch(u_contour_shade, p, 0);

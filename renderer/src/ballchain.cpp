@@ -103,9 +103,15 @@ void append_ballchain(const ChainSpec& chain, const View& view, DrawLayer& out,
   const float r = chain.radius;
   auto step_for = [&](glm::vec3 p) {
     const float px = view.world_per_pixel(std::max(view.depth_of(p), view.near_plane));
-    // Flat chains show every dip of their silhouette: pack their spheres closer.
+    // Flat chains show every dip of their silhouette: pack their spheres closer. Small spheres may
+    // be farther apart: the dip between two spheres s apart is r - sqrt(r^2 - s^2/4); keep it under
+    // a quarter pixel (and never beyond 1.2 r).
     const float spacing = chain.shade3d < 0.5f ? std::min(options.spacing, 0.3f) : options.spacing;
-    return std::max(spacing * r, options.min_spacing_px * px);
+    const float r_px = r / px;
+    const float dip_limited =
+        std::min(2.0f * std::sqrt(std::max(0.5f * r_px - 0.0625f, 0.0f)), 1.2f * r_px) * px;
+    const float s = chain.shade3d < 0.5f ? spacing * r : std::max(spacing * r, dip_limited);
+    return std::max(s, options.min_spacing_px * px);
   };
   walk_chain(chain, step_for, [&](glm::vec3 p, float c, glm::vec3 tangent, float dc_ds) {
     if (options.cull && !view.sphere_visible(p, r)) return;

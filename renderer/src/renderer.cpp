@@ -160,6 +160,8 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
     const glm::ivec4 r = layer_rect(layer, view, 2.0f);
     if (r.z <= r.x || r.w <= r.y) continue;
     m.geometry->run(layer, frame, m.targets);
+    if (pass_timing)
+      std::fprintf(stderr, "  %zu spheres, %zu chains\n", layer.spheres.size(), layer.chains.size());
     mark("geometry");
     // Post-processing touches only the pixels the layer can cover (levels 1-3 cover little).
     const int x0 = int(std::floor(float(r.x) * frame.scale)), y0 = int(std::floor(float(r.y) * frame.scale));
@@ -167,8 +169,10 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
     const int y1 = std::min(ih, int(std::ceil(float(r.w) * frame.scale)) + 1);
     glEnable(GL_SCISSOR_TEST);
     glScissor(x0, y0, x1 - x0, y1 - y0);
-    m.smoothing->run(layer, frame, m.targets, m.empty_vao.get());
-    mark("smoothing");
+    if (frame.quality.smoothing_radius_px > 0) {
+      m.smoothing->run(layer, frame, m.targets, m.empty_vao.get());
+      mark("smoothing");
+    }
     m.ao->run(layer, frame, m.targets, m.empty_vao.get());
     mark("ao");
     m.shading->run(frame, m.targets, m.empty_vao.get());

@@ -149,10 +149,12 @@ void run_case(Renderer& r, JpegEncoder& jpeg, Case& c, float level, int w, int h
 int main(int argc, char** argv) {
   bool quick = false;
   std::string data_dir;
+  float only_level = 0.0f;  // --level K: only that level
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--quick") quick = true;
     if (a == "--data-dir" && i + 1 < argc) data_dir = argv[++i];
+    if (a == "--level" && i + 1 < argc) only_level = std::stof(argv[++i]);
   }
   try {
     auto renderer = Renderer::create();
@@ -170,12 +172,14 @@ int main(int argc, char** argv) {
                  cases[1].scene.strands.size(), data_dir.empty() ? "generated grid" : demo.c_str());
     const int reps = quick ? 3 : 8;
     for (auto& c : cases)
-      for (float level : {1.0f, 2.0f, 3.0f, 4.0f})
+      for (float level : {1.0f, 2.0f, 3.0f, 4.0f}) {
+        if (only_level > 0.0f && level != only_level) continue;
         for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}})
           for (Quality q : {Quality::interactive, Quality::full}) {
             if (quick && (w == 1920 || c.name != "768nt") && q == Quality::full) continue;
             run_case(*renderer, jpeg, c, level, w, h, q, c.name == "768nt" ? reps : std::max(2, reps / 2));
           }
+      }
     std::fprintf(stderr, "calibration loop after: %.0f ms\n", bench::calibration_ms());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_render: %s\n", e.what());

@@ -13,7 +13,7 @@ void AmbientOcclusionPass::run(const DrawLayer& layer, const FrameInfo& frame, R
   glBindFramebuffer(GL_FRAMEBUFFER, t.ao_fbo.get());
   glViewport(0, 0, t.width, t.height);
   glUseProgram(p);
-  bind_texture(p, "u_normal_id", 0, t.smoothed);
+  bind_texture(p, "u_normal_id", 0, frame.quality.smoothing_radius_px > 0 ? t.smoothed : t.normal_id);
   bind_texture(p, "u_depth", 1, t.depth);
   glProgramUniform2f(p, glGetUniformLocation(p, "u_near_far"), frame.near_far.x, frame.near_far.y);
   glProgramUniform2f(p, glGetUniformLocation(p, "u_tan_half_fov"), frame.tan_half_fov.x,

@@ -24,6 +24,7 @@ void HaloPass::run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets
   glProgramUniform1f(p, glGetUniformLocation(p, "u_depth_threshold"),
                      std::max(layer.halo_depth_threshold, 1e-4f));
   glProgramUniform1f(p, glGetUniformLocation(p, "u_opacity"), layer.opacity);
+  glProgramUniform1i(p, glGetUniformLocation(p, "u_inner_ring"), frame.quality.halo_inner_ring ? 1 : 0);
   glBindVertexArray(vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDisable(GL_BLEND);
