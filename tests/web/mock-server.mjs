@@ -55,14 +55,15 @@ function png(w, h, pixel) {
     chunk('IDAT', deflateSync(raw, { level: 1 })), chunk('IEND', Buffer.alloc(0))]);
 }
 function renderImage(s, w, h) {
-  const bar = (s.frame / Math.max(1, FRAMES - 1)) * w;
+  const bar = (0.3 + (0.7 * s.frame) / Math.max(1, FRAMES - 1)) * w;
   const hue = (s.level - 1) / 6;
   const first = s.order ? s.order[0] * 40 : 0; // strand order shows as a tint
   const cam = s.cam ?? { x: 0, zoom: 1 };
   const barY = h * 0.5 + ((cam.x % 200) / 200) * h * 0.3; // orbit and pan move the bar
   const half = h * 0.05 * cam.zoom;
-  return png(w, h, (x, y) => (x < bar && y > barY - half && y < barY + half ? [61, 220, 132]
-    : [20 + hue * 200, 30 + first + (((cam.x % 100) + 100) % 100), 60 + (y / h) * 60]));
+  const len = Math.min(w, bar * Math.sqrt(cam.zoom));
+  return png(w, h, (x, y) => (x < len && y > barY - half && y < barY + half ? [61, 220, 132]
+    : [20 + hue * 150 + Math.min(60, cam.zoom * 12), 30 + first + (((cam.x % 100) + 100) % 100), 60 + (y / h) * 60]));
 }
 
 // ---- sessions ----
