@@ -42,11 +42,15 @@ void main() {
   vec3 c = v_centre_view;
   vec3 squash = vec3(1.0, 1.0, 1.0 / ch.depth_scale);
   vec3 ds = dir * squash, cs = c * squash;
-  float a = dot(ds, ds);
-  float b = dot(ds, cs);
-  float disc = b * b - a * (dot(cs, cs) - v_radius * v_radius);
+  // Distance of the ray from the centre as a vector difference, not b^2 - ac: flattened spheres are
+  // far away in the squashed space and the quadratic form would cancel catastrophically.
+  float len_ds = length(ds);
+  vec3 dn = ds / len_ds;
+  float proj = dot(cs, dn);
+  vec3 off = cs - proj * dn;
+  float disc = v_radius * v_radius - dot(off, off);
   if (disc < 0.0) discard;
-  float t = (b - sqrt(disc)) / a;
+  float t = (proj - sqrt(disc)) / len_ds;
   vec3 hit = t * dir;
   vec3 n = normalize((hit - c) * squash * squash);
   vec4 clip = u_proj * vec4(hit, 1.0);
