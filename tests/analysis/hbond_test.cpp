@@ -145,6 +145,27 @@ TEST_CASE("cell list agrees with brute force, also in small boxes and after wrap
   }
 }
 
+TEST_CASE("cell list agrees with brute force in boxes so small that the grid is dense", "[hbond]") {
+  TempDir tmp;
+  for (const auto& d : {all_datasets()[1], all_datasets()[4]}) {
+    const tr::Topology top = tr::read_topology(d.topology);
+    auto store = open_store(d.trajectory, top.size(), tmp.path());
+    tr::Frame frame;
+    std::size_t found = 0;
+    for (double box : {4.5, 6.0, 8.0, 11.0}) {
+      for (std::size_t f = 0; f < store->frame_count(); f += store->frame_count() / 4) {
+        store->read_frame(f, frame);
+        frame.box = glm::dvec3(box, box * 1.1, box * 0.9);
+        const auto fast = find_pairs(top, frame);
+        INFO(d.name << " box " << box << " frame " << f);
+        REQUIRE(ij(fast) == ij(find_pairs_brute_force(top, frame)));
+        found += fast.size();
+      }
+    }
+    CHECK(found > 0);
+  }
+}
+
 TEST_CASE("sequence-dependent strength scales the energy by the pair's well depth", "[hbond]") {
   TempDir tmp;
   const Dataset d = all_datasets()[1];

@@ -50,16 +50,17 @@ inline bool angular_may_be_nonzero_theta7(double c) {
 // E_HB from the separation of the HB sites r_hb (already minimum-imaged) and the vectors.
 inline double hb_energy_from_separation(const glm::dvec3& r_hb, const glm::dvec3& a1, const glm::dvec3& a3,
                                         const glm::dvec3& b1, const glm::dvec3& b3, double eps) {
+  // Cheapest rejections first: theta1 needs no distance, then the radial range, then the other cosines.
+  const double c1 = -glm::dot(a1, b1);
+  if (!angular_may_be_nonzero_theta1(c1)) return 0.0;
   const double r2 = glm::dot(r_hb, r_hb);
   if (r2 <= kRadialLow * kRadialLow || r2 >= kRadialHigh * kRadialHigh) return 0.0;
   const double r = std::sqrt(r2);
   const glm::dvec3 u = r_hb / r;
-  const double c1 = -glm::dot(a1, b1), c2 = -glm::dot(b1, u), c3 = glm::dot(a1, u);
+  const double c2 = -glm::dot(b1, u), c3 = glm::dot(a1, u);
+  if (!angular_may_be_nonzero_theta1(c2) || !angular_may_be_nonzero_theta1(c3)) return 0.0;
   const double c7 = -glm::dot(b3, u), c8 = glm::dot(a3, u);
-  if (!angular_may_be_nonzero_theta1(c1) || !angular_may_be_nonzero_theta1(c2) ||
-      !angular_may_be_nonzero_theta1(c3) || !angular_may_be_nonzero_theta7(c7) ||
-      !angular_may_be_nonzero_theta7(c8))
-    return 0.0;
+  if (!angular_may_be_nonzero_theta7(c7) || !angular_may_be_nonzero_theta7(c8)) return 0.0;
   double e = eps * radial(r);
   if (e == 0.0) return 0.0;
   e *= angular(c1, kTheta1) * angular(c2, kTheta1) * angular(c3, kTheta1);
