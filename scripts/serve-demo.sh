@@ -9,4 +9,6 @@ D="${XDG_CACHE_HOME:-$HOME/.cache}/synopset/demo"
 if [[ ! -f "$D/dataset.json" ]]; then
   build/synopset demo "$D" --nucleotides 768 --frames 2000 --seed 1
 fi
-exec build/synopset info "$D/demo.top" "$D/trajectory.dat"
+# Serve it (SPEC §5: `serve` with no dataset serves the bundled demo from the same place).
+echo "serve-demo: open http://127.0.0.1:8080 (Ctrl-C stops the server)" >&2
+exec build/synopset serve --host 127.0.0.1 --port 8080 "$@"

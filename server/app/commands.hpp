@@ -14,6 +14,7 @@ void add_common_options(CLI::App& cmd, CommonOptions& common);
 
 /// Each registers one subcommand on the application; the callback runs it and sets the exit status.
 void add_info_command(CLI::App& app, int& exit_code);
+void add_serve_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
 void add_bonds_command(CLI::App& app, int& exit_code);
 void add_demo_command(CLI::App& app, int& exit_code);

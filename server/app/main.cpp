@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = 0;
   synopset::app::add_info_command(app, exit_code);
+  synopset::app::add_serve_command(app, exit_code);
   synopset::app::add_render_command(app, exit_code);
   synopset::app::add_bonds_command(app, exit_code);
   synopset::app::add_demo_command(app, exit_code);

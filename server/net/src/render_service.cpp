@@ -35,6 +35,11 @@ std::size_t RenderService::queued() const {
   return jobs_.size();
 }
 
+void RenderService::drain() {
+  std::unique_lock lock(mutex_);
+  cv_.wait(lock, [this] { return jobs_.empty() && !busy_; });
+}
+
 void RenderService::run(renderer::RendererOptions options) {
   std::unique_ptr<renderer::Renderer> r;
   std::unique_ptr<renderer::JpegEncoder> jpeg;
@@ -65,12 +70,19 @@ void RenderService::run(renderer::RendererOptions options) {
       if (jobs_.empty()) break;
       job = std::move(jobs_.front());
       jobs_.pop_front();
+      busy_ = true;
     }
     try {
       job(ctx);
     } catch (const std::exception& e) {
       spdlog::error("render job failed: {}", e.what());
     }
+    job = nullptr;  // release what the job captured before reporting idle
+    {
+      std::lock_guard lock(mutex_);
+      busy_ = false;
+    }
+    cv_.notify_all();
   }
   // The GL context dies on the thread that made it.
   r.reset();

@@ -106,6 +106,8 @@ void Server::stop(const std::string& reason) {
   m.ioc.stop();
   for (auto& t : m.threads) t.join();
   m.threads.clear();
+  // Render jobs post their results to our executors: let them finish before the io_context goes.
+  m.render.drain();
   if (m.refresher.joinable()) m.refresher.join();
 }
 

@@ -1,6 +1,7 @@
 #include "stream.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include <spdlog/spdlog.h>
 
@@ -41,9 +42,9 @@ std::shared_ptr<const std::vector<std::uint8_t>> make_frame(const playback::View
   h.kind = kind;
   const auto head = protocol::encode_header(h);
   auto out = std::make_shared<std::vector<std::uint8_t>>();
-  out->reserve(head.size() + payload.size());
-  out->insert(out->end(), head.begin(), head.end());
-  out->insert(out->end(), payload.begin(), payload.end());
+  out->resize(head.size() + payload.size());
+  std::memcpy(out->data(), head.data(), head.size());
+  if (!payload.empty()) std::memcpy(out->data() + head.size(), payload.data(), payload.size());
   return out;
 }
 

@@ -39,6 +39,8 @@ class RenderService {
   std::string wait_started();
   /// Jobs waiting (not counting the one running).
   std::size_t queued() const;
+  /// Blocks until no job is waiting or running (e.g. before the executors jobs post to go away).
+  void drain();
 
  private:
   void run(renderer::RendererOptions options);
@@ -47,6 +49,7 @@ class RenderService {
   std::deque<Job> jobs_;
   bool stopping_ = false;
   bool started_ = false;
+  bool busy_ = false;
   std::string description_;
   std::thread thread_;
 };
