@@ -88,8 +88,8 @@ std::vector<std::vector<std::uint8_t>> snake_breaks(const std::vector<StrandChai
 }
 
 void add_snake_layer(const Scene& scene, const View& view, const std::vector<StrandChain>& chains,
-                     const std::vector<std::vector<std::uint8_t>>* break_after, float opacity,
-                     DrawList& out) {
+                     const std::vector<std::vector<std::uint8_t>>* break_after, float opacity, DrawList& out,
+                     float min_spacing_px) {
   DrawLayer layer;
   layer.opacity = opacity;
   float radius = kSnakeRadius;
@@ -125,7 +125,9 @@ void add_snake_layer(const Scene& scene, const View& view, const std::vector<Str
       spec.c.back() = spec.c[spec.c.size() - 2] + 0.5f;  // the closing link of a circular strand
     }
     radius = piece.chain.radius;
-    append_ballchain(spec, view, layer);
+    BallchainOptions options;
+    options.min_spacing_px = min_spacing_px;
+    append_ballchain(spec, view, layer, options);
   }
   const float r_px = radius / view.world_per_pixel(std::max(view.depth_of(view.target), view.near_plane));
   layer.halo_width_px = std::clamp(0.45f * r_px, 1.0f, 6.0f);

@@ -31,6 +31,14 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
   const auto pieces = split_progress_bar(bar, scene);
   const auto targets = heatbar_chains(scene, view);
   const auto parts = progress_bar_parts(scene);
+  // The shader maps a chain's c range plus its round caps onto [u0, u1]; give each piece the part of
+  // the bar its spheres cover, caps included, so the split bar shows exactly the whole bar's colours.
+  float bar_length = 0.0f;
+  for (std::size_t i = 0; i + 1 < bar.points.size(); ++i)
+    bar_length += glm::distance(bar.points[i], bar.points[i + 1]);
+  const float n_total = float(std::max<std::size_t>(bar.points.size(), 1));
+  const float cap = bar_length > 0.0f ? bar.radius * (n_total - 1.0f) / bar_length : 0.0f;
+  const float span = std::max(n_total - 1.0f + 2.0f * cap, 1e-6f);
   const BarToHeatbars blend = bar_to_heatbars(t);
   DrawLayer layer;
   layer.sequential_edges = sequential_edges(scene);
@@ -43,8 +51,9 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
     heatbar_colours(scene, int(s), inside, contour);
     ChainSpec spec =
         chain_spec(chain, std::move(inside), std::move(contour), blend.shade3d, blend.sequential_mix);
-    spec.u0 = parts[s].x;
-    spec.u1 = parts[s].y;
+    const float first = parts[s].x * n_total, count = float(pieces[s].points.size());
+    spec.u0 = first / span;
+    spec.u1 = (first + count - 1.0f + 2.0f * cap) / span;
     spec.halo = blend.shade3d;
     append_ballchain(spec, view, layer);
   }
@@ -85,8 +94,12 @@ void schematic_to_snakes(float t, const Scene& scene, const View& view, DrawList
     }
   }
   // The snakes' periodic crossings stay cut while the morph runs, so no tube spans the box.
-  const auto breaks = snake_breaks(snakes);
-  add_snake_layer(scene, view, chains, morph_weight(t) > 0.0f ? &breaks : nullptr, 1.0f, out);
+  // Before the morph nothing is cut, like the schematic (its crossovers can be long links).
+  const auto breaks =
+      morph_weight(t) > 0.0f ? snake_breaks(snakes) : std::vector<std::vector<std::uint8_t>>{};
+  // Sphere spacing as Ballchain's default at level 4, as the snakes' at level 5.
+  const float spacing_px = lerp_exact(BallchainOptions{}.min_spacing_px, kSnakeMinSpacingPx, morph_weight(t));
+  add_snake_layer(scene, view, chains, &breaks, 1.0f, out, spacing_px);
 }
 
 void snakes_to_all_nt(float t, const Scene& scene, const View& view, DrawList& out) {
