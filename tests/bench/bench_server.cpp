@@ -1,0 +1,182 @@
+// bench_server: delivered frames/s and command -> changed-frame latency per level with 1, 4 and 16
+// clients on loopback (SPEC §6), against an in-process server with the real renderer. Prints BENCH lines.
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <thread>
+
+#include "../net/ws_client.hpp"
+#include "bench_util.hpp"
+#include "synopset/demo/demo_writer.hpp"
+#include "synopset/net/dataset_files.hpp"
+#include "synopset/net/server.hpp"
+
+namespace fs = std::filesystem;
+using namespace synopset;
+using namespace std::chrono_literals;
+namespace p = synopset::protocol;
+
+namespace {
+
+struct Args {
+  fs::path data_dir, tmp_dir = "/tmp";
+  bool quick = false;
+  int width = 1280, height = 720;
+};
+
+Args parse_args(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if (s == "--data-dir")
+      a.data_dir = value();
+    else if (s == "--tmp-dir")
+      a.tmp_dir = value();
+    else if (s == "--quick")
+      a.quick = true;
+    else if (s == "--size") {
+      const auto v = value();
+      std::sscanf(v.c_str(), "%dx%d", &a.width, &a.height);
+    }
+  }
+  return a;
+}
+
+/// Plays for `seconds` at a speed where every render shows a new frame; returns frames delivered per
+/// second summed over clients (each client reads and acks in its own thread).
+double delivered_fps(std::vector<std::unique_ptr<testing::WsClient>>& clients, double seconds) {
+  for (auto& c : clients) {
+    c->send(p::Speed{500.0});
+    c->send(p::Play{});
+  }
+  std::atomic<bool> stop{false};
+  std::vector<std::size_t> counts(clients.size(), 0);
+  std::vector<std::thread> readers;
+  for (std::size_t i = 0; i < clients.size(); ++i)
+    readers.emplace_back([&, i] {
+      while (!stop)
+        if (clients[i]->next_frame(2s)) ++counts[i];
+    });
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  stop = true;
+  for (auto& t : readers) t.join();
+  std::size_t total = 0;
+  for (auto n : counts) total += n;
+  for (auto& c : clients) c->send(p::Pause{});
+  // Drain what is still in flight.
+  for (auto& c : clients)
+    while (c->next_frame(300ms)) {
+    }
+  return static_cast<double>(total) / seconds;
+}
+
+/// Command -> first frame showing its result, on client 0 while the others idle; milliseconds.
+std::vector<double> latencies(testing::WsClient& c, int n, std::uint32_t frames) {
+  std::vector<double> out;
+  for (int k = 0; k < n; ++k) {
+    const std::uint32_t target = (37u * static_cast<std::uint32_t>(k) + 11u) % frames;
+    const double t0 = bench::now_s();
+    c.send(p::Seek{target});
+    for (;;) {
+      auto h = c.next_frame(30s);
+      if (!h) return out;
+      if (h->frame == target) break;
+    }
+    out.push_back(1000.0 * (bench::now_s() - t0));
+  }
+  return out;
+}
+
+fs::path dataset_dir(const Args& a, std::unique_ptr<testing::TempDir>& tmp) {
+  if (!a.data_dir.empty() && fs::is_regular_file(a.data_dir / "demo-768" / "dataset.json"))
+    return a.data_dir / "demo-768";
+  tmp = std::make_unique<testing::TempDir>();
+  demo::DemoOptions o;
+  o.nucleotides = 768;
+  o.frames = 2000;
+  demo::write_demo(tmp->path() / "demo-768", o);
+  return tmp->path() / "demo-768";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args a = parse_args(argc, argv);
+  std::unique_ptr<testing::TempDir> tmp;
+  testing::TempDir cache;
+  try {
+    const double calib0 = bench::calibration_ms();
+    net::DatasetOptions dopt;
+    dopt.cache_dir = cache.path();
+    net::DatasetRegistry registry;
+    auto dataset = std::make_shared<net::Dataset>(net::discover_dataset(dataset_dir(a, tmp)), dopt);
+    registry.add(dataset);
+    registry.start_all();
+    if (!dataset->wait_ready(300s))
+      throw std::runtime_error("dataset did not load: " + dataset->progress().error);
+    dataset->table()->wait(300s);  // analysis off the measured path
+    net::RenderService render;
+    std::fprintf(stderr, "renderer: %s\n", render.wait_started().c_str());
+    net::ServerConfig cfg;
+    cfg.port = 0;
+    cfg.max_frames_per_second = 1000.0;  // measure the pipeline, not the cap
+    net::Server server(cfg, registry, render);
+    server.start();
+    const std::string target = "/ws?dataset=" + dataset->id();
+    const auto frames = static_cast<std::uint32_t>(dataset->frame_count());
+    const std::vector<int> levels =
+        a.quick ? std::vector<int>{1, 4, 6} : std::vector<int>{1, 2, 3, 4, 5, 6, 7};
+    const double seconds = a.quick ? 2.0 : 5.0;
+    const int seeks = a.quick ? 5 : 15;
+    for (int level : levels)
+      for (int n : {1, 4, 16}) {
+        std::vector<std::unique_ptr<testing::WsClient>> clients;
+        for (int i = 0; i < n; ++i) {
+          clients.push_back(std::make_unique<testing::WsClient>(server.port(), target));
+          clients.back()->send(p::Hello{a.width, a.height, 80});
+          clients.back()->send(p::Level{static_cast<double>(level), 0.0, p::Easing::linear});
+        }
+        for (auto& c : clients)
+          while (auto h = c->next_frame(60s))
+            if (h->level_milli == static_cast<std::uint32_t>(level * 1000)) break;
+        const double fps = delivered_fps(clients, seconds);
+        const auto lat = bench::stats_of(latencies(*clients[0], seeks, frames));
+        const std::string tag = "L" + std::to_string(level) + "_c" + std::to_string(n);
+        const std::string size = std::to_string(a.width) + "x" + std::to_string(a.height);
+        bench::Figure f;
+        f.figure = "net_delivered_fps_" + tag;
+        f.value = fps;
+        f.unit = "frames/s";
+        f.goal = n == 1 ? ">= 20 frames/s end to end (llvmpipe, 1280x720, 768 nt)" : "";
+        f.note = "sum over " + std::to_string(n) + " clients, " + size + ", loopback, ack per frame, " +
+                 render.wait_started();
+        bench::print_figure(f);
+        bench::Figure l;
+        l.figure = "net_command_latency_" + tag;
+        l.value = lat.median;
+        l.unit = "ms";
+        l.goal = "< 100 ms on loopback";
+        l.stats = lat;
+        l.note = "seek -> first frame showing it, p99 " + bench::json_number(lat.p99) + " ms, " + size;
+        bench::print_figure(l);
+        std::fprintf(stderr,
+                     "level %d, %2d clients: %.1f frames/s delivered, latency median %.1f ms (p99 %.1f)\n",
+                     level, n, fps, lat.median, lat.p99);
+      }
+    server.stop("benchmark done");
+    const double calib1 = bench::calibration_ms();
+    bench::Figure c;
+    c.figure = "net_calibration_ms";
+    c.value = 0.5 * (calib0 + calib1);
+    c.unit = "ms";
+    c.note =
+        "fixed 2-thread loop before " + bench::json_number(calib0) + " / after " + bench::json_number(calib1);
+    bench::print_figure(c);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_server: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,234 @@
+// Sessions over a loopback port with the real renderer (llvmpipe): deadlines are generous (>= 30 s),
+// nothing here asserts a speed.
+#include <thread>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "server_fixture.hpp"
+
+using namespace synopset;
+using namespace synopset::testing;
+using namespace std::chrono_literals;
+namespace p = synopset::protocol;
+
+namespace {
+constexpr auto kDeadline = 60s;
+
+bool is_jpeg(const std::vector<std::uint8_t>& b) {
+  return b.size() > 4 && b[0] == 0xFF && b[1] == 0xD8;
+}
+}  // namespace
+
+TEST_CASE("hello gives a state and a first JPEG frame with a valid header", "[net][session][gl]") {
+  ServerFixture f;
+  auto c = f.connect();
+  auto state = c->next<p::State>(kDeadline);
+  REQUIRE(state);
+  CHECK(state->role == p::Role::control);
+  CHECK(state->dataset == f.dataset->id());
+  auto h = c->next_frame(kDeadline);
+  REQUIRE(h);
+  CHECK(h->frame == 0);
+  CHECK(h->width == 320);
+  CHECK(h->height == 200);
+  CHECK(h->level_milli == 1000);
+  CHECK(h->payload_length == c->last_payload.size());
+  CHECK(is_jpeg(c->last_payload));
+  // Nothing changed: no second frame arrives.
+  CHECK_FALSE(c->next_frame(2s));
+}
+
+TEST_CASE("play advances the frame index; speed changes the rate; seek and level change the image",
+          "[net][session][gl]") {
+  ServerFixture f(400);
+  auto c = f.connect();
+  REQUIRE(c->next_frame(kDeadline));
+  c->send(p::Speed{0.1});
+  c->send(p::Play{});
+  // At 0.1 frames/s the index stays at 0 for the first seconds.
+  auto slow = c->next<p::State>(kDeadline);
+  REQUIRE(slow);
+  std::this_thread::sleep_for(1s);
+  c->send(p::Speed{1e4});
+  // At 10^4 frames/s playback reaches the last frame and stops there.
+  std::optional<p::FrameHeader> h;
+  const auto end = std::chrono::steady_clock::now() + kDeadline;
+  std::uint32_t highest = 0;
+  while (std::chrono::steady_clock::now() < end && highest < 399) {
+    h = c->next_frame(kDeadline);
+    REQUIRE(h);
+    highest = std::max(highest, h->frame);
+  }
+  CHECK(highest == 399);
+  c->send(p::Seek{7});
+  h = c->next_frame(kDeadline);
+  REQUIRE(h);
+  CHECK(h->frame == 7);
+  c->send(p::Level{3.0, 0.0, p::Easing::linear});
+  h = c->next_frame(kDeadline);
+  REQUIRE(h);
+  CHECK(h->level_milli == 3000);
+}
+
+TEST_CASE("bad messages get an error and the session keeps working", "[net][session][gl]") {
+  ServerFixture f;
+  auto c = f.connect();
+  REQUIRE(c->next_frame(kDeadline));
+  c->send_text("{not json");
+  auto e1 = c->next<p::Error>(kDeadline);
+  REQUIRE(e1);
+  CHECK(e1->code == "bad_json");
+  c->send_text(R"({"type":"teleport"})");
+  auto e2 = c->next<p::Error>(kDeadline);
+  REQUIRE(e2);
+  CHECK(e2->code == "unknown_type");
+  c->send_text(R"({"type":"seek","frame":"three"})");
+  auto e3 = c->next<p::Error>(kDeadline);
+  REQUIRE(e3);
+  CHECK(e3->code == "bad_message");
+  c->send(p::Seek{5});
+  auto h = c->next_frame(kDeadline);
+  REQUIRE(h);
+  CHECK(h->frame == 5);
+}
+
+TEST_CASE("a 100 MB message closes that connection cleanly; the server still serves", "[net][session][gl]") {
+  ServerFixture f;
+  {
+    auto c = f.connect();
+    REQUIRE(c->next_frame(kDeadline));
+    std::string huge(100u << 20, ' ');
+    huge[0] = '{';
+    try {
+      c->send_text(huge);
+    } catch (const std::exception&) {
+      // The server may close while we are still writing: that is the clean refusal too.
+    }
+    CHECK_FALSE(c->read_until([](const Received&) { return false; }, kDeadline));
+  }
+  auto health = http_get(f.port(), "/api/health");
+  CHECK(health.status == 200);
+  auto c2 = f.connect();
+  CHECK(c2->next_frame(kDeadline));
+}
+
+TEST_CASE("20 concurrent clients each get frames", "[net][session][gl]") {
+  ServerFixture f;
+  std::vector<std::unique_ptr<WsClient>> clients;
+  for (int i = 0; i < 20; ++i) clients.push_back(f.connect("", 160, 100));
+  for (auto& c : clients) REQUIRE(c->next_frame(kDeadline));
+  for (auto& c : clients) c->send(p::Seek{3});
+  for (auto& c : clients) {
+    auto h = c->next_frame(kDeadline);
+    REQUIRE(h);
+    CHECK(h->frame == 3);
+  }
+}
+
+TEST_CASE("a client that stops reading does not stall the others", "[net][session][gl]") {
+  ServerFixture f(2000);
+  // The stalled client watches the same shared session as the controller, and never acks.
+  auto controller = f.connect("demo-share");
+  auto stalled = f.connect("demo-share");
+  REQUIRE(controller->next_frame(kDeadline));
+  controller->send(p::Speed{20});
+  controller->send(p::Play{});
+  std::uint32_t last = 0;
+  int frames = 0;
+  for (; frames < 15; ++frames) {
+    auto h = controller->next_frame(kDeadline);
+    REQUIRE(h);
+    CHECK(h->frame >= last);
+    last = h->frame;
+  }
+  CHECK(last > 0);
+  // A private session elsewhere is not held up either.
+  auto other = f.connect();
+  CHECK(other->next_frame(kDeadline));
+}
+
+TEST_CASE("shared sessions: first controls, others watch; control can be handed over", "[net][session][gl]") {
+  ServerFixture f;
+  auto a = f.connect("lab");
+  auto sa = a->next<p::State>(kDeadline);
+  REQUIRE(sa);
+  CHECK(sa->role == p::Role::control);
+  auto b = f.connect("lab");
+  auto sb = b->next<p::State>(kDeadline);
+  REQUIRE(sb);
+  CHECK(sb->role == p::Role::watch);
+  CHECK(sb->session == "lab");
+  CHECK(sb->controller == sa->client);
+  b->send(p::Play{});
+  auto err = b->next<p::Error>(kDeadline);
+  REQUIRE(err);
+  CHECK(err->code == "not_controller");
+  // Both see the controller's seek.
+  a->send(p::Seek{11});
+  std::optional<p::FrameHeader> ha;
+  do ha = a->next_frame(kDeadline);
+  while (ha && ha->frame != 11);
+  REQUIRE(ha);
+  std::optional<p::FrameHeader> hb;
+  do hb = b->next_frame(kDeadline);
+  while (hb && hb->frame != 11);
+  REQUIRE(hb);
+  // Hand over.
+  a->send(p::GiveControl{sb->client});
+  auto now_b = b->next<p::State>(kDeadline);
+  while (now_b && now_b->role != p::Role::control) now_b = b->next<p::State>(kDeadline);
+  REQUIRE(now_b);
+  b->send(p::Seek{2});
+  auto hb2 = b->next_frame(kDeadline);
+  while (hb2 && hb2->frame != 2) hb2 = b->next_frame(kDeadline);
+  REQUIRE(hb2);
+  a->send(p::Seek{4});
+  auto err2 = a->next<p::Error>(kDeadline);
+  REQUIRE(err2);
+  CHECK(err2->code == "not_controller");
+  a->send(p::TakeControl{});
+  auto back = a->next<p::State>(kDeadline);
+  while (back && back->role != p::Role::control) back = a->next<p::State>(kDeadline);
+  REQUIRE(back);
+}
+
+TEST_CASE("screenshots arrive as kind 2 PNG; synopbond and progress arrive", "[net][session][gl]") {
+  ServerFixture f;
+  auto c = f.connect();
+  auto sb = c->next<p::SynopBond>(kDeadline);
+  REQUIRE(sb);
+  CHECK(sb->columns > 0);
+  CHECK(sb->strand_lengths.size() == f.dataset->topology().strand_count());
+  CHECK(sb->bonded.size() == static_cast<std::size_t>(sb->col_to - sb->col_from));
+  c->send(p::Screenshot{p::ImageFormat::png, 200, 120});
+  auto shot = c->read_until(
+      [](const Received& m) {
+        auto h = m.header();
+        return h && h->kind == p::FrameKind::screenshot_png;
+      },
+      kDeadline);
+  REQUIRE(shot);
+  CHECK(shot->header()->width == 200);
+  CHECK(shot->bytes[p::FrameHeader::kSize + 1] == 'P');  // \x89PNG
+}
+
+TEST_CASE("REST and WebSocket checks over the socket: origin, ids, image, graceful close",
+          "[net][session][gl]") {
+  ServerFixture f;
+  CHECK(http_get(f.port(), "/api/health").status == 200);
+  REQUIRE(f.dataset->wait_ready(std::chrono::seconds(60)));
+  auto img =
+      http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/frames/0/image?level=4&width=200&height=100");
+  CHECK(img.status == 200);
+  CHECK(img.content_type == "image/jpeg");
+  CHECK(http_get(f.port(), "/ws?dataset=..%2fetc").status >= 400);
+  CHECK_THROWS(WsClient(f.port(), f.ws_target(), "http://evil.example"));
+  CHECK_THROWS(WsClient(f.port(), "/ws?dataset=nope"));
+  CHECK_NOTHROW(WsClient(f.port(), f.ws_target(), "http://127.0.0.1:" + std::to_string(f.port())));
+  auto c = f.connect();
+  REQUIRE(c->next_frame(kDeadline));
+  f.server->stop("test over");
+  CHECK_FALSE(c->read_until([](const Received&) { return false; }, kDeadline));
+  CHECK(c->close_reason().reason == "test over");
+}
