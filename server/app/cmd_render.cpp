@@ -102,7 +102,7 @@ void fill_positions(const RenderArgs& args, const tr::Topology& top, an::Model m
   tr::Frame sm = smooth.smoothed(frame);
   (void)args;
   an::wrap_for_display(raw.r, raw.box, pbc);
-  an::wrap_for_display(sm.r, sm.box, pbc);
+  if (pbc != an::PbcMode::none) an::wrap_like(sm.r, raw.r, raw.box);
   glm::dvec3 mean(0.0);
   for (const auto& r : raw.r) mean += r;
   mean /= double(std::max<std::size_t>(raw.size(), 1));
@@ -131,7 +131,9 @@ void set_camera(const RenderArgs& args, rd::Scene& scene) {
       for (const auto& p : s.points) pts.push_back(p.p);
     if (!pts.empty()) scene.camera = rd::fit_camera(scene.camera, pts, aspect);
   } else {
-    scene.camera = rd::fit_camera(scene.camera, scene.positions, aspect);
+    // Precise Snakes draw the smoothed sites, which lag the raw positions of a fast-drifting structure.
+    const bool snakes = scene.level < 6.0f && !scene.smoothed_backbone.empty();
+    scene.camera = rd::fit_camera(scene.camera, snakes ? scene.smoothed_backbone : scene.positions, aspect);
   }
   scene.camera.auto_camera = true;
 }

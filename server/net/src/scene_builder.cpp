@@ -68,14 +68,18 @@ void SceneBuilder::build(const playback::ViewState& view, renderer::Quality qual
     analysis::make_strands_whole(top, frame_);
     scene.smoothed_backbone.clear();
   } else {
-    smooth_->set_radius(smoothing_radius(view.level));
-    smooth_->at_time_into(t, frame_);
-    analysis::wrap_for_display(frame_.r, frame_.box, analysis::PbcMode::center);
-    backbone_sites(dataset_->settings().model, frame_, scene.smoothed_backbone);
     smooth_->set_radius(0);
     smooth_->at_time_into(t, frame_);
   }
   analysis::wrap_for_display(frame_.r, frame_.box, analysis::PbcMode::center);
+  if (view.level >= 4.0) {
+    // Smoothed sites follow the displayed raw positions' images (wrapped on their own they can land a
+    // box length away from where the camera aims).
+    smooth_->set_radius(smoothing_radius(view.level));
+    smooth_->at_time_into(t, smoothed_);
+    analysis::wrap_like(smoothed_.r, frame_.r, frame_.box);
+    backbone_sites(dataset_->settings().model, smoothed_, scene.smoothed_backbone);
+  }
   to_float(frame_.r, scene.positions);
   to_float(frame_.a1, scene.a1);
   to_float(frame_.a3, scene.a3);

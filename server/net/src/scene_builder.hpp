@@ -31,7 +31,7 @@ class SceneBuilder {
   std::shared_ptr<trajectory::TrajectoryStore> store_;
   std::unique_ptr<analysis::SmoothedTrajectory> smooth_;
   analysis::PairFinder finder_;
-  trajectory::Frame raw_, next_, frame_;
+  trajectory::Frame raw_, next_, frame_, smoothed_;
   std::vector<analysis::Pair> pairs_;
   std::vector<analysis::Status> status_;
   std::vector<std::int32_t> partner_scratch_;
