@@ -148,10 +148,7 @@ void write_pairs(const tr::TrajectoryStore& store, const tr::Topology& top,
 int run_bonds(const BondsArgs& args) {
   try {
     const tr::Topology top = tr::read_topology(args.topology);
-    tr::StoreOptions so;
-    so.cache_dir = args.common.cache_dir;
-    so.threads = args.common.threads;
-    auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), so);
+    auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), store_options(args.common));
     if (auto w = store->tail_warning(); !w.empty())
       std::cerr << args.trajectory << ": warning: " << w << "\n";
     const an::PairingSettings settings = settings_for(args);

@@ -22,10 +22,7 @@ int run_info(const InfoArgs& args) {
   namespace tr = synopset::trajectory;
   try {
     const tr::Topology top = tr::read_topology(args.topology);
-    tr::StoreOptions opts;
-    opts.cache_dir = args.common.cache_dir;
-    opts.threads = args.common.threads;
-    auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), opts);
+    auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), store_options(args.common));
     if (auto w = store->tail_warning(); !w.empty())
       std::cerr << args.trajectory << ": warning: " << w << "\n";
     tr::Frame first;

@@ -140,10 +140,7 @@ void set_camera(const RenderArgs& args, rd::Scene& scene) {
 
 rd::Scene build_scene(const RenderArgs& args, Size size) {
   const tr::Topology top = tr::read_topology(args.topology);
-  tr::StoreOptions opts;
-  opts.cache_dir = args.common.cache_dir;
-  opts.threads = args.common.threads;
-  auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), opts);
+  auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), store_options(args.common));
   if (args.frame < 0 || std::size_t(args.frame) >= store->frame_count())
     throw std::invalid_argument("--frame " + std::to_string(args.frame) +
                                 " is out of range: " + args.trajectory + " has " +

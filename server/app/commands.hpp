@@ -1,6 +1,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include "synopset/trajectory/trajectory_store.hpp"
+
 namespace synopset::app {
 
 /// Options every subcommand takes (SPEC §5).
@@ -11,6 +13,9 @@ struct CommonOptions {
 
 /// Adds --cache-dir and --threads to a subcommand.
 void add_common_options(CLI::App& cmd, CommonOptions& common);
+
+/// The trajectory store settings the common options ask for.
+trajectory::StoreOptions store_options(const CommonOptions& common);
 
 /// Each registers one subcommand on the application; the callback runs it and sets the exit status.
 void add_info_command(CLI::App& app, int& exit_code);

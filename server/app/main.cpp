@@ -8,6 +8,13 @@ void add_common_options(CLI::App& cmd, CommonOptions& common) {
                                                   "trajectory when writable, else $XDG_CACHE_HOME/synopset)");
   cmd.add_option("--threads", common.threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
 }
+
+trajectory::StoreOptions store_options(const CommonOptions& common) {
+  trajectory::StoreOptions opts;
+  opts.cache_dir = common.cache_dir;
+  opts.threads = common.threads;
+  return opts;
+}
 }  // namespace synopset::app
 
 int main(int argc, char** argv) {
