@@ -1,6 +1,7 @@
 add_executable(test_trajectory
   topology_test.cpp
   frame_parser_test.cpp
+  frame_parser_numbers_test.cpp
   store_test.cpp
   store_real_data_test.cpp
   info_command_test.cpp

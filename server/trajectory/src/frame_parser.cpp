@@ -9,6 +9,7 @@
 #define SYNOPSET_HAVE_FAST_FLOAT 1
 #endif
 
+#include "decimal.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 #include "text_lines.hpp"
 
@@ -68,21 +69,11 @@ class RowParser {
       : p_(p), end_(end), line_(line), src_(src) {}
 
   void parse_into(std::size_t expected_n, Frame& out) {
-    double v[16];
+    double v[9];
     std::size_t row = 0;
     while (next_line_start()) {
       const std::size_t at = line_;
-      int k = 0;
-      while (true) {
-        if (k == 15) fail(at, "expected 9 or 15 columns, got more than 15");
-        const char* q = parse_double(p_, end_, v[k]);
-        if (q == nullptr || (q < end_ && !is_blank(*q) && !is_eol(*q)))
-          fail(at, "not a number in row " + std::to_string(row + 1) + ": '" + token() + "'");
-        ++k;
-        p_ = q;
-        while (p_ < end_ && is_blank(*p_)) ++p_;
-        if (p_ == end_ || is_eol(*p_)) break;
-      }
+      const int k = row_tokens(row, v);
       if (row == expected_n)
         fail(at, "more nucleotide rows than the topology's " + std::to_string(expected_n) +
                      " (do topology and trajectory belong together?)");
@@ -107,6 +98,40 @@ class RowParser {
   std::size_t line() const { return line_; }
 
  private:
+  // The tokens of the row at p_, up to its line end: converts the first 9 into v (the Frame keeps only
+  // r, a1, a3) and only checks that the others (velocities) are numbers. Returns the column count.
+  int row_tokens(std::size_t row, double* v) {
+    int k = 0;
+    while (true) {
+      if (k == 15) fail(line_, "expected 9 or 15 columns, got more than 15");
+      const char* q = k < 9 ? convert(v[k]) : skip();
+      if (q == nullptr || (q < end_ && !is_blank(*q) && !is_eol(*q)))
+        fail(line_, "not a number in row " + std::to_string(row + 1) + ": '" + token() + "'");
+      ++k;
+      p_ = q;
+      while (p_ < end_ && is_blank(*p_)) ++p_;
+      if (p_ == end_ || is_eol(*p_)) return k;
+    }
+  }
+
+  // The fast paths take only a whole token of the common shape; anything else goes to the general
+  // parser, so accepted text, values and errors are the same as with it alone.
+  bool token_ends_at(const char* q) const {
+    return q != nullptr && (q == end_ || is_blank(*q) || is_eol(*q));
+  }
+
+  const char* convert(double& v) const {
+    const char* q = detail::parse_plain_decimal(p_, end_, v);
+    return token_ends_at(q) ? q : parse_double(p_, end_, v);
+  }
+
+  const char* skip() const {
+    const char* q = detail::skip_plain_decimal(p_, end_);
+    if (token_ends_at(q)) return q;
+    double unused;
+    return parse_double(p_, end_, unused);
+  }
+
   // Skips line ends and blank lines; leaves p_ on the first character of the next non-blank line.
   bool next_line_start() {
     while (p_ < end_) {
