@@ -102,7 +102,11 @@ inline const char* parse_plain_decimal(const char* p, const char* end, double& v
   if (negative) ++p;
   std::uint64_t m = 0;
   int int_digits = 0, frac_digits = 0, e = 0;
-  p = digits_into(p, end, m, int_digits);
+  // The integer part is short in oxDNA files (centres of a few digits, unit vectors "0"): one at a time.
+  for (const char* const start = p; p < end && is_digit(*p); ++p) {
+    m = m * 10 + static_cast<unsigned>(*p - '0');
+    int_digits = static_cast<int>(p - start) + 1;
+  }
   if (int_digits == 0) return nullptr;
   if (p < end && *p == '.') {
     p = digits_into(p + 1, end, m, frac_digits);
@@ -126,7 +130,8 @@ inline const char* parse_plain_decimal(const char* p, const char* end, double& v
 /// for from_chars alike (the latter refuses out-of-range text).
 inline const char* skip_plain_decimal(const char* p, const char* end) {
   if (p < end && *p == '-') ++p;
-  const char* q = skip_digits(p, end);
+  const char* q = p;
+  while (q < end && is_digit(*q)) ++q;  // short, as above
   if (q == p) return nullptr;
   std::ptrdiff_t digits = q - p;
   if (q < end && *q == '.') {

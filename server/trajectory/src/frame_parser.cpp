@@ -1,5 +1,6 @@
 #include "synopset/trajectory/frame_parser.hpp"
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <string>
@@ -16,11 +17,22 @@
 namespace synopset::trajectory {
 namespace {
 
+// Character classes by table (one load instead of two comparisons on the hot path).
+constexpr std::uint8_t kBlank = 1, kEol = 2;
+constexpr auto kCharClass = [] {
+  std::array<std::uint8_t, 256> t{};
+  t[' '] = t['\t'] = kBlank;
+  t['\n'] = t['\r'] = kEol;
+  return t;
+}();
 inline bool is_blank(char c) {
-  return c == ' ' || c == '\t';
+  return kCharClass[static_cast<unsigned char>(c)] == kBlank;
 }
 inline bool is_eol(char c) {
-  return c == '\n' || c == '\r';
+  return kCharClass[static_cast<unsigned char>(c)] == kEol;
+}
+inline bool is_delimiter(char c) {
+  return kCharClass[static_cast<unsigned char>(c)] != 0;
 }
 
 // One number at p (an optional leading '+' is accepted, as oxDNA tools sometimes write it).
@@ -102,34 +114,46 @@ class RowParser {
   // r, a1, a3) and only checks that the others (velocities) are numbers. Returns the column count.
   int row_tokens(std::size_t row, double* v) {
     int k = 0;
+    while (k < 9) {
+      accept(convert(v[k]), row);
+      if (++k, at_line_end()) return k;
+    }
     while (true) {
       if (k == 15) fail(line_, "expected 9 or 15 columns, got more than 15");
-      const char* q = k < 9 ? convert(v[k]) : skip();
-      if (q == nullptr || (q < end_ && !is_blank(*q) && !is_eol(*q)))
-        fail(line_, "not a number in row " + std::to_string(row + 1) + ": '" + token() + "'");
-      ++k;
-      p_ = q;
-      while (p_ < end_ && is_blank(*p_)) ++p_;
-      if (p_ == end_ || is_eol(*p_)) return k;
+      accept(skip(), row);
+      if (++k, at_line_end()) return k;
     }
   }
 
-  // The fast paths take only a whole token of the common shape; anything else goes to the general
-  // parser, so accepted text, values and errors are the same as with it alone.
-  bool token_ends_at(const char* q) const {
-    return q != nullptr && (q == end_ || is_blank(*q) || is_eol(*q));
+  // Moves past a token that ends at q (nullptr: not a number) and the blanks after it.
+  void accept(const char* q, std::size_t row) {
+    if (q == nullptr) fail_not_a_number(row);
+    while (q < end_ && is_blank(*q)) ++q;  // a local: the member would be stored every step
+    p_ = q;
   }
+  [[noreturn, gnu::noinline]] void fail_not_a_number(std::size_t row) const {
+    fail(line_, "not a number in row " + std::to_string(row + 1) + ": '" + token() + "'");
+  }
+  bool at_line_end() const { return p_ == end_ || is_eol(*p_); }
+
+  // The fast paths take only a whole token of the common shape; anything else goes to the general
+  // parser, so accepted text, values and errors are the same as with it alone. Both return the end of a
+  // whole token, or nullptr.
+  bool token_ends_at(const char* q) const { return q != nullptr && (q == end_ || is_delimiter(*q)); }
 
   const char* convert(double& v) const {
     const char* q = detail::parse_plain_decimal(p_, end_, v);
-    return token_ends_at(q) ? q : parse_double(p_, end_, v);
+    if (token_ends_at(q)) return q;
+    q = parse_double(p_, end_, v);
+    return token_ends_at(q) ? q : nullptr;
   }
 
   const char* skip() const {
     const char* q = detail::skip_plain_decimal(p_, end_);
     if (token_ends_at(q)) return q;
     double unused;
-    return parse_double(p_, end_, unused);
+    q = parse_double(p_, end_, unused);
+    return token_ends_at(q) ? q : nullptr;
   }
 
   // Skips line ends and blank lines; leaves p_ on the first character of the next non-blank line.
