@@ -155,6 +155,7 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
     last = std::chrono::steady_clock::now();
   };
   mark("start");
+  m.geometry->begin_frame();
   for (const DrawLayer& layer : list.layers) {
     if (layer.opacity <= 0.0f) continue;
     const glm::ivec4 r = layer_rect(layer, view, 2.0f);
@@ -189,6 +190,9 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
   }
   glFinish();
   timings_.gpu_ms = ms_since(t0);
+  const auto primitives = m.geometry->primitives_generated();
+  counts_.sphere_instances = primitives[0] / 2;
+  counts_.mesh_triangles = primitives[1];
   const auto t1 = std::chrono::steady_clock::now();
   out.width = ow;
   out.height = oh;

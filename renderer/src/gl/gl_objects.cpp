@@ -60,6 +60,7 @@ void Object<K>::reset() {
   if constexpr (K == Kind::framebuffer) glDeleteFramebuffers(1, &name_);
   if constexpr (K == Kind::vertex_array) glDeleteVertexArrays(1, &name_);
   if constexpr (K == Kind::program) glDeleteProgram(name_);
+  if constexpr (K == Kind::query) glDeleteQueries(1, &name_);
   name_ = 0;
   count_deleted();
 }
@@ -68,6 +69,13 @@ template class Object<Kind::texture>;
 template class Object<Kind::framebuffer>;
 template class Object<Kind::vertex_array>;
 template class Object<Kind::program>;
+template class Object<Kind::query>;
+
+Query make_query(GLenum target) {
+  GLuint n = 0;
+  glCreateQueries(target, 1, &n);
+  return Query(n);
+}
 
 Buffer make_buffer() {
   GLuint n = 0;

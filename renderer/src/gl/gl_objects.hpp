@@ -13,7 +13,7 @@ int live_objects();
 void count_created();
 void count_deleted();
 
-enum class Kind { buffer, texture, framebuffer, vertex_array, program };
+enum class Kind { buffer, texture, framebuffer, vertex_array, program, query };
 
 template <Kind K>
 class Object {
@@ -43,11 +43,13 @@ using Texture = Object<Kind::texture>;
 using Framebuffer = Object<Kind::framebuffer>;
 using VertexArray = Object<Kind::vertex_array>;
 using Program = Object<Kind::program>;
+using Query = Object<Kind::query>;
 
 Buffer make_buffer();
 Texture make_texture(GLenum target, GLenum internal_format, int width, int height);
 Framebuffer make_framebuffer();
 VertexArray make_vertex_array();
+Query make_query(GLenum target);
 
 /// Compiles and links a program from embedded sources; throws RendererError with the info log and
 /// the shader's name.

@@ -79,6 +79,29 @@ GeometryPass::GeometryPass()
   gl::check_errors("GeometryPass()");
 }
 
+template <typename Draw>
+void GeometryPass::counted(int slot, Draw&& draw) {
+  if (queries_used_ == queries_.size()) {
+    queries_.push_back(gl::make_query(GL_PRIMITIVES_GENERATED));
+    query_slot_.push_back(0);
+  }
+  const std::size_t q = queries_used_++;
+  query_slot_[q] = slot;
+  glBeginQuery(GL_PRIMITIVES_GENERATED, queries_[q].get());
+  draw();
+  glEndQuery(GL_PRIMITIVES_GENERATED);
+}
+
+std::array<std::uint64_t, 2> GeometryPass::primitives_generated() const {
+  std::array<std::uint64_t, 2> sum{0, 0};
+  for (std::size_t q = 0; q < queries_used_; ++q) {
+    GLuint64 n = 0;
+    glGetQueryObjectui64v(queries_[q].get(), GL_QUERY_RESULT, &n);
+    sum[std::size_t(query_slot_[q])] += n;
+  }
+  return sum;
+}
+
 void GeometryPass::run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& t) {
   glBindFramebuffer(GL_FRAMEBUFFER, t.geometry_fbo.get());
   glViewport(0, 0, t.width, t.height);
@@ -110,7 +133,7 @@ void GeometryPass::run(const DrawLayer& layer, const FrameInfo& frame, RenderTar
     glProgramUniform4fv(p, glGetUniformLocation(p, "u_edges"), 1, glm::value_ptr(layer.sequential_edges));
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_seq_colours"), 4, glm::value_ptr(seq_colours_[0]));
     glBindVertexArray(empty_vao_.get());
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(layer.spheres.size()));
+    counted(0, [&] { glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(layer.spheres.size())); });
   }
   draw_meshes(layer, frame);
   gl::check_errors("GeometryPass::run");
@@ -130,8 +153,10 @@ void GeometryPass::draw_meshes(const DrawLayer& layer, const FrameInfo& frame) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, instance_buf_.get());
     const UnitMesh& m = unit_meshes_[std::size_t(batch.kind)];
     glBindVertexArray(m.vao.get());
-    glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr,
-                            GLsizei(batch.instances.size()));
+    counted(1, [&] {
+      glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr,
+                              GLsizei(batch.instances.size()));
+    });
   }
 }
 

@@ -2,6 +2,8 @@
 // The Ballchain post-processing chain, one pass per class (and file):
 // geometry -> normal smoothing -> ambient occlusion -> shading -> halo (composited into accum).
 #include <array>
+#include <cstdint>
+#include <vector>
 
 #include "gl/gl_objects.hpp"
 #include "passes/render_targets.hpp"
@@ -25,9 +27,19 @@ class GeometryPass {
  public:
   GeometryPass();
   void run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& targets);
+  /// Primitives the GPU generated for spheres and meshes since begin_frame() (GL_PRIMITIVES_GENERATED
+  /// queries, read after the frame has finished).
+  void begin_frame() { queries_used_ = 0; }
+  std::array<std::uint64_t, 2> primitives_generated() const;
 
  private:
   void draw_meshes(const DrawLayer& layer, const FrameInfo& frame);
+  /// Runs `draw` inside a primitives query that counts into slot (0 spheres, 1 meshes).
+  template <typename Draw>
+  void counted(int slot, Draw&& draw);
+  std::vector<gl::Query> queries_;
+  std::vector<int> query_slot_;
+  std::size_t queries_used_ = 0;
   gl::Program spheres_, meshes_;
   gl::VertexArray empty_vao_;
   gl::Buffer sphere_buf_, chain_buf_, inside_buf_, contour_buf_, instance_buf_;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,6 +36,13 @@ struct RenderTimings {
   double readback_ms = 0.0;
 };
 
+/// What the GPU drew in the last render, counted by GL_PRIMITIVES_GENERATED queries: impostor spheres
+/// (two triangles each) and mesh triangles (All-NT).
+struct RenderCounts {
+  std::uint64_t sphere_instances = 0;
+  std::uint64_t mesh_triangles = 0;
+};
+
 /// Headless OpenGL 4.5 renderer: owns an EGL context, an offscreen framebuffer chain and the GL
 /// objects of the passes. THREAD-AFFINE: create it, call it and destroy it on one thread (the server's
 /// render thread); the EGL context stays current on that thread. Not copyable.
@@ -54,6 +62,7 @@ class Renderer {
   void render_draw_list(const DrawList& list, Quality quality, Image& out);
 
   const RenderTimings& last_timings() const { return timings_; }
+  const RenderCounts& last_counts() const { return counts_; }
   /// "EGL platform: device|surfaceless, GL_RENDERER, GL_VERSION".
   std::string description() const;
   /// GL errors and KHR_debug errors seen so far (0 in a healthy run).
@@ -66,6 +75,7 @@ class Renderer {
   explicit Renderer(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
   RenderTimings timings_;
+  RenderCounts counts_;
 };
 
 }  // namespace synopset::renderer
