@@ -19,3 +19,9 @@ set_target_properties(bench_bonds PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_B
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE synopset_renderer_test_scenes synopset::analysis)
 set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
+
+# server: delivered frames/s and seek -> changed frame latency per level with 1, 4 and 16 clients on
+# loopback; resident memory while serving the 10^5-nt dataset.
+add_executable(bench_server bench_server.cpp)
+target_link_libraries(bench_server PRIVATE synopset::net synopset::demo Boost::headers)
+set_target_properties(bench_server PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")

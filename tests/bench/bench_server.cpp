@@ -6,6 +6,7 @@
 #include <memory>
 #include <thread>
 
+#include "../net/temp_dir.hpp"
 #include "../net/ws_client.hpp"
 #include "bench_util.hpp"
 #include "synopset/demo/demo_writer.hpp"
@@ -100,6 +101,45 @@ fs::path dataset_dir(const Args& a, std::unique_ptr<testing::TempDir>& tmp) {
   return tmp->path() / "demo-768";
 }
 
+/// Serves the largest generated dataset (10^5 nt) and plays it through at level 1 with one client:
+/// the process's resident memory while serving, against the trajectory's size on disk.
+void serving_rss(const Args& a, const net::DatasetOptions& dopt, net::RenderService& render) {
+  const fs::path dir = a.data_dir / "demo-100k";
+  net::DatasetRegistry registry;
+  auto dataset = std::make_shared<net::Dataset>(net::discover_dataset(dir), dopt);
+  registry.add(dataset);
+  registry.start_all();
+  if (!dataset->wait_ready(600s)) throw std::runtime_error("demo-100k did not load");
+  dataset->table()->wait(600s);
+  net::ServerConfig cfg;
+  cfg.port = 0;
+  net::Server server(cfg, registry, render);
+  server.start();
+  testing::WsClient c(server.port(), "/ws?dataset=" + dataset->id());
+  c.send(p::Hello{a.width, a.height, 80});
+  c.send(p::Speed{50.0});
+  c.send(p::Play{});
+  const double t_end = bench::now_s() + (a.quick ? 5.0 : 15.0);
+  std::uint32_t last = 0;
+  while (bench::now_s() < t_end)
+    if (auto h = c.next_frame(30s)) last = std::max(last, h->frame);
+  server.stop("benchmark done");
+  std::uintmax_t bytes = 0;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file()) bytes += e.file_size();
+  bench::Figure f;
+  f.figure = "net_serving_rss_anon";
+  f.value = bench::proc_status_mb("RssAnon");
+  f.unit = "MB";
+  f.goal = "bounded: not growing with trajectory size";
+  f.note = "whole bench process (renderer included) after playing " + std::to_string(last + 1) + " frames of " +
+           std::to_string(dataset->frame_count()) + " (10^5 nt, dataset " +
+           bench::json_number(static_cast<double>(bytes) / 1e6) + " MB on disk), peak VmHWM " +
+           bench::json_number(bench::proc_status_mb("VmHWM")) + " MB";
+  bench::print_figure(f);
+  std::fprintf(stderr, "serving 10^5 nt: RssAnon %.0f MB\n", f.value);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,8 +168,8 @@ int main(int argc, char** argv) {
     const auto frames = static_cast<std::uint32_t>(dataset->frame_count());
     const std::vector<int> levels =
         a.quick ? std::vector<int>{1, 4, 6} : std::vector<int>{1, 2, 3, 4, 5, 6, 7};
-    const double seconds = a.quick ? 2.0 : 5.0;
-    const int seeks = a.quick ? 5 : 15;
+    const double seconds = a.quick ? 2.0 : 3.0;
+    const int seeks = a.quick ? 5 : 10;
     for (int level : levels)
       for (int n : {1, 4, 16}) {
         std::vector<std::unique_ptr<testing::WsClient>> clients;
@@ -166,6 +206,8 @@ int main(int argc, char** argv) {
                      level, n, fps, lat.median, lat.p99);
       }
     server.stop("benchmark done");
+    if (!a.data_dir.empty() && fs::is_regular_file(a.data_dir / "demo-100k" / "dataset.json"))
+      serving_rss(a, dopt, render);
     const double calib1 = bench::calibration_ms();
     bench::Figure c;
     c.figure = "net_calibration_ms";

@@ -6,7 +6,7 @@ target_link_libraries(test_net PRIVATE synopset::net nlohmann_json::nlohmann_jso
 add_dependencies(test_net synopset)  # rest_test runs `synopset bonds`
 catch_discover_tests(test_net)
 
-# Sessions over loopback with the real renderer (llvmpipe). Built, but NOT registered with ctest yet:
-# "shared sessions" and the last case fail or run past their deadlines on this machine (see report).
+# Sessions over loopback with the real renderer (llvmpipe).
 add_executable(test_net_sessions session_test.cpp)
 target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boost::headers synopset_test_main)
+catch_discover_tests(test_net_sessions PROPERTIES LABELS gl)

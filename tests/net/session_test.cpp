@@ -154,6 +154,8 @@ TEST_CASE("shared sessions: first controls, others watch; control can be handed 
   auto sa = a->next<p::State>(kDeadline);
   REQUIRE(sa);
   CHECK(sa->role == p::Role::control);
+  // A first frame: the dataset is indexed, so seeks are not refused as `not_ready`.
+  REQUIRE(a->next_frame(kDeadline));
   auto b = f.connect("lab");
   auto sb = b->next<p::State>(kDeadline);
   REQUIRE(sb);

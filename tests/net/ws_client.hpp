@@ -72,7 +72,9 @@ class WsClient {
     ioc_.restart();
     ioc_.run_for(timeout);
     if (!done) {
-      beast::get_lowest_layer(ws_).cancel();
+      // Closing (not just cancelling) also ends a close handshake's wait for the peer's EOF.
+      beast::error_code ignored;
+      beast::get_lowest_layer(ws_).socket().close(ignored);
       ioc_.restart();
       ioc_.run();
       broken_ = true;

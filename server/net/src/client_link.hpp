@@ -17,6 +17,8 @@ class ClientLink {
   virtual void send_binary(std::shared_ptr<const std::vector<std::uint8_t>> data) = 0;
   /// Closes the WebSocket with a reason (normal closure).
   virtual void close(const std::string& reason) = 0;
+  /// Cuts the connection (for clients that did not answer a close in time).
+  virtual void abort() = 0;
   /// Unique id of this client ("c17").
   virtual const std::string& client_id() const = 0;
 };

@@ -100,8 +100,11 @@ void Server::stop(const std::string& reason) {
   m.listener->stop();
   m.state->close_all(reason);
   asio::post(m.ioc, [&m] { m.tick_timer->cancel(); });
-  // Give close handshakes a moment, then stop the loop whatever is left.
+  // Give close handshakes a moment, then cut what is left (a client that was not reading would
+  // otherwise wait for the end of a TCP connection nobody serves any more) and stop the loop.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  m.state->abort_all();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
   m.work.reset();
   m.ioc.stop();
   for (auto& t : m.threads) t.join();

@@ -70,15 +70,21 @@ std::vector<std::shared_ptr<Stream>> SharedState::streams() {
   return out;
 }
 
+std::vector<std::shared_ptr<ClientLink>> SharedState::live_clients() {
+  std::vector<std::shared_ptr<ClientLink>> live;
+  std::lock_guard lock(mutex_);
+  for (auto& [id, w] : clients_)
+    if (auto c = w.lock()) live.push_back(c);
+  return live;
+}
+
 void SharedState::close_all(const std::string& reason) {
   stopping_ = true;
-  std::vector<std::shared_ptr<ClientLink>> live;
-  {
-    std::lock_guard lock(mutex_);
-    for (auto& [id, w] : clients_)
-      if (auto c = w.lock()) live.push_back(c);
-  }
-  for (auto& c : live) c->close(reason);
+  for (auto& c : live_clients()) c->close(reason);
+}
+
+void SharedState::abort_all() {
+  for (auto& c : live_clients()) c->abort();
 }
 
 }  // namespace synopset::net

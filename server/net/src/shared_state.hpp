@@ -43,9 +43,13 @@ class SharedState {
   std::vector<std::shared_ptr<Stream>> streams();
   /// Closes every client with `reason` (copies the list under the lock, closes after releasing it).
   void close_all(const std::string& reason);
+  /// Cuts every connection still open (after close_all's handshakes had their time).
+  void abort_all();
   bool stopping() const { return stopping_; }
 
  private:
+  /// Copies the live clients under the lock (they are called after releasing it).
+  std::vector<std::shared_ptr<ClientLink>> live_clients();
   ServerConfig config_;
   DatasetRegistry& datasets_;
   RenderService& render_;

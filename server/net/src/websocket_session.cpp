@@ -101,6 +101,15 @@ void WebsocketSession::close(const std::string& reason) {
   asio::post(ws_.get_executor(), [self = shared_from_this(), reason] { self->do_close(reason); });
 }
 
+void WebsocketSession::abort() {
+  asio::post(ws_.get_executor(), [self = shared_from_this()] {
+    self->queue_.clear();
+    beast::error_code ignored;
+    beast::get_lowest_layer(self->ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
+    beast::get_lowest_layer(self->ws_).close();
+  });
+}
+
 void WebsocketSession::enqueue(Payload payload) {
   if (closing_) return;
   if (queue_.size() >= state_->config().max_queued_messages) {
@@ -140,11 +149,7 @@ void WebsocketSession::do_close(const std::string& reason) {
   const bool slow = reason.rfind("client too slow", 0) == 0;
   if (slow && !queue_.empty()) {
     // A write is stuck on a client that does not read: cut the connection (pending operations abort).
-    queue_.clear();
-    beast::error_code ignored;
-    beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
-    beast::get_lowest_layer(ws_).close();
-    return;
+    return abort();
   }
   // Keep only the write in flight; Beast sends the close frame after it.
   if (queue_.size() > 1) queue_.erase(queue_.begin() + 1, queue_.end());

@@ -28,6 +28,7 @@ class WebsocketSession : public ClientLink, public std::enable_shared_from_this<
   void send_text(std::shared_ptr<const std::string> text) override;
   void send_binary(std::shared_ptr<const std::vector<std::uint8_t>> data) override;
   void close(const std::string& reason) override;
+  void abort() override;
   const std::string& client_id() const override { return id_; }
 
  private:
