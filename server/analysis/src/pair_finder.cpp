@@ -77,7 +77,9 @@ struct PairFinder::Impl {
 
   // Candidate sites x < y (bucket order) of complementary bases: minimum image of the wrapped sites,
   // then the energy.
-  void try_pair(const trajectory::Frame& f, std::uint32_t x, std::uint32_t y, std::vector<Pair>& out) const {
+  // Inlined into the search loops: most candidates fail the first test, and a call costs more than it.
+  [[gnu::always_inline]] void try_pair(const trajectory::Frame& f, std::uint32_t x, std::uint32_t y,
+                                       std::vector<Pair>& out) const {
     if (type_s[x] + type_s[y] != 3) return;
     glm::dvec3 d = site_s[y] - site_s[x];
     for (int a = 0; a < 3; ++a) {
@@ -197,13 +199,18 @@ void PairFinder::Impl::search(const trajectory::Frame& f, std::vector<Pair>& out
           for (std::uint32_t y = y0; y < y1; ++y) try_pair(f, x, y, out);
         y0 = y1 - 1;
       }
+    // Cells off the grid's faces need no periodic wrap of their neighbours (most cells, in large boxes).
+    const bool interior =
+        c.x > 0 && c.x < n_cells[0] - 1 && c.y > 0 && c.y < n_cells[1] - 1 && c.z < n_cells[2] - 1;
     for (int o = 0; o < n_offsets; ++o) {
       CellCoord nc{c.x + offsets[o].x, c.y + offsets[o].y, c.z + offsets[o].z};
-      if (nc.x < 0) nc.x += n_cells[0];
-      if (nc.x >= n_cells[0]) nc.x -= n_cells[0];
-      if (nc.y < 0) nc.y += n_cells[1];
-      if (nc.y >= n_cells[1]) nc.y -= n_cells[1];
-      if (nc.z >= n_cells[2]) nc.z -= n_cells[2];
+      if (!interior) {
+        if (nc.x < 0) nc.x += n_cells[0];
+        if (nc.x >= n_cells[0]) nc.x -= n_cells[0];
+        if (nc.y < 0) nc.y += n_cells[1];
+        if (nc.y >= n_cells[1]) nc.y -= n_cells[1];
+        if (nc.z >= n_cells[2]) nc.z -= n_cells[2];
+      }
       cell_pairs(f, k, end, nc, out);
     }
     k = end;
