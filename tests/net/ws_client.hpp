@@ -46,6 +46,7 @@ class WsClient {
     beast::get_lowest_layer(ws_).expires_after(30s);
     beast::get_lowest_layer(ws_).connect(resolver.resolve("127.0.0.1", std::to_string(port)));
     beast::get_lowest_layer(ws_).expires_never();
+    beast::get_lowest_layer(ws_).socket().set_option(tcp::no_delay(true));
     ws_.set_option(websocket::stream_base::decorator([origin](websocket::request_type& req) {
       if (!origin.empty()) req.set(http::field::origin, origin);
     }));
@@ -60,28 +61,26 @@ class WsClient {
     ws_.write(asio::buffer(text));
   }
 
-  /// Waits up to `timeout` for one message; empty on timeout, close or error (then closed() says why).
+  /// Waits up to `timeout` for one message; empty on timeout (the read stays pending: the next call
+  /// goes on waiting for the same message, the connection stays usable) or on close or error (then
+  /// error() says why).
   std::optional<Received> read(std::chrono::milliseconds timeout) {
-    bool done = false;
-    beast::error_code ec;
-    buffer_.consume(buffer_.size());
-    ws_.async_read(buffer_, [&](beast::error_code e, std::size_t) {
-      ec = e;
-      done = true;
-    });
+    if (error_) return std::nullopt;
+    if (!pending_) {
+      pending_ = true;
+      done_ = false;
+      buffer_.consume(buffer_.size());
+      ws_.async_read(buffer_, [this](beast::error_code e, std::size_t) {
+        read_ec_ = e;
+        done_ = true;
+      });
+    }
     ioc_.restart();
     ioc_.run_for(timeout);
-    if (!done) {
-      // Closing (not just cancelling) also ends a close handshake's wait for the peer's EOF.
-      beast::error_code ignored;
-      beast::get_lowest_layer(ws_).socket().close(ignored);
-      ioc_.restart();
-      ioc_.run();
-      broken_ = true;
-      return std::nullopt;
-    }
-    if (ec) {
-      error_ = ec;
+    if (!done_) return std::nullopt;
+    pending_ = false;
+    if (read_ec_) {
+      error_ = read_ec_;
       return std::nullopt;
     }
     Received r;
@@ -99,7 +98,7 @@ class WsClient {
   template <typename Pred>
   std::optional<Received> read_until(Pred pred, std::chrono::milliseconds deadline) {
     const auto end = std::chrono::steady_clock::now() + deadline;
-    while (std::chrono::steady_clock::now() < end && !error_ && !broken_) {
+    while (std::chrono::steady_clock::now() < end && !error_) {
       auto left =
           std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
       auto r = read(std::max(left, 1ms));
@@ -151,7 +150,9 @@ class WsClient {
   websocket::stream<beast::tcp_stream> ws_;
   beast::flat_buffer buffer_;
   beast::error_code error_;
-  bool broken_ = false;
+  beast::error_code read_ec_;
+  bool pending_ = false;
+  bool done_ = false;
 };
 
 /// GET over loopback; returns status and body (and content type).

@@ -172,7 +172,13 @@ void Listener::do_accept() {
 
 void Listener::on_accept(beast::error_code ec, tcp::socket socket) {
   if (ec == asio::error::operation_aborted || !acceptor_.is_open()) return;
-  if (!ec) std::make_shared<HttpSession>(std::move(socket), state_)->run();
+  if (!ec) {
+    // Frames and small commands must not wait for Nagle's algorithm against the peer's delayed ACK
+    // (about 40 ms each way on loopback).
+    beast::error_code ignored;
+    socket.set_option(tcp::no_delay(true), ignored);
+    std::make_shared<HttpSession>(std::move(socket), state_)->run();
+  }
   do_accept();
 }
 

@@ -61,6 +61,7 @@ class SharedState {
   std::map<std::string, std::shared_ptr<Stream>> shared_streams_;  // by dataset/session name
   std::vector<std::weak_ptr<Stream>> private_streams_;
   std::atomic<std::uint64_t> next_id_{0};
+  std::uint64_t next_private_ = 0;  ///< under mutex_
   std::atomic<bool> stopping_{false};
 };
 
