@@ -94,7 +94,7 @@ inline const char* exponent_into(const char* p, const char* end, int& e) {
 /// most 2^53 and decimal exponent within +-22, so that one correctly rounded multiplication or division
 /// of two exact doubles gives the correctly rounded value (what fast_float and from_chars return).
 /// Returns the end of the number, or nullptr when the text is not of that shape or outside those bounds.
-inline const char* parse_plain_decimal(const char* p, const char* end, double& v) {
+[[gnu::always_inline]] inline const char* parse_plain_decimal(const char* p, const char* end, double& v) {
   static constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                         1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                         1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
