@@ -112,12 +112,12 @@ inline const char* exponent_into(const char* p, const char* end, int& e) {
     p = digits_into(p + 1, end, m, frac_digits);
     if (frac_digits == 0) return nullptr;
   }
-  if (p < end && (*p == 'e' || *p == 'E')) {
+  if (int_digits + frac_digits > 19 || m > (std::uint64_t{1} << 53)) return nullptr;
+  if (p < end && (*p | 0x20) == 'e') {  // 'e' or 'E'
     p = exponent_into(p + 1, end, e);
-    if (p == nullptr) return nullptr;
+    if (p == nullptr || e - frac_digits < -22 || e - frac_digits > 22) return nullptr;
   }
-  e -= frac_digits;
-  if (int_digits + frac_digits > 19 || m > (std::uint64_t{1} << 53) || e < -22 || e > 22) return nullptr;
+  e -= frac_digits;  // within [-22, 22]: without an exponent part, frac_digits <= 19
   double x = static_cast<double>(m);
   x = e < 0 ? x / kPow10[-e] : x * kPow10[e];
   v = negative ? -x : x;
