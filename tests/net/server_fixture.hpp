@@ -1,5 +1,6 @@
 #pragma once
 // A real server on a free loopback port, serving a small generated demo dataset.
+#include <functional>
 #include <memory>
 
 #include "synopset/demo/demo_writer.hpp"
@@ -17,12 +18,15 @@ struct ServerFixture {
   std::unique_ptr<net::Server> server;
   std::shared_ptr<net::Dataset> dataset;
 
-  explicit ServerFixture(std::size_t frames = 400, net::ServerConfig config = {}) {
+  /// `prepare` may change the dataset directory after the demo is written and before it is served.
+  explicit ServerFixture(std::size_t frames = 400, net::ServerConfig config = {},
+                         const std::function<void(const std::filesystem::path&)>& prepare = {}) {
     demo::DemoOptions o;
     o.nucleotides = 768;
     o.frames = frames;
     o.seed = 1;
     demo::write_demo(tmp.path() / "demo", o);
+    if (prepare) prepare(tmp.path() / "demo");
     net::DatasetOptions dopt;
     dopt.cache_dir = tmp.path() / "cache";
     dataset = std::make_shared<net::Dataset>(net::discover_dataset(tmp.path() / "demo"), dopt);

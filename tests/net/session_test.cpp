@@ -1,5 +1,7 @@
 // Sessions over a loopback port with the real renderer (llvmpipe): deadlines are generous (>= 30 s),
 // nothing here asserts a speed.
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include <catch2/catch.hpp>
@@ -233,4 +235,72 @@ TEST_CASE("REST and WebSocket checks over the socket: origin, ids, image, gracef
   f.server->stop("test over");
   CHECK_FALSE(c->read_until([](const Received&) { return false; }, kDeadline));
   CHECK(c->close_reason().reason == "test over");
+}
+
+TEST_CASE("a growing trajectory: playback stops at the end, or follows new frames", "[net][session][gl]") {
+  // Serve the first 40 of 80 frames; append the rest while a client plays with `follow` on.
+  std::string tail;
+  net::ServerConfig cfg;
+  cfg.refresh_interval = std::chrono::milliseconds(200);
+  ServerFixture f(80, cfg, [&tail](const std::filesystem::path& dir) {
+    const auto path = dir / "trajectory.dat";
+    std::ifstream in(path, std::ios::binary);
+    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t cut = 0;
+    for (int k = 0; k <= 40; ++k) cut = all.find("t = ", cut + (k > 0));
+    REQUIRE(cut != std::string::npos);
+    tail = all.substr(cut);
+    std::ofstream(path, std::ios::binary | std::ios::trunc) << all.substr(0, cut);
+  });
+  auto c = f.connect();
+  REQUIRE(c->next_frame(kDeadline));
+  REQUIRE(c->last_state);
+  CHECK(c->last_state->frames == 40);
+  c->send(p::Speed{1e4});
+  c->send(p::Play{});
+  // Without follow, playback stops at the last frame there is.
+  std::optional<p::State> stopped;
+  do stopped = c->next<p::State>(kDeadline);
+  while (stopped && !stopped->playing);
+  while (stopped && stopped->playing) stopped = c->next<p::State>(kDeadline);
+  REQUIRE(stopped);
+  CHECK(stopped->frame == 39);
+  c->send(p::Follow{true});
+  c->send(p::Play{});
+  {
+    std::ofstream out(f.dataset->files().trajectory, std::ios::binary | std::ios::app);
+    out << tail;
+  }
+  std::uint32_t highest = 0;
+  const auto end = std::chrono::steady_clock::now() + kDeadline;
+  while (std::chrono::steady_clock::now() < end && highest < 79)
+    if (auto h = c->next_frame(kDeadline)) highest = std::max(highest, h->frame);
+    else break;
+  CHECK(highest == 79);
+  auto s = c->next<p::State>(kDeadline);
+  REQUIRE(s);
+  CHECK(s->frames == 80);
+}
+
+TEST_CASE("events over WebSocket equal the REST /events answer", "[net][session][gl]") {
+  ServerFixture f;
+  REQUIRE(f.dataset->wait_ready(std::chrono::seconds(60)));
+  REQUIRE(f.dataset->table()->wait(std::chrono::seconds(120)));
+  auto c = f.connect();
+  auto ws = c->next<p::Events>(kDeadline);
+  REQUIRE(ws);
+  const auto rest = http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/events");
+  REQUIRE(rest.status == 200);
+  const auto j = nlohmann::json::parse(rest.body);
+  CHECK(j.at("complete") == true);
+  const auto& list = j.at("events");
+  REQUIRE(list.size() == ws->events.size());
+  CHECK(!ws->events.empty());  // the demo's script attaches and detaches staples
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    INFO("event " << i);
+    CHECK(list[i].at("frame") == ws->events[i].frame);
+    CHECK(list[i].at("kind") == ws->events[i].kind);
+    CHECK(list[i].at("strand") == ws->events[i].strand);
+    CHECK(list[i].at("text") == ws->events[i].text);
+  }
 }
