@@ -125,11 +125,8 @@ void set_camera(const RenderArgs& args, rd::Scene& scene) {
   scene.camera.auto_camera = args.camera == "auto";
   if (!scene.camera.auto_camera || scene.level < 4.0f) return;
   const float aspect = float(scene.width) / float(scene.height);
-  if (scene.level < 4.5f) {
-    std::vector<glm::vec3> pts;
-    for (const auto& s : scene.layout3d.strands)
-      for (const auto& p : s.points) pts.push_back(p.p);
-    if (!pts.empty()) scene.camera = rd::fit_camera(scene.camera, pts, aspect);
+  if (scene.level < 5.0f) {
+    scene.camera = rd::camera_for_level(scene, scene.level, scene.camera);  // the schematic's framing
   } else {
     // Precise Snakes draw the smoothed sites, which lag the raw positions of a fast-drifting structure.
     const bool snakes = scene.level < 6.0f && !scene.smoothed_backbone.empty();

@@ -19,11 +19,17 @@ using namespace synopset::testing;
 
 namespace {
 
-unsigned short free_port() {
+/// A loopback port bound but not listening: connecting to it is refused, and no one else gets it while
+/// the socket lives.
+struct ReservedPort {
   asio::io_context ioc;
-  tcp::acceptor a(ioc, tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
-  return a.local_endpoint().port();
-}
+  tcp::acceptor acceptor{ioc};
+  ReservedPort() {
+    acceptor.open(tcp::v4());
+    acceptor.bind(tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  }
+  unsigned short port() const { return acceptor.local_endpoint().port(); }
+};
 
 /// Starts `synopset serve ARGS...` with stdout and stderr into `log`; returns its pid.
 pid_t spawn_serve(const std::vector<std::string>& args, const std::filesystem::path& log) {
@@ -67,7 +73,13 @@ TEST_CASE("serve --config: file keys apply, flags win, SIGTERM stops cleanly", "
   o.frames = 20;
   o.seed = 3;
   demo::write_demo(tmp.path() / "tiny", o);
-  const unsigned short config_port = free_port(), flag_port = free_port();
+  ReservedPort config_reserved;
+  const unsigned short config_port = config_reserved.port();
+  unsigned short flag_port = 0;
+  {
+    ReservedPort free;  // released for the server just before it starts
+    flag_port = free.port();
+  }
   const auto config = tmp.path() / "serve.json";
   std::ofstream(config) << nlohmann::json{{"port", config_port},
                                           {"datasets", {(tmp.path() / "tiny").string()}},

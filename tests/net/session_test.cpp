@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server_fixture.hpp"
+#include "synopset/renderer/image.hpp"
 
 using namespace synopset;
 using namespace synopset::testing;
@@ -302,5 +303,36 @@ TEST_CASE("events over WebSocket equal the REST /events answer", "[net][session]
     CHECK(list[i].at("kind") == ws->events[i].kind);
     CHECK(list[i].at("strand") == ws->events[i].strand);
     CHECK(list[i].at("text") == ws->events[i].text);
+  }
+}
+
+TEST_CASE("REST images frame the structure: levels 4 and 5 are centred and whole", "[net][session][gl]") {
+  ServerFixture f;
+  REQUIRE(f.dataset->wait_ready(std::chrono::seconds(60)));
+  for (const char* level : {"4", "4.5", "5"}) {
+    INFO("level " << level);
+    const auto res = http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/frames/0/image?level=" + level +
+                                            "&width=320&height=200&format=png");
+    REQUIRE(res.status == 200);
+    const auto img = renderer::decode_png(std::vector<std::uint8_t>(res.body.begin(), res.body.end()));
+    REQUIRE(img.width == 320);
+    // Bounding box of everything that is not the background (the corner pixel's colour).
+    const std::uint8_t* bg = img.rgba.data();
+    int x0 = img.width, y0 = img.height, x1 = -1, y1 = -1;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const std::uint8_t* px = &img.rgba[(std::size_t(y) * img.width + x) * 4];
+        if (std::abs(px[0] - bg[0]) + std::abs(px[1] - bg[1]) + std::abs(px[2] - bg[2]) < 24) continue;
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    REQUIRE(x1 >= 0);
+    INFO("drawn box x " << x0 << ".." << x1 << ", y " << y0 << ".." << y1);
+    CHECK(x0 > 0);
+    CHECK(y0 > 0);
+    CHECK(x1 < img.width - 1);
+    CHECK(y1 < img.height - 1);
+    CHECK(std::abs(0.5 * (x0 + x1) - 0.5 * img.width) < 0.1 * img.width);
+    CHECK(std::abs(0.5 * (y0 + y1) - 0.5 * img.height) < 0.1 * img.height);
+    CHECK((y1 - y0) > img.height / 3);  // framed, not a speck
   }
 }

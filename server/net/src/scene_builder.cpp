@@ -97,8 +97,10 @@ void SceneBuilder::build(const playback::ViewState& view, renderer::Quality qual
 }
 
 void SceneBuilder::apply_camera(const playback::ViewState& view, renderer::Scene& scene) {
-  // SPEC §4 auto camera (engineer L's AutoCamera): aim at the smoothed mean, radius grows at once and
-  // shrinks slowly. Orientation, zoom and pan come from the session's camera control.
+  // SPEC §4 auto camera: below level 5 the schematic's fixed framing (camera_for_level: what the
+  // renderer's 3 -> 4 and 4 -> 5 transitions start from); from level 5 on the AutoCamera aims at the
+  // smoothed mean of the nucleotides, its radius growing at once and shrinking slowly. Orientation,
+  // zoom and pan come from the session's camera control.
   const auto now = std::chrono::steady_clock::now();
   const float dt = have_camera_ ? std::chrono::duration<float>(now - last_update_).count() : 0.0f;
   last_update_ = now;
@@ -108,8 +110,18 @@ void SceneBuilder::apply_camera(const playback::ViewState& view, renderer::Scene
   cam.pitch = static_cast<float>(view.camera.pitch);
   cam.target = base_.target;
   cam.distance = base_.distance;
-  auto_camera_.set_enabled(view.auto_camera || !have_camera_);
-  auto_camera_.update(scene.positions, dt, aspect, cam);
+  const bool automatic = view.auto_camera || !have_camera_;
+  if (view.level < 5.0) {
+    if (automatic) {
+      const renderer::Camera fixed = renderer::camera_for_level(scene, static_cast<float>(view.level), cam);
+      cam.target = fixed.target;
+      cam.distance = fixed.distance;
+    }
+    auto_camera_.reset();  // entering level 5 frames the nucleotides at once, as the transition ends
+  } else {
+    auto_camera_.set_enabled(automatic);
+    auto_camera_.update(scene.positions, dt, aspect, cam);
+  }
   have_camera_ = true;
   base_ = cam;
   const float distance = cam.distance / static_cast<float>(view.camera.zoom);
