@@ -24,7 +24,9 @@ flat out uint v_id;
 void main() {
   Instance inst = instances[gl_InstanceID];
   mat3 m = mat3(u_view) * mat3(inst.model);
-  v_normal_view = transpose(inverse(m)) * a_normal;
+  // Inverse transpose up to a positive factor (the fragment shader normalises): the cofactor matrix,
+  // three cross products instead of a general inverse per vertex.
+  v_normal_view = mat3(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1])) * a_normal;
   v_colour = inst.colour;
   v_contour = inst.contour;
   v_halo = inst.halo;

@@ -124,11 +124,13 @@ int main(int argc, char** argv) {
               "\"frames/s\", "
               "\"goal\": \">= 20 (768 nt, 1280x720)\", \"n\": %d, \"min\": %.2f, \"max\": %.2f, \"note\": "
               "\"build %.1f ms, "
-              "gpu %.1f ms, readback %.1f ms, jpeg %.1f ms\"}\n",
+              "gpu %.1f ms, readback %.1f ms, jpeg %.1f ms, %llu spheres, %llu mesh triangles\"}\n",
               c.name.c_str(), level, w, h, qn, fps, reps,
               1000.0 / *std::max_element(total.begin(), total.end()),
               1000.0 / *std::min_element(total.begin(), total.end()), median(build), median(gpu),
-              median(readback), median(encode));
+              median(readback), median(encode),
+              static_cast<unsigned long long>(renderer->last_counts().sphere_instances),
+              static_cast<unsigned long long>(renderer->last_counts().mesh_triangles));
           std::fflush(stdout);
           if (!images.empty()) {
             char name[128];

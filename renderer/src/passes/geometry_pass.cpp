@@ -15,9 +15,11 @@ struct Vertex {
   glm::vec3 p, n;
 };
 
-/// Unit sphere (UV, 16 x 10) or unit cylinder along +z (16 sides, open ends).
+/// Unit sphere (UV, 12 x 8) or unit cylinder along +z (10 sides, open ends). Few triangles: All-NT
+/// draws one sphere and three cylinders per nucleotide, each a few pixels to a few dozen wide, and the
+/// normal filter smooths the facets; 16 x 10 spheres cost llvmpipe twice the time for no visible gain.
 void build_mesh(MeshKind kind, std::vector<Vertex>& v, std::vector<std::uint32_t>& idx) {
-  const int seg = 16, rings = 10;
+  const int seg = kind == MeshKind::sphere ? 12 : 10, rings = 8;
   if (kind == MeshKind::sphere) {
     for (int r = 0; r <= rings; ++r)
       for (int s = 0; s <= seg; ++s) {
