@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -120,6 +121,15 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
       ++counts.base_sticks;
     }
   }
+  // Level of detail per batch: when even the nearest ellipsoid is only a few pixels across (the usual
+  // overview), the coarse unit meshes look the same at a fraction of the triangles.
+  float nearest = std::numeric_limits<float>::max();
+  for (const MeshInstance& m : spheres.instances) nearest = std::min(nearest, view.depth_of(glm::vec3(m.model[3])));
+  const float largest_px =
+      spheres.instances.empty()
+          ? 0.0f
+          : g * style.base_semi_axes.x / view.world_per_pixel(std::max(nearest, view.near_plane));
+  spheres.coarse = sticks.coarse = largest_px < style.coarse_below_px;
   layer.meshes.push_back(std::move(spheres));
   layer.meshes.push_back(std::move(sticks));
   return counts;

@@ -78,3 +78,20 @@ TEST_CASE("All-NT: growth 0 puts every base on its backbone site", "[allnt][tran
   CHECK(max_off < 1e-3f);
   CHECK(min_full > 0.3f);
 }
+
+TEST_CASE("All-NT: coarse meshes only while every ellipsoid is a few pixels across", "[allnt]") {
+  test::Dataset ds("oxdna-runs/duplex20-melt", "generated.top", "trajectory.dat");
+  const Scene scene = test::scene_of(ds, 0, analysis::PbcMode::center);
+  // 1280x720 at 30 degrees: from 2000 units a base is well under a pixel, from 10 units dozens.
+  DrawLayer far_layer, near_layer;
+  append_all_nt(scene, view_at(scene, 2000.0f), 1.0f, far_layer);
+  append_all_nt(scene, view_at(scene, 10.0f), 1.0f, near_layer);
+  REQUIRE(far_layer.meshes.size() == 2);
+  REQUIRE(near_layer.meshes.size() == 2);
+  CHECK(far_layer.meshes[0].coarse);
+  CHECK(far_layer.meshes[1].coarse);
+  CHECK_FALSE(near_layer.meshes[0].coarse);
+  CHECK_FALSE(near_layer.meshes[1].coarse);
+  // The same instances either way: only the unit mesh changes.
+  CHECK(far_layer.meshes[0].instances.size() == near_layer.meshes[0].instances.size());
+}

@@ -15,11 +15,12 @@ struct Vertex {
   glm::vec3 p, n;
 };
 
-/// Unit sphere (UV, 12 x 8) or unit cylinder along +z (10 sides, open ends). Few triangles: All-NT
-/// draws one sphere and three cylinders per nucleotide, each a few pixels to a few dozen wide, and the
-/// normal filter smooths the facets; 16 x 10 spheres cost llvmpipe twice the time for no visible gain.
-void build_mesh(MeshKind kind, std::vector<Vertex>& v, std::vector<std::uint32_t>& idx) {
-  const int seg = kind == MeshKind::sphere ? 12 : 10, rings = 8;
+/// Unit sphere (UV, 12 x 8; coarse 8 x 5) or unit cylinder along +z (10 sides; coarse 6, open ends).
+/// Few triangles: All-NT draws one sphere and three cylinders per nucleotide, each a few pixels to a
+/// few dozen wide, and the normal filter smooths the facets; 16 x 10 spheres cost llvmpipe twice the
+/// time for no visible gain.
+void build_mesh(MeshKind kind, bool coarse, std::vector<Vertex>& v, std::vector<std::uint32_t>& idx) {
+  const int seg = kind == MeshKind::sphere ? (coarse ? 8 : 12) : (coarse ? 6 : 10), rings = coarse ? 5 : 8;
   if (kind == MeshKind::sphere) {
     for (int r = 0; r <= rings; ++r)
       for (int s = 0; s <= seg; ++s) {
@@ -57,11 +58,11 @@ GeometryPass::GeometryPass()
     : spheres_(gl::make_program("impostor", shaders::impostor_vert, shaders::impostor_frag)),
       meshes_(gl::make_program("mesh", shaders::mesh_vert, shaders::mesh_frag)),
       empty_vao_(gl::make_vertex_array()) {
-  for (MeshKind kind : {MeshKind::sphere, MeshKind::cylinder}) {
+  for (std::size_t u = 0; u < unit_meshes_.size(); ++u) {
     std::vector<Vertex> v;
     std::vector<std::uint32_t> idx;
-    build_mesh(kind, v, idx);
-    UnitMesh& m = unit_meshes_[std::size_t(kind)];
+    build_mesh(MeshKind(u / 2), u % 2 == 1, v, idx);
+    UnitMesh& m = unit_meshes_[u];
     m.vao = gl::make_vertex_array();
     m.vertices = gl::make_buffer();
     m.indices = gl::make_buffer();
@@ -153,7 +154,7 @@ void GeometryPass::draw_meshes(const DrawLayer& layer, const FrameInfo& frame) {
     gl::upload(instance_buf_, instance_cap_, batch.instances.data(),
                batch.instances.size() * sizeof(MeshInstance));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, instance_buf_.get());
-    const UnitMesh& m = unit_meshes_[std::size_t(batch.kind)];
+    const UnitMesh& m = unit_meshes_[2 * std::size_t(batch.kind) + (batch.coarse ? 1 : 0)];
     glBindVertexArray(m.vao.get());
     counted(1, [&] {
       glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr,

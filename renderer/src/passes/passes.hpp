@@ -49,7 +49,7 @@ class GeometryPass {
     gl::Buffer vertices, indices;
     int index_count = 0;
   };
-  std::array<UnitMesh, 2> unit_meshes_;  // indexed by MeshKind
+  std::array<UnitMesh, 4> unit_meshes_;  // indexed by 2 * MeshKind + coarse
   std::array<glm::vec3, 4> seq_colours_;
 };
 

@@ -61,6 +61,8 @@ struct MeshInstance {
 struct MeshBatch {
   MeshKind kind = MeshKind::sphere;
   std::vector<MeshInstance> instances;
+  /// Every instance is small on screen: drawn with the coarse unit mesh (a fraction of the triangles).
+  bool coarse = false;
 };
 
 /// One opaque layer: drawn into its own G-buffer, post-processed (normal smoothing, shading, AO,
