@@ -23,7 +23,6 @@ add_library(synopset_renderer STATIC
   src/passes/halo_pass.cpp
   # engineer L: levels 5-7, transitions, camera (add yours here)
   src/atom_templates.cpp
-  src/auto_level.cpp
   src/camera_auto.cpp
   src/transition_animator.cpp
   src/transition_math.cpp

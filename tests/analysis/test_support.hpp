@@ -1,5 +1,6 @@
 // Helpers for the analysis tests: reference files of ../shared/data, temporary directories, frames.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -55,24 +56,37 @@ inline std::string strip_cr(std::string line) {
   return line;
 }
 
-/// `# frame K` blocks of `i j` lines (hb_truth.txt).
-inline std::vector<PairList> read_hb_truth(const fs::path& p) {
-  std::vector<PairList> out;
+/// Calls `row(frame_index, line_stream)` for every data line of a file of `# frame K` blocks (other
+/// `#` lines and blanks skipped); returns the number of frames.
+template <typename Row>
+std::size_t read_frame_blocks(const fs::path& p, Row row) {
   std::ifstream in(p);
   std::string line;
+  std::size_t frames = 0;
   while (std::getline(in, line)) {
     line = strip_cr(line);
     if (line.empty()) continue;
     if (line.rfind("# frame", 0) == 0) {
-      out.emplace_back();
+      ++frames;
       continue;
     }
-    if (line[0] == '#') continue;
+    if (line[0] == '#' || frames == 0) continue;
     std::istringstream s(line);
+    row(frames - 1, s);
+  }
+  return frames;
+}
+
+/// `# frame K` blocks of `i j` lines (hb_truth.txt).
+inline std::vector<PairList> read_hb_truth(const fs::path& p) {
+  std::vector<PairList> out;
+  const std::size_t n = read_frame_blocks(p, [&](std::size_t f, std::istringstream& s) {
     std::int32_t i, j;
     s >> i >> j;
-    out.back().emplace_back(i, j);
-  }
+    out.resize(std::max(out.size(), f + 1));
+    out[f].emplace_back(i, j);
+  });
+  out.resize(n);
   return out;
 }
 
@@ -80,22 +94,14 @@ inline std::vector<PairList> read_hb_truth(const fs::path& p) {
 inline std::vector<std::map<std::pair<std::int32_t, std::int32_t>, double>> read_hb_energies(
     const fs::path& p) {
   std::vector<std::map<std::pair<std::int32_t, std::int32_t>, double>> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    line = strip_cr(line);
-    if (line.empty()) continue;
-    if (line.rfind("# frame", 0) == 0) {
-      out.emplace_back();
-      continue;
-    }
-    if (line[0] == '#') continue;
-    std::istringstream s(line);
+  const std::size_t n = read_frame_blocks(p, [&](std::size_t f, std::istringstream& s) {
     std::int32_t i, j;
     double e;
     s >> i >> j >> e;
-    out.back()[{i, j}] = e;
-  }
+    out.resize(std::max(out.size(), f + 1));
+    out[f][{i, j}] = e;
+  });
+  out.resize(n);
   return out;
 }
 

@@ -18,32 +18,13 @@ using nlohmann::ordered_json;
 
 namespace {
 
-double loop_ms(int threads) {
-  auto work = [] {
-    volatile std::uint64_t sink = 0;
-    std::uint64_t x = 88172645463325252ull;
-    for (int i = 0; i < 60'000'000; ++i) {
-      x ^= x << 13;
-      x ^= x >> 7;
-      x ^= x << 17;
-    }
-    sink = x;
-    (void)sink;
-  };
-  const double t0 = synopset::bench::now_s();
-  std::vector<std::thread> ts;
-  for (int i = 0; i < threads; ++i) ts.emplace_back(work);
-  for (auto& t : ts) t.join();
-  return 1000 * (synopset::bench::now_s() - t0);
-}
-
 // The same fixed loop on one thread and on two at once: equal times mean two real cores, twice the time
 // means the machine is in its one-core state.
 ordered_json calibrate() {
   std::vector<double> one, two;
   for (int r = 0; r < 3; ++r) {
-    one.push_back(loop_ms(1));
-    two.push_back(loop_ms(2));
+    one.push_back(synopset::bench::fixed_loop_ms(1, 60'000'000));
+    two.push_back(synopset::bench::fixed_loop_ms(2, 60'000'000));
   }
   const double a = synopset::bench::stats_of(one).median, b = synopset::bench::stats_of(two).median;
   return {{"one_thread_ms", a},

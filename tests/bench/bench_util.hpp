@@ -103,13 +103,13 @@ inline void print_figure(const Figure& f) {
   std::fflush(stdout);
 }
 
-/// Wall time of a fixed integer workload on two threads (ms): about twice as long when the machine is in
-/// its one-core state.
-inline double calibration_ms() {
-  auto work = [] {
+/// Wall time (ms) of a fixed integer workload run on `threads` threads at once, each doing the same
+/// work: with two real cores two threads take as long as one; in the machine's one-core state twice.
+inline double fixed_loop_ms(int threads = 2, int iterations = 40'000'000) {
+  auto work = [iterations] {
     volatile std::uint64_t sink = 0;
     std::uint64_t x = 88172645463325252ull;
-    for (int i = 0; i < 40'000'000; ++i) {
+    for (int i = 0; i < iterations; ++i) {
       x ^= x << 13;
       x ^= x >> 7;
       x ^= x << 17;
@@ -118,10 +118,13 @@ inline double calibration_ms() {
     (void)sink;
   };
   const double t0 = now_s();
-  std::thread a(work), b(work);
-  a.join();
-  b.join();
+  std::vector<std::thread> ts;
+  for (int i = 0; i < threads; ++i) ts.emplace_back(work);
+  for (auto& t : ts) t.join();
   return 1000.0 * (now_s() - t0);
 }
+
+/// The calibration the bench programs print before and after their figures (two threads).
+inline double calibration_ms() { return fixed_loop_ms(2); }
 
 }  // namespace synopset::bench

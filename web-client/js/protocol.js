@@ -119,24 +119,34 @@ const CLIENT_CHECKS = {
 /** Names of all client → server message types. */
 export const CLIENT_TYPES = Object.freeze(Object.keys(CLIENT_CHECKS));
 
-/** Throws ProtocolError unless `msg` is a well-formed client → server message. Returns msg. */
-export function validateClientMessage(msg) {
+/** Validates `msg` against one direction's checks; throws ProtocolError. Returns msg. */
+function validateWith(checks, side, msg) {
   need(msg && typeof msg === 'object' && !Array.isArray(msg), 'message must be a JSON object', 'type');
-  const check = CLIENT_CHECKS[msg.type];
-  need(check !== undefined, `unknown client message type '${msg.type}'`, 'type');
+  const check = checks[msg.type];
+  need(check !== undefined, `unknown ${side} message type '${msg.type}'`, 'type');
   check(msg, msg.type);
   return msg;
 }
 
+/** Parses JSON text, then validates it with `validate`; bad JSON is a ProtocolError too. */
+function decodeWith(validate, prefix, text) {
+  let msg;
+  try {
+    msg = JSON.parse(text);
+  } catch (e) {
+    throw new ProtocolError(`${prefix}invalid JSON: ${e.message}`, 'json');
+  }
+  return validate(msg);
+}
+
+/** Throws ProtocolError unless `msg` is a well-formed client → server message. Returns msg. */
+export function validateClientMessage(msg) {
+  return validateWith(CLIENT_CHECKS, 'client', msg);
+}
+
 /** Parses and validates one client text message (what the server receives). Throws ProtocolError. */
 export function decodeClientText(text) {
-  let m;
-  try {
-    m = JSON.parse(text);
-  } catch (e) {
-    throw new ProtocolError(`invalid JSON: ${e.message}`, 'json');
-  }
-  return validateClientMessage(m);
+  return decodeWith(validateClientMessage, '', text);
 }
 
 /** Builds a client message {type, ...fields}, validates it and returns its JSON text. */
@@ -244,22 +254,12 @@ export const SERVER_TYPES = Object.freeze(Object.keys(SERVER_CHECKS));
 
 /** Throws ProtocolError unless `msg` is a well-formed server → client JSON message. Returns msg. */
 export function validateServerMessage(msg) {
-  need(msg && typeof msg === 'object' && !Array.isArray(msg), 'message must be a JSON object', 'type');
-  const check = SERVER_CHECKS[msg.type];
-  need(check !== undefined, `unknown server message type '${msg.type}'`, 'type');
-  check(msg, msg.type);
-  return msg;
+  return validateWith(SERVER_CHECKS, 'server', msg);
 }
 
 /** Parses and validates one server text message. Throws ProtocolError (also for bad JSON). */
 export function decodeServerText(text) {
-  let msg;
-  try {
-    msg = JSON.parse(text);
-  } catch (e) {
-    throw new ProtocolError(`server sent invalid JSON: ${e.message}`, 'json');
-  }
-  return validateServerMessage(msg);
+  return decodeWith(validateServerMessage, 'server sent ', text);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -12,6 +12,14 @@ void metric(std::ostringstream& out, const char* name, const char* type, const c
       << name << " " << value << "\n";
 }
 
+/// One gauge family with a sample per dataset, labelled by its id.
+template <typename Value>
+void per_dataset(std::ostringstream& out, const DatasetRegistry& datasets, const char* name, const char* help,
+                 Value value) {
+  out << "# HELP " << name << " " << help << "\n# TYPE " << name << " gauge\n";
+  for (const auto& d : datasets.all()) out << name << "{dataset=\"" << d->id() << "\"} " << value(*d) << "\n";
+}
+
 }  // namespace
 
 std::string Metrics::prometheus_text(const DatasetRegistry& datasets) const {
@@ -39,20 +47,13 @@ std::string Metrics::prometheus_text(const DatasetRegistry& datasets) const {
          double(encode_us_total.load()) / 1000.0);
   metric(out, "synopset_render_errors_total", "counter", "failed renders",
          double(render_errors_total.load()));
-  out << "# HELP synopset_dataset_frames complete frames indexed\n# TYPE synopset_dataset_frames gauge\n";
-  for (const auto& d : datasets.all())
-    out << "synopset_dataset_frames{dataset=\"" << d->id() << "\"} " << d->frame_count() << "\n";
-  out << "# HELP synopset_dataset_index_fraction fraction of the trajectory indexed\n"
-         "# TYPE synopset_dataset_index_fraction gauge\n";
-  std::ostringstream bonds;
-  bonds << "# HELP synopset_dataset_bonds_fraction fraction of frames in the SynopBond table\n"
-           "# TYPE synopset_dataset_bonds_fraction gauge\n";
-  for (const auto& d : datasets.all()) {
-    const auto p = d->progress();
-    out << "synopset_dataset_index_fraction{dataset=\"" << d->id() << "\"} " << p.index_fraction << "\n";
-    bonds << "synopset_dataset_bonds_fraction{dataset=\"" << d->id() << "\"} " << p.bonds.fraction << "\n";
-  }
-  return out.str() + bonds.str();
+  per_dataset(out, datasets, "synopset_dataset_frames", "complete frames indexed",
+              [](const Dataset& d) { return double(d.frame_count()); });
+  per_dataset(out, datasets, "synopset_dataset_index_fraction", "fraction of the trajectory indexed",
+              [](const Dataset& d) { return d.progress().index_fraction; });
+  per_dataset(out, datasets, "synopset_dataset_bonds_fraction", "fraction of frames in the SynopBond table",
+              [](const Dataset& d) { return d.progress().bonds.fraction; });
+  return out.str();
 }
 
 }  // namespace synopset::net
