@@ -2,6 +2,7 @@
 // measures the machine's state (`bench_report calibrate`).
 //   bench_report calibrate                      -> one JSON object on stdout
 //   bench_report report OUT.json CAL_BEFORE CAL_AFTER NAME=FILE...   (FILE: a program's stdout)
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -86,18 +87,22 @@ int report(int argc, char** argv) {
     out["programs"].push_back({{"name", name}, {"figures", n}});
   }
   std::ofstream(argv[2]) << out.dump(2) << "\n";
-  const std::vector<std::pair<std::string, std::size_t>> cols = {
-      {"figure", 34},      {"value", 10},   {"unit", 8}, {"goal", 26},
-      {"vs baseline", 12}, {"min-max", 20}, {"n", 5},    {"program", 18}};
-  std::string header;
-  for (const auto& [c, w] : cols) header += pad(c, w);
-  std::cout << header << "\n" << std::string(header.size(), '-') << "\n";
-  for (const auto& f : out["figures"]) {
-    const std::string minmax = f.contains("min") ? fmt(f["min"]) + " - " + fmt(f["max"]) : "-";
-    std::cout << pad(f.value("figure", "?"), 34) << pad(fmt(f.value("value", ordered_json())), 10)
-              << pad(f.value("unit", ""), 8) << pad(f.value("goal", ""), 26)
-              << pad(f.contains("baseline_ratio") ? fmt(f["baseline_ratio"]) : "-", 12) << pad(minmax, 20)
-              << pad(f.contains("n") ? fmt(f["n"]) : "-", 5) << pad(f.value("program", ""), 18) << "\n";
+  // Columns as wide as their longest cell.
+  std::vector<std::vector<std::string>> rows{
+      {"figure", "value", "unit", "goal", "vs baseline", "min-max", "n", "program"}};
+  for (const auto& f : out["figures"])
+    rows.push_back({f.value("figure", "?"), fmt(f.value("value", ordered_json())), f.value("unit", ""),
+                    f.value("goal", ""), f.contains("baseline_ratio") ? fmt(f["baseline_ratio"]) : "-",
+                    f.contains("min") ? fmt(f["min"]) + " - " + fmt(f["max"]) : "-",
+                    f.contains("n") ? fmt(f["n"]) : "-", f.value("program", "")});
+  std::vector<std::size_t> width(rows[0].size(), 0);
+  for (const auto& r : rows)
+    for (std::size_t c = 0; c < r.size(); ++c) width[c] = std::max(width[c], r[c].size() + 2);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    std::string line;
+    for (std::size_t c = 0; c < rows[i].size(); ++c) line += pad(rows[i][c], width[c]);
+    std::cout << line << "\n";
+    if (i == 0) std::cout << std::string(line.size(), '-') << "\n";
   }
   for (const char* k : {"calibration_before", "calibration_after"})
     if (out[k].is_object())

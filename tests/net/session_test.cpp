@@ -64,14 +64,16 @@ TEST_CASE("play advances the frame index; speed changes the rate; seek and level
     highest = std::max(highest, h->frame);
   }
   CHECK(highest == 399);
+  // (A still view is refined once at full quality: a frame of the old view may come first.)
   c->send(p::Seek{7});
-  h = c->next_frame(kDeadline);
+  do h = c->next_frame(kDeadline);
+  while (h && h->frame != 7);
+  REQUIRE(h);
+  c->send(p::Level{3.0, 0.0, p::Easing::linear});
+  do h = c->next_frame(kDeadline);
+  while (h && h->level_milli != 3000);
   REQUIRE(h);
   CHECK(h->frame == 7);
-  c->send(p::Level{3.0, 0.0, p::Easing::linear});
-  h = c->next_frame(kDeadline);
-  REQUIRE(h);
-  CHECK(h->level_milli == 3000);
 }
 
 TEST_CASE("bad messages get an error and the session keeps working", "[net][session][gl]") {
@@ -335,4 +337,22 @@ TEST_CASE("REST images frame the structure: levels 4 and 5 are centred and whole
     CHECK(std::abs(0.5 * (y0 + y1) - 0.5 * img.height) < 0.1 * img.height);
     CHECK((y1 - y0) > img.height / 3);  // framed, not a speck
   }
+}
+
+TEST_CASE("a seek answers at interactive quality, then the still view is refined once", "[net][session][gl]") {
+  ServerFixture f;
+  auto c = f.connect();
+  REQUIRE(c->next_frame(kDeadline));  // the first image: full quality, nothing follows it
+  CHECK_FALSE(c->next_frame(2s));
+  c->send(p::Seek{9});
+  auto fast = c->next_frame(kDeadline);
+  REQUIRE(fast);
+  CHECK(fast->frame == 9);
+  const auto fast_image = c->last_payload;
+  auto refined = c->next_frame(kDeadline);
+  REQUIRE(refined);
+  CHECK(refined->frame == 9);
+  CHECK(refined->sequence > fast->sequence);
+  CHECK(c->last_payload != fast_image);  // drawn again, at the full preset
+  CHECK_FALSE(c->next_frame(2s));        // then nothing changes and nothing is rendered
 }

@@ -12,6 +12,9 @@ namespace synopset::net {
 namespace {
 
 constexpr double kStateWhilePlayingS = 0.5;  ///< `state` refresh while only the frame changes
+/// A still view shown at interactive quality (a seek, the end of playback, a level change) is drawn
+/// again at full quality once it has stayed unchanged this long.
+constexpr double kRefineAfterS = 0.25;
 constexpr int kMaxColumns = 4096;
 
 template <class... F>
@@ -219,9 +222,14 @@ void Stream::maybe_render() {
   playback::ViewState view = playback_.view(now);
   view.step = dataset_->step(static_cast<std::size_t>(view.frame));
   const bool moving = playback_.moving(now);
+  // Changes answer fast at interactive quality (only the very first image, with nothing to replace,
+  // waits for full quality); a view that then stays still is refined once at full quality.
+  auto quality = moving || last_frame_ ? renderer::Quality::interactive : renderer::Quality::full;
   if (last_view_ && view == *last_view_) {
-    if (moving) schedule(1.0 / config_.max_frames_per_second);
-    return;
+    if (moving) return schedule(1.0 / config_.max_frames_per_second);
+    if (!last_interactive_) return;  // nothing changed: nothing is rendered
+    if (now - last_render_start_s_ < kRefineAfterS) return schedule(kRefineAfterS - (now - last_render_start_s_));
+    quality = renderer::Quality::full;
   }
   const bool someone_can_take = std::any_of(members_.begin(), members_.end(), [](const Member& m) {
     return m.greeted && m.unacked.size() < kMaxUnacked && !m.link.expired();
@@ -236,7 +244,7 @@ void Stream::maybe_render() {
   render_in_flight_ = true;
   last_render_start_s_ = now;
   last_view_ = view;
-  const auto quality = moving ? renderer::Quality::interactive : renderer::Quality::full;
+  last_interactive_ = quality == renderer::Quality::interactive;
   render_.post([self = shared_from_this(), builder = builder_, view, quality](RenderContext& ctx) {
     std::shared_ptr<const std::vector<std::uint8_t>> frame;
     std::string error = ctx.error;

@@ -84,6 +84,7 @@ class Stream : public std::enable_shared_from_this<Stream> {
   std::shared_ptr<SceneBuilder> builder_;
   bool render_in_flight_ = false;
   std::optional<playback::ViewState> last_view_;
+  bool last_interactive_ = false;  ///< the last render was at interactive quality: refine when still
   double last_render_start_s_ = -1.0;
   std::uint32_t seq_ = 0;
   std::shared_ptr<const std::vector<std::uint8_t>> last_frame_;
