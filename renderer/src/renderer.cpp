@@ -68,6 +68,7 @@ struct Renderer::Impl {
   std::unique_ptr<passes::ShadingPass> shading;
   std::unique_ptr<passes::HaloPass> halo;
   passes::RenderTargets targets;
+  bool post_processing = true;
   gl::VertexArray empty_vao;
 
   ~Impl() {
@@ -85,6 +86,7 @@ std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options) {
   auto impl = std::make_unique<Impl>();
   const EglPlatform platform = gl::platform_from_environment(options.platform);
   impl->egl = gl::EglContext::create(platform, options.debug);
+  impl->post_processing = options.post_processing;
   const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   const char* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   impl->description = "EGL platform: " + impl->egl->platform_name() + ", " + (renderer ? renderer : "?") +
@@ -135,6 +137,8 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
   passes::FrameInfo frame;
   frame.view = &view;
   frame.quality = quality_settings(quality);
+  frame.post_processing = m.post_processing;
+  if (!m.post_processing) frame.quality.smoothing_radius_px = 0;
   const int ow = std::max(view.width, 1), oh = std::max(view.height, 1);
   const int iw = std::max(1, int(std::lround(float(ow) * frame.quality.resolution_scale)));
   const int ih = std::max(1, int(std::lround(float(oh) * frame.quality.resolution_scale)));
@@ -174,7 +178,12 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
       m.smoothing->run(layer, frame, m.targets, m.empty_vao.get());
       mark("smoothing");
     }
-    m.ao->run(layer, frame, m.targets, m.empty_vao.get());
+    if (m.post_processing) {
+      m.ao->run(layer, frame, m.targets, m.empty_vao.get());
+    } else {
+      const std::uint8_t unoccluded = 255;
+      glClearTexImage(m.targets.ao.get(), 0, GL_RED, GL_UNSIGNED_BYTE, &unoccluded);
+    }
     mark("ao");
     m.shading->run(frame, m.targets, m.empty_vao.get());
     mark("shading");

@@ -101,7 +101,10 @@ struct Case {
   Scene scene;
 };
 
-void run_case(Renderer& r, JpegEncoder& jpeg, Case& c, float level, int w, int h, Quality q, int reps) {
+/// Frames/s of the case through `r`, interleaved rep by rep with the same frame through `bare` (no AO,
+/// normal filter or halo): the in-run baseline for what post-processing costs.
+void run_case(Renderer& r, Renderer& bare, JpegEncoder& jpeg, Case& c, float level, int w, int h, Quality q,
+              int reps) {
   Scene& s = c.scene;
   s.level = level;
   s.width = w;
@@ -111,8 +114,12 @@ void run_case(Renderer& r, JpegEncoder& jpeg, Case& c, float level, int w, int h
   if (level >= 4.0f) s.camera.yaw = 0.5f, s.camera.pitch = 0.35f;
   Image img;
   std::vector<std::uint8_t> bytes;
-  std::vector<double> total, build, gpu, readback, encode;
+  std::vector<double> total, build, gpu, readback, encode, bare_total;
   for (int i = 0; i < reps + 2; ++i) {
+    const auto b0 = std::chrono::steady_clock::now();
+    bare.render(s, img);
+    jpeg.encode_into(img, 80, bytes);
+    if (i >= 2) bare_total.push_back(ms_since(b0));
     const auto t0 = std::chrono::steady_clock::now();
     r.render(s, img);
     const auto t1 = std::chrono::steady_clock::now();
@@ -132,6 +139,8 @@ void run_case(Renderer& r, JpegEncoder& jpeg, Case& c, float level, int w, int h
   f.value = 1000.0 / st.median;
   f.unit = "frames/s";
   f.goal = c.name == "768nt" ? (w == 1280 ? ">= 20 (llvmpipe)" : "") : ">= 5 (llvmpipe, 1280x720)";
+  f.baseline = "the same render without AO, normal filter and halo";
+  f.baseline_ratio = bench::stats_of(bare_total).median / st.median;
   f.stats.n = st.n;
   f.stats.min = 1000.0 / st.max;
   f.stats.max = 1000.0 / st.min;
@@ -158,6 +167,9 @@ int main(int argc, char** argv) {
   }
   try {
     auto renderer = Renderer::create();
+    RendererOptions bare_options;
+    bare_options.post_processing = false;
+    auto bare = Renderer::create(bare_options);
     std::fprintf(stderr, "%s\ncalibration loop: %.0f ms\n", renderer->description().c_str(),
                  bench::calibration_ms());
     JpegEncoder jpeg;
@@ -177,7 +189,8 @@ int main(int argc, char** argv) {
         for (auto [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}})
           for (Quality q : {Quality::interactive, Quality::full}) {
             if (quick && (w == 1920 || c.name != "768nt") && q == Quality::full) continue;
-            run_case(*renderer, jpeg, c, level, w, h, q, c.name == "768nt" ? reps : std::max(2, reps / 2));
+            run_case(*renderer, *bare, jpeg, c, level, w, h, q,
+                     c.name == "768nt" ? reps : std::max(2, reps / 2));
           }
       }
     std::fprintf(stderr, "calibration loop after: %.0f ms\n", bench::calibration_ms());

@@ -20,7 +20,7 @@ void HaloPass::run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets
   bind_texture(p, "u_contour_shade", 3, t.contour_shade);
   bind_texture(p, "u_depth", 4, t.depth);
   glProgramUniform2f(p, glGetUniformLocation(p, "u_near_far"), frame.near_far.x, frame.near_far.y);
-  glProgramUniform1f(p, glGetUniformLocation(p, "u_width"), layer.halo_width_px * frame.scale);
+  glProgramUniform1f(p, glGetUniformLocation(p, "u_width"), frame.post_processing ? layer.halo_width_px * frame.scale : 0.0f);
   glProgramUniform1f(p, glGetUniformLocation(p, "u_depth_threshold"),
                      std::max(layer.halo_depth_threshold, 1e-4f));
   glProgramUniform1f(p, glGetUniformLocation(p, "u_opacity"), layer.opacity);

@@ -19,6 +19,7 @@ struct FrameInfo {
   float scale = 1.0f;  ///< internal / output pixels
   glm::vec2 near_far{0.1f, 100.0f};
   glm::vec2 tan_half_fov{0.5f, 0.5f};
+  bool post_processing = true;  ///< false: no AO (ao = 1), no normal filter, no halo band
 };
 
 /// Draws a layer's impostor spheres and meshes into the G-buffer (normal+id, inside+halo,

@@ -19,6 +19,9 @@ enum class EglPlatform { automatic, device, surfaceless };
 struct RendererOptions {
   EglPlatform platform = EglPlatform::automatic;
   bool debug = false;  ///< KHR_debug synchronous output; GL errors then throw from render()
+  /// false: geometry, shading and compositing only, without ambient occlusion, the normal filter and
+  /// the halo — the benchmarks' baseline for what post-processing costs. Not for users' images.
+  bool post_processing = true;
 };
 
 /// The renderer could not start or a GL call failed. what() says what failed, e.g.
