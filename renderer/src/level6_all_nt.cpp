@@ -68,6 +68,7 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
   MeshBatch spheres{MeshKind::sphere, {}}, sticks{MeshKind::cylinder, {}};
   const float max2 = kSnakeBreakDistance * kSnakeBreakDistance;
   const float near2 = style.base_colour_distance * style.base_colour_distance;
+  float nearest = std::numeric_limits<float>::max();  // depth of the nearest base ellipsoid
   for (std::size_t s = 0; s < scene.strands.size(); ++s) {
     const SceneStrand& strand = scene.strands[s];
     const Rgba8 strand_colour = pack_rgba(strand.colour);
@@ -115,6 +116,7 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
       const Rgba8 base_col = near ? pack_rgba(base_colour(base)) : status;
       spheres.instances.push_back(
           instance(ellipsoid(centre, a1, a2, a3, g * style.base_semi_axes), base_col));
+      nearest = std::min(nearest, view.depth_of(centre));
       ++counts.base_ellipsoids;
       counts.base_coloured += near ? 1 : 0;
       sticks.instances.push_back(instance(stick(b, centre, g * style.base_stick_radius), status));
@@ -123,8 +125,6 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
   }
   // Level of detail per batch: when even the nearest ellipsoid is only a few pixels across (the usual
   // overview), the coarse unit meshes look the same at a fraction of the triangles.
-  float nearest = std::numeric_limits<float>::max();
-  for (const MeshInstance& m : spheres.instances) nearest = std::min(nearest, view.depth_of(glm::vec3(m.model[3])));
   const float largest_px =
       spheres.instances.empty()
           ? 0.0f

@@ -56,53 +56,46 @@ inline std::string strip_cr(std::string line) {
   return line;
 }
 
-/// Calls `row(frame_index, line_stream)` for every data line of a file of `# frame K` blocks (other
-/// `#` lines and blanks skipped); returns the number of frames.
-template <typename Row>
-std::size_t read_frame_blocks(const fs::path& p, Row row) {
+/// Reads a file of `# frame K` blocks (other `#` lines and blanks skipped): one Block per frame, each
+/// data line given to `row(block, line_stream)`.
+template <typename Block, typename Row>
+std::vector<Block> read_frame_blocks(const fs::path& p, Row row) {
+  std::vector<Block> out;
   std::ifstream in(p);
   std::string line;
-  std::size_t frames = 0;
   while (std::getline(in, line)) {
     line = strip_cr(line);
     if (line.empty()) continue;
     if (line.rfind("# frame", 0) == 0) {
-      ++frames;
+      out.emplace_back();
       continue;
     }
-    if (line[0] == '#' || frames == 0) continue;
+    if (line[0] == '#' || out.empty()) continue;
     std::istringstream s(line);
-    row(frames - 1, s);
+    row(out.back(), s);
   }
-  return frames;
+  return out;
 }
 
 /// `# frame K` blocks of `i j` lines (hb_truth.txt).
 inline std::vector<PairList> read_hb_truth(const fs::path& p) {
-  std::vector<PairList> out;
-  const std::size_t n = read_frame_blocks(p, [&](std::size_t f, std::istringstream& s) {
+  return read_frame_blocks<PairList>(p, [](PairList& pairs, std::istringstream& s) {
     std::int32_t i, j;
     s >> i >> j;
-    out.resize(std::max(out.size(), f + 1));
-    out[f].emplace_back(i, j);
+    pairs.emplace_back(i, j);
   });
-  out.resize(n);
-  return out;
 }
 
 /// hb_energy_pairs.txt: per frame, (i, j) -> E_HB.
 inline std::vector<std::map<std::pair<std::int32_t, std::int32_t>, double>> read_hb_energies(
     const fs::path& p) {
-  std::vector<std::map<std::pair<std::int32_t, std::int32_t>, double>> out;
-  const std::size_t n = read_frame_blocks(p, [&](std::size_t f, std::istringstream& s) {
+  using Energies = std::map<std::pair<std::int32_t, std::int32_t>, double>;
+  return read_frame_blocks<Energies>(p, [](Energies& energies, std::istringstream& s) {
     std::int32_t i, j;
     double e;
     s >> i >> j >> e;
-    out.resize(std::max(out.size(), f + 1));
-    out[f][{i, j}] = e;
+    energies[{i, j}] = e;
   });
-  out.resize(n);
-  return out;
 }
 
 /// `S.1.k` -> global index.

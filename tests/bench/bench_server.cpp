@@ -101,21 +101,34 @@ fs::path dataset_dir(const Args& a, std::unique_ptr<testing::TempDir>& tmp) {
   return tmp->path() / "demo-768";
 }
 
+/// One dataset served in-process on a free loopback port, with its index and SynopBond table ready
+/// (analysis stays off the measured path).
+struct Served {
+  net::DatasetRegistry registry;
+  std::shared_ptr<net::Dataset> dataset;
+  std::unique_ptr<net::Server> server;
+
+  Served(const fs::path& dir, const net::DatasetOptions& dopt, net::RenderService& render,
+         net::ServerConfig cfg = {}) {
+    dataset = std::make_shared<net::Dataset>(net::discover_dataset(dir), dopt);
+    registry.add(dataset);
+    registry.start_all();
+    if (!dataset->wait_ready(300s))
+      throw std::runtime_error(dir.string() + " did not load: " + dataset->progress().error);
+    dataset->table()->wait(300s);
+    cfg.port = 0;
+    server = std::make_unique<net::Server>(cfg, registry, render);
+    server->start();
+  }
+};
+
 /// Serves the largest generated dataset (10^5 nt) and plays it through at level 1 with one client:
 /// the process's resident memory while serving, against the trajectory's size on disk.
 void serving_rss(const Args& a, const net::DatasetOptions& dopt, net::RenderService& render) {
   const fs::path dir = a.data_dir / "demo-100k";
-  net::DatasetRegistry registry;
-  auto dataset = std::make_shared<net::Dataset>(net::discover_dataset(dir), dopt);
-  registry.add(dataset);
-  registry.start_all();
-  if (!dataset->wait_ready(600s)) throw std::runtime_error("demo-100k did not load");
-  dataset->table()->wait(600s);
-  net::ServerConfig cfg;
-  cfg.port = 0;
-  net::Server server(cfg, registry, render);
-  server.start();
-  testing::WsClient c(server.port(), "/ws?dataset=" + dataset->id());
+  Served s(dir, dopt, render);
+  const auto& dataset = s.dataset;
+  testing::WsClient c(s.server->port(), "/ws?dataset=" + dataset->id());
   c.send(p::Hello{a.width, a.height, 80});
   c.send(p::Speed{50.0});
   c.send(p::Play{});
@@ -123,7 +136,7 @@ void serving_rss(const Args& a, const net::DatasetOptions& dopt, net::RenderServ
   std::uint32_t last = 0;
   while (bench::now_s() < t_end)
     if (auto h = c.next_frame(30s)) last = std::max(last, h->frame);
-  server.stop("benchmark done");
+  s.server->stop("benchmark done");
   std::uintmax_t bytes = 0;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file()) bytes += e.file_size();
@@ -150,20 +163,13 @@ int main(int argc, char** argv) {
     const double calib0 = bench::calibration_ms();
     net::DatasetOptions dopt;
     dopt.cache_dir = cache.path();
-    net::DatasetRegistry registry;
-    auto dataset = std::make_shared<net::Dataset>(net::discover_dataset(dataset_dir(a, tmp)), dopt);
-    registry.add(dataset);
-    registry.start_all();
-    if (!dataset->wait_ready(300s))
-      throw std::runtime_error("dataset did not load: " + dataset->progress().error);
-    dataset->table()->wait(300s);  // analysis off the measured path
     net::RenderService render;
     std::fprintf(stderr, "renderer: %s\n", render.wait_started().c_str());
     net::ServerConfig cfg;
-    cfg.port = 0;
     cfg.max_frames_per_second = 1000.0;  // measure the pipeline, not the cap
-    net::Server server(cfg, registry, render);
-    server.start();
+    Served served(dataset_dir(a, tmp), dopt, render, cfg);
+    const auto& dataset = served.dataset;
+    net::Server& server = *served.server;
     const std::string target = "/ws?dataset=" + dataset->id();
     const auto frames = static_cast<std::uint32_t>(dataset->frame_count());
     const std::vector<int> levels =

@@ -17,13 +17,6 @@ constexpr double kStateWhilePlayingS = 0.5;  ///< `state` refresh while only the
 constexpr double kRefineAfterS = 0.25;
 constexpr int kMaxColumns = 4096;
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
-
 bool is_control(const protocol::ClientMessage& m) {
   return !std::holds_alternative<protocol::Hello>(m) && !std::holds_alternative<protocol::Ack>(m) &&
          !std::holds_alternative<protocol::Screenshot>(m) &&
