@@ -9,6 +9,6 @@ add_dependencies(test_net synopset)  # rest_test runs `synopset bonds`
 catch_discover_tests(test_net)
 
 # Sessions over loopback with the real renderer (llvmpipe).
-add_executable(test_net_sessions session_test.cpp)
+add_executable(test_net_sessions session_test.cpp hostile_client_test.cpp)
 target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boost::headers synopset_test_main)
 catch_discover_tests(test_net_sessions PROPERTIES LABELS gl)

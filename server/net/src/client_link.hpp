@@ -7,12 +7,16 @@
 
 namespace synopset::net {
 
+/// Messages of which only the latest matters while queued: a newer one replaces a queued older one
+/// in place (a client that reads slowly sees fewer, never stale, states).
+enum class Coalesce { none, state, progress };
+
 /// A connected client. All members are thread-safe: they post to the client's own strand.
 class ClientLink {
  public:
   virtual ~ClientLink() = default;
-  /// Queues a JSON text message.
-  virtual void send_text(std::shared_ptr<const std::string> text) = 0;
+  /// Queues a JSON text message; `kind` other than none replaces a queued message of that kind.
+  virtual void send_text(std::shared_ptr<const std::string> text, Coalesce kind = Coalesce::none) = 0;
   /// Queues a binary frame (header + image), shared by every client of the stream.
   virtual void send_binary(std::shared_ptr<const std::vector<std::uint8_t>> data) = 0;
   /// Closes the WebSocket with a reason (normal closure).

@@ -33,6 +33,12 @@ std::string Metrics::prometheus_text(const DatasetRegistry& datasets) const {
          double(ws_messages_received_total.load()));
   metric(out, "synopset_ws_errors_sent_total", "counter", "error messages sent",
          double(ws_errors_sent_total.load()));
+  metric(out, "synopset_ws_messages_coalesced_total", "counter", "queued state/progress messages replaced",
+         double(ws_messages_coalesced_total.load()));
+  metric(out, "synopset_connections_refused_total", "counter", "connections closed: max-connections reached",
+         double(connections_refused_total.load()));
+  metric(out, "synopset_images_refused_total", "counter", "images and screenshots refused: render queue full",
+         double(images_refused_total.load()));
   metric(out, "synopset_frames_rendered_total", "counter", "frames rendered",
          double(frames_rendered_total.load()));
   metric(out, "synopset_frames_sent_total", "counter", "frames sent to clients",

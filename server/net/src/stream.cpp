@@ -10,6 +10,11 @@
 
 namespace synopset::net {
 namespace {
+Coalesce coalesce_kind(const protocol::ServerMessage& message) {
+  if (std::holds_alternative<protocol::State>(message)) return Coalesce::state;
+  if (std::holds_alternative<protocol::Progress>(message)) return Coalesce::progress;
+  return Coalesce::none;
+}
 
 constexpr double kStateWhilePlayingS = 0.5;  ///< `state` refresh while only the frame changes
 /// A still view shown at interactive quality (a seek, the end of playback, a level change) is drawn
@@ -162,13 +167,13 @@ void Stream::control_message(Member& m, const protocol::ClientMessage& message) 
 void Stream::send(Member& m, const protocol::ServerMessage& message) {
   if (std::holds_alternative<protocol::Error>(message)) metrics_.ws_errors_sent_total++;
   if (auto link = m.link.lock())
-    link->send_text(std::make_shared<const std::string>(protocol::to_json(message)));
+    link->send_text(std::make_shared<const std::string>(protocol::to_json(message)), coalesce_kind(message));
 }
 
 void Stream::broadcast(const protocol::ServerMessage& message) {
   auto text = std::make_shared<const std::string>(protocol::to_json(message));
   for (auto& m : members_)
-    if (auto link = m.link.lock()) link->send_text(text);
+    if (auto link = m.link.lock()) link->send_text(text, coalesce_kind(message));
 }
 
 protocol::State Stream::state_for(const Member& m) const {
@@ -221,7 +226,8 @@ void Stream::maybe_render() {
   if (last_view_ && view == *last_view_) {
     if (moving) return schedule(1.0 / config_.max_frames_per_second);
     if (!last_interactive_) return;  // nothing changed: nothing is rendered
-    if (now - last_render_start_s_ < kRefineAfterS) return schedule(kRefineAfterS - (now - last_render_start_s_));
+    if (now - last_render_start_s_ < kRefineAfterS)
+      return schedule(kRefineAfterS - (now - last_render_start_s_));
     quality = renderer::Quality::full;
   }
   const bool someone_can_take = std::any_of(members_.begin(), members_.end(), [](const Member& m) {

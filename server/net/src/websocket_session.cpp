@@ -1,5 +1,7 @@
 #include "websocket_session.hpp"
 
+#include <algorithm>
+
 #include <spdlog/spdlog.h>
 
 #include "synopset/protocol/messages.hpp"
@@ -89,12 +91,12 @@ void WebsocketSession::reply_error(const std::string& code, const std::string& m
       protocol::to_json(protocol::ServerMessage{protocol::Error{code, message}})));
 }
 
-void WebsocketSession::send_text(std::shared_ptr<const std::string> text) {
-  asio::post(ws_.get_executor(), [self = shared_from_this(), text] { self->enqueue(text); });
+void WebsocketSession::send_text(std::shared_ptr<const std::string> text, Coalesce kind) {
+  asio::post(ws_.get_executor(), [self = shared_from_this(), text, kind] { self->enqueue({text, kind}); });
 }
 
 void WebsocketSession::send_binary(std::shared_ptr<const std::vector<std::uint8_t>> data) {
-  asio::post(ws_.get_executor(), [self = shared_from_this(), data] { self->enqueue(data); });
+  asio::post(ws_.get_executor(), [self = shared_from_this(), data] { self->enqueue({data}); });
 }
 
 void WebsocketSession::close(const std::string& reason) {
@@ -102,26 +104,45 @@ void WebsocketSession::close(const std::string& reason) {
 }
 
 void WebsocketSession::abort() {
-  asio::post(ws_.get_executor(), [self = shared_from_this()] {
-    self->queue_.clear();
-    beast::error_code ignored;
-    beast::get_lowest_layer(self->ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
-    beast::get_lowest_layer(self->ws_).close();
-  });
+  asio::post(ws_.get_executor(), [self = shared_from_this()] { self->do_abort(); });
+}
+
+void WebsocketSession::do_abort() {
+  closing_ = true;
+  drop_waiting();
+  beast::error_code ignored;
+  beast::get_lowest_layer(ws_).socket().shutdown(tcp::socket::shutdown_both, ignored);
+  beast::get_lowest_layer(ws_).close();
+}
+
+void WebsocketSession::drop_waiting() {
+  queue_.erase(queue_.begin() + (writing_ ? 1 : 0), queue_.end());
 }
 
 void WebsocketSession::enqueue(Payload payload) {
   if (closing_) return;
+  if (payload.kind != Coalesce::none) {
+    // Replace a waiting message of the same kind in place (never the one being written).
+    const auto first = queue_.begin() + (writing_ ? 1 : 0);
+    const auto same =
+        std::find_if(first, queue_.end(), [&](const Payload& q) { return q.kind == payload.kind; });
+    if (same != queue_.end()) {
+      state_->metrics().ws_messages_coalesced_total++;
+      *same = std::move(payload);
+      return;
+    }
+  }
   if (queue_.size() >= state_->config().max_queued_messages) {
     spdlog::warn("ws {}: client is not reading ({} messages queued); closing", id_, queue_.size());
     return do_close("client too slow: send queue full");
   }
   queue_.push_back(std::move(payload));
-  if (queue_.size() == 1) do_write();
+  if (!writing_) do_write();
 }
 
 void WebsocketSession::do_write() {
-  const auto& front = queue_.front();
+  writing_ = true;
+  const auto& front = queue_.front().data;
   auto handler = beast::bind_front_handler(&WebsocketSession::on_write, shared_from_this());
   if (const auto* text = std::get_if<0>(&front)) {
     ws_.text(true);
@@ -133,26 +154,26 @@ void WebsocketSession::do_write() {
 }
 
 void WebsocketSession::on_write(beast::error_code ec, std::size_t bytes) {
+  writing_ = false;
+  queue_.pop_front();  // the message just written: nothing else removes the front while writing_
   if (ec) {
     queue_.clear();
     return spdlog::debug("ws {}: write: {}", id_, ec.message());
   }
   state_->metrics().bytes_sent_total += bytes;
-  queue_.pop_front();
-  if (closing_ && queue_.empty()) return;
-  if (!queue_.empty()) do_write();
+  if (!queue_.empty() && !closing_) do_write();
 }
 
 void WebsocketSession::do_close(const std::string& reason) {
   if (closing_) return;
   closing_ = true;
   const bool slow = reason.rfind("client too slow", 0) == 0;
-  if (slow && !queue_.empty()) {
+  if (slow && writing_) {
     // A write is stuck on a client that does not read: cut the connection (pending operations abort).
-    return abort();
+    return do_abort();
   }
   // Keep only the write in flight; Beast sends the close frame after it.
-  if (queue_.size() > 1) queue_.erase(queue_.begin() + 1, queue_.end());
+  drop_waiting();
   websocket::close_reason cr{slow ? websocket::close_code::policy_error : websocket::close_code::going_away,
                              reason.substr(0, 120)};
   ws_.async_close(cr, [self = shared_from_this()](beast::error_code) {});

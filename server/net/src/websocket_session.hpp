@@ -14,8 +14,10 @@
 namespace synopset::net {
 
 /// Reads client messages and hands them to its stream; writes the stream's messages from a small
-/// queue on its own strand. Binary frames are bounded by the stream's ack rule; text messages by
-/// config().max_queued_messages (a client that stops reading is closed, the others are unaffected).
+/// queue on its own strand. Binary frames are bounded by the stream's ack rule; `state` and
+/// `progress` are coalesced (at most one of each waits); the rest by config().max_queued_messages (a
+/// client whose queue is still over it after coalescing is closed, the others are unaffected).
+/// The message being written stays at the queue's front until its handler runs.
 class WebsocketSession : public ClientLink, public std::enable_shared_from_this<WebsocketSession> {
  public:
   WebsocketSession(tcp::socket&& socket, std::shared_ptr<SharedState> state, std::shared_ptr<Dataset> dataset,
@@ -25,15 +27,17 @@ class WebsocketSession : public ClientLink, public std::enable_shared_from_this<
   /// Accepts the upgrade request and starts reading.
   void run(http::request<http::string_body> request);
 
-  void send_text(std::shared_ptr<const std::string> text) override;
+  void send_text(std::shared_ptr<const std::string> text, Coalesce kind = Coalesce::none) override;
   void send_binary(std::shared_ptr<const std::vector<std::uint8_t>> data) override;
   void close(const std::string& reason) override;
   void abort() override;
   const std::string& client_id() const override { return id_; }
 
  private:
-  using Payload =
-      std::variant<std::shared_ptr<const std::string>, std::shared_ptr<const std::vector<std::uint8_t>>>;
+  struct Payload {
+    std::variant<std::shared_ptr<const std::string>, std::shared_ptr<const std::vector<std::uint8_t>>> data;
+    Coalesce kind = Coalesce::none;
+  };
   void on_accept(beast::error_code ec);
   void do_read();
   void on_read(beast::error_code ec, std::size_t bytes);
@@ -43,6 +47,9 @@ class WebsocketSession : public ClientLink, public std::enable_shared_from_this<
   void do_write();
   void on_write(beast::error_code ec, std::size_t bytes);
   void do_close(const std::string& reason);
+  void do_abort();
+  /// Drops every queued message except the one being written (its handler still pops it).
+  void drop_waiting();
 
   websocket::stream<beast::tcp_stream> ws_;
   beast::flat_buffer buffer_;
@@ -52,6 +59,7 @@ class WebsocketSession : public ClientLink, public std::enable_shared_from_this<
   std::string id_;
   std::shared_ptr<Stream> stream_;
   std::deque<Payload> queue_;
+  bool writing_ = false;  ///< an async_write of queue_.front() is in flight
   bool closing_ = false;
   bool joined_ = false;
 };
