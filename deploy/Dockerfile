@@ -37,6 +37,9 @@ RUN apt-get update \
 COPY --from=build /build/synopset /usr/local/bin/synopset
 COPY web-client /usr/share/synopset/web-client
 ENV XDG_CACHE_HOME=/cache
+# The server listens on 0.0.0.0 here, so it answers only host names it is told (DNS rebinding):
+# docker run -e SYNOPSET_ALLOWED_HOST=lab-server.example,lab-server ... (localhost always works).
+ENV SYNOPSET_ALLOWED_HOST=localhost
 USER synopset
 WORKDIR /usr/share/synopset
 VOLUME ["/cache"]

@@ -30,7 +30,8 @@ spec:
         - name: synopset
           image: synopset:latest
           imagePullPolicy: IfNotPresent
-          args: ["/data"]
+          # The Ingress host below: the server refuses other Host names (403 bad_host; probes exempt).
+          args: ["--allowed-host", "synopset.example.org", "/data"]
           ports:
             - {name: http, containerPort: 8080, protocol: TCP}
           resources:

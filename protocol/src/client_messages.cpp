@@ -11,14 +11,22 @@ namespace {
 
 using nlohmann::json;
 
-constexpr int kMaxPixels = 8192;
+constexpr int kMaxPixels = kMaxImageSide;
 constexpr std::size_t kMaxStrands = 1 << 20;
+
+/// Throws ImageTooLarge for an area over kMaxImagePixels (each side is range-checked by the reader).
+void check_area(int width, int height) {
+  if (std::int64_t{width} * height > kMaxImagePixels)
+    throw ImageTooLarge(std::to_string(width) + "x" + std::to_string(height) + " is over " +
+                        std::to_string(kMaxImagePixels) + " pixels (3840x2160)");
+}
 
 ClientMessage read_hello(FieldReader& r) {
   Hello m;
   m.width = r.integer("width", 1, kMaxPixels, m.width);
   m.height = r.integer("height", 1, kMaxPixels, m.height);
   m.quality = r.integer("quality", 1, 100, m.quality);
+  check_area(m.width, m.height);
   return m;
 }
 
@@ -60,6 +68,7 @@ ClientMessage read_screenshot(FieldReader& r) {
   m.format = r.choice("format", {"png", "jpeg"}, "png") == "png" ? ImageFormat::png : ImageFormat::jpeg;
   m.width = r.integer("width", 0, kMaxPixels, 0);
   m.height = r.integer("height", 0, kMaxPixels, 0);
+  check_area(m.width, m.height);
   return m;
 }
 
@@ -75,7 +84,11 @@ ClientMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "auto_camera") return AutoCamera{r.boolean("enabled")};
   if (type == "auto_level") return AutoLevel{r.boolean("enabled")};
   if (type == "follow") return Follow{r.boolean("enabled")};
-  if (type == "resize") return Resize{r.integer("width", 1, kMaxPixels), r.integer("height", 1, kMaxPixels)};
+  if (type == "resize") {
+    const Resize m{r.integer("width", 1, kMaxPixels), r.integer("height", 1, kMaxPixels)};
+    check_area(m.width, m.height);
+    return m;
+  }
   if (type == "quality") return Quality{r.integer("jpeg", 1, 100)};
   if (type == "strand_order") return read_strand_order(r);
   if (type == "screenshot") return read_screenshot(r);

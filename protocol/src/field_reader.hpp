@@ -18,6 +18,10 @@ namespace synopset::protocol {
 struct FieldError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+/// The image asked for is larger than kMaxImagePixels (-> `image_too_large`).
+struct ImageTooLarge : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 /// The `type` is not one we know (-> `unknown_type`).
 struct UnknownType : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -146,6 +150,8 @@ ParseResult<Message> parse_with(std::string_view text, Read read) {
     result.message = read(type, reader);
   } catch (const UnknownType& e) {
     result.error = {"unknown_type", e.what()};
+  } catch (const ImageTooLarge& e) {
+    result.error = {"image_too_large", type.substr(0, 64) + ": " + e.what()};
   } catch (const FieldError& e) {
     result.error = {"bad_message", type.substr(0, 64) + ": " + e.what()};
   } catch (const nlohmann::json::exception& e) {

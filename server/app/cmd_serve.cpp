@@ -116,6 +116,14 @@ void add_serve_command(CLI::App& app, int& exit_code) {
                   "Directory of the web client (default: the source tree's web-client/)");
   cmd->add_option("--allowed-origin", a->server.allowed_origins,
                   "Extra origin allowed to open WebSockets (repeatable; same origin always allowed)");
+  cmd->add_option("--allowed-host", a->server.allowed_hosts,
+                  "Extra host name clients may use to reach the server (repeatable; any port; "
+                  "127.0.0.1, localhost, [::1] and a non-wildcard --host are always allowed)")
+      ->envname("SYNOPSET_ALLOWED_HOST")
+      ->delimiter(',');
+  cmd->add_option("--max-connections", a->server.max_connections,
+                  "Open connections at a time (HTTP and WebSocket); more are closed at once")
+      ->capture_default_str();
   cmd->add_option("--max-sessions", a->server.max_sessions, "WebSocket sessions at a time")
       ->capture_default_str();
   cmd->add_option("--max-fps", a->server.max_frames_per_second, "Frames per second per stream at most")

@@ -86,6 +86,12 @@ def check_k8s(repo):
     check(ann.get("nginx.ingress.kubernetes.io/upstream-hash-by") == "$arg_session", ipath,
           "sessions must be routed by upstream-hash-by: $arg_session")
     check(not any("affinity" in k for k in ann), ipath, "no cookie affinity: route by the session parameter")
+    args = c.get("args", [])
+    allowed = {args[i + 1] for i, a in enumerate(args[:-1]) if a == "--allowed-host"}
+    for rule in ing["spec"].get("rules", []):
+        if "host" in rule:
+            check(rule["host"] in allowed, dpath,
+                  f"the Ingress host {rule['host']} must be passed as --allowed-host (else 403 bad_host)")
     backends = [p["backend"]["service"]["name"] for r in ing["spec"]["rules"] for p in r["http"]["paths"]]
     check(backends and all(b == svc["metadata"]["name"] for b in backends), ipath, "Ingress must route to the Service")
 
@@ -172,6 +178,10 @@ def check_dockerfile(repo, binary=None):
                 if kw == "COPY" and shlex.split(a)[0] == "web-client"]
     check(web_dest and f'"--web-root", "{web_dest[0]}"' in entry, path,
           "ENTRYPOINT must pass --web-root pointing at the copied web-client/")
+    envs = " ".join(a for kw, a, _ in runtime["instructions"] if kw == "ENV")
+    if "0.0.0.0" in entry:
+        check("--allowed-host" in entry or "SYNOPSET_ALLOWED_HOST=" in envs, path,
+              "--host 0.0.0.0 needs --allowed-host (or ENV SYNOPSET_ALLOWED_HOST), else only localhost is answered")
     runtime_pkgs = apt_packages(runtime)
     for p in ("libegl-mesa0", "libgl1-mesa-dri"):
         check(p in runtime_pkgs, path, f"runtime stage must install Mesa ({p}) for CPU rendering")

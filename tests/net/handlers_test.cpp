@@ -26,6 +26,33 @@ TEST_CASE("targets are split and decoded; traversal is rejected in every spellin
   }
 }
 
+TEST_CASE("host names come from Host and Origin without the port; only this server's names pass", "[net]") {
+  CHECK(host_name_from_header("127.0.0.1:8080") == "127.0.0.1");
+  CHECK(host_name_from_header("LocalHost") == "localhost");
+  CHECK(host_name_from_header("[::1]:9000") == "[::1]");
+  CHECK(host_name_from_header("node17.cluster:80") == "node17.cluster");
+  for (const char* bad : {"", "a b:80", "x:80:80", "x:abc", "[::1", "[zz]:1", "x:1234567", "a/b"}) {
+    INFO(bad);
+    CHECK(host_name_from_header(bad).empty());
+  }
+  CHECK(host_name_from_origin("http://localhost:5173") == "localhost");
+  CHECK(host_name_from_origin("HTTPS://Lab.Example") == "lab.example");
+  CHECK(host_name_from_origin("null").empty());
+  CHECK(host_name_from_origin("file://x").empty());
+
+  const std::vector<std::string> none;
+  for (const char* ok : {"127.0.0.1", "localhost", "[::1]"}) CHECK(host_allowed(ok, "127.0.0.1", none));
+  // A DNS-rebinding page reaches us under its own name.
+  CHECK_FALSE(host_allowed("evil.example", "127.0.0.1", none));
+  CHECK_FALSE(host_allowed("", "127.0.0.1", none));
+  // The listening name counts unless it is a wildcard; --allowed-host adds names.
+  CHECK(host_allowed("10.0.0.5", "10.0.0.5", none));
+  CHECK(host_allowed("[fe80::1]", "fe80::1", none));
+  CHECK_FALSE(host_allowed("0.0.0.0", "0.0.0.0", none));
+  CHECK_FALSE(host_allowed("node17", "0.0.0.0", none));
+  CHECK(host_allowed("node17", "0.0.0.0", {"Node17"}));
+}
+
 TEST_CASE("dataset ids are names, never paths", "[net]") {
   CHECK(valid_dataset_id("snodin-plane-37C"));
   CHECK(valid_dataset_id("run_1.v2"));

@@ -1,6 +1,7 @@
 // `synopset serve` as a user starts it: --config merged under the flags, SIGTERM shuts down cleanly,
 // a bad config names the file and the key.
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,10 +32,16 @@ struct ReservedPort {
   unsigned short port() const { return acceptor.local_endpoint().port(); }
 };
 
-/// Starts `synopset serve ARGS...` with stdout and stderr into `log`; returns its pid.
-pid_t spawn_serve(const std::vector<std::string>& args, const std::filesystem::path& log) {
+/// Starts `synopset serve ARGS...` with stdout and stderr into `log` (and at most `max_files` open
+/// files when not 0); returns its pid.
+pid_t spawn_serve(const std::vector<std::string>& args, const std::filesystem::path& log,
+                  rlim_t max_files = 0) {
   const pid_t pid = fork();
   if (pid == 0) {
+    if (max_files) {
+      const rlimit limit{max_files, max_files};
+      setrlimit(RLIMIT_NOFILE, &limit);
+    }
     std::FILE* f = std::fopen(log.c_str(), "w");
     if (f) dup2(fileno(f), 1), dup2(fileno(f), 2);
     std::vector<char*> argv{const_cast<char*>(SYNOPSET_BINARY), const_cast<char*>("serve")};
@@ -57,6 +64,17 @@ bool wait_healthy(unsigned short port, std::chrono::seconds deadline) {
     std::this_thread::sleep_for(100ms);
   }
   return false;
+}
+
+/// User + system CPU seconds of a process so far.
+double cpu_seconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string field;
+  for (int i = 1; i < 14 && in >> field; ++i) {
+  }
+  long utime = 0, stime = 0;
+  in >> utime >> stime;
+  return double(utime + stime) / double(sysconf(_SC_CLK_TCK));
 }
 
 std::string slurp(const std::filesystem::path& p) {
@@ -119,4 +137,49 @@ TEST_CASE("serve --config: a bad file names itself and the key", "[net][serve]")
   INFO(text);
   CHECK(text.find(config.string()) != std::string::npos);
   CHECK(text.find("unknown key 'colour'") != std::string::npos);
+}
+
+TEST_CASE("serve out of file descriptors: logs once, backs off, serves again when freed", "[net][serve]") {
+  TempDir tmp;
+  demo::DemoOptions o;
+  o.nucleotides = 96;
+  o.frames = 20;
+  o.seed = 3;
+  demo::write_demo(tmp.path() / "tiny", o);
+  unsigned short port = 0;
+  {
+    ReservedPort free;
+    port = free.port();
+  }
+  const auto log = tmp.path() / "serve.log";
+  const pid_t pid = spawn_serve({"--port", std::to_string(port), "--cache-dir",
+                                 (tmp.path() / "cache").string(), (tmp.path() / "tiny").string()},
+                                log, 64);
+  REQUIRE(wait_healthy(port, std::chrono::seconds(60)));
+  // Hold more connections than the server has descriptors left.
+  asio::io_context ioc;
+  std::vector<std::unique_ptr<tcp::socket>> held;
+  for (int i = 0; i < 80; ++i) {
+    held.push_back(std::make_unique<tcp::socket>(ioc));
+    held.back()->connect({asio::ip::make_address("127.0.0.1"), port});
+  }
+  std::this_thread::sleep_for(500ms);
+  const double cpu0 = cpu_seconds(pid);
+  std::this_thread::sleep_for(2s);
+  const double busy = cpu_seconds(pid) - cpu0;
+  INFO("server CPU over 2 s while out of descriptors: " << busy << " s");
+  CHECK(busy < 0.5);  // the accept loop spun at 80 % of a core before
+  held.clear();
+  CHECK(wait_healthy(port, std::chrono::seconds(30)));
+  kill(pid, SIGTERM);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  const std::string text = slurp(log);
+  INFO(text);
+  std::size_t mentions = 0;
+  for (auto at = text.find("out of file descriptors"); at != std::string::npos;
+       at = text.find("out of file descriptors", at + 1))
+    ++mentions;
+  CHECK(mentions == 1);
+  CHECK(WIFEXITED(status));
 }

@@ -106,3 +106,32 @@ TEST_CASE("garbage never throws", "[protocol]") {
     CHECK_NOTHROW(parse_server_message(in));
   }
 }
+
+TEST_CASE("limits.json holds the bounds the C++ validators use", "[protocol]") {
+  const json limits = json::parse(read_fixture("other/limits.json"));
+  CHECK(limits.at("max_image_side") == kMaxImageSide);
+  CHECK(limits.at("max_image_pixels") == kMaxImagePixels);
+  const int side = kMaxImageSide;
+  CHECK(image_size_allowed(3840, 2160));
+  CHECK_FALSE(image_size_allowed(3841, 2160));
+  CHECK(image_size_allowed(side, 1000));
+  CHECK_FALSE(image_size_allowed(side + 1, 1));
+  CHECK_FALSE(image_size_allowed(0, 10));
+  // The largest hello is accepted; one pixel more is refused by its area.
+  CHECK(parse_client_message(R"({"type":"hello","width":3840,"height":2160})"));
+  CHECK(parse_client_message(R"({"type":"resize","width":3841,"height":2160})").error.code ==
+        "image_too_large");
+}
+
+TEST_CASE("every error code the server sends has an example that parses", "[protocol]") {
+  const json cases = json::parse(read_fixture("other/error_codes.json"));
+  std::set<std::string> codes;
+  for (const auto& c : cases) {
+    auto r = parse_server_message(c.at("message").dump());
+    REQUIRE(r);
+    REQUIRE(std::holds_alternative<Error>(*r.message));
+    codes.insert(std::get<Error>(*r.message).code);
+  }
+  for (const char* code : {"busy", "image_too_large", "bad_message", "not_controller"})
+    CHECK(codes.count(code));
+}

@@ -228,3 +228,12 @@ test('level labels name the seven SynoPoints and transitions', () => {
   assert.equal(P.levelLabel(7), 'Atomistic');
   assert.equal(P.levelLabel(3.4), 'Schematic-2D → Schematic-3D 40 %');
 });
+
+test('the client refuses images over the bounds of limits.json, as the server does', () => {
+  const limits = JSON.parse(readFileSync(join(fixtureDir, 'other', 'limits.json'), 'utf8'));
+  assert.equal(P.MAX_IMAGE_SIDE, limits.max_image_side);
+  assert.equal(P.MAX_IMAGE_PIXELS, limits.max_image_pixels);
+  assert.doesNotThrow(() => P.msg.hello(3840, 2160, 80));
+  assert.throws(() => P.msg.hello(3841, 2160, 80), P.ProtocolError);
+  assert.throws(() => P.msg.resize(limits.max_image_side + 1, 1), P.ProtocolError);
+});

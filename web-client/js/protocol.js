@@ -13,6 +13,9 @@ export const SPEED_MIN = 0.1;
 export const SPEED_MAX = 1e4;
 export const LEVEL_MIN = 1;
 export const LEVEL_MAX = 7;
+/** Image bounds of streams and screenshots (protocol/fixtures/other/limits.json; the server's too). */
+export const MAX_IMAGE_SIDE = 8192;
+export const MAX_IMAGE_PIXELS = 3840 * 2160;
 
 /** The seven SynoPoints by level (SPEC §4). */
 export const LEVEL_NAMES = Object.freeze([
@@ -39,6 +42,12 @@ function needNum(obj, key, where, { int = false, min = -Infinity, max = Infinity
   need(int ? isInt(v) : isNum(v), `${where}: '${key}' must be ${int ? 'an integer' : 'a number'}`, key);
   need(v >= min && v <= max, `${where}: '${key}' = ${v} is outside [${min}, ${max}]`, key);
   return v;
+}
+/** An image size: each side in [min, MAX_IMAGE_SIDE], the area at most MAX_IMAGE_PIXELS. */
+function needImageSize(obj, where, min) {
+  const w = needNum(obj, 'width', where, { int: true, min, max: MAX_IMAGE_SIDE });
+  const h = needNum(obj, 'height', where, { int: true, min, max: MAX_IMAGE_SIDE });
+  need(w * h <= MAX_IMAGE_PIXELS, `${where}: ${w}x${h} is over ${MAX_IMAGE_PIXELS} pixels (3840x2160)`, 'width');
 }
 function needBool(obj, key, where) {
   need(typeof obj[key] === 'boolean', `${where}: '${key}' must be true or false`, key);
@@ -70,8 +79,7 @@ const SHOT_FORMATS = ['png', 'jpeg'];
  */
 const CLIENT_CHECKS = {
   hello: (m, w) => {
-    needNum(m, 'width', w, { int: true, min: 1 });
-    needNum(m, 'height', w, { int: true, min: 1 });
+    needImageSize(m, w, 1);
     needNum(m, 'quality', w, { int: true, min: 1, max: 100 });
   },
   play: () => {},
@@ -95,10 +103,7 @@ const CLIENT_CHECKS = {
   auto_camera: (m, w) => needBool(m, 'enabled', w),
   auto_level: (m, w) => needBool(m, 'enabled', w),
   follow: (m, w) => needBool(m, 'enabled', w),
-  resize: (m, w) => {
-    needNum(m, 'width', w, { int: true, min: 1 });
-    needNum(m, 'height', w, { int: true, min: 1 });
-  },
+  resize: (m, w) => needImageSize(m, w, 1),
   quality: (m, w) => needNum(m, 'jpeg', w, { int: true, min: 1, max: 100 }),
   strand_order: (m, w) => {
     const order = needArray(m, 'order', w);
@@ -108,8 +113,7 @@ const CLIENT_CHECKS = {
   screenshot: (m, w) => {
     // width/height 0 = the current view size
     needOneOf(m, 'format', w, SHOT_FORMATS);
-    needNum(m, 'width', w, { int: true, min: 0 });
-    needNum(m, 'height', w, { int: true, min: 0 });
+    needImageSize(m, w, 0);
   },
   take_control: () => {},
   give_control: (m, w) => needStr(m, 'to', w),

@@ -1,6 +1,6 @@
 // The rendered view: a canvas sized to the viewport in device pixels, JPEG frames decoded in order and
 // drawn (then acknowledged), and mouse/touch gestures turned into camera operations.
-import { frameMime } from './protocol.js';
+import { frameMime, MAX_IMAGE_PIXELS } from './protocol.js';
 
 const MAX_SIDE = 4096; // the header's u16 allows more; keep renders sane
 const RESIZE_DEBOUNCE_MS = 150;
@@ -35,9 +35,13 @@ export class View {
   targetSize() {
     const r = this.el.getBoundingClientRect();
     const dpr = window.devicePixelRatio || 1;
-    const f = dpr * this.scale;
-    const w = Math.max(1, Math.min(MAX_SIDE, Math.round(r.width * f)));
-    const h = Math.max(1, Math.min(MAX_SIDE, Math.round(r.height * f)));
+    let f = dpr * this.scale;
+    // The server refuses images over MAX_IMAGE_PIXELS: a large hi-DPI window renders a little softer.
+    const area = r.width * r.height * f * f;
+    const fit = area > MAX_IMAGE_PIXELS ? Math.floor : Math.round;
+    if (area > MAX_IMAGE_PIXELS) f *= Math.sqrt(MAX_IMAGE_PIXELS / area);
+    const w = Math.max(1, Math.min(MAX_SIDE, fit(r.width * f)));
+    const h = Math.max(1, Math.min(MAX_SIDE, fit(r.height * f)));
     return { width: w, height: h };
   }
 

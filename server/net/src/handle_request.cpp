@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rest_dataset.hpp"
+#include "synopset/protocol/messages.hpp"
 
 namespace synopset::net {
 namespace fs = std::filesystem;
@@ -14,7 +15,6 @@ namespace {
 using nlohmann::json;
 
 constexpr std::size_t kMaxStaticFileBytes = 16 << 20;
-constexpr int kMaxImagePixels = 4096;
 
 const char* mime_type(const fs::path& p) {
   const auto ext = p.extension().string();
@@ -43,8 +43,14 @@ std::variant<HttpResponse, ImageRequest> image_request(const std::shared_ptr<Dat
   std::string err;
   if (!parse_size(q, "width", w, err) || !parse_size(q, "height", h, err))
     return error_response(400, "bad_query", err);
-  if (w < 1 || h < 1 || w > kMaxImagePixels || h > kMaxImagePixels)
-    return error_response(400, "bad_query", "width and height must lie in [1, 4096]");
+  using protocol::kMaxImagePixels, protocol::kMaxImageSide;
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
+    return error_response(400, "bad_query",
+                          "width and height must lie in [1, " + std::to_string(kMaxImageSide) + "]");
+  if (!protocol::image_size_allowed(std::int64_t(w), std::int64_t(h)))
+    return error_response(400, "image_too_large",
+                          std::to_string(w) + "x" + std::to_string(h) + " is over " +
+                              std::to_string(kMaxImagePixels) + " pixels (3840x2160)");
   r.width = static_cast<int>(w);
   r.height = static_cast<int>(h);
   if (auto it = q.find("level"); it != q.end()) {

@@ -7,8 +7,16 @@
 
 namespace synopset::net {
 
-HttpSession::HttpSession(tcp::socket&& socket, std::shared_ptr<SharedState> state)
-    : stream_(std::move(socket)), state_(std::move(state)) {}
+namespace {
+constexpr auto kAcceptBackoff = std::chrono::milliseconds(100);  ///< after EMFILE/ENFILE
+constexpr auto kOutOfDescriptorsLogEvery = std::chrono::minutes(1);
+}  // namespace
+
+HttpSession::HttpSession(tcp::socket&& socket, std::shared_ptr<SharedState> state, std::shared_ptr<void> slot)
+    : stream_(std::move(socket)),
+      state_(std::move(state)),
+      slot_(std::move(slot)),
+      id_("h" + state_->next_client_id()) {}
 
 void HttpSession::run() {
   asio::dispatch(stream_.get_executor(),
@@ -35,12 +43,28 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
   }
   auto req = parser_->release();
   state_->metrics().http_requests_total++;
+  if (!host_ok(req)) return;
   if (websocket::is_upgrade(req)) return upgrade(std::move(req));
   const HttpRequest hr{std::string(req.method_string()), std::string(req.target())};
   auto outcome = handle_request(hr, state_->api());
   if (auto* ir = std::get_if<ImageRequest>(&outcome))
     return render_image(*ir, req.keep_alive(), req.version());
   answer(std::get<HttpResponse>(outcome), req.method() == http::verb::head, req.keep_alive(), req.version());
+}
+
+bool HttpSession::host_ok(const http::request<http::string_body>& req) {
+  const auto& cfg = state_->config();
+  // Health probes (kubelet, Docker) name the pod's address; the answer says nothing about the data.
+  if (req.target() == "/api/health") return true;
+  const std::string host(req[http::field::host]);
+  if (host_allowed(host_name_from_header(host), cfg.host, cfg.allowed_hosts)) return true;
+  const std::string shown = host.substr(0, 100);
+  spdlog::warn("http: refused Host '{}' (DNS rebinding?); allow it with --allowed-host", shown);
+  answer(
+      error_response(403, "bad_host",
+                     "host '" + shown + "' is not a name of this server; start it with --allowed-host NAME"),
+      false, false, req.version());
+  return false;
 }
 
 void HttpSession::upgrade(http::request<http::string_body> req) {
@@ -52,12 +76,11 @@ void HttpSession::upgrade(http::request<http::string_body> req) {
   if (!t.ok) return refuse(400, "bad_path", t.error);
   if (t.segments.size() != 1 || t.segments[0] != "ws")
     return refuse(404, "not_found", "WebSocket endpoint is /ws");
-  // Origin: same origin as the Host header, or one of the configured origins. Non-browser clients
-  // send no Origin.
+  // Origin: a page served under one of this server's host names (any port), or a configured origin.
+  // Non-browser clients send no Origin.
   const std::string origin(req[http::field::origin]);
   if (!origin.empty()) {
-    const std::string host(req[http::field::host]);
-    bool ok = origin == "http://" + host || origin == "https://" + host;
+    bool ok = host_allowed(host_name_from_origin(origin), cfg.host, cfg.allowed_hosts);
     for (const auto& o : cfg.allowed_origins) ok = ok || origin == o || o == "*";
     if (!ok) return refuse(403, "bad_origin", "origin " + origin + " may not open a WebSocket here");
   }
@@ -72,7 +95,8 @@ void HttpSession::upgrade(http::request<http::string_body> req) {
     return refuse(400, "bad_session", "session names are 1-128 characters of [A-Za-z0-9._-]");
   if (state_->stopping()) return refuse(503, "shutting_down", "the server is shutting down");
   stream_.expires_never();
-  std::make_shared<WebsocketSession>(stream_.release_socket(), state_, dataset, session)->run(std::move(req));
+  std::make_shared<WebsocketSession>(stream_.release_socket(), state_, dataset, session, std::move(slot_))
+      ->run(std::move(req));
 }
 
 void HttpSession::answer(const HttpResponse& r, bool head, bool keep_alive, unsigned version) {
@@ -96,33 +120,39 @@ void HttpSession::answer(const HttpResponse& r, bool head, bool keep_alive, unsi
 void HttpSession::render_image(const ImageRequest& ir, bool keep_alive, unsigned version) {
   // Rendered on the render thread, answered back on this session's strand.
   auto self = shared_from_this();
-  state_->render().post([self, ir, keep_alive, version](RenderContext& ctx) {
-    HttpResponse r;
-    if (!ctx.renderer) {
-      r = error_response(503, "renderer_unavailable", ctx.error);
-    } else {
-      try {
-        SceneBuilder builder(ir.dataset);
-        playback::ViewState v;
-        v.frame = static_cast<std::int64_t>(ir.frame);
-        v.level = ir.level;
-        v.width = ir.width;
-        v.height = ir.height;
-        renderer::Scene scene;
-        builder.build(v, renderer::Quality::full, scene);
-        ctx.renderer->render(scene, *ctx.image);
-        const auto bytes =
-            ir.png ? renderer::encode_png(*ctx.image) : ctx.jpeg->encode(*ctx.image, ir.jpeg_quality);
-        r.content_type = ir.png ? "image/png" : "image/jpeg";
-        r.body.assign(bytes.begin(), bytes.end());
-        self->state_->metrics().frames_rendered_total++;
-      } catch (const std::exception& e) {
-        r = error_response(500, "render_failed", e.what());
-      }
-    }
-    asio::post(self->stream_.get_executor(),
-               [self, r, keep_alive, version] { self->answer(r, false, keep_alive, version); });
-  });
+  const bool queued =
+      state_->render().try_post_image(id_, [self, ir, keep_alive, version](RenderContext& ctx) {
+        HttpResponse r;
+        if (!ctx.renderer) {
+          r = error_response(503, "renderer_unavailable", ctx.error);
+        } else {
+          try {
+            SceneBuilder builder(ir.dataset);
+            playback::ViewState v;
+            v.frame = static_cast<std::int64_t>(ir.frame);
+            v.level = ir.level;
+            v.width = ir.width;
+            v.height = ir.height;
+            renderer::Scene scene;
+            builder.build(v, renderer::Quality::full, scene);
+            ctx.renderer->render(scene, *ctx.image);
+            const auto bytes =
+                ir.png ? renderer::encode_png(*ctx.image) : ctx.jpeg->encode(*ctx.image, ir.jpeg_quality);
+            r.content_type = ir.png ? "image/png" : "image/jpeg";
+            r.body.assign(bytes.begin(), bytes.end());
+            self->state_->metrics().frames_rendered_total++;
+          } catch (const std::exception& e) {
+            r = error_response(500, "render_failed", e.what());
+          }
+        }
+        asio::post(self->stream_.get_executor(),
+                   [self, r, keep_alive, version] { self->answer(r, false, keep_alive, version); });
+      });
+  if (queued) return;
+  state_->metrics().images_refused_total++;
+  auto busy = error_response(503, "busy", "the render queue is full; retry in a second");
+  busy.headers.emplace_back("Retry-After", "1");
+  answer(busy, false, keep_alive, version);
 }
 
 void HttpSession::on_write(bool close, beast::error_code ec, std::size_t) {
@@ -138,7 +168,10 @@ void HttpSession::do_close() {
 }
 
 Listener::Listener(asio::io_context& ioc, tcp::endpoint endpoint, std::shared_ptr<SharedState> state)
-    : ioc_(ioc), acceptor_(asio::make_strand(ioc)), state_(std::move(state)) {
+    : ioc_(ioc),
+      acceptor_(asio::make_strand(ioc)),
+      backoff_(acceptor_.get_executor()),
+      state_(std::move(state)) {
   beast::error_code ec;
   auto fail = [&](const char* what) {
     throw std::runtime_error("cannot " + std::string(what) + " " + endpoint.address().to_string() + ":" +
@@ -162,6 +195,7 @@ void Listener::stop() {
   asio::post(acceptor_.get_executor(), [self = shared_from_this()] {
     beast::error_code ec;
     self->acceptor_.close(ec);
+    self->backoff_.cancel();
   });
 }
 
@@ -172,14 +206,37 @@ void Listener::do_accept() {
 
 void Listener::on_accept(beast::error_code ec, tcp::socket socket) {
   if (ec == asio::error::operation_aborted || !acceptor_.is_open()) return;
+  if (ec == asio::error::no_descriptors ||
+      ec == beast::error_code(ENFILE, asio::error::get_system_category()))
+    return back_off(ec);
   if (!ec) {
-    // Frames and small commands must not wait for Nagle's algorithm against the peer's delayed ACK
-    // (about 40 ms each way on loopback).
-    beast::error_code ignored;
-    socket.set_option(tcp::no_delay(true), ignored);
-    std::make_shared<HttpSession>(std::move(socket), state_)->run();
+    if (auto slot = state_->open_connection()) {
+      // Frames and small commands must not wait for Nagle's algorithm against the peer's delayed ACK
+      // (about 40 ms each way on loopback).
+      beast::error_code ignored;
+      socket.set_option(tcp::no_delay(true), ignored);
+      std::make_shared<HttpSession>(std::move(socket), state_, std::move(slot))->run();
+    } else {
+      spdlog::debug("accept: {} connections open; closing a new one", state_->config().max_connections);
+      beast::error_code ignored;
+      socket.close(ignored);  // at once: a full server must not hold descriptors for late answers
+    }
   }
   do_accept();
+}
+
+void Listener::back_off(const beast::error_code& ec) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!last_out_of_descriptors_ || now - *last_out_of_descriptors_ > kOutOfDescriptorsLogEvery) {
+    spdlog::error(
+        "accept: {} (out of file descriptors); accepting again every {} ms, said at most once a minute",
+        ec.message(), kAcceptBackoff.count());
+    last_out_of_descriptors_ = now;
+  }
+  backoff_.expires_after(kAcceptBackoff);
+  backoff_.async_wait([self = shared_from_this()](beast::error_code e) {
+    if (!e) self->do_accept();
+  });
 }
 
 }  // namespace synopset::net

@@ -13,13 +13,16 @@ namespace synopset::net {
 /// the dataset and the session limit.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
-  HttpSession(tcp::socket&& socket, std::shared_ptr<SharedState> state);
+  /// `slot` counts this connection against max_connections while it is open.
+  HttpSession(tcp::socket&& socket, std::shared_ptr<SharedState> state, std::shared_ptr<void> slot);
   void run();
 
  private:
   void do_read();
   void on_read(beast::error_code ec, std::size_t bytes);
   void upgrade(http::request<http::string_body> req);
+  /// 403 `bad_host` unless the Host header names this server (see host_allowed).
+  bool host_ok(const http::request<http::string_body>& req);
   void answer(const HttpResponse& r, bool head, bool keep_alive, unsigned version);
   void render_image(const ImageRequest& ir, bool keep_alive, unsigned version);
   void on_write(bool close, beast::error_code ec, std::size_t bytes);
@@ -30,6 +33,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   std::shared_ptr<SharedState> state_;
   std::optional<http::request_parser<http::string_body>> parser_;
   std::shared_ptr<http::response<http::string_body>> response_;
+  std::shared_ptr<void> slot_;
+  std::string id_;  ///< owner of this connection's render jobs
 };
 
 /// Accepts connections and starts an HttpSession for each on its own strand.
@@ -44,8 +49,12 @@ class Listener : public std::enable_shared_from_this<Listener> {
  private:
   void do_accept();
   void on_accept(beast::error_code ec, tcp::socket socket);
+  /// Out of file descriptors: logs (at most once a minute) and accepts again after kAcceptBackoff.
+  void back_off(const beast::error_code& ec);
   asio::io_context& ioc_;
   tcp::acceptor acceptor_;
+  asio::steady_timer backoff_;
+  std::optional<std::chrono::steady_clock::time_point> last_out_of_descriptors_;
   std::shared_ptr<SharedState> state_;
   unsigned short port_ = 0;
 };

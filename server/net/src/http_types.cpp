@@ -1,5 +1,8 @@
 #include "synopset/net/http_types.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include <nlohmann/json.hpp>
 
 namespace synopset::net {
@@ -89,6 +92,59 @@ bool valid_dataset_id(const std::string& id) {
     if (!ok) return false;
   }
   return true;
+}
+
+namespace {
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+bool host_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' || c == '_';
+}
+/// "[v6]" or "[v6]:port" -> "[v6]"; "name" or "name:port" -> "name"; empty when malformed.
+std::string strip_port(const std::string& authority) {
+  std::string name = authority;
+  std::string rest;
+  if (!authority.empty() && authority.front() == '[') {
+    const auto close = authority.find(']');
+    if (close == std::string::npos) return "";
+    name = authority.substr(0, close + 1);
+    rest = authority.substr(close + 1);
+    if (!std::all_of(name.begin() + 1, name.end() - 1,
+                     [](char c) { return std::isxdigit(c) || c == ':' || c == '.'; }))
+      return "";
+  } else {
+    const auto colon = authority.find(':');
+    name = authority.substr(0, colon);
+    if (colon != std::string::npos) rest = authority.substr(colon);
+    if (!std::all_of(name.begin(), name.end(), host_char)) return "";
+  }
+  if (!rest.empty() && (rest[0] != ':' || rest.size() > 6 ||
+                        !std::all_of(rest.begin() + 1, rest.end(), [](char c) { return std::isdigit(c); })))
+    return "";
+  return lower(name);
+}
+}  // namespace
+
+std::string host_name_from_header(const std::string& host) {
+  return strip_port(host);
+}
+
+std::string host_name_from_origin(const std::string& origin) {
+  for (const std::string scheme : {"http://", "https://"})
+    if (lower(origin.substr(0, scheme.size())) == scheme) return strip_port(origin.substr(scheme.size()));
+  return "";
+}
+
+bool host_allowed(const std::string& name, const std::string& listen_host,
+                  const std::vector<std::string>& allowed) {
+  if (name.empty()) return false;
+  if (name == "127.0.0.1" || name == "localhost" || name == "[::1]") return true;
+  const std::string listen =
+      lower(listen_host.find(':') != std::string::npos ? "[" + listen_host + "]" : listen_host);
+  if (listen != "0.0.0.0" && listen != "[::]" && name == listen) return true;
+  return std::any_of(allowed.begin(), allowed.end(), [&](const std::string& a) { return lower(a) == name; });
 }
 
 }  // namespace synopset::net

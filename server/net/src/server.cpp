@@ -97,6 +97,9 @@ void Server::stop(const std::string& reason) {
   }
   m.cv.notify_all();
   spdlog::info("stopping: {}", reason);
+  // Queued images and frames are dropped (their clients are going); the running render finishes.
+  if (const auto dropped = m.render.cancel_waiting())
+    spdlog::info("stopping: {} queued renders dropped", dropped);
   m.listener->stop();
   m.state->close_all(reason);
   asio::post(m.ioc, [&m] { m.tick_timer->cancel(); });

@@ -16,6 +16,16 @@ std::string SharedState::next_client_id() {
   return "c" + std::to_string(++next_id_);
 }
 
+std::shared_ptr<void> SharedState::open_connection() {
+  if (connections_->fetch_add(1) >= config_.max_connections) {
+    connections_->fetch_sub(1);
+    metrics_.connections_refused_total++;
+    return nullptr;
+  }
+  // The deleter holds the counter itself: a slot may outlive this object's other members.
+  return std::shared_ptr<void>(connections_.get(), [count = connections_](void*) { count->fetch_sub(1); });
+}
+
 bool SharedState::add_client(const std::shared_ptr<ClientLink>& client) {
   std::lock_guard lock(mutex_);
   for (auto it = clients_.begin(); it != clients_.end();)

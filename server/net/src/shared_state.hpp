@@ -46,6 +46,9 @@ class SharedState {
   /// Cuts every connection still open (after close_all's handshakes had their time).
   void abort_all();
   bool stopping() const { return stopping_; }
+  /// A slot for one open connection, or null when config().max_connections are open. The slot is
+  /// given back when its last copy goes (the HTTP session hands it on to its WebSocket session).
+  std::shared_ptr<void> open_connection();
 
  private:
   /// Copies the live clients under the lock (they are called after releasing it).
@@ -63,6 +66,7 @@ class SharedState {
   std::atomic<std::uint64_t> next_id_{0};
   std::uint64_t next_private_ = 0;  ///< under mutex_
   std::atomic<bool> stopping_{false};
+  std::shared_ptr<std::atomic<std::size_t>> connections_ = std::make_shared<std::atomic<std::size_t>>(0);
 };
 
 }  // namespace synopset::net

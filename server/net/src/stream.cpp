@@ -315,30 +315,34 @@ void Stream::screenshot(const std::string& id, const protocol::Screenshot& shot)
   if (!builder_) builder_ = std::make_shared<SceneBuilder>(dataset_);
   std::weak_ptr<ClientLink> link = m ? m->link : std::weak_ptr<ClientLink>{};
   const bool png = shot.format == protocol::ImageFormat::png;
-  render_.post([self = shared_from_this(), builder = builder_, view, png, link](RenderContext& ctx) {
-    std::string error = ctx.error;
-    std::shared_ptr<const std::vector<std::uint8_t>> frame;
-    if (ctx.renderer) {
-      try {
-        renderer::Scene scene;
-        builder->build(view, renderer::Quality::full, scene);
-        ctx.renderer->render(scene, *ctx.image);
-        const auto bytes = png ? renderer::encode_png(*ctx.image) : ctx.jpeg->encode(*ctx.image, 95);
-        frame = make_frame(view, 0,
-                           png ? protocol::FrameKind::screenshot_png : protocol::FrameKind::screenshot_jpeg,
-                           ctx.image->width, ctx.image->height, bytes);
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
-    }
-    if (auto l = link.lock()) {
-      if (frame)
-        l->send_binary(frame);
-      else
-        l->send_text(std::make_shared<const std::string>(
-            protocol::to_json(protocol::ServerMessage{protocol::Error{"screenshot_failed", error}})));
-    }
-  });
+  const bool queued = render_.try_post_image(
+      id, [self = shared_from_this(), builder = builder_, view, png, link](RenderContext& ctx) {
+        std::string error = ctx.error;
+        std::shared_ptr<const std::vector<std::uint8_t>> frame;
+        if (ctx.renderer) {
+          try {
+            renderer::Scene scene;
+            builder->build(view, renderer::Quality::full, scene);
+            ctx.renderer->render(scene, *ctx.image);
+            const auto bytes = png ? renderer::encode_png(*ctx.image) : ctx.jpeg->encode(*ctx.image, 95);
+            frame = make_frame(
+                view, 0, png ? protocol::FrameKind::screenshot_png : protocol::FrameKind::screenshot_jpeg,
+                ctx.image->width, ctx.image->height, bytes);
+          } catch (const std::exception& e) {
+            error = e.what();
+          }
+        }
+        if (auto l = link.lock()) {
+          if (frame)
+            l->send_binary(frame);
+          else
+            l->send_text(std::make_shared<const std::string>(
+                protocol::to_json(protocol::ServerMessage{protocol::Error{"screenshot_failed", error}})));
+        }
+      });
+  if (queued || !m) return;
+  metrics_.images_refused_total++;
+  send(*m, protocol::Error{"busy", "the render queue is full; ask for the screenshot again in a second"});
 }
 
 }  // namespace synopset::net

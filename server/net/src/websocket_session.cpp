@@ -9,12 +9,14 @@
 namespace synopset::net {
 
 WebsocketSession::WebsocketSession(tcp::socket&& socket, std::shared_ptr<SharedState> state,
-                                   std::shared_ptr<Dataset> dataset, std::string session)
+                                   std::shared_ptr<Dataset> dataset, std::string session,
+                                   std::shared_ptr<void> slot)
     : ws_(std::move(socket)),
       state_(std::move(state)),
       dataset_(std::move(dataset)),
       session_(std::move(session)),
-      id_(state_->next_client_id()) {}
+      id_(state_->next_client_id()),
+      slot_(std::move(slot)) {}
 
 WebsocketSession::~WebsocketSession() {
   if (stream_) {

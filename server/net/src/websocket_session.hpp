@@ -20,8 +20,9 @@ namespace synopset::net {
 /// The message being written stays at the queue's front until its handler runs.
 class WebsocketSession : public ClientLink, public std::enable_shared_from_this<WebsocketSession> {
  public:
+  /// `slot` counts the connection against max_connections while the session lives.
   WebsocketSession(tcp::socket&& socket, std::shared_ptr<SharedState> state, std::shared_ptr<Dataset> dataset,
-                   std::string session);
+                   std::string session, std::shared_ptr<void> slot);
   ~WebsocketSession() override;
 
   /// Accepts the upgrade request and starts reading.
@@ -58,6 +59,7 @@ class WebsocketSession : public ClientLink, public std::enable_shared_from_this<
   std::string session_;
   std::string id_;
   std::shared_ptr<Stream> stream_;
+  std::shared_ptr<void> slot_;
   std::deque<Payload> queue_;
   bool writing_ = false;  ///< an async_write of queue_.front() is in flight
   bool closing_ = false;

@@ -8,6 +8,16 @@
 
 namespace synopset::protocol {
 
+/// Longest side of any image a client may ask for (streams, screenshots, REST images).
+constexpr int kMaxImageSide = 8192;
+/// Largest area of any image (3840 x 2160 = 8.3 Mpx): a larger one is refused with `image_too_large`.
+constexpr std::int64_t kMaxImagePixels = std::int64_t{3840} * 2160;
+/// True when a width x height image is within both bounds (sides >= 1).
+constexpr bool image_size_allowed(std::int64_t width, std::int64_t height) {
+  return width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide &&
+         width * height <= kMaxImagePixels;
+}
+
 // Client -> server messages (SPEC §5). JSON objects with a "type"; field names are those below.
 
 /// `hello` {width, height, quality}: the first message; the viewport in device pixels, JPEG quality 1..100.

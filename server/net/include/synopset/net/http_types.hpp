@@ -38,6 +38,18 @@ Target parse_target(const std::string& target);
 /// Percent-decodes s (and '+' as a space when `plus_is_space`); false on a malformed escape.
 bool percent_decode(const std::string& s, std::string& out, bool plus_is_space);
 
+/// The host name of a Host header ("Name:8080" -> "name", "[::1]:80" -> "[::1]"), lower-cased and
+/// without the port; empty when the header is empty or malformed.
+std::string host_name_from_header(const std::string& host);
+/// The host name of an Origin ("http://name:8080" -> "name"); empty unless http:// or https://.
+std::string host_name_from_origin(const std::string& origin);
+/// Whether `name` (from host_name_from_header/origin) names this server, whatever the port (an SSH
+/// tunnel changes it): 127.0.0.1, localhost, [::1], the listening address `listen_host` unless it
+/// is a wildcard (0.0.0.0, ::), and `allowed` (names, compared case-insensitively). Anything else
+/// could be a DNS-rebinding page.
+bool host_allowed(const std::string& name, const std::string& listen_host,
+                  const std::vector<std::string>& allowed);
+
 /// True for a dataset id: 1..128 characters of [A-Za-z0-9._-], not "." or "..", not starting with '.'.
 bool valid_dataset_id(const std::string& id);
 

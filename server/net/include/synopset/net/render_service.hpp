@@ -2,6 +2,7 @@
 #include <condition_variable>
 #include <deque>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -22,19 +23,33 @@ struct RenderContext {
 };
 
 /// The render thread (SPEC §5): it creates the renderer's EGL context, owns it, and runs posted jobs
-/// one after another. Sessions post jobs and get results back through their own callbacks. post() is
-/// thread-safe; jobs must not block on other jobs.
+/// one after another. Sessions post jobs and get results back through their own callbacks. Stream
+/// frames go before one-off images (REST images, screenshots), whose queue is bounded. All members
+/// are thread-safe; jobs must not block on other jobs.
 class RenderService {
  public:
   using Job = std::function<void(RenderContext&)>;
+  /// One-off images waiting server-wide; more are refused (REST 503 `busy`, WebSocket `busy`).
+  static constexpr std::size_t kMaxWaitingImages = 8;
+  /// One-off images per owner (a connection) waiting or rendering.
+  static constexpr std::size_t kMaxImagesPerOwner = 1;
+  /// After a one-off image larger than this (1920 x 1080), the renderer is made anew once no job
+  /// waits, so that one big request does not keep hundreds of MB (llvmpipe: ~280 MB at 3840 x 2160).
+  static constexpr std::int64_t kReleaseAbovePixels = std::int64_t{1920} * 1080;
 
   RenderService(renderer::RendererOptions options = {});
-  /// Runs the jobs already posted, then stops the thread.
+  /// Drops the waiting jobs unrun, lets the running one finish, then stops the thread.
   ~RenderService();
   RenderService(const RenderService&) = delete;
   RenderService& operator=(const RenderService&) = delete;
 
+  /// A stream frame: never refused (each stream has at most one in flight); runs before any image.
   void post(Job job);
+  /// A one-off image for `owner`; false (the job is destroyed unrun) when kMaxWaitingImages are
+  /// waiting or `owner` already has kMaxImagesPerOwner waiting or rendering.
+  bool try_post_image(const std::string& owner, Job job);
+  /// Destroys every waiting job unrun (shutdown); returns how many. The running job finishes.
+  std::size_t cancel_waiting();
   /// Blocks until the renderer exists or failed; the renderer's description or the error.
   std::string wait_started();
   /// Jobs waiting (not counting the one running).
@@ -43,14 +58,30 @@ class RenderService {
   void drain();
 
  private:
-  void run(renderer::RendererOptions options);
+  struct ImageJob {
+    std::string owner;
+    Job job;
+  };
+  void run();
+  /// Render thread: creates renderer_ and points `ctx` at it (or sets ctx.error).
+  void start_renderer(RenderContext& ctx);
+  /// Waits for the next job (stream frames first); false when stopping with nothing left.
+  bool next(Job& job, std::string& owner);
+  void finish_image(const std::string& owner, RenderContext& ctx);
+  /// After an oversized image, with nothing waiting: frees everything the renderer holds.
+  void release_if_idle(RenderContext& ctx);
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::deque<Job> jobs_;
+  std::deque<ImageJob> images_;
+  std::map<std::string, std::size_t> per_owner_;  ///< images waiting or rendering, by owner
   bool stopping_ = false;
   bool started_ = false;
   bool busy_ = false;
+  bool oversized_ = false;  ///< a large one-off image was rendered since the last release
   std::string description_;
+  renderer::RendererOptions options_;
+  std::unique_ptr<renderer::Renderer> renderer_;  ///< render thread only
   std::thread thread_;
 };
 

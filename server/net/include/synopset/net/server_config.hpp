@@ -14,6 +14,10 @@ struct ServerConfig {
   std::filesystem::path web_root;  ///< static files (web-client/); empty: none
   /// Origins allowed to open a WebSocket besides the server's own (e.g. "https://lab.example").
   std::vector<std::string> allowed_origins;
+  /// Host names (Host header, Origin) accepted besides 127.0.0.1, localhost, [::1] and a non-wildcard
+  /// `host`; any port. Others get 403 `bad_host` (DNS rebinding). Needed with `host` 0.0.0.0.
+  std::vector<std::string> allowed_hosts;
+  std::size_t max_connections = 512;  ///< open TCP connections (HTTP and WebSocket); more are closed
   int io_threads = 2;
   std::size_t max_sessions = 64;            ///< WebSocket sessions at a time
   std::size_t max_message_bytes = 1 << 20;  ///< a larger client message closes the session (1009)
