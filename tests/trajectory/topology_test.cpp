@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <chrono>
 
 #include "synopset/trajectory/parse_error.hpp"
 #include "synopset/trajectory/topology.hpp"
@@ -56,4 +57,16 @@ TEST_CASE("topology errors name file and line", "[topology]") {
                     Catch::Contains("b.top:3"));
   CHECK_THROWS_WITH(parse_topology("3 1\n1 A -1 1\n1 T 0 2\n", "s.top"), Catch::Contains("announces 3"));
   CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n1 T 0\n", "c.top"), Catch::Contains("c.top:3"));
+}
+
+TEST_CASE("a strand id beyond the header is refused before anything grows to it", "[topology]") {
+  // A 20-byte file used to take 180 MB (and id 30,000,000 1.8 GB): the strand list grew to the row's id
+  // before the header check.
+  const std::string text = "1 1\n3000000 A -1 -1\n";
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK_THROWS_WITH(parse_topology(text, "/data/run/huge_id.top"),
+                    Catch::StartsWith("/data/run/huge_id.top:2:") && Catch::Contains("strand id 3000000"));
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(200));
+  CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n2 T 0 -1\n", "two.top"),
+                    Catch::StartsWith("two.top:3:") && Catch::Contains("strand id 2"));
 }

@@ -117,14 +117,18 @@ void parse_new_strand(Topology& t, const LineReader::Line& line, const std::stri
   t.strands.push_back(std::move(st));
 }
 
-// Classic format: `strand base n3 n5`, strand 1-based, neighbours 0-based or -1.
-void parse_classic_row(Topology& t, const LineReader::Line& line, const std::string& file, long long n) {
+// Classic format: `strand base n3 n5`, strand 1-based (at most the header's S), neighbours 0-based or -1.
+void parse_classic_row(Topology& t, const LineReader::Line& line, const std::string& file, long long n,
+                       long long strands) {
   auto fields = split_fields(line.text);
   long long strand = 0, n3 = 0, n5 = 0;
   if (fields.size() != 4 || !parse_int(fields[0], strand) || !parse_int(fields[2], n3) ||
       !parse_int(fields[3], n5))
     throw ParseError(file, line.number, "expected 'strand base n3 n5', got '" + std::string(line.text) + "'");
-  if (strand < 1) throw ParseError(file, line.number, "strand id must be >= 1");
+  if (strand < 1 || strand > strands)  // checked before the strand list grows to the id
+    throw ParseError(file, line.number,
+                     "strand id " + std::to_string(strand) + " outside [1, " + std::to_string(strands) +
+                         "] (the header announces " + std::to_string(strands) + " strands)");
   if (n3 < -1 || n3 >= n || n5 < -1 || n5 >= n)
     throw ParseError(file, line.number, "neighbour index out of range [-1, " + std::to_string(n - 1) + "]");
   long long custom = 0;
@@ -192,7 +196,7 @@ Topology parse_topology(std::string_view text, const std::string& file) {
     if (h.new_format)
       parse_new_strand(t, line, file);
     else
-      parse_classic_row(t, line, file, h.n);
+      parse_classic_row(t, line, file, h.n, h.s);
   }
   if (lines.next_nonblank(line)) throw ParseError(file, line.number, "more lines than the header announces");
   if (got < rows)
