@@ -161,6 +161,7 @@ int run_bonds(const BondsArgs& args) {
     options.cache_dir = args.common.cache_dir;
     options.progress = [&printer](const an::BondProgress& p) { printer(p); };
     an::SynopBondTable table(*store, top, std::move(design), options);
+    if (!table.cache_warning().empty()) std::cerr << "warning: " << table.cache_warning() << "\n";
     table.run();
     std::ios::sync_with_stdio(false);
     if (args.format == "json")

@@ -1,6 +1,7 @@
 add_executable(test_analysis
   hbond_test.cpp
   synopbond_table_test.cpp
+  synopbond_faults_test.cpp
   smoothing_test.cpp
   events_test.cpp
   design_status_test.cpp

@@ -15,15 +15,6 @@ namespace tr = synopset::trajectory;
 
 namespace {
 
-// Byte offsets of the `t = ` lines of a trajectory text.
-std::vector<std::size_t> frame_starts(const std::string& text) {
-  std::vector<std::size_t> out;
-  for (std::size_t p = 0; p < text.size();
-       p = text.find('\n', p) == std::string::npos ? text.size() : text.find('\n', p) + 1)
-    if (text.compare(p, 1, "t") == 0) out.push_back(p);
-  return out;
-}
-
 const Dataset& snodin() {
   static const Dataset d = all_datasets()[0];
   return d;

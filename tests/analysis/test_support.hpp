@@ -51,6 +51,15 @@ inline std::string read_text(const fs::path& p) {
   return s.str();
 }
 
+/// Byte offsets of the `t = ` lines of a trajectory text.
+inline std::vector<std::size_t> frame_starts(const std::string& text) {
+  std::vector<std::size_t> out;
+  for (std::size_t p = 0; p < text.size();
+       p = text.find('\n', p) == std::string::npos ? text.size() : text.find('\n', p) + 1)
+    if (text.compare(p, 1, "t") == 0) out.push_back(p);
+  return out;
+}
+
 inline std::string strip_cr(std::string line) {
   while (!line.empty() && (line.back() == '\r' || line.back() == ' ' || line.back() == '\t')) line.pop_back();
   return line;

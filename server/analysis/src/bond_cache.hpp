@@ -1,12 +1,15 @@
 // Private: the SynopBond cache file (SPEC §3 "Caches"). Binary, native byte order:
-//   magic "SYNBOND1", u32 version, u32 narrow, u64 key, u64 strands, u64 frames, u64 head_hash,
-//   u64 last_hash, u64 steps_hash, then frames x strands bonded, correct, inter (u16 when narrow, else u32).
+//   magic "SYNBOND1", u32 version (2), u32 narrow, u64 key, u64 strands, u64 frames, u64 head_hash,
+//   u64 last_hash, u64 steps_hash, u64 payload_hash, then frames x strands bonded, correct, inter (u16
+//   when narrow, else u32).
 // head_hash / last_hash hash the bytes of the trajectory's first / last cached frame; steps_hash the
-// steps of all cached frames. The cache is valid while these still match the trajectory.
+// steps of all cached frames; payload_hash the count bytes that follow. The cache is valid while these
+// still match the trajectory and its payload, and no count exceeds its strand's length.
 #pragma once
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "count_store.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
@@ -15,21 +18,35 @@ namespace synopset::analysis::detail {
 
 struct CacheHeader {
   std::uint64_t key = 0, strands = 0, frames = 0, head_hash = 0, last_hash = 0, steps_hash = 0;
+  std::uint64_t payload_hash = 0;
   bool narrow = false;
 };
 
-/// Hash of the bytes of frame `frame` of the store's file; false when it cannot be read.
+/// What load_bond_cache found.
+struct CacheLoad {
+  std::size_t frames = 0;  ///< frames loaded (0: nothing usable)
+  std::string why;         ///< why nothing was loaded
+  bool corrupt = false;    ///< the file is damaged (checksum, counts, truncation), not merely stale
+};
+
+/// Hash of the bytes of frame `frame` of the store's file; false when it cannot be read or the store
+/// has no such frame (any more). Never throws.
 bool frame_bytes_hash(const trajectory::TrajectoryStore& store, std::size_t frame, std::uint64_t& out);
-/// Hash of the steps of frames [0, frames).
+/// Hash of the steps of frames [0, frames). Throws std::out_of_range past the store's end.
 std::uint64_t steps_hash(const trajectory::TrajectoryStore& store, std::size_t frames);
 
-/// Loads a valid cache into `counts` (frames marked done) and returns the frame count loaded; 0 and a
-/// reason in `why` when the file is missing, of another key, or stale.
-std::size_t load_bond_cache(const std::filesystem::path& path, std::uint64_t key,
-                            const trajectory::TrajectoryStore& store, CountStore& counts, std::string& why);
+/// Loads a valid cache into `counts` (frames marked done). Nothing is loaded when the file is missing,
+/// of another version or key, stale, or damaged (payload checksum, a count above its strand's length in
+/// `strand_lengths`). Never throws.
+CacheLoad load_bond_cache(const std::filesystem::path& path, std::uint64_t key,
+                          const trajectory::TrajectoryStore& store,
+                          const std::vector<std::uint32_t>& strand_lengths, CountStore& counts);
 
-/// Writes frames [0, frames) (all done) atomically (temporary file + rename). False on I/O failure.
+/// Writes frames [0, frames) (all done) atomically (temporary file + rename). False on I/O failure,
+/// when the store no longer has those frames, or when its generation() is no longer `generation` (the
+/// counts would be filed against other content). Never throws.
 bool save_bond_cache(const std::filesystem::path& path, std::uint64_t key,
-                     const trajectory::TrajectoryStore& store, const CountStore& counts, std::size_t frames);
+                     const trajectory::TrajectoryStore& store, std::uint64_t generation,
+                     const CountStore& counts, std::size_t frames) noexcept;
 
 }  // namespace synopset::analysis::detail

@@ -80,7 +80,11 @@ struct SynopBondTable::State {
 
 SynopBondTable::SynopBondTable(const trajectory::TrajectoryStore& store, const trajectory::Topology& topology,
                                Design design, BondTableOptions options)
-    : store_(store), topology_(topology), design_(std::move(design)), options_(std::move(options)) {
+    : store_(store),
+      topology_(topology),
+      design_(std::move(design)),
+      options_(std::move(options)),
+      generation_(store.generation()) {
   if (design_.partner.empty()) design_.partner.assign(topology.size(), -1);
   if (design_.partner.size() != topology.size())
     throw AnalysisError("design has " + std::to_string(design_.partner.size()) + " nucleotides, topology " +
@@ -102,33 +106,39 @@ SynopBondTable::SynopBondTable(const trajectory::TrajectoryStore& store, const t
   if (!state_->counts.grow(frames))
     throw AnalysisError("trajectory has too many frames for the SynopBond table");
   state_->total = frames;
-  if (options_.use_cache) {
-    trajectory::StoreOptions so;
-    so.cache_dir = options_.cache_dir;
-    std::filesystem::path base = trajectory::TrajectoryStore::cache_path(store.path(), so);
-    base.replace_extension("");
-    cache_path_ = base;
-    cache_path_ += "-" + hex64(state_->key) + ".synopset-bonds";
-    std::string why;
-    frames_from_cache_ = detail::load_bond_cache(cache_path_, state_->key, store, state_->counts, why);
-    state_->done = frames_from_cache_;
-    state_->saved_frames = frames_from_cache_;
-    state_->seq_next = frames_from_cache_;
-    state_->prefix = frames_from_cache_;
-  }
+  if (options_.use_cache) load_cache();
+}
+
+void SynopBondTable::load_cache() {
+  trajectory::StoreOptions so;
+  so.cache_dir = options_.cache_dir;
+  std::filesystem::path base = trajectory::TrajectoryStore::cache_path(store_.path(), so);
+  base.replace_extension("");
+  cache_path_ = base;
+  cache_path_ += "-" + hex64(state_->key) + ".synopset-bonds";
+  const detail::CacheLoad loaded =
+      detail::load_bond_cache(cache_path_, state_->key, store_, strand_lengths_, state_->counts);
+  if (loaded.corrupt)
+    cache_warning_ = cache_path_.string() + ": " + loaded.why + "; recomputing the SynopBond table";
+  frames_from_cache_ = loaded.frames;
+  state_->done = frames_from_cache_;
+  state_->saved_frames = frames_from_cache_;
+  state_->seq_next = frames_from_cache_;
+  state_->prefix = frames_from_cache_;
 }
 
 SynopBondTable::~SynopBondTable() {
   stop();
-  if (!options_.use_cache) return;
+  if (!options_.use_cache || abandoned_) return;
   std::lock_guard lock(state_->report_mutex);
   std::size_t prefix;
   {
     std::lock_guard l(state_->mutex);
     prefix = state_->advance_prefix();
   }
+  // Never throws; refuses when the store was re-indexed (or shrank) since this table was made.
   if (prefix > state_->saved_frames)
-    detail::save_bond_cache(cache_path_, state_->key, store_, state_->counts, prefix);
+    detail::save_bond_cache(cache_path_, state_->key, store_, generation_, state_->counts, prefix);
 }
 
 void SynopBondTable::start() {
@@ -161,6 +171,11 @@ void SynopBondTable::stop() {
   state_->work_cv.notify_all();
   for (auto& t : workers) t.join();
   state_->done_cv.notify_all();
+}
+
+void SynopBondTable::abandon() {
+  stop();
+  abandoned_ = true;
 }
 
 void SynopBondTable::update() {
@@ -227,7 +242,7 @@ void SynopBondTable::worker_loop() {
     }
     const bool save_now = options_.use_cache && prefix > st.saved_frames &&
                           (prefix == st.total.load() || now - st.last_save > kSaveInterval);
-    if (save_now && detail::save_bond_cache(cache_path_, st.key, store_, st.counts, prefix)) {
+    if (save_now && detail::save_bond_cache(cache_path_, st.key, store_, generation_, st.counts, prefix)) {
       st.saved_frames = prefix;
       st.last_save = now;
     }
@@ -254,6 +269,8 @@ void SynopBondTable::worker_loop() {
         finder.find_into(frame, pairs);
         compute_status_into(topology_, design_, pairs, status, scratch);
         count_strands_into(topology_, status, pairs, sc);
+        if (store_.generation() != generation_)  // frame f may have been read from other content
+          throw AnalysisError("the trajectory was re-indexed while its SynopBond table was computed");
       } catch (const std::exception& e) {
         {
           std::lock_guard lock(st.mutex);

@@ -114,7 +114,8 @@ std::shared_ptr<TrajectoryStore::File> TrajectoryStore::file() const {
 
 // Brings the index up to date with the file: reopens a replaced file, starts over when indexed content
 // changed or the file shrank, loads the cache on first use, then indexes the tail.
-void TrajectoryStore::build(bool allow_cache, RefreshResult& result) {
+void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
+                            const std::function<void()>& before_reindex) {
   const double t0 = now_s();
   IndexStats stats;
   const std::string name = path_.string();
@@ -199,15 +200,17 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result) {
   }
   if (options_.progress) options_.progress(1.0);
   stats.seconds = now_s() - t0;
+  if (result.reindexed && before_reindex) before_reindex();
   std::unique_lock lock(mutex_);
+  if (result.reindexed) ++generation_;
   *index_ = std::move(base);
   file_ = std::move(f);
   stats_ = stats;
 }
 
-RefreshResult TrajectoryStore::refresh() {
+RefreshResult TrajectoryStore::refresh(const std::function<void()>& before_reindex) {
   RefreshResult r;
-  build(false, r);
+  build(false, r, before_reindex);
   return r;
 }
 

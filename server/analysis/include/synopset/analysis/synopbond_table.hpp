@@ -74,7 +74,8 @@ class SynopBondTable {
   /// Loads a valid cache (no computing yet). Throws AnalysisError when the design does not fit.
   SynopBondTable(const trajectory::TrajectoryStore& store, const trajectory::Topology& topology,
                  Design design, BondTableOptions options = {});
-  /// Stops the workers and saves the computed prefix to the cache.
+  /// Stops the workers and saves the computed prefix to the cache. Never throws; saves nothing when the
+  /// store was re-indexed (or shrank) since the table was made.
   ~SynopBondTable();
   SynopBondTable(const SynopBondTable&) = delete;
   SynopBondTable& operator=(const SynopBondTable&) = delete;
@@ -89,6 +90,8 @@ class SynopBondTable {
   bool wait(std::chrono::milliseconds timeout = std::chrono::milliseconds::max());
   /// Stops the background workers (computed frames stay; start() resumes).
   void stop();
+  /// stop(), and the cache is no longer written (for a table whose frames may no longer match the file).
+  void abandon();
   /// start() + wait(); rethrows a computing error as AnalysisError.
   void run();
 
@@ -105,6 +108,9 @@ class SynopBondTable {
   const std::filesystem::path& cache_path() const { return cache_path_; }
   /// Frames taken from the cache when the table was made.
   std::size_t frames_from_cache() const { return frames_from_cache_; }
+  /// Non-empty when a cache file was found damaged (payload checksum, a count above its strand's
+  /// length, wrong length): names the file and why; the table is then recomputed and the cache rewritten.
+  const std::string& cache_warning() const { return cache_warning_; }
 
   /// Whether frame f is computed.
   bool frame_done(std::size_t frame) const;
@@ -121,6 +127,7 @@ class SynopBondTable {
 
  private:
   struct State;
+  void load_cache();
   void worker_loop();
   const trajectory::TrajectoryStore& store_;
   const trajectory::Topology& topology_;
@@ -130,6 +137,9 @@ class SynopBondTable {
   std::vector<std::uint32_t> designed_;
   std::filesystem::path cache_path_;
   std::size_t frames_from_cache_ = 0;
+  std::string cache_warning_;
+  std::uint64_t generation_ = 0;  // the store's generation() when the table was made
+  bool abandoned_ = false;
   std::unique_ptr<State> state_;
 };
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -70,8 +71,13 @@ class TrajectoryStore {
   void read_frame(std::size_t frame, Frame& out) const;
   /// Indexes frames appended since the last call; re-indexes from scratch when the file shrank, was
   /// replaced (another inode at the path) or its indexed content changed. Throws ParseError when the new
-  /// content is malformed (the old index stays in place).
-  RefreshResult refresh();
+  /// content is malformed (the old index stays in place). `before_reindex`, when set, is called on this
+  /// thread just before a new index replaces the old one (after everything that can throw), so users
+  /// of the old frames can stop first.
+  RefreshResult refresh(const std::function<void()>& before_reindex = {});
+  /// Incremented each time refresh() replaces the index with a new one (not when it only appends):
+  /// frame numbers taken under another generation may name other content.
+  std::uint64_t generation() const { return generation_.load(); }
 
   /// Byte range [begin, end) of frame i's text and the line number of its `t = ` line.
   struct FrameSpan {
@@ -94,7 +100,7 @@ class TrajectoryStore {
   struct Index;
   struct File;
   std::shared_ptr<File> file() const;
-  void build(bool allow_cache, RefreshResult& result);
+  void build(bool allow_cache, RefreshResult& result, const std::function<void()>& before_reindex = {});
   std::filesystem::path path_;
   std::size_t nucleotides_;
   StoreOptions options_;
@@ -104,6 +110,7 @@ class TrajectoryStore {
   std::shared_ptr<File> file_;
   IndexStats stats_;
   double last_save_s_ = 0;
+  std::atomic<std::uint64_t> generation_{0};
 };
 
 }  // namespace synopset::trajectory

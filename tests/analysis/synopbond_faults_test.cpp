@@ -1,0 +1,148 @@
+// The SynopBond table when its inputs go wrong (issue 14): a trajectory that shrinks or is rewritten
+// under a table, and a damaged cache file.
+#include <catch2/catch.hpp>
+#include <cstring>
+#include <fstream>
+#include <functional>
+
+#include "../../server/analysis/src/hash.hpp"  // to forge a matching payload checksum
+#include "synopset/analysis/design.hpp"
+#include "synopset/analysis/synopbond_table.hpp"
+#include "test_support.hpp"
+
+using namespace synopset::analysis;
+using namespace synopset::analysis::test;
+namespace tr = synopset::trajectory;
+
+namespace {
+
+/// The Snodin sample copied into a temporary directory, with its topology and design.
+struct Snodin {
+  TempDir tmp;
+  fs::path traj = tmp.path() / "traj.dat";
+  std::string text = read_text(all_datasets()[0].trajectory);
+  std::vector<std::size_t> starts = frame_starts(text);
+  tr::Topology top = tr::read_topology(all_datasets()[0].topology);
+  Design design = load_design(all_datasets()[0].dir / "sim_10Frame.dance", top);
+  Snodin() { std::ofstream(traj, std::ios::binary) << text; }
+  BondTableOptions options(const fs::path& cache_dir) const {
+    BondTableOptions o;
+    o.cache_dir = cache_dir;
+    o.threads = 2;
+    return o;
+  }
+  /// The same frames in reverse order: as many frames, other content.
+  std::string reversed() const {
+    std::string out;
+    for (std::size_t k = starts.size(); k-- > 0;)
+      out += text.substr(starts[k], (k + 1 < starts.size() ? starts[k + 1] : text.size()) - starts[k]);
+    return out;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a table whose trajectory shrank is destroyed without throwing", "[table][faults]") {
+  // Its cache could not be written while computing (the cache directory is a file), so the destructor
+  // saves again, against a store that now has 3 frames: this used to throw "frame 9 out of range" from
+  // the destructor (std::terminate).
+  Snodin s;
+  std::ofstream(s.tmp.path() / "not-a-dir") << "x";
+  auto store = open_store(s.traj, s.top.size(), s.tmp.path());
+  auto table =
+      std::make_unique<SynopBondTable>(*store, s.top, s.design, s.options(s.tmp.path() / "not-a-dir"));
+  table->run();
+  std::ofstream(s.traj, std::ios::binary | std::ios::trunc) << s.text.substr(0, s.starts[3]);
+  REQUIRE(store->refresh().reindexed);
+  REQUIRE(store->frame_count() == 3);
+  CHECK_NOTHROW(table.reset());
+}
+
+TEST_CASE("a table never files its counts against rewritten content", "[table][faults]") {
+  Snodin s;
+  const fs::path cache = s.tmp.path() / "cache";
+  std::ofstream(cache) << "x";  // no cache while computing
+  auto store = open_store(s.traj, s.top.size(), s.tmp.path());
+  auto table = std::make_unique<SynopBondTable>(*store, s.top, s.design, s.options(cache));
+  table->run();
+  fs::remove(cache);  // writable from now on
+  std::ofstream(s.traj, std::ios::binary | std::ios::trunc) << s.reversed();
+  REQUIRE(store->refresh().reindexed);
+  CHECK_NOTHROW(table.reset());  // used to save the old counts keyed by the new content's hashes
+  SynopBondTable fresh(*store, s.top, s.design, s.options(cache));
+  CHECK(fresh.frames_from_cache() == 0);
+  fresh.run();
+  StrandCounts c;
+  REQUIRE(fresh.counts(0, c));
+  CHECK(c.bonded == read_synopbond(all_datasets()[0].dir / "sim_10Frame.SynopBond")[9]);
+}
+
+TEST_CASE("store->refresh calls before_reindex before the new index is in place", "[table][faults]") {
+  Snodin s;
+  auto store = open_store(s.traj, s.top.size(), s.tmp.path());
+  std::ofstream(s.traj, std::ios::binary | std::ios::trunc) << s.text.substr(0, s.starts[4]);
+  std::size_t frames_seen = 0;
+  const auto gen = store->generation();
+  const auto r = store->refresh([&] { frames_seen = store->frame_count(); });
+  CHECK(r.reindexed);
+  CHECK(frames_seen == 10);
+  CHECK(store->frame_count() == 4);
+  CHECK(store->generation() == gen + 1);
+}
+
+namespace {
+
+/// Runs a table to completion (writing its cache), damages the cache file with `damage`, and opens
+/// another table on it.
+void check_damaged_cache(const std::function<void(std::string&)>& damage) {
+  Snodin s;
+  auto store = open_store(s.traj, s.top.size(), s.tmp.path());
+  fs::path file;
+  {
+    SynopBondTable table(*store, s.top, s.design, s.options(s.tmp.path()));
+    table.run();
+    file = table.cache_path();
+  }
+  std::string bytes = read_text(file);
+  damage(bytes);
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+  SynopBondTable table(*store, s.top, s.design, s.options(s.tmp.path()));
+  CHECK(table.frames_from_cache() == 0);
+  CHECK_THAT(table.cache_warning(), Catch::Contains(file.filename().string()) && Catch::Contains("damaged"));
+  table.run();
+  StrandCounts c;
+  REQUIRE(table.counts(9, c));
+  CHECK(c.bonded == read_synopbond(all_datasets()[0].dir / "sim_10Frame.SynopBond")[9]);
+  SynopBondTable again(*store, s.top, s.design, s.options(s.tmp.path()));
+  CHECK(again.frames_from_cache() == 10);  // rebuilt
+  CHECK(again.cache_warning().empty());
+}
+
+}  // namespace
+
+TEST_CASE("a damaged SynopBond cache is rejected with a warning and rebuilt", "[table][faults][cache]") {
+  SECTION("a 2-byte edit of one count") {
+    // Counts are u16 on this sample (narrow): 999 bonded on a 32-nt strand, at the last frame.
+    check_damaged_cache([](std::string& b) {
+      const std::uint16_t v = 999;
+      std::memcpy(b.data() + b.size() - 2, &v, 2);
+    });
+  }
+  SECTION("a flipped bit inside the payload") {
+    check_damaged_cache([](std::string& b) { b[b.size() / 2] ^= 1; });
+  }
+  SECTION("a count above its strand's length, the checksum made to match") {
+    check_damaged_cache([](std::string& b) {
+      const std::uint16_t v = 999;
+      std::memcpy(b.data() + b.size() - 2, &v, 2);
+      constexpr std::size_t kChecksumAt = 64, kPayloadAt = 72;  // bond_cache.hpp, version 2
+      detail::Hasher h;
+      h.bytes(b.data() + kPayloadAt, b.size() - kPayloadAt);
+      const std::uint64_t sum = h.value();
+      std::memcpy(b.data() + kChecksumAt, &sum, 8);
+    });
+  }
+  SECTION("bytes appended") {
+    check_damaged_cache([](std::string& b) { b += "xx"; });
+  }
+}
