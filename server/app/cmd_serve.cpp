@@ -23,6 +23,7 @@ struct ServeArgs {
   std::string model;
   net::ServerConfig server;
   std::string web_root;
+  bool allow_outside_paths = false;
   CommonOptions common;
   CLI::App* cmd = nullptr;
 };
@@ -81,10 +82,11 @@ int run_serve(ServeArgs& a) {
     dopt.cache_dir = a.common.cache_dir;
     dopt.threads = a.common.threads;
     dopt.model = a.model;
+    dopt.allow_outside_paths = a.allow_outside_paths;
     std::vector<fs::path> dirs(a.datasets.begin(), a.datasets.end());
     if (dirs.empty()) dirs.push_back(bundled_demo(cache_dir));
     net::DatasetRegistry registry;
-    for (const auto& d : dirs) registry.add(std::make_shared<net::Dataset>(net::discover_dataset(d), dopt));
+    for (const auto& d : dirs) registry.add(net::open_dataset(d, dopt));  // a bad one: failed, not fatal
     a.server.web_root = a.web_root.empty() ? fs::path(SYNOPSET_WEB_ROOT) : fs::path(a.web_root);
     net::RenderService render;
     registry.start_all();
@@ -122,6 +124,8 @@ void add_serve_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--io-threads", a->server.io_threads, "Network threads")->capture_default_str();
   cmd->add_option("--model", a->model, "oxdna2 or oxdna1 (default: dataset.json, input* files, else oxdna2)");
+  cmd->add_flag("--allow-outside-paths", a->allow_outside_paths,
+                "Let dataset.json paths point outside the dataset directory");
   cmd->add_option("--log-level", a->log_level, "trace|debug|info|warn|error")->capture_default_str();
   add_common_options(*cmd, a->common);
   cmd->callback([a, &exit_code] { exit_code = run_serve(*a); });

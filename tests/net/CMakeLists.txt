@@ -2,9 +2,11 @@ add_executable(test_net
   handlers_test.cpp
   rest_test.cpp
   serve_command_test.cpp
+  dataset_faults_test.cpp
+  serve_faults_test.cpp
 )
 target_link_libraries(test_net PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
-                                       synopset_test_main)
+                                       spdlog::spdlog synopset_test_main)
 add_dependencies(test_net synopset)  # rest_test runs `synopset bonds`
 catch_discover_tests(test_net)
 

@@ -2,6 +2,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <utility>
+
 #include "synopset/analysis/display.hpp"
 #include "synopset/analysis/unwrap.hpp"
 #include "synopset/renderer/layout.hpp"
@@ -48,6 +50,15 @@ std::vector<glm::vec3> display_positions(const trajectory::Topology& top, trajec
 
 Dataset::Dataset(DatasetFiles files, DatasetOptions options)
     : files_(std::move(files)), options_(std::move(options)) {}
+
+std::shared_ptr<Dataset> Dataset::failed(DatasetFiles files, const std::string& error) {
+  auto d = std::make_shared<Dataset>(std::move(files), DatasetOptions{});
+  d->started_ = true;  // nothing to load
+  d->progress_.phase = DatasetProgress::Phase::failed;
+  d->progress_.error = public_error(error);
+  spdlog::error("dataset {}: {}", d->id(), error);
+  return d;
+}
 
 Dataset::~Dataset() {
   stopping_ = true;
@@ -97,6 +108,7 @@ void Dataset::load() {
     bo.threads = options_.threads;
     bo.cache_dir = options_.cache_dir;
     auto table = std::make_shared<analysis::SynopBondTable>(*store, *topology_, *design_, bo);
+    if (!table->cache_warning().empty()) spdlog::warn("dataset {}: {}", id(), table->cache_warning());
     {
       std::lock_guard lock(mutex_);
       table_ = table;
@@ -110,7 +122,7 @@ void Dataset::load() {
   } catch (const std::exception& e) {
     std::lock_guard lock(mutex_);
     progress_.phase = DatasetProgress::Phase::failed;
-    progress_.error = e.what();
+    progress_.error = public_error(e.what());
     spdlog::error("dataset {}: {}", id(), e.what());
   }
   ready_cv_.notify_all();
@@ -173,30 +185,89 @@ bool Dataset::wait_ready(std::chrono::milliseconds timeout) {
 }
 
 std::size_t Dataset::refresh() {
-  if (!ready_) return 0;
+  if (!ready_ || check_gone()) return 0;
   auto st = store();
-  const auto result = st->refresh();
-  if (result.reindexed) {
-    // The file was replaced: the table's frames no longer apply.
-    analysis::BondTableOptions bo;
-    bo.settings = settings_;
-    bo.threads = options_.threads;
-    bo.cache_dir = options_.cache_dir;
-    auto table = std::make_shared<analysis::SynopBondTable>(*st, *topology_, *design_, bo);
-    std::shared_ptr<analysis::SynopBondTable> old;
-    {
-      std::lock_guard lock(mutex_);
-      old = table_;
-      table_ = table;
-      events_frames_ = static_cast<std::size_t>(-1);
-    }
-    old->stop();
-    table->start();
-    spdlog::warn("dataset {}: {} changed; re-indexed", id(), files_.trajectory.string());
-  } else if (result.new_frames > 0) {
-    table()->update();
+  const std::size_t before = st->frame_count();
+  trajectory::RefreshResult result;
+  try {
+    // The old table must not read or file frames through the new index: it stops first.
+    result = st->refresh([this] {
+      if (auto t = table()) t->stop();
+    });
+  } catch (const std::exception& e) {
+    on_refresh_error(e.what());
+    return 0;
   }
+  set_phase(DatasetProgress::Phase::ready, "");
+  if (!refresh_error_.empty() && !result.reindexed) {  // indexable again as it was: count it again
+    spdlog::info("dataset {}: {} can be read again", id(), files_.trajectory.string());
+    replace_table();
+  }
+  refresh_error_.clear();
+  if (result.reindexed) {
+    replace_table();
+    spdlog::warn("dataset {}: {}: {}; {} frames (was {}), SynopBond table recomputed", id(),
+                 files_.trajectory.string(), result.warning, st->frame_count(), before);
+    return 0;
+  }
+  if (result.new_frames > 0) table()->update();
   return result.new_frames;
+}
+
+// A fresh table over the store's current index (the old one is stopped and dropped).
+void Dataset::replace_table() {
+  analysis::BondTableOptions bo;
+  bo.settings = settings_;
+  bo.threads = options_.threads;
+  bo.cache_dir = options_.cache_dir;
+  auto st = store();
+  if (auto old = table()) old->abandon();
+  auto table = std::make_shared<analysis::SynopBondTable>(*st, *topology_, *design_, bo);
+  if (!table->cache_warning().empty()) spdlog::warn("dataset {}: {}", id(), table->cache_warning());
+  std::shared_ptr<analysis::SynopBondTable> old;
+  {
+    std::lock_guard lock(mutex_);
+    old = std::exchange(table_, table);
+    events_frames_ = static_cast<std::size_t>(-1);
+  }
+  table->start();
+}
+
+// The file changed but cannot be indexed again (e.g. a rewritten frame header): the old index stays, so
+// the frames it names are computed again from the bytes now there, once per distinct error.
+void Dataset::on_refresh_error(const std::string& what) {
+  if (what == refresh_error_) return;
+  refresh_error_ = what;
+  spdlog::warn("dataset {}: refresh: {} (serving the frames indexed before; SynopBond table recomputed)",
+               id(), what);
+  set_phase(DatasetProgress::Phase::ready, public_error(what));
+  try {
+    replace_table();
+  } catch (const std::exception& e) {
+    spdlog::error("dataset {}: recomputing the SynopBond table: {}", id(), e.what());
+  }
+}
+
+// A deleted trajectory: still served from the open file, marked `gone` until a file is back at the path.
+bool Dataset::check_gone() {
+  std::error_code ec;
+  const bool gone = !fs::exists(files_.trajectory, ec) && !ec;
+  const bool was_gone = progress().phase == DatasetProgress::Phase::gone;
+  if (gone && !was_gone) {
+    spdlog::warn("dataset {}: {} was deleted; serving the frames indexed before (status gone)", id(),
+                 files_.trajectory.string());
+    set_phase(DatasetProgress::Phase::gone,
+              public_error(files_.trajectory.string() + ": the trajectory was deleted"));
+  } else if (!gone && was_gone) {
+    spdlog::info("dataset {}: {} is back", id(), files_.trajectory.string());
+  }
+  return gone;
+}
+
+void Dataset::set_phase(DatasetProgress::Phase phase, const std::string& warning) {
+  std::lock_guard lock(mutex_);
+  progress_.phase = phase;
+  progress_.warning = warning;
 }
 
 DatasetProgress Dataset::progress() const {
@@ -208,6 +279,7 @@ DatasetProgress Dataset::progress() const {
     t = table_;
   }
   if (t) p.bonds = t->progress();
+  if (!p.bonds.error.empty()) p.bonds.error = public_error(p.bonds.error);
   return p;
 }
 

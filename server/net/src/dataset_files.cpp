@@ -56,7 +56,14 @@ std::string id_from(const fs::path& dir, const std::string& id, const std::strin
   return id;
 }
 
-DatasetFiles from_manifest(const fs::path& dir, const fs::path& manifest) {
+/// A manifest path that stays inside the dataset directory: relative, and no `..` leaving it.
+bool stays_inside(const fs::path& p) {
+  if (p.is_absolute() || p.has_root_name() || p.has_root_directory()) return false;
+  const fs::path n = p.lexically_normal();
+  return n.empty() || *n.begin() != "..";
+}
+
+DatasetFiles from_manifest(const fs::path& dir, const fs::path& manifest, bool allow_outside) {
   std::ifstream in(manifest);
   nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw DatasetError(manifest.string() + ":1: not a JSON object");
@@ -68,6 +75,10 @@ DatasetFiles from_manifest(const fs::path& dir, const fs::path& manifest) {
   };
   auto path = [&](const char* key) -> fs::path {
     const std::string s = str(key);
+    if (!s.empty() && !allow_outside && !stays_inside(s))
+      throw DatasetError(manifest.string() + ": '" + key +
+                         "' points outside the dataset directory (serve --allow-outside-paths allows it): '" +
+                         s + "'");
     return s.empty() ? fs::path{} : dir / s;
   };
   DatasetFiles f;
@@ -94,11 +105,27 @@ DatasetFiles from_manifest(const fs::path& dir, const fs::path& manifest) {
     }
   }
   for (const fs::path* p : {&f.topology, &f.trajectory})
-    if (!fs::is_regular_file(*p)) throw DatasetError(manifest.string() + ": no such file " + p->string());
+    if (!fs::is_regular_file(*p))
+      throw DatasetError(manifest.string() + ": no such file: '" + p->string() + "'");
   return f;
 }
 
 }  // namespace
+
+std::string public_error(const std::string& message) {
+  // "PATH[:LINE]: rest": the path becomes its basename (the line number stays with it).
+  std::string head, rest = message;
+  if (const auto colon = message.find(": "); colon != std::string::npos) {
+    head = fs::path(message.substr(0, colon)).filename().string() + ": ";
+    rest = message.substr(colon + 2);
+  }
+  for (const char* quote : {", got '", ": '"})
+    if (const auto at = rest.find(quote); at != std::string::npos) rest.resize(at);
+  // "unknown base 'X'", "unknown model 'X'": the quoted word is file text.
+  if (const auto u = rest.find("unknown "); u != std::string::npos)
+    if (const auto q = rest.find(" '", u); q != std::string::npos) rest.resize(q);
+  return head + rest;
+}
 
 bool has_several_frames(const fs::path& configuration) {
   std::ifstream in(configuration, std::ios::binary);
@@ -114,10 +141,11 @@ bool has_several_frames(const fs::path& configuration) {
   return false;
 }
 
-DatasetFiles discover_dataset(const fs::path& dir) {
+DatasetFiles discover_dataset(const fs::path& dir, bool allow_outside_paths) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw DatasetError(dir.string() + ": not a directory");
-  if (fs::is_regular_file(dir / "dataset.json")) return from_manifest(dir, dir / "dataset.json");
+  if (fs::is_regular_file(dir / "dataset.json"))
+    return from_manifest(dir, dir / "dataset.json", allow_outside_paths);
   std::vector<fs::path> tops, trajs, configs, pair_files, dances, l2d, l3d;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     if (!e.is_regular_file()) continue;

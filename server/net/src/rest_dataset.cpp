@@ -4,6 +4,7 @@
 #include <charconv>
 #include <sstream>
 
+#include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
 #include "synopset/trajectory/parse_error.hpp"
@@ -22,6 +23,7 @@ HttpResponse json_response(const json& j) {
 json progress_json(const DatasetProgress& p) {
   const char* phase = p.phase == DatasetProgress::Phase::ready    ? "ready"
                       : p.phase == DatasetProgress::Phase::failed ? "failed"
+                      : p.phase == DatasetProgress::Phase::gone   ? "gone"
                                                                   : "indexing";
   json j = {
       {"phase", phase},
@@ -35,6 +37,7 @@ json progress_json(const DatasetProgress& p) {
         {"eta_s", p.bonds.eta_s},
         {"complete", p.bonds.complete}}}};
   if (!p.error.empty()) j["error"] = p.error;
+  if (!p.warning.empty()) j["warning"] = p.warning;
   if (!p.bonds.error.empty()) j["bonds"]["error"] = p.bonds.error;
   return j;
 }
@@ -116,7 +119,8 @@ HttpResponse frame_bonds(const Dataset& d, std::size_t frame) {
   try {
     b = d.frame_bonds(frame);
   } catch (const trajectory::ParseError& e) {
-    return error_response(500, "parse_error", e.what());
+    spdlog::warn("dataset {}: {}", d.id(), e.what());
+    return error_response(500, "parse_error", public_error(e.what()));
   }
   json pairs = json::array();
   for (const auto& p : b.pairs) pairs.push_back({p.i, p.j});

@@ -27,17 +27,21 @@ struct DatasetOptions {
   std::filesystem::path cache_dir;  ///< empty: the default cache location (SPEC §3)
   int threads = 0;                  ///< indexing / analysis threads, 0 = all cores
   std::string model;                ///< overrides the manifest and input* files when set
+  bool allow_outside_paths =
+      false;  ///< manifest paths may leave the dataset directory (`serve --allow-outside-paths`)
 };
 
-/// Where a dataset's background work stands.
+/// Where a dataset's background work stands. `gone`: the trajectory was deleted while served; the frames
+/// indexed before stay served from the open file until a file appears at the path again.
 struct DatasetProgress {
-  enum class Phase { indexing, ready, failed };
+  enum class Phase { indexing, ready, failed, gone };
   Phase phase = Phase::indexing;
   double index_fraction = 0.0;    ///< bytes indexed / file size while indexing
   double index_per_second = 0.0;  ///< bytes per second
   double index_eta_s = 0.0;
   analysis::BondProgress bonds;  ///< valid once ready
-  std::string error;             ///< when failed
+  std::string error;             ///< when failed: `basename:line: message`, no file text (public_error)
+  std::string warning;           ///< the last refresh's problem in the same form, empty when none
 };
 
 /// One served dataset: files, topology, trajectory store, design, the SynopBond table computed in the
@@ -50,6 +54,9 @@ struct DatasetProgress {
 class Dataset {
  public:
   Dataset(DatasetFiles files, DatasetOptions options);
+  /// A dataset that cannot be served (e.g. its directory has no trajectory): failed from the start with
+  /// `error` (logged in full, published as public_error()); start() does nothing.
+  static std::shared_ptr<Dataset> failed(DatasetFiles files, const std::string& error);
   ~Dataset();
   Dataset(const Dataset&) = delete;
   Dataset& operator=(const Dataset&) = delete;
@@ -58,7 +65,11 @@ class Dataset {
   void start();
   /// Blocks until ready or failed, or the timeout passes; true when ready.
   bool wait_ready(std::chrono::milliseconds timeout);
-  /// Re-indexes a growing file; returns the number of new frames (0 when not ready).
+  /// Takes in changes to the trajectory file and returns the number of frames appended (0 when not
+  /// ready). Logs itself what else happened, once each: a re-index (shrunk, replaced or rewritten file:
+  /// the table is stopped before the store is re-indexed, then made anew), a file that cannot be
+  /// re-indexed (the table is recomputed over the frames still indexed), a deleted file (phase `gone`).
+  /// Never throws.
   std::size_t refresh();
 
   const DatasetFiles& files() const { return files_; }
@@ -86,6 +97,10 @@ class Dataset {
  private:
   void load();
   void build_scene_template();
+  bool check_gone();
+  void replace_table();
+  void on_refresh_error(const std::string& what);
+  void set_phase(DatasetProgress::Phase phase, const std::string& warning);
   DatasetFiles files_;
   DatasetOptions options_;
   std::thread loader_;
@@ -101,6 +116,7 @@ class Dataset {
   std::shared_ptr<const renderer::Scene> scene_template_;
   mutable std::vector<analysis::Event> events_;
   mutable std::size_t events_frames_ = static_cast<std::size_t>(-1);
+  std::string refresh_error_;  // the last refresh error logged (refresh() runs on one thread)
   std::condition_variable ready_cv_;
 };
 

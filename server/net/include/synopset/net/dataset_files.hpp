@@ -34,7 +34,14 @@ struct DatasetFiles {
 /// configuration = design configuration; *.dance or *pairs*.txt = design, preferred over a
 /// configuration; *.finalShape / *.finalShape3D = layouts; hb_*, frame_steps*, input*, energy*, log*,
 /// last_conf* ignored). Throws DatasetError on ambiguity, listing the candidates.
-DatasetFiles discover_dataset(const std::filesystem::path& dir);
+/// Manifest paths must stay inside `dir` (no absolute paths, no `..` leaving it; symbolic links inside
+/// the directory are followed) unless `allow_outside_paths`.
+DatasetFiles discover_dataset(const std::filesystem::path& dir, bool allow_outside_paths = false);
+
+/// The part of an error message that may be published (REST, WebSocket): a leading file path shortened
+/// to its basename (`basename:line: message`) and quoted file text cut (", got '...'", ": '...'").
+/// The full message belongs in the server log.
+std::string public_error(const std::string& message);
 
 /// True when the configuration file holds more than one frame (reads only until the second `t =`).
 bool has_several_frames(const std::filesystem::path& configuration);

@@ -1,4 +1,5 @@
 #pragma once
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -22,5 +23,10 @@ class DatasetRegistry {
  private:
   std::vector<std::shared_ptr<Dataset>> datasets_;
 };
+
+/// The dataset in `dir` (discover_dataset with options.allow_outside_paths), or, when the directory
+/// cannot be served (no trajectory, ambiguous files, a bad manifest), a failed one named after the
+/// directory, so that `serve` goes on with the others.
+std::shared_ptr<Dataset> open_dataset(const std::filesystem::path& dir, const DatasetOptions& options);
 
 }  // namespace synopset::net
