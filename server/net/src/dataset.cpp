@@ -186,18 +186,21 @@ bool Dataset::wait_ready(std::chrono::milliseconds timeout) {
 
 std::size_t Dataset::refresh() {
   if (!ready_ || check_gone()) return 0;
-  auto st = store();
-  const std::size_t before = st->frame_count();
-  trajectory::RefreshResult result;
   try {
-    // The old table must not read or file frames through the new index: it stops first.
-    result = st->refresh([this] {
-      if (auto t = table()) t->stop();
-    });
+    return take_in_changes();
   } catch (const std::exception& e) {
     on_refresh_error(e.what());
     return 0;
   }
+}
+
+std::size_t Dataset::take_in_changes() {
+  auto st = store();
+  const std::size_t before = st->frame_count();
+  // The old table must not read or file frames through the new index: it stops first.
+  const trajectory::RefreshResult result = st->refresh([this] {
+    if (auto t = table()) t->stop();
+  });
   set_phase(DatasetProgress::Phase::ready, "");
   if (!refresh_error_.empty() && !result.reindexed) {  // indexable again as it was: count it again
     spdlog::info("dataset {}: {} can be read again", id(), files_.trajectory.string());

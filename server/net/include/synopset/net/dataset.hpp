@@ -98,6 +98,7 @@ class Dataset {
   void load();
   void build_scene_template();
   bool check_gone();
+  std::size_t take_in_changes();
   void replace_table();
   void on_refresh_error(const std::string& what);
   void set_phase(DatasetProgress::Phase phase, const std::string& warning);
