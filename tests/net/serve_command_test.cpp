@@ -1,7 +1,6 @@
 // `synopset serve` as a user starts it: --config merged under the flags, SIGTERM shuts down cleanly,
 // a bad config names the file and the key.
 #include <signal.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,86 +10,15 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "synopset/demo/demo_writer.hpp"
+#include "serve_process.hpp"
 #include "temp_dir.hpp"
-#include "ws_client.hpp"
 
 using namespace synopset;
 using namespace synopset::testing;
 
-namespace {
-
-/// A loopback port bound but not listening: connecting to it is refused, and no one else gets it while
-/// the socket lives.
-struct ReservedPort {
-  asio::io_context ioc;
-  tcp::acceptor acceptor{ioc};
-  ReservedPort() {
-    acceptor.open(tcp::v4());
-    acceptor.bind(tcp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
-  }
-  unsigned short port() const { return acceptor.local_endpoint().port(); }
-};
-
-/// Starts `synopset serve ARGS...` with stdout and stderr into `log` (and at most `max_files` open
-/// files when not 0); returns its pid.
-pid_t spawn_serve(const std::vector<std::string>& args, const std::filesystem::path& log,
-                  rlim_t max_files = 0) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (max_files) {
-      const rlimit limit{max_files, max_files};
-      setrlimit(RLIMIT_NOFILE, &limit);
-    }
-    std::FILE* f = std::fopen(log.c_str(), "w");
-    if (f) dup2(fileno(f), 1), dup2(fileno(f), 2);
-    std::vector<char*> argv{const_cast<char*>(SYNOPSET_BINARY), const_cast<char*>("serve")};
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(SYNOPSET_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-/// GET /api/health until it answers or the deadline passes.
-bool wait_healthy(unsigned short port, std::chrono::seconds deadline) {
-  const auto end = std::chrono::steady_clock::now() + deadline;
-  while (std::chrono::steady_clock::now() < end) {
-    try {
-      if (http_get(port, "/api/health").status == 200) return true;
-    } catch (const std::exception&) {
-    }
-    std::this_thread::sleep_for(100ms);
-  }
-  return false;
-}
-
-/// User + system CPU seconds of a process so far.
-double cpu_seconds(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string field;
-  for (int i = 1; i < 14 && in >> field; ++i) {
-  }
-  long utime = 0, stime = 0;
-  in >> utime >> stime;
-  return double(utime + stime) / double(sysconf(_SC_CLK_TCK));
-}
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-}  // namespace
-
 TEST_CASE("serve --config: file keys apply, flags win, SIGTERM stops cleanly", "[net][serve]") {
   TempDir tmp;
-  demo::DemoOptions o;
-  o.nucleotides = 96;
-  o.frames = 20;
-  o.seed = 3;
-  demo::write_demo(tmp.path() / "tiny", o);
+  write_tiny_demo(tmp.path() / "tiny");
   ReservedPort config_reserved;
   const unsigned short config_port = config_reserved.port();
   unsigned short flag_port = 0;
@@ -141,11 +69,7 @@ TEST_CASE("serve --config: a bad file names itself and the key", "[net][serve]")
 
 TEST_CASE("serve out of file descriptors: logs once, backs off, serves again when freed", "[net][serve]") {
   TempDir tmp;
-  demo::DemoOptions o;
-  o.nucleotides = 96;
-  o.frames = 20;
-  o.seed = 3;
-  demo::write_demo(tmp.path() / "tiny", o);
+  write_tiny_demo(tmp.path() / "tiny");
   unsigned short port = 0;
   {
     ReservedPort free;
