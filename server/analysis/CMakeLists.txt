@@ -2,6 +2,7 @@
 # Pure code: no GL, Beast or JSON.
 add_library(synopset_analysis
   src/model.cpp
+  src/hb_mesh.cpp
   src/hb_energy.cpp
   src/pair_finder.cpp
   src/unwrap.cpp

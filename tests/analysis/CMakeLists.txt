@@ -1,5 +1,6 @@
 add_executable(test_analysis
   hbond_test.cpp
+  hb_mesh_test.cpp
   synopbond_table_test.cpp
   smoothing_test.cpp
   events_test.cpp

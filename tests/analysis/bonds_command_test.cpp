@@ -105,6 +105,7 @@ TEST_CASE("bonds JSON has the documented shape; correct never exceeds bonded", "
 
 TEST_CASE("bonds --pairs-out equals hb_truth on every run, model from the input file", "[bonds_command]") {
   for (const auto& d : all_datasets()) {
+    if (!have_data(d.dir)) continue;
     TempDir tmp;
     const fs::path pairs = tmp.path() / "pairs.txt";
     const Result r = run_bonds(tmp, q(d.topology) + " " + q(d.trajectory) + " --pairs-out " + q(pairs));

@@ -41,6 +41,7 @@ void wrap_frame(const tr::Topology& top, tr::Frame& f, Wrap w) {
 
 TEST_CASE("model is read from the oxDNA input files", "[hbond]") {
   for (const auto& d : all_datasets()) {
+    if (!have_data(d.dir)) continue;
     INFO(d.name);
     const auto m = model_from_directory(d.dir);
     if (d.name == "snodin-plane-37C") {
@@ -55,6 +56,7 @@ TEST_CASE("model is read from the oxDNA input files", "[hbond]") {
 TEST_CASE("pairs equal hb_truth.txt in every frame of every dataset, raw and wrapped", "[hbond][exact]") {
   TempDir tmp;
   for (const auto& d : all_datasets()) {
+    if (!have_data(d.dir)) continue;
     const tr::Topology top = tr::read_topology(d.topology);
     auto store = open_store(d.trajectory, top.size(), tmp.path());
     const auto truth = read_hb_truth(d.dir / "hb_truth.txt");
@@ -79,38 +81,78 @@ TEST_CASE("pairs equal hb_truth.txt in every frame of every dataset, raw and wra
   }
 }
 
-TEST_CASE("each E_HB is within 2e-3 of oxDNA's hb_energy_pairs.txt", "[hbond][exact]") {
+// Largest |E_HB - oxDNA's| over the run, and where: every pair hb_energy_pairs.txt lists (its tiny
+// |E| ~ 1e-15 ones included) and every other pair, which oxDNA gives zero.
+struct EnergyDifference {
+  double worst = 0.0;
+  std::string where;
+  std::size_t listed = 0;
+};
+
+EnergyDifference energy_difference(const Dataset& d, const fs::path& cache) {
+  const tr::Topology top = tr::read_topology(d.topology);
+  auto store = open_store(d.trajectory, top.size(), cache);
+  const auto energies = read_hb_energies(d.dir / "hb_energy_pairs.txt");
+  REQUIRE(energies.size() == store->frame_count());
+  const PairingSettings settings = settings_for(d);
+  const auto n = static_cast<std::int32_t>(top.size());
+  tr::Frame frame;
+  EnergyDifference out;
+  for (std::size_t f = 0; f < store->frame_count(); ++f) {
+    store->read_frame(f, frame);
+    for (std::int32_t p = 0; p < n; ++p)
+      for (std::int32_t q = p + 1; q < n; ++q) {
+        const auto listed = energies[f].find({p, q});
+        const double theirs = listed == energies[f].end() ? 0.0 : listed->second;
+        const double mine = hb_energy(top, frame, p, q, settings);
+        out.listed += listed != energies[f].end();
+        if (std::fabs(mine - theirs) <= out.worst) continue;
+        out.worst = std::fabs(mine - theirs);
+        std::ostringstream where;
+        where.precision(9);
+        where << "frame " << f << " pair " << p << " " << q << ": oxDNA " << theirs << ", ours " << mine;
+        out.where = where.str();
+      }
+  }
+  return out;
+}
+
+TEST_CASE("each E_HB is within 1e-5 of oxDNA's hb_energy_pairs.txt, mesh included", "[hbond][exact]") {
   TempDir tmp;
   for (const auto& d : all_datasets()) {
-    const tr::Topology top = tr::read_topology(d.topology);
-    auto store = open_store(d.trajectory, top.size(), tmp.path());
-    const auto energies = read_hb_energies(d.dir / "hb_energy_pairs.txt");
-    REQUIRE(energies.size() == store->frame_count());
-    const PairingSettings settings = settings_for(d);
-    tr::Frame frame;
-    double worst = 0.0;
-    std::size_t compared = 0;
-    for (std::size_t f = 0; f < store->frame_count(); ++f) {
-      store->read_frame(f, frame);
-      for (const auto& [key, e] : energies[f]) {
-        if (std::fabs(e) < 1e-6) continue;
-        const double mine = hb_energy(top, frame, key.first, key.second, settings);
-        worst = std::max(worst, std::fabs(mine - e));
-        ++compared;
-        INFO(d.name << " frame " << f << " pair " << key.first << " " << key.second << " oxDNA " << e
-                    << " ours " << mine);
-        REQUIRE(std::fabs(mine - e) < 2e-3);
-      }
-    }
-    INFO(d.name);
-    CHECK(compared > 0);
-    WARN(d.name << ": " << compared << " energies, worst |dE| = " << worst);
+    if (d.name == "duplex20-zstd-85C" || !have_data(d.dir)) continue;  // that run has only hb_truth.txt
+    const EnergyDifference diff = energy_difference(d, tmp.path());
+    INFO(d.name << ": worst at " << diff.where);
+    CHECK(diff.listed > 0);
+    CHECK(diff.worst < 1e-5);
+    WARN(d.name << ": " << diff.listed << " listed energies, worst |dE| = " << diff.worst);
   }
+}
+
+TEST_CASE("duplex20-zstd-85C frame 20: the borderline pair 18-21 is bonded, as oxDNA says",
+          "[hbond][exact]") {
+  const Dataset d = all_datasets()[5];
+  if (!have_data(d.dir)) return;
+  TempDir tmp;
+  const tr::Topology top = tr::read_topology(d.topology);
+  auto store = open_store(d.trajectory, top.size(), tmp.path());
+  const auto truth = read_hb_truth(d.dir / "hb_truth.txt");
+  REQUIRE(truth.size() == store->frame_count());
+  REQUIRE(store->frame_count() > 20);
+  const std::pair<std::int32_t, std::int32_t> borderline{18, 21};
+  REQUIRE(std::count(truth[20].begin(), truth[20].end(), borderline) == 1);
+  tr::Frame frame;
+  store->read_frame(20, frame);
+  const auto pairs = find_pairs(top, frame, settings_for(d));
+  CHECK(ij(pairs) == truth[20]);
+  // oxDNA's value (issue 15; this run has no hb_energy_pairs.txt), printed to 6 digits.
+  CHECK(hb_energy(top, frame, 18, 21, settings_for(d)) == Approx(-0.100212).margin(1e-6));
 }
 
 TEST_CASE("snodin: pairs equal the .dance Bonding_info of every frame", "[hbond][exact]") {
   TempDir tmp;
   const Dataset d = all_datasets()[0];
+  if (!have_data(d.dir)) return;
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   const auto dance = read_dance_bonding(d.dir / "sim_10Frame.dance", top);
@@ -127,6 +169,7 @@ TEST_CASE("snodin: pairs equal the .dance Bonding_info of every frame", "[hbond]
 TEST_CASE("cell list agrees with brute force, also in small boxes and after wrapping", "[hbond]") {
   TempDir tmp;
   for (const auto& d : all_datasets()) {
+    if (!have_data(d.dir)) continue;
     const tr::Topology top = tr::read_topology(d.topology);
     auto store = open_store(d.trajectory, top.size(), tmp.path());
     const PairingSettings s = settings_for(d);
@@ -148,6 +191,7 @@ TEST_CASE("cell list agrees with brute force, also in small boxes and after wrap
 TEST_CASE("cell list agrees with brute force in boxes so small that the grid is dense", "[hbond]") {
   TempDir tmp;
   for (const auto& d : {all_datasets()[1], all_datasets()[4]}) {
+    if (!have_data(d.dir)) continue;
     const tr::Topology top = tr::read_topology(d.topology);
     auto store = open_store(d.trajectory, top.size(), tmp.path());
     tr::Frame frame;
@@ -169,6 +213,7 @@ TEST_CASE("cell list agrees with brute force in boxes so small that the grid is 
 TEST_CASE("sequence-dependent strength scales the energy by the pair's well depth", "[hbond]") {
   TempDir tmp;
   const Dataset d = all_datasets()[1];
+  if (!have_data(d.dir)) return;
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   tr::Frame frame;
@@ -189,6 +234,7 @@ TEST_CASE("sequence-dependent strength scales the energy by the pair's well dept
 TEST_CASE("non-complementary bases and backbone neighbours never pair", "[hbond]") {
   TempDir tmp;
   const Dataset d = all_datasets()[4];
+  if (!have_data(d.dir)) return;
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   tr::Frame frame;

@@ -67,6 +67,7 @@ TEST_CASE("snodin: per-strand bonded counts equal sim_10Frame.SynopBond", "[tabl
 TEST_CASE("table counts equal per-frame analysis on every dataset", "[table]") {
   TempDir tmp;
   for (const auto& d : all_datasets()) {
+    if (!have_data(d.dir)) continue;
     const tr::Topology top = tr::read_topology(d.topology);
     auto store = open_store(d.trajectory, top.size(), tmp.path());
     PairingSettings ps;

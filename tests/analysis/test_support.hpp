@@ -12,6 +12,8 @@
 #include <utility>
 #include <vector>
 
+#include <catch2/catch.hpp>
+
 #include "synopset/analysis/hbond.hpp"
 #include "synopset/analysis/model.hpp"
 #include "synopset/trajectory/frame.hpp"
@@ -25,6 +27,14 @@ using PairList = std::vector<std::pair<std::int32_t, std::int32_t>>;
 
 inline fs::path shared_data() {
   return fs::path(SYNOPSET_SHARED_DATA);
+}
+
+/// True when `dir` (a data directory of ../shared/data) exists. Otherwise WARNs "skipped: ... absent" and
+/// returns false: the caller returns (or skips that dataset) instead of failing for want of data.
+inline bool have_data(const fs::path& dir) {
+  if (fs::is_directory(dir)) return true;
+  WARN("skipped: data directory " << dir.string() << " is absent");
+  return false;
 }
 
 /// A fresh directory under the system temp dir, removed on destruction.
@@ -177,6 +187,8 @@ inline std::vector<Dataset> all_datasets() {
        d / "oxdna-runs/duplex20-pbc/trajectory.dat"},
       {"tetrahedron-25C", d / "oxdna-runs/tetrahedron-25C", d / "oxdna-runs/tetrahedron-25C/tetra.top",
        d / "oxdna-runs/tetrahedron-25C/trajectory.dat"},
+      {"duplex20-zstd-85C", d / "oxdna-runs/duplex20-zstd-85C",
+       d / "oxdna-runs/duplex20-zstd-85C/generated.top", d / "oxdna-runs/duplex20-zstd-85C/trajectory.dat"},
   };
 }
 

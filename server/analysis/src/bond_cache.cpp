@@ -13,7 +13,7 @@ namespace synopset::analysis::detail {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'Y', 'N', 'B', 'O', 'N', 'D', '1'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: pairs decided with oxDNA's f4 meshes (issue 15)
 
 template <class T>
 void put(std::ofstream& out, const T& v) {

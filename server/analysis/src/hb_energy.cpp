@@ -1,4 +1,4 @@
-// The oxDNA hydrogen-bonding term, exact formulas of docs/hbond.md.
+// The oxDNA hydrogen-bonding term as oxDNA computes it: hbond.md's formulas, f4 from oxDNA's meshes.
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -13,7 +13,20 @@ double hb_energy_geometry(const glm::dvec3& r_p, const glm::dvec3& a1, const glm
                           const glm::dvec3& r_q, const glm::dvec3& b1, const glm::dvec3& b3,
                           const glm::dvec3& box, double eps) {
   const glm::dvec3 r_hb = minimum_image(r_q - r_p, box) + detail::kHbSiteOffset * (b1 - a1);
-  return detail::hb_energy_from_separation(r_hb, a1, a3, b1, b3, eps);
+  return detail::hb_energy_from_separation(r_hb, a1, a3, b1, b3, eps, detail::hb_meshes());
+}
+
+double hb_angular_factor(HbAngle angle, double cos_theta) {
+  const detail::HbMeshes& m = detail::hb_meshes();
+  switch (angle) {
+    case HbAngle::theta4:
+      return m.theta4.query(cos_theta);
+    case HbAngle::theta7:
+    case HbAngle::theta8:
+      return m.theta7.query(cos_theta);
+    default:
+      return m.theta1.query(cos_theta);
+  }
 }
 
 double hb_energy(const trajectory::Topology& topology, const trajectory::Frame& frame, std::int32_t p,

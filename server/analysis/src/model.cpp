@@ -73,7 +73,8 @@ std::optional<Model> model_from_directory(const std::filesystem::path& dir) {
 
 double hb_well_depth(const PairingSettings& settings, int type_p, int type_q) {
   const bool dna1 = settings.model == Model::oxdna1;
-  if (!settings.sequence_dependent) return dna1 ? 1.077 : 1.0678;
+  // oxDNA's HYDR_EPS / HYDR_EPS_OXDNA2 are float literals; the sequence-dependent ones are read as double.
+  if (!settings.sequence_dependent) return dna1 ? static_cast<double>(1.077f) : static_cast<double>(1.0678f);
   // Custom integer types are reduced to A/G/C/T modulo 4 (oxDNA's convention for custom bases).
   const int p = ((type_p % 4) + 4) % 4;
   const int q = ((type_q % 4) + 4) % 4;

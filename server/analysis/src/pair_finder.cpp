@@ -31,6 +31,7 @@ struct CellCoord {
 
 struct PairFinder::Impl {
   PairingSettings settings;
+  const detail::HbMeshes* meshes = &detail::hb_meshes();
   std::vector<int> types;
   std::vector<std::int32_t> n3, n5;
   double eps[4][4] = {};  // by base type mod 4; complementarity is checked on the real types
@@ -70,8 +71,8 @@ struct PairFinder::Impl {
     d -= f.box * glm::dvec3(std::nearbyint(d.x / f.box.x), std::nearbyint(d.y / f.box.y),
                             std::nearbyint(d.z / f.box.z));
     const glm::dvec3 r_hb = d + detail::kHbSiteOffset * (f.a1[q] - f.a1[p]);
-    const double e =
-        detail::hb_energy_from_separation(r_hb, f.a1[p], f.a3[p], f.a1[q], f.a3[q], well_depth(tp, tq));
+    const double e = detail::hb_energy_from_separation(r_hb, f.a1[p], f.a3[p], f.a1[q], f.a3[q],
+                                                       well_depth(tp, tq), *meshes);
     if (e < kHbCut) out.push_back(Pair{std::min(p, q), std::max(p, q), e});
   }
 
@@ -92,7 +93,7 @@ struct PairFinder::Impl {
     const std::int32_t p = index_s[x], q = index_s[y];
     if (n3[p] == q || n5[p] == q) return;
     const double e = detail::hb_energy_from_separation(d, f.a1[p], f.a3[p], f.a1[q], f.a3[q],
-                                                       well_depth(type_s[x], type_s[y]));
+                                                       well_depth(type_s[x], type_s[y]), *meshes);
     if (e < kHbCut) out.push_back(Pair{std::min(p, q), std::max(p, q), e});
   }
 

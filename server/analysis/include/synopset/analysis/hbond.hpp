@@ -23,11 +23,20 @@ struct Pair {
 inline constexpr double kHbCut = -0.1;
 
 /// E_HB of a nucleotide with centre r_p, vectors a1, a3 and one with r_q, b1, b3 in a periodic box
-/// (minimum image of r_q - r_p), for well depth eps; no base-type or neighbour check. Exact formulas
-/// of hbond.md (oxDNA itself tabulates the angular factors: differences up to ~2e-3).
+/// (minimum image of r_q - r_p), for well depth eps; no base-type or neighbour check. As oxDNA computes
+/// it: hbond.md's f1 and each angular factor from oxDNA's mesh (hb_angular_factor), its float
+/// constants; 0 where a cosine lies beyond a mesh end at which f4 vanishes (oxDNA: below 1e-12).
 double hb_energy_geometry(const glm::dvec3& r_p, const glm::dvec3& a1, const glm::dvec3& a3,
                           const glm::dvec3& r_q, const glm::dvec3& b1, const glm::dvec3& b3,
                           const glm::dvec3& box, double eps);
+
+/// The angles of the HB term's angular factors, named as in hbond.md's table.
+enum class HbAngle { theta1, theta2, theta3, theta4, theta7, theta8 };
+
+/// f4 of `angle` at cos(theta) = cos_theta as oxDNA evaluates it (hbond.md "How oxDNA really evaluates
+/// f4"): its cubic Hermite mesh over cos(theta) (6 points for theta1-3, 250 for theta4, 12 for theta7-8),
+/// the first mesh value below the mesh, the value at x_upp - FLT_EPSILON at or above it. Thread-safe.
+double hb_angular_factor(HbAngle angle, double cos_theta);
 
 /// E_HB of nucleotides p and q in `frame`: 0 when the bases are not complementary (types add to 3) or
 /// p and q are backbone neighbours. p and q are global indices.
