@@ -149,6 +149,29 @@ TEST_CASE("duplex20-zstd-85C frame 20: the borderline pair 18-21 is bonded, as o
   CHECK(hb_energy(top, frame, 18, 21, settings_for(d)) == Approx(-0.100212).margin(1e-6));
 }
 
+TEST_CASE("E_HB takes a1 and a3 as oxDNA does: normalised, a1 orthogonal to a3", "[hbond]") {
+  const Dataset d = all_datasets()[0];
+  if (!have_data(d.dir)) return;
+  TempDir tmp;
+  const tr::Topology top = tr::read_topology(d.topology);
+  auto store = open_store(d.trajectory, top.size(), tmp.path());
+  tr::Frame frame;
+  store->read_frame(2, frame);
+  const auto pairs = find_pairs(top, frame);
+  REQUIRE(pairs.size() > 10);
+  for (const Pair& p : {pairs.front(), pairs[pairs.size() / 2], pairs.back()}) {
+    const double e = hb_energy(top, frame, p.i, p.j, PairingSettings{});
+    CHECK(p.energy == Approx(e).margin(1e-12));
+    tr::Frame skewed = frame;  // lengths and a component of a1 along a3 that oxDNA removes on reading
+    skewed.a1[p.i] = 1.3 * (frame.a1[p.i] + 0.01 * frame.a3[p.i]);
+    skewed.a3[p.i] *= 0.8;
+    skewed.a1[p.j] = 0.9 * (frame.a1[p.j] - 0.02 * frame.a3[p.j]);
+    INFO("pair " << p.i << " " << p.j);
+    CHECK(hb_energy(top, skewed, p.i, p.j, PairingSettings{}) == Approx(e).margin(1e-12));
+    CHECK(ij(find_pairs(top, skewed)) == ij(pairs));
+  }
+}
+
 TEST_CASE("snodin: pairs equal the .dance Bonding_info of every frame", "[hbond][exact]") {
   TempDir tmp;
   const Dataset d = all_datasets()[0];

@@ -12,8 +12,9 @@ namespace synopset::analysis {
 double hb_energy_geometry(const glm::dvec3& r_p, const glm::dvec3& a1, const glm::dvec3& a3,
                           const glm::dvec3& r_q, const glm::dvec3& b1, const glm::dvec3& b3,
                           const glm::dvec3& box, double eps) {
-  const glm::dvec3 r_hb = minimum_image(r_q - r_p, box) + detail::kHbSiteOffset * (b1 - a1);
-  return detail::hb_energy_from_separation(r_hb, a1, a3, b1, b3, eps, detail::hb_meshes());
+  const detail::Orientation p = detail::oxdna_orientation(a1, a3), q = detail::oxdna_orientation(b1, b3);
+  const glm::dvec3 r_hb = minimum_image(r_q - r_p, box) + detail::kHbSiteOffset * (q.a1 - p.a1);
+  return detail::hb_energy_from_separation(r_hb, p.a1, p.a3, q.a1, q.a3, eps, detail::hb_meshes());
 }
 
 double hb_angular_factor(HbAngle angle, double cos_theta) {

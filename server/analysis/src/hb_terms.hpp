@@ -17,6 +17,18 @@ inline constexpr double kRadialHigh = 0.783775f;  // and above
 inline constexpr double kRadialBlendLow = 0.34f;
 inline constexpr double kRadialBlendHigh = 0.7f;
 
+// A nucleotide's a1 and a3 as oxDNA holds them after reading a configuration: both normalised, then a1
+// made orthogonal to a3 and normalised again (SimBackend::_read_next_configuration).
+struct Orientation {
+  glm::dvec3 a1, a3;
+};
+inline Orientation oxdna_orientation(glm::dvec3 a1, glm::dvec3 a3) {
+  a1 /= std::sqrt(glm::dot(a1, a1));
+  a3 /= std::sqrt(glm::dot(a3, a3));
+  a1 -= a3 * glm::dot(a1, a3);
+  return {a1 / std::sqrt(glm::dot(a1, a1)), a3};
+}
+
 // f1 for well depth eps, oxDNA's _f1.
 inline double radial(double r, double eps) {
   constexpr double a = 8.f, r0 = 0.4f, rc = 0.75f, b_low = -126.243f, b_high = -7.87708f;

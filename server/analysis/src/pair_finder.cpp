@@ -37,6 +37,7 @@ struct PairFinder::Impl {
   double eps[4][4] = {};  // by base type mod 4; complementarity is checked on the real types
 
   // Workspace, reused between frames. Arrays ending in _s are in bucket order.
+  std::vector<glm::dvec3> a1, a3;  // the frame's vectors as oxDNA holds them (oxdna_orientation)
   std::vector<CellCoord> cell;
   std::vector<std::uint32_t> bucket_of;
   std::vector<std::uint32_t> bucket_start;  // buckets + 1 entries
@@ -70,9 +71,9 @@ struct PairFinder::Impl {
     glm::dvec3 d = f.r[q] - f.r[p];
     d -= f.box * glm::dvec3(std::nearbyint(d.x / f.box.x), std::nearbyint(d.y / f.box.y),
                             std::nearbyint(d.z / f.box.z));
-    const glm::dvec3 r_hb = d + detail::kHbSiteOffset * (f.a1[q] - f.a1[p]);
-    const double e = detail::hb_energy_from_separation(r_hb, f.a1[p], f.a3[p], f.a1[q], f.a3[q],
-                                                       well_depth(tp, tq), *meshes);
+    const glm::dvec3 r_hb = d + detail::kHbSiteOffset * (a1[q] - a1[p]);
+    const double e =
+        detail::hb_energy_from_separation(r_hb, a1[p], a3[p], a1[q], a3[q], well_depth(tp, tq), *meshes);
     if (e < kHbCut) out.push_back(Pair{std::min(p, q), std::max(p, q), e});
   }
 
@@ -92,11 +93,20 @@ struct PairFinder::Impl {
     if (glm::dot(d, d) >= kCut2) return;
     const std::int32_t p = index_s[x], q = index_s[y];
     if (n3[p] == q || n5[p] == q) return;
-    const double e = detail::hb_energy_from_separation(d, f.a1[p], f.a3[p], f.a1[q], f.a3[q],
+    const double e = detail::hb_energy_from_separation(d, a1[p], a3[p], a1[q], a3[q],
                                                        well_depth(type_s[x], type_s[y]), *meshes);
     if (e < kHbCut) out.push_back(Pair{std::min(p, q), std::max(p, q), e});
   }
 
+  void orient(const trajectory::Frame& f) {
+    a1.resize(f.size());
+    a3.resize(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const detail::Orientation o = detail::oxdna_orientation(f.a1[i], f.a3[i]);
+      a1[i] = o.a1;
+      a3[i] = o.a3;
+    }
+  }
   void build_cells(const trajectory::Frame& f);
   void search(const trajectory::Frame& f, std::vector<Pair>& out) const;
   void cell_pairs(const trajectory::Frame& f, std::uint32_t a_begin, std::uint32_t a_end,
@@ -138,7 +148,7 @@ void PairFinder::Impl::build_cells(const trajectory::Frame& f) {
   type_s.resize(n);
   bucket_start.assign(buckets + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    const glm::dvec3 s = f.r[i] + detail::kHbSiteOffset * f.a1[i];
+    const glm::dvec3 s = f.r[i] + detail::kHbSiteOffset * a1[i];
     std::int32_t c[3];
     glm::dvec3 w;
     for (int k = 0; k < 3; ++k) {
@@ -259,6 +269,7 @@ void PairFinder::find_into(const trajectory::Frame& frame, std::vector<Pair>& ou
   if (frame.size() != impl_->types.size())
     throw AnalysisError("PairFinder::find_into: frame has " + std::to_string(frame.size()) +
                         " nucleotides, topology " + std::to_string(impl_->types.size()));
+  impl_->orient(frame);
   if (std::min({frame.box.x, frame.box.y, frame.box.z}) < kSmallestBox) {
     impl_->brute(frame, out);
   } else {

@@ -24,8 +24,9 @@ inline constexpr double kHbCut = -0.1;
 
 /// E_HB of a nucleotide with centre r_p, vectors a1, a3 and one with r_q, b1, b3 in a periodic box
 /// (minimum image of r_q - r_p), for well depth eps; no base-type or neighbour check. As oxDNA computes
-/// it: hbond.md's f1 and each angular factor from oxDNA's mesh (hb_angular_factor), its float
-/// constants; 0 where a cosine lies beyond a mesh end at which f4 vanishes (oxDNA: below 1e-12).
+/// it: the vectors as oxDNA holds them after reading a file (normalised, a1 made orthogonal to a3),
+/// hbond.md's f1 and each angular factor from oxDNA's mesh (hb_angular_factor), its float constants;
+/// 0 where a cosine lies beyond a mesh end at which f4 vanishes (oxDNA: below 1e-12 there).
 double hb_energy_geometry(const glm::dvec3& r_p, const glm::dvec3& a1, const glm::dvec3& a3,
                           const glm::dvec3& r_q, const glm::dvec3& b1, const glm::dvec3& b3,
                           const glm::dvec3& box, double eps);
