@@ -170,6 +170,15 @@ TEST_CASE("E_HB takes a1 and a3 as oxDNA does: normalised, a1 orthogonal to a3",
     CHECK(hb_energy(top, skewed, p.i, p.j, PairingSettings{}) == Approx(e).margin(1e-12));
     CHECK(ij(find_pairs(top, skewed)) == ij(pairs));
   }
+  // A null a1 (oxDNA refuses such a file) pairs with nothing and changes no other pair.
+  const std::int32_t u = pairs.front().i, v = pairs.back().j;
+  tr::Frame null_a1 = frame;
+  null_a1.a1[u] = null_a1.a1[v] = glm::dvec3(0.0);
+  PairList expected;
+  for (const auto& [i, j] : ij(pairs))
+    if (i != u && j != u && i != v && j != v) expected.emplace_back(i, j);
+  CHECK(ij(find_pairs(top, null_a1)) == expected);
+  CHECK(hb_energy(top, null_a1, pairs.front().i, pairs.front().j, PairingSettings{}) == 0.0);
 }
 
 TEST_CASE("snodin: pairs equal the .dance Bonding_info of every frame", "[hbond][exact]") {

@@ -32,9 +32,10 @@ class F4Mesh {
   /// Builds the mesh of `p` as oxDNA's Mesh::build does (same operations, same order).
   explicit F4Mesh(const F4Params& p);
 
-  /// oxDNA's Mesh::query: the first value below x_low, x_upp - FLT_EPSILON at or above x_upp.
+  /// oxDNA's Mesh::query: the first value below x_low, x_upp - FLT_EPSILON at or above x_upp. A NaN
+  /// (from a null vector in a file) gets the first value too, never an out-of-range segment.
   double query(double x) const {
-    if (x <= x_low_) return segments_[0].a;
+    if (!(x > x_low_)) return segments_[0].a;
     if (x >= x_upp_) x = x_upp_ - kFltEpsilon;
     const int i = static_cast<int>((x - x_low_) / delta_);
     const double dx = x - x_low_ - delta_ * i;

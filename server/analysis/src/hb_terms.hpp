@@ -18,15 +18,18 @@ inline constexpr double kRadialBlendLow = 0.34f;
 inline constexpr double kRadialBlendHigh = 0.7f;
 
 // A nucleotide's a1 and a3 as oxDNA holds them after reading a configuration: both normalised, then a1
-// made orthogonal to a3 and normalised again (SimBackend::_read_next_configuration).
+// made orthogonal to a3 and normalised again (SimBackend::_read_next_configuration). oxDNA refuses null
+// vectors; here they stay null (no NaN), so such a nucleotide pairs with nothing.
 struct Orientation {
   glm::dvec3 a1, a3;
 };
-inline Orientation oxdna_orientation(glm::dvec3 a1, glm::dvec3 a3) {
-  a1 /= std::sqrt(glm::dot(a1, a1));
-  a3 /= std::sqrt(glm::dot(a3, a3));
-  a1 -= a3 * glm::dot(a1, a3);
-  return {a1 / std::sqrt(glm::dot(a1, a1)), a3};
+inline glm::dvec3 unit_or_null(const glm::dvec3& v) {
+  const double length = std::sqrt(glm::dot(v, v));
+  return length > 0 ? v / length : glm::dvec3(0.0);
+}
+inline Orientation oxdna_orientation(const glm::dvec3& a1, const glm::dvec3& a3) {
+  const glm::dvec3 b1 = unit_or_null(a1), b3 = unit_or_null(a3);
+  return {unit_or_null(b1 - b3 * glm::dot(b1, b3)), b3};
 }
 
 // f1 for well depth eps, oxDNA's _f1.
