@@ -135,7 +135,7 @@ TEST_CASE("a damaged SynopBond cache is rejected with a warning and rebuilt", "[
     check_damaged_cache([](std::string& b) {
       const std::uint16_t v = 999;
       std::memcpy(b.data() + b.size() - 2, &v, 2);
-      constexpr std::size_t kChecksumAt = 64, kPayloadAt = 72;  // bond_cache.hpp, version 2
+      constexpr std::size_t kChecksumAt = 64, kPayloadAt = 72;  // bond_cache.hpp, version 3
       detail::Hasher h;
       h.bytes(b.data() + kPayloadAt, b.size() - kPayloadAt);
       const std::uint64_t sum = h.value();

@@ -13,7 +13,7 @@ namespace synopset::analysis::detail {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'Y', 'N', 'B', 'O', 'N', 'D', '1'};
-constexpr std::uint32_t kVersion = 2;  // 2: payload checksum
+constexpr std::uint32_t kVersion = 3;  // 2: payload checksum; 3: pairs decided with oxDNA's f4 meshes
 
 template <class T>
 void put(std::ofstream& out, const T& v) {
