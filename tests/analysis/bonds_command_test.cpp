@@ -77,7 +77,7 @@ TEST_CASE("bonds CSV on the Snodin sample equals sim_10Frame.SynopBond", "[bonds
   CHECK(rows == 10);
 }
 
-TEST_CASE("bonds JSON has the documented shape; correct never exceeds bonded", "[bonds_command]") {
+TEST_CASE("bonds JSON has the documented shape, correct never exceeds bonded", "[bonds_command]") {
   TempDir tmp;
   const fs::path d = shared_data() / "oxdna-runs/tetrahedron-25C";
   const Result r = run_bonds(tmp, q(d / "tetra.top") + " " + q(d / "trajectory.dat") +

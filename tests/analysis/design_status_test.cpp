@@ -104,7 +104,7 @@ TEST_CASE("design files with errors name file and line", "[design]") {
   CHECK_THROWS_AS(load_design(tmp.path() / "missing.txt", top), AnalysisError);
 }
 
-TEST_CASE("the five statuses; partner is the lowest-energy pair; misbonds count for both", "[status]") {
+TEST_CASE("the five statuses, partner is the lowest-energy pair, misbonds count for both", "[status]") {
   // 8 nucleotides on two strands; design 0-7, 1-6, 2-5; 3 and 4 have no design partner.
   const tr::Topology top = tr::parse_topology("8 2 5->3\nACGT\nACGT\n", "t.top");
   const Design d = design_from_pairs(top, {{0, 7}, {1, 6}, {2, 5}}, "pairs-file");

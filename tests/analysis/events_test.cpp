@@ -101,7 +101,7 @@ TEST_CASE("correct fraction crossings with hysteresis, both directions", "[event
   for (const auto& e : ev) CHECK(e.strand == -1);
 }
 
-TEST_CASE("events are sorted by frame; a start above a level is not a crossing", "[events]") {
+TEST_CASE("events are sorted by frame, a start above a level is not a crossing", "[events]") {
   const auto ev = find_events(table_of({{40, 40},
                                         {40, 40},
                                         {0, 40},

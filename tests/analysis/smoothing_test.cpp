@@ -80,7 +80,7 @@ TEST_CASE("a constant structure survives smoothing exactly, ends included", "[sm
   }
 }
 
-TEST_CASE("linear motion survives smoothing away from the ends; the window is clipped at the ends",
+TEST_CASE("linear motion survives smoothing away from the ends, the window is clipped at the ends",
           "[smoothing]") {
   const auto top = two_strands();
   const glm::dvec3 v(0.05, -0.02, 0.01);
@@ -168,7 +168,7 @@ TEST_CASE("a strand jumping by one box length (fix_diffusion) gives no jump", "[
   }
 }
 
-TEST_CASE("a jump of the playhead re-anchors images; display wrapping makes it invisible",
+TEST_CASE("a jump of the playhead re-anchors images, display wrapping makes it invisible",
           "[smoothing][display]") {
   const auto top = two_strands();
   Frames data;
@@ -186,7 +186,7 @@ TEST_CASE("a jump of the playhead re-anchors images; display wrapping makes it i
   for (std::size_t i = 0; i < top.size(); ++i) REQUIRE(glm::length(a.r[i] - b.r[i]) < 1e-9);
 }
 
-TEST_CASE("radius 0 gives the unwrapped frame; sub-frame interpolation is linear and orthonormal",
+TEST_CASE("radius 0 gives the unwrapped frame, sub-frame interpolation is linear and orthonormal",
           "[smoothing]") {
   const auto top = two_strands();
   Frames data;

@@ -79,7 +79,7 @@ TEST_CASE("tile of 768 nucleotides: a scaffold of 384 and 12 staples of 32", "[d
   CHECK(demo::Tile(10).size() == 64);
 }
 
-TEST_CASE("ideal design: consecutive rows are B-DNA neighbours; design pairs are exactly oxDNA's pairs",
+TEST_CASE("ideal design: consecutive rows are B-DNA neighbours, design pairs are exactly oxDNA's pairs",
           "[demo]") {
   const demo::Tile tile(768);
   TempDir dir;

@@ -13,7 +13,7 @@
 using namespace synopset::net;
 namespace fs = std::filesystem;
 
-TEST_CASE("targets are split and decoded; traversal is rejected in every spelling", "[net]") {
+TEST_CASE("targets are split and decoded, traversal is rejected in every spelling", "[net]") {
   auto t = parse_target("/api/datasets/a%2Db/synopbond?from=3&to=10&format=csv");
   REQUIRE(t.ok);
   CHECK(t.segments == std::vector<std::string>{"api", "datasets", "a-b", "synopbond"});
@@ -26,7 +26,7 @@ TEST_CASE("targets are split and decoded; traversal is rejected in every spellin
   }
 }
 
-TEST_CASE("host names come from Host and Origin without the port; only this server's names pass", "[net]") {
+TEST_CASE("host names come from Host and Origin without the port, only this server's names pass", "[net]") {
   CHECK(host_name_from_header("127.0.0.1:8080") == "127.0.0.1");
   CHECK(host_name_from_header("LocalHost") == "localhost");
   CHECK(host_name_from_header("[::1]:9000") == "[::1]");
@@ -160,7 +160,7 @@ TEST_CASE("ambiguous or incomplete directories are refused with the candidates",
   CHECK_THROWS_AS(discover_dataset(tmp.path() / "missing"), DatasetError);
 }
 
-TEST_CASE("a manifest names the files and the id; bad ids are refused", "[net]") {
+TEST_CASE("a manifest names the files and the id, bad ids are refused", "[net]") {
   synopset::testing::TempDir tmp;
   const fs::path d = tmp.path() / "m";
   fs::create_directories(d);

@@ -112,7 +112,7 @@ TEST_CASE("the render queue is bounded: images wait at most 8 server-wide and 1 
   CHECK(ran == 1);
 }
 
-TEST_CASE("an image flood gets 503 busy with Retry-After; a playing viewer keeps its frames",
+TEST_CASE("an image flood gets 503 busy with Retry-After, a playing viewer keeps its frames",
           "[net][hostile][gl]") {
   ServerFixture f(2000);
   REQUIRE(f.dataset->wait_ready(kDeadline));
@@ -149,7 +149,7 @@ TEST_CASE("an image flood gets 503 busy with Retry-After; a playing viewer keeps
   CHECK(f.server->metrics().images_refused_total == std::uint64_t(busy));
 }
 
-TEST_CASE("images over 3840x2160 are refused; a large one gives its memory back", "[net][hostile][gl]") {
+TEST_CASE("images over 3840x2160 are refused, a large one gives its memory back", "[net][hostile][gl]") {
   ServerFixture f(50);
   REQUIRE(f.dataset->wait_ready(kDeadline));
   const std::string base = "/api/datasets/" + f.dataset->id() + "/frames/3/image?level=6";
@@ -176,7 +176,7 @@ TEST_CASE("images over 3840x2160 are refused; a large one gives its memory back"
   CHECK(after - before < 100 * 1024);
 }
 
-TEST_CASE("foreign Host names get 403 bad_host; this server's names pass on any port", "[net][hostile]") {
+TEST_CASE("foreign Host names get 403 bad_host, this server's names pass on any port", "[net][hostile]") {
   net::ServerConfig config;
   config.allowed_hosts = {"lab.example"};
   ServerFixture f(20, config);
@@ -197,7 +197,7 @@ TEST_CASE("foreign Host names get 403 bad_host; this server's names pass on any 
   CHECK_THROWS(WsClient(f.port(), f.ws_target(), "http://evil.example:" + std::to_string(f.port())));
 }
 
-TEST_CASE("connections over --max-connections are closed at once; freed slots serve again",
+TEST_CASE("connections over --max-connections are closed at once, freed slots serve again",
           "[net][hostile]") {
   net::ServerConfig config;
   config.max_connections = 3;

@@ -42,7 +42,7 @@ TEST_CASE("hello gives a state and a first JPEG frame with a valid header", "[ne
   CHECK_FALSE(c->next_frame(2s));
 }
 
-TEST_CASE("play advances the frame index; speed changes the rate; seek and level change the image",
+TEST_CASE("play advances the frame index, speed changes the rate, seek and level change the image",
           "[net][session][gl]") {
   ServerFixture f(400);
   auto c = f.connect();
@@ -98,7 +98,7 @@ TEST_CASE("bad messages get an error and the session keeps working", "[net][sess
   CHECK(h->frame == 5);
 }
 
-TEST_CASE("a 100 MB message closes that connection cleanly; the server still serves", "[net][session][gl]") {
+TEST_CASE("a 100 MB message closes that connection cleanly, the server still serves", "[net][session][gl]") {
   ServerFixture f;
   {
     auto c = f.connect();
@@ -153,7 +153,7 @@ TEST_CASE("a client that stops reading does not stall the others", "[net][sessio
   CHECK(other->next_frame(kDeadline));
 }
 
-TEST_CASE("shared sessions: first controls, others watch; control can be handed over", "[net][session][gl]") {
+TEST_CASE("shared sessions: first controls, others watch, control can be handed over", "[net][session][gl]") {
   ServerFixture f;
   auto a = f.connect("lab");
   auto sa = a->next<p::State>(kDeadline);
@@ -200,7 +200,7 @@ TEST_CASE("shared sessions: first controls, others watch; control can be handed 
   REQUIRE(back);
 }
 
-TEST_CASE("screenshots arrive as kind 2 PNG; synopbond and progress arrive", "[net][session][gl]") {
+TEST_CASE("screenshots arrive as kind 2 PNG, synopbond and progress arrive", "[net][session][gl]") {
   ServerFixture f;
   auto c = f.connect();
   auto sb = c->next<p::SynopBond>(kDeadline);

@@ -5,7 +5,7 @@
 
 using namespace synopset::playback;
 
-TEST_CASE("a paused clock stays put; playing advances at the speed", "[playback]") {
+TEST_CASE("a paused clock stays put, playing advances at the speed", "[playback]") {
   PlaybackClock c;
   c.set_frame_count(100, 0.0);
   CHECK(c.frame(10.0) == 0);
@@ -56,7 +56,7 @@ TEST_CASE("follow waits at the end and plays new frames from there", "[playback]
   CHECK(c.frame(5.5) == 14);
 }
 
-TEST_CASE("seek and step clamp to the trajectory; step pauses", "[playback]") {
+TEST_CASE("seek and step clamp to the trajectory, step pauses", "[playback]") {
   PlaybackClock c;
   c.set_frame_count(50, 0.0);
   c.seek(1000, 0.0);

@@ -5,7 +5,7 @@
 using namespace synopset::playback;
 namespace p = synopset::protocol;
 
-TEST_CASE("commands change the view; nothing changes while paused", "[playback]") {
+TEST_CASE("commands change the view, nothing changes while paused", "[playback]") {
   PlaybackSession s(100, 0.0);
   const ViewState v0 = s.view(0.0);
   CHECK(s.view(10.0) == v0);
@@ -35,7 +35,7 @@ TEST_CASE("play advances, speed changes the rate, sub-frames only when slow", "[
   CHECK(s.state(2.1).speed == 1000.0);
 }
 
-TEST_CASE("level messages animate; auto level follows speed", "[playback]") {
+TEST_CASE("level messages animate, auto level follows speed", "[playback]") {
   PlaybackSession s(1'000'000, 0.0);
   s.apply(p::Level{5.0, 1000.0, p::Easing::linear}, 0.0);
   CHECK(s.view(0.5).level == Approx(3.0));
@@ -51,7 +51,7 @@ TEST_CASE("level messages animate; auto level follows speed", "[playback]") {
   CHECK(s.view(20.0).level == Approx(7.0));
 }
 
-TEST_CASE("screenshots are passed up; non-playback messages are refused", "[playback]") {
+TEST_CASE("screenshots are passed up, non-playback messages are refused", "[playback]") {
   PlaybackSession s(10, 0.0);
   auto a = s.apply(p::Screenshot{p::ImageFormat::png, 100, 50}, 0.0);
   REQUIRE(a.screenshot);

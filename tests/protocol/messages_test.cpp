@@ -76,7 +76,7 @@ TEST_CASE("malformed client messages give the listed error code", "[protocol]") 
   }
 }
 
-TEST_CASE("optional fields take defaults; JavaScript integral doubles are integers", "[protocol]") {
+TEST_CASE("optional fields take defaults, JavaScript integral doubles are integers", "[protocol]") {
   auto r = parse_client_message(R"({"type":"level","target":3})");
   REQUIRE(r);
   CHECK(std::get<Level>(*r.message).duration_ms == 0.0);

@@ -189,7 +189,7 @@ TEST_CASE("index cache: reuse, tail-only indexing, invalidation", "[store][cache
   }
 }
 
-TEST_CASE("growing file: refresh indexes only the tail; incomplete frames wait", "[store][grow]") {
+TEST_CASE("growing file: refresh indexes only the tail, incomplete frames wait", "[store][grow]") {
   TempDir dir;
   const auto path = dir / "grow.dat";
   auto opts = options_in(dir);
