@@ -10,7 +10,8 @@ packages=(
   catch2
 )
 if [[ "${SYNOPSET_TEST_DEPS:-0}" == 1 ]]; then
-  packages+=(chromium shellcheck systemd python3-yaml curl iproute2)
+  # clang-14 and libclang-rt-14-dev: the libFuzzer harnesses (tests/fuzz, scripts/fuzz.sh).
+  packages+=(chromium shellcheck systemd python3-yaml curl iproute2 clang-14 libclang-rt-14-dev)
   # Node.js may come from outside Debian (with its own npm); only install Debian's when none is there.
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)

@@ -56,7 +56,7 @@ std::vector<std::pair<std::int64_t, PairList>> read_pairs_out(const fs::path& p)
 
 TEST_CASE("bonds CSV on the Snodin sample equals sim_10Frame.SynopBond", "[bonds_command]") {
   TempDir tmp;
-  const fs::path d = shared_data() / "snodin-plane-37C";
+  const fs::path d = shared_data("snodin-plane-37C");
   const Result r = run_bonds(tmp, q(d / "generated.top") + " " + q(d / "trajectory_sim_10Frame.dat") +
                                       " --design " + q(d / "sim_10Frame.dance"));
   INFO(r.err);
@@ -79,7 +79,7 @@ TEST_CASE("bonds CSV on the Snodin sample equals sim_10Frame.SynopBond", "[bonds
 
 TEST_CASE("bonds JSON has the documented shape; correct never exceeds bonded", "[bonds_command]") {
   TempDir tmp;
-  const fs::path d = shared_data() / "oxdna-runs/tetrahedron-25C";
+  const fs::path d = shared_data("oxdna-runs/tetrahedron-25C");
   const Result r = run_bonds(tmp, q(d / "tetra.top") + " " + q(d / "trajectory.dat") +
                                       " --format json --design " + q(d / "designed_pairs.txt"));
   INFO(r.err);
@@ -122,7 +122,7 @@ TEST_CASE("bonds --pairs-out equals hb_truth on every run, model from the input 
 
 TEST_CASE("bonds reports bad input as file:line and exits 1", "[bonds_command]") {
   TempDir tmp;
-  const fs::path d = shared_data() / "snodin-plane-37C";
+  const fs::path d = shared_data("snodin-plane-37C");
   Result r = run_bonds(tmp, q(d / "generated.top") + " " + q(d / "trajectory_sim_10Frame.dat") +
                                 " --design " + q(tmp.path() / "nope.txt"));
   CHECK(r.status == 1);
@@ -135,8 +135,8 @@ TEST_CASE("bonds reports bad input as file:line and exits 1", "[bonds_command]")
   CHECK(r.err.find("bad_pairs.txt:2:") != std::string::npos);
   r = run_bonds(tmp, q(d / "generated.top") + " " + q(d / "trajectory_sim_10Frame.dat") + " --model oxdna3");
   CHECK(r.status != 0);
-  r = run_bonds(tmp, q(shared_data() / "oxdna-runs/hairpin-vmmc/initial.top") + " " +
-                         q(d / "trajectory_sim_10Frame.dat"));
+  r = run_bonds(
+      tmp, q(shared_data("oxdna-runs/hairpin-vmmc/initial.top")) + " " + q(d / "trajectory_sim_10Frame.dat"));
   CHECK(r.status == 1);
   CHECK(!r.err.empty());
 }

@@ -22,7 +22,7 @@ PairList read_pairs_file(const fs::path& p) {
 }
 
 const fs::path tetra_dir() {
-  return shared_data() / "oxdna-runs/tetrahedron-25C";
+  return shared_data("oxdna-runs/tetrahedron-25C");
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ TEST_CASE("design configuration: the pairs computed from design_oxview_tetra.dat
 }
 
 TEST_CASE(".dance target section: Snodin's plane", "[design]") {
-  const fs::path dir = shared_data() / "snodin-plane-37C";
+  const fs::path dir = shared_data("snodin-plane-37C");
   const tr::Topology top = tr::read_topology(dir / "generated.top");
   const Design d = load_design(dir / "sim_10Frame.dance", top);
   CHECK(d.source == "dance");
@@ -64,7 +64,7 @@ TEST_CASE(".dance target section: Snodin's plane", "[design]") {
 
 TEST_CASE("inferred design: the frame with most pairs among the first and last 1 %", "[design]") {
   TempDir tmp;
-  const fs::path dir = shared_data() / "oxdna-runs/duplex20-pbc";
+  const fs::path dir = shared_data("oxdna-runs/duplex20-pbc");
   const tr::Topology top = tr::read_topology(dir / "new_generated.top");
   auto store = open_store(dir / "trajectory.dat", top.size(), tmp.path());
   const Design d = infer_design(*store, top);

@@ -110,7 +110,7 @@ TEST_CASE("each E_HB is within 2e-3 of oxDNA's hb_energy_pairs.txt", "[hbond][ex
 
 TEST_CASE("snodin: pairs equal the .dance Bonding_info of every frame", "[hbond][exact]") {
   TempDir tmp;
-  const Dataset d = all_datasets()[0];
+  const Dataset d = dataset("snodin-plane-37C");
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   const auto dance = read_dance_bonding(d.dir / "sim_10Frame.dance", top);
@@ -147,7 +147,7 @@ TEST_CASE("cell list agrees with brute force, also in small boxes and after wrap
 
 TEST_CASE("cell list agrees with brute force in boxes so small that the grid is dense", "[hbond]") {
   TempDir tmp;
-  for (const auto& d : {all_datasets()[1], all_datasets()[4]}) {
+  for (const auto& d : {dataset("duplex20-melt"), dataset("tetrahedron-25C")}) {
     const tr::Topology top = tr::read_topology(d.topology);
     auto store = open_store(d.trajectory, top.size(), tmp.path());
     tr::Frame frame;
@@ -168,7 +168,7 @@ TEST_CASE("cell list agrees with brute force in boxes so small that the grid is 
 
 TEST_CASE("sequence-dependent strength scales the energy by the pair's well depth", "[hbond]") {
   TempDir tmp;
-  const Dataset d = all_datasets()[1];
+  const Dataset d = dataset("duplex20-melt");
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   tr::Frame frame;
@@ -188,7 +188,7 @@ TEST_CASE("sequence-dependent strength scales the energy by the pair's well dept
 
 TEST_CASE("non-complementary bases and backbone neighbours never pair", "[hbond]") {
   TempDir tmp;
-  const Dataset d = all_datasets()[4];
+  const Dataset d = dataset("tetrahedron-25C");
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   tr::Frame frame;

@@ -211,7 +211,7 @@ TEST_CASE("radius 0 gives the unwrapped frame; sub-frame interpolation is linear
 
 TEST_CASE("unwrapping real frames wrapped per nucleotide: whole strands, continuous centres", "[unwrap]") {
   TempDir tmp;
-  const Dataset d = all_datasets()[1];  // duplex20-melt wanders far outside its box of 20
+  const Dataset d = dataset("duplex20-melt");  // duplex20-melt wanders far outside its box of 20
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   Unwrapper unwrapper(top);
@@ -281,7 +281,7 @@ TEST_CASE("smoothed display positions stay in the images of the raw ones (wrap_l
   // duplex20-melt drifts several units within a smoothing window: wrapped on their own, the raw and
   // smoothed structures land in different box images and the Snakes leave the camera's view.
   TempDir tmp;
-  const Dataset d = all_datasets()[1];
+  const Dataset d = dataset("duplex20-melt");
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   SmoothedTrajectory smooth(top, *store);

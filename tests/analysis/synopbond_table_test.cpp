@@ -25,7 +25,7 @@ std::vector<std::size_t> frame_starts(const std::string& text) {
 }
 
 const Dataset& snodin() {
-  static const Dataset d = all_datasets()[0];
+  static const Dataset d = dataset("snodin-plane-37C");
   return d;
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -17,14 +18,16 @@
 #include "synopset/trajectory/frame.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
+#include "test_data.hpp"
 
 namespace synopset::analysis::test {
 
 namespace fs = std::filesystem;
 using PairList = std::vector<std::pair<std::int32_t, std::int32_t>>;
 
-inline fs::path shared_data() {
-  return fs::path(SYNOPSET_SHARED_DATA);
+/// shared_data_root() / relative, or DataMissing (the test is skipped): see test_data.hpp.
+inline fs::path shared_data(std::string_view relative) {
+  return synopset::test::shared_data(relative);
 }
 
 /// A fresh directory under the system temp dir, removed on destruction.
@@ -164,20 +167,27 @@ struct Dataset {
   fs::path dir, topology, trajectory;
 };
 
-inline std::vector<Dataset> all_datasets() {
-  const fs::path d = shared_data();
-  return {
-      {"snodin-plane-37C", d / "snodin-plane-37C", d / "snodin-plane-37C/generated.top",
-       d / "snodin-plane-37C/trajectory_sim_10Frame.dat"},
-      {"duplex20-melt", d / "oxdna-runs/duplex20-melt", d / "oxdna-runs/duplex20-melt/generated.top",
-       d / "oxdna-runs/duplex20-melt/trajectory.dat"},
-      {"hairpin-vmmc", d / "oxdna-runs/hairpin-vmmc", d / "oxdna-runs/hairpin-vmmc/initial.top",
-       d / "oxdna-runs/hairpin-vmmc/trajectory.dat"},
-      {"duplex20-pbc", d / "oxdna-runs/duplex20-pbc", d / "oxdna-runs/duplex20-pbc/new_generated.top",
-       d / "oxdna-runs/duplex20-pbc/trajectory.dat"},
-      {"tetrahedron-25C", d / "oxdna-runs/tetrahedron-25C", d / "oxdna-runs/tetrahedron-25C/tetra.top",
-       d / "oxdna-runs/tetrahedron-25C/trajectory.dat"},
+/// The real dataset `name` (snodin-plane-37C or one of oxdna-runs/), or DataMissing.
+inline Dataset dataset(const std::string& name) {
+  static const std::map<std::string, std::pair<std::string, std::string>> files = {
+      {"snodin-plane-37C", {"generated.top", "trajectory_sim_10Frame.dat"}},
+      {"duplex20-melt", {"generated.top", "trajectory.dat"}},
+      {"hairpin-vmmc", {"initial.top", "trajectory.dat"}},
+      {"duplex20-pbc", {"new_generated.top", "trajectory.dat"}},
+      {"tetrahedron-25C", {"tetra.top", "trajectory.dat"}},
   };
+  const auto& [top, traj] = files.at(name);
+  const fs::path dir = shared_data(name == "snodin-plane-37C" ? name : "oxdna-runs/" + name);
+  return {name, dir, dir / top, dir / traj};
+}
+
+/// Every real dataset, or DataMissing when one is absent.
+inline std::vector<Dataset> all_datasets() {
+  std::vector<Dataset> out;
+  for (const char* name :
+       {"snodin-plane-37C", "duplex20-melt", "hairpin-vmmc", "duplex20-pbc", "tetrahedron-25C"})
+    out.push_back(dataset(name));
+  return out;
 }
 
 /// Opens a store with its index cache in `cache`.

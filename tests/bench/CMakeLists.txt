@@ -11,8 +11,7 @@ set_target_properties(bench_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_
 
 # engineer A: SynopBond table throughput (768 nt replicated, 10^5 nt demo), parse vs pairing split.
 add_executable(bench_bonds bench_bonds.cpp)
-target_link_libraries(bench_bonds PRIVATE synopset::analysis synopset::demo)
-target_compile_definitions(bench_bonds PRIVATE SYNOPSET_SHARED_DATA="${SYNOPSET_SHARED_DATA}")
+target_link_libraries(bench_bonds PRIVATE synopset::analysis synopset::demo synopset_test_data)
 set_target_properties(bench_bonds PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
 
 # engineer R: levels 1-4 frames/s (768 nt and 10^5 nt, 720p/1080p, interactive/full), render/read-back/JPEG apart.

@@ -20,6 +20,7 @@
 #include "synopset/demo/demo_writer.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
+#include "test_data.hpp"
 
 namespace fs = std::filesystem;
 namespace an = synopset::analysis;
@@ -133,7 +134,7 @@ Figure figure(const std::string& name, const std::vector<double>& v, const std::
 }
 
 void bench_768(const Args& a, const fs::path& work) {
-  const fs::path d = fs::path(SYNOPSET_SHARED_DATA) / "snodin-plane-37C";
+  const fs::path d = synopset::test::shared_data("snodin-plane-37C");
   const tr::Topology top = tr::read_topology(d / "generated.top");
   const double need_gb = 0.22 * static_cast<double>(a.frames) / 1000.0 + 0.5;
   if (free_gb(work) < need_gb) throw std::runtime_error("not enough free disk in " + work.string());

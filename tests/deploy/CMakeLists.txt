@@ -12,5 +12,5 @@ add_test(NAME deploy.dockerfile
          COMMAND ${Python3_EXECUTABLE} ${deploy_check} dockerfile "${PROJECT_SOURCE_DIR}" "$<TARGET_FILE:synopset>")
 add_test(NAME deploy.slurm_job
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.sh" "${PROJECT_SOURCE_DIR}" "$<TARGET_FILE:synopset>"
-                 "${SYNOPSET_SHARED_DATA}/oxdna-runs/duplex20-melt")
+                 "${SYNOPSET_TRIMMED_RUNS}/duplex20-melt")
 set_tests_properties(deploy.slurm_job PROPERTIES TIMEOUT 120)

@@ -6,9 +6,9 @@ add_executable(test_net
 target_link_libraries(test_net PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                        synopset_test_main)
 add_dependencies(test_net synopset)  # rest_test runs `synopset bonds`
-catch_discover_tests(test_net)
+catch_discover_tests(test_net PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 # Sessions over loopback with the real renderer (llvmpipe).
 add_executable(test_net_sessions session_test.cpp)
 target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boost::headers synopset_test_main)
-catch_discover_tests(test_net_sessions PROPERTIES LABELS gl)
+catch_discover_tests(test_net_sessions PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})

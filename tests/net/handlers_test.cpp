@@ -9,6 +9,7 @@
 #include "synopset/net/handle_request.hpp"
 #include "synopset/net/http_types.hpp"
 #include "temp_dir.hpp"
+#include "test_data.hpp"
 
 using namespace synopset::net;
 namespace fs = std::filesystem;
@@ -93,18 +94,17 @@ TEST_CASE("API errors are JSON with a status code", "[net]") {
 }
 
 TEST_CASE("datasets are discovered by extension from the real samples", "[net]") {
-  const fs::path data = SYNOPSET_SHARED_DATA;
-  auto snodin = discover_dataset(data / "snodin-plane-37C");
+  auto snodin = discover_dataset(synopset::test::shared_data("snodin-plane-37C"));
   CHECK(snodin.id == "snodin-plane-37C");
   CHECK(snodin.topology.filename() == "generated.top");
   CHECK(snodin.trajectory.filename() == "trajectory_sim_10Frame.dat");
   CHECK(snodin.design.filename() == "sim_10Frame.dance");
   CHECK(snodin.layout2d.filename() == "plane.finalShape");
   CHECK(snodin.layout3d.filename() == "plane.finalShape3D");
-  auto tetra = discover_dataset(data / "oxdna-runs" / "tetrahedron-25C");
+  auto tetra = discover_dataset(synopset::test::shared_data("oxdna-runs/tetrahedron-25C"));
   CHECK(tetra.design.filename() == "designed_pairs.txt");  // pairs file preferred over the configuration
   CHECK(tetra.trajectory.filename() == "trajectory.dat");
-  auto melt = discover_dataset(data / "oxdna-runs" / "duplex20-melt");
+  auto melt = discover_dataset(synopset::test::shared_data("oxdna-runs/duplex20-melt"));
   CHECK(melt.design.empty());  // inferred later
   CHECK(melt.layout2d.empty());
 }

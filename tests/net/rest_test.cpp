@@ -9,6 +9,7 @@
 #include "synopset/net/dataset_files.hpp"
 #include "synopset/net/handle_request.hpp"
 #include "temp_dir.hpp"
+#include "test_data.hpp"
 
 using namespace synopset::net;
 using nlohmann::json;
@@ -35,8 +36,7 @@ struct SnodinServer {
   SnodinServer() {
     DatasetOptions o;
     o.cache_dir = cache.path();
-    dataset =
-        std::make_shared<Dataset>(discover_dataset(fs::path(SYNOPSET_SHARED_DATA) / "snodin-plane-37C"), o);
+    dataset = std::make_shared<Dataset>(discover_dataset(synopset::test::shared_data("snodin-plane-37C")), o);
     registry.add(dataset);
     registry.start_all();
     REQUIRE(dataset->wait_ready(std::chrono::seconds(120)));
@@ -89,7 +89,7 @@ TEST_CASE("dataset metadata, strands and one frame's bonds", "[net][rest]") {
 
 TEST_CASE("REST synopbond equals `synopset bonds` for the same dataset", "[net][rest]") {
   SnodinServer s;
-  const fs::path d = fs::path(SYNOPSET_SHARED_DATA) / "snodin-plane-37C";
+  const fs::path d = synopset::test::shared_data("snodin-plane-37C");
   synopset::testing::TempDir cli_cache;  // its own cache: the CLI must compute, not reuse the server's
   const std::string cli = std::string(SYNOPSET_BINARY) + " bonds " + (d / "generated.top").string() + " " +
                           (d / "trajectory_sim_10Frame.dat").string() + " --design " +

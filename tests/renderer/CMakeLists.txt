@@ -1,7 +1,7 @@
 # Renderer tests. Pure tests (layouts, Ballchain sampling, level geometry, transitions, camera) need no
 # GL; GL tests render with llvmpipe through headless EGL and carry the CTest label `gl`.
 add_library(synopset_renderer_test_scenes STATIC test_scenes.cpp)
-target_link_libraries(synopset_renderer_test_scenes PUBLIC synopset::renderer synopset::trajectory synopset_test_main)
+target_link_libraries(synopset_renderer_test_scenes PUBLIC synopset::renderer synopset::trajectory synopset_test_data)
 target_include_directories(synopset_renderer_test_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(test_renderer
@@ -16,14 +16,14 @@ add_executable(test_renderer
   transition_animator_test.cpp
   transition_math_test.cpp
 )
-target_link_libraries(test_renderer PRIVATE synopset_renderer_test_scenes synopset::analysis)
-catch_discover_tests(test_renderer)
+target_link_libraries(test_renderer PRIVATE synopset_renderer_test_scenes synopset::analysis synopset_test_main)
+catch_discover_tests(test_renderer PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 add_executable(test_renderer_gl
   gl_render_test.cpp
 )
-target_link_libraries(test_renderer_gl PRIVATE synopset_renderer_test_scenes)
-catch_discover_tests(test_renderer_gl PROPERTIES LABELS gl)
+target_link_libraries(test_renderer_gl PRIVATE synopset_renderer_test_scenes synopset_test_main)
+catch_discover_tests(test_renderer_gl PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})
 
 add_executable(renderer_smoke smoke_render.cpp)
 target_link_libraries(renderer_smoke PRIVATE synopset_renderer_test_scenes)
@@ -34,11 +34,11 @@ add_executable(test_renderer_levels
   level6_all_nt_test.cpp
   level7_atomistic_test.cpp
 )
-target_link_libraries(test_renderer_levels PRIVATE synopset_renderer_test_scenes synopset::analysis)
-catch_discover_tests(test_renderer_levels)
+target_link_libraries(test_renderer_levels PRIVATE synopset_renderer_test_scenes synopset::analysis synopset_test_main)
+catch_discover_tests(test_renderer_levels PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 add_executable(test_renderer_levels_gl transition_gl_test.cpp level6_all_nt_gl_test.cpp level7_atomistic_gl_test.cpp)
-target_link_libraries(test_renderer_levels_gl PRIVATE synopset_renderer_test_scenes synopset::analysis)
-catch_discover_tests(test_renderer_levels_gl PROPERTIES LABELS gl)
+target_link_libraries(test_renderer_levels_gl PRIVATE synopset_renderer_test_scenes synopset::analysis synopset_test_main)
+catch_discover_tests(test_renderer_levels_gl PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})
 # engineer L: benchmark of levels 5-7 and transitions (a program, not a test; see tests/bench/README.md).
 add_executable(bench_levels ${PROJECT_SOURCE_DIR}/tests/bench/bench_levels.cpp)
 target_link_libraries(bench_levels PRIVATE synopset_renderer_test_scenes)

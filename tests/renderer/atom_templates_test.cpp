@@ -93,7 +93,7 @@ TEST_CASE("atom templates: table contents", "[atom]") {
 
 TEST_CASE("atom templates reproduce an ideal duplex within 1 A", "[atom]") {
   const auto ref =
-      read_reference(std::string(SYNOPSET_TEST_DATA) + "/../../renderer/data/atom_reference_duplex.pdb");
+      read_reference(std::string(SYNOPSET_FIXTURES) + "/../../renderer/data/atom_reference_duplex.pdb");
   REQUIRE(ref.size() == 24);
   const AtomTemplates& t = atom_templates();
   float worst = 0.0f;

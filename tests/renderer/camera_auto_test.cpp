@@ -14,6 +14,7 @@
 #include "synopset/renderer/camera_auto.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
+#include "test_data.hpp"
 
 using namespace synopset;
 using renderer::AutoCamera;
@@ -48,7 +49,7 @@ std::vector<glm::vec3> to_float(const std::vector<glm::dvec3>& r) {
 }  // namespace
 
 TEST_CASE("auto camera keeps every nucleotide of the melting duplex in view", "[camera]") {
-  const std::filesystem::path dir = std::filesystem::path(SYNOPSET_SHARED_DATA) / "oxdna-runs/duplex20-melt";
+  const std::filesystem::path dir = synopset::test::shared_data("oxdna-runs/duplex20-melt");
   const trajectory::Topology top = trajectory::read_topology(dir / "generated.top");
   const auto tmp = std::filesystem::temp_directory_path() / "synopset-camera-test-cache";
   std::filesystem::create_directories(tmp);

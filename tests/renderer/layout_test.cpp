@@ -6,15 +6,18 @@
 #include <filesystem>
 
 #include "synopset/renderer/layout.hpp"
+#include "test_data.hpp"
 
 using namespace synopset::renderer;
 
 namespace {
-const std::filesystem::path kPlane = std::filesystem::path(SYNOPSET_SHARED_DATA) / "snodin-plane-37C";
+std::filesystem::path plane() {
+  return synopset::test::shared_data("snodin-plane-37C");
 }
+}  // namespace
 
 TEST_CASE("the authors' 2D layout parses: CRLF, trailing tabs, no final newline") {
-  const LayoutFile f = read_layout(kPlane / "plane.finalShape");
+  const LayoutFile f = read_layout(plane() / "plane.finalShape");
   REQUIRE(f.entries.size() == 13);  // the scaffold and its 12 staples
   const auto& scaffold = f.entries[0];
   CHECK(scaffold.strand_id == 1);
@@ -29,7 +32,7 @@ TEST_CASE("the authors' 2D layout parses: CRLF, trailing tabs, no final newline"
 }
 
 TEST_CASE("the authors' 3D layout parses and scales to the structure radius") {
-  const LayoutFile f = read_layout(kPlane / "plane.finalShape3D");
+  const LayoutFile f = read_layout(plane() / "plane.finalShape3D");
   REQUIRE(f.entries.size() >= 12);
   std::vector<StrandShape> shapes{{1, 384, true}};
   for (int s = 2; s <= 13; ++s) shapes.push_back({s, 32, true});

@@ -13,6 +13,7 @@
 #include "synopset/renderer/scene.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
+#include "test_data.hpp"
 
 namespace synopset::test {
 
@@ -22,7 +23,7 @@ struct Dataset {
   std::filesystem::path cache;
 
   Dataset(const std::string& dir, const std::string& top, const std::string& traj) {
-    const std::filesystem::path d = std::filesystem::path(SYNOPSET_SHARED_DATA) / dir;
+    const std::filesystem::path d = shared_data(dir);
     topology = trajectory::read_topology(d / top);
     cache = std::filesystem::temp_directory_path() / ("synopset-levels-test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(cache);

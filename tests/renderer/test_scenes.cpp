@@ -6,6 +6,7 @@
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
+#include "test_data.hpp"
 
 namespace synopset::renderer::test {
 
@@ -39,7 +40,7 @@ Scene small_scene(int width, int height) {
 }
 
 Scene snodin_scene(int width, int height) {
-  const std::filesystem::path dir = std::filesystem::path(SYNOPSET_SHARED_DATA) / "snodin-plane-37C";
+  const std::filesystem::path dir = synopset::test::shared_data("snodin-plane-37C");
   const auto top = trajectory::read_topology(dir / "generated.top");
   trajectory::StoreOptions opts;
   opts.use_cache = false;

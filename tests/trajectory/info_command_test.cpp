@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <string>
 
+#include "test_data.hpp"
 #include "test_util.hpp"
 
 using synopset::test::read_file;
@@ -31,12 +32,12 @@ Result run_info(const std::string& top, const std::string& traj) {
   return r;
 }
 
-const std::string kFix = std::string(SYNOPSET_TEST_DATA) + "/";
+const std::string kFix = std::string(SYNOPSET_FIXTURES) + "/";
 
 }  // namespace
 
 TEST_CASE("info prints exactly the documented keys", "[info]") {
-  const std::string d = std::string(SYNOPSET_SHARED_DATA) + "/snodin-plane-37C/";
+  const std::string d = synopset::test::shared_data("snodin-plane-37C").string() + "/";
   const Result r = run_info(d + "generated.top", d + "trajectory_sim_10Frame.dat");
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());
@@ -47,7 +48,7 @@ TEST_CASE("info prints exactly the documented keys", "[info]") {
 }
 
 TEST_CASE("info on the new-format duplex", "[info]") {
-  const std::string d = std::string(SYNOPSET_SHARED_DATA) + "/oxdna-runs/duplex20-pbc/";
+  const std::string d = synopset::test::shared_data("oxdna-runs/duplex20-pbc").string() + "/";
   const Result r = run_info(d + "new_generated.top", d + "trajectory.dat");
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Catch::Contains("\"frames\":300") && Catch::Contains("\"strand_lengths\":[20,20]") &&

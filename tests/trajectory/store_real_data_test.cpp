@@ -10,14 +10,13 @@
 
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
+#include "test_data.hpp"
 #include "test_util.hpp"
 
 using namespace synopset::trajectory;
 using synopset::test::TempDir;
 
 namespace {
-
-const std::string kData = SYNOPSET_SHARED_DATA;
 
 // Frame k of a trajectory read the slow, obvious way: header values and the rows as numbers.
 struct PlainFrame {
@@ -110,7 +109,7 @@ TEST_CASE("oxDNA runs: frame counts, steps, boxes, first and last rows", "[store
   TempDir cache;
   for (const auto& run : runs) {
     SECTION(run.dir) {
-      const std::string dir = kData + "/oxdna-runs/" + run.dir + "/";
+      const std::string dir = synopset::test::shared_data("oxdna-runs/" + run.dir).string() + "/";
       const Topology top = read_topology(dir + run.top);
       REQUIRE(top.size() == run.nucleotides);
       StoreOptions opts;
@@ -136,7 +135,7 @@ TEST_CASE("oxDNA runs: frame counts, steps, boxes, first and last rows", "[store
 }
 
 TEST_CASE("Snodin plane: 10 frames, steps 1000..10000, box 300", "[store][real]") {
-  const std::string dir = kData + "/snodin-plane-37C/";
+  const std::string dir = synopset::test::shared_data("snodin-plane-37C").string() + "/";
   const Topology top = read_topology(dir + "generated.top");
   TempDir cache;
   StoreOptions opts;

@@ -17,7 +17,7 @@ using synopset::test::write_file;
 
 namespace {
 
-const std::string kFixtures = SYNOPSET_TEST_DATA;
+const std::string kFixtures = SYNOPSET_FIXTURES;
 
 // `count` frames of `n` rows starting at frame number `first`; steps are 100 * (frame + 1).
 std::string frames_text(std::size_t first, std::size_t count, std::size_t n = 4) {

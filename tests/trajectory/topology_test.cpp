@@ -2,11 +2,12 @@
 
 #include "synopset/trajectory/parse_error.hpp"
 #include "synopset/trajectory/topology.hpp"
+#include "test_data.hpp"
 
 using namespace synopset::trajectory;
 
 TEST_CASE("classic topology of the Snodin plane", "[topology]") {
-  const Topology t = read_topology(SYNOPSET_SHARED_DATA "/snodin-plane-37C/generated.top");
+  const Topology t = read_topology(synopset::test::shared_data("snodin-plane-37C/generated.top"));
   REQUIRE(t.size() == 768);
   REQUIRE(t.strand_count() == 13);
   CHECK(t.strands[0].nucleotides.size() == 384);
@@ -19,7 +20,7 @@ TEST_CASE("classic topology of the Snodin plane", "[topology]") {
 }
 
 TEST_CASE("new 5->3 topology with capitalised tokens", "[topology]") {
-  const Topology t = read_topology(SYNOPSET_SHARED_DATA "/oxdna-runs/duplex20-pbc/new_generated.top");
+  const Topology t = read_topology(synopset::test::shared_data("oxdna-runs/duplex20-pbc/new_generated.top"));
   REQUIRE(t.size() == 40);
   REQUIRE(t.strand_count() == 2);
   CHECK(t.new_format);
@@ -31,7 +32,7 @@ TEST_CASE("new 5->3 topology with capitalised tokens", "[topology]") {
 }
 
 TEST_CASE("circular classic strands close the loop", "[topology]") {
-  const Topology t = read_topology(SYNOPSET_SHARED_DATA "/oxdna-runs/tetrahedron-25C/tetra.top");
+  const Topology t = read_topology(synopset::test::shared_data("oxdna-runs/tetrahedron-25C/tetra.top"));
   REQUIRE(t.strand_count() == 4);
   for (const auto& s : t.strands) {
     CHECK(s.circular);
@@ -56,4 +57,7 @@ TEST_CASE("topology errors name file and line", "[topology]") {
                     Catch::Contains("b.top:3"));
   CHECK_THROWS_WITH(parse_topology("3 1\n1 A -1 1\n1 T 0 2\n", "s.top"), Catch::Contains("announces 3"));
   CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n1 T 0\n", "c.top"), Catch::Contains("c.top:3"));
+  // Found by fuzz_topology: a huge strand id made the parser allocate strands up to it.
+  CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n1555555555555555 T 0 -1\n", "h.top"),
+                    Catch::Contains("h.top:3") && Catch::Contains("exceeds N"));
 }

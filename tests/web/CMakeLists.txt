@@ -22,7 +22,7 @@ set_tests_properties(web.npm_ci PROPERTIES FIXTURES_SETUP web_node_modules TIMEO
 add_test(NAME web.e2e COMMAND ${SYNOPSET_NODE} --test "${web_dir}/e2e.test.mjs" WORKING_DIRECTORY "${web_dir}")
 set_tests_properties(web.e2e PROPERTIES
   FIXTURES_REQUIRED web_node_modules RESOURCE_LOCK chromium TIMEOUT 600
-  ENVIRONMENT "SYNOPSET_BINARY=$<TARGET_FILE:synopset>;SYNOPSET_DATASET=${SYNOPSET_SHARED_DATA}/oxdna-runs/duplex20-melt")
+  ENVIRONMENT "SYNOPSET_BINARY=$<TARGET_FILE:synopset>;SYNOPSET_DATASET=${SYNOPSET_TRIMMED_RUNS}/duplex20-melt")
 
 # The same browser tests against the node stand-in server (tests/web/mock-server.mjs): client
 # behaviour independent of the server's state.

@@ -141,13 +141,23 @@ test('the view shows a non-blank image', async () => {
     const s = await page.evaluate(() => window.synopset.pixelStats());
     return s.max - s.min > 20 ? s : false;
   });
-  const s = await page.evaluate(() => window.synopset.pixelStats());
-  const box = await page.$eval('#view', (el) => {
-    const r = el.getBoundingClientRect();
-    return { w: r.width, h: r.height, dpr: devicePixelRatio };
+  // The view's box can still change after the first image (the side panels fill in, the layout
+  // settles) and the canvas follows it on the next resize: wait for them to agree, not for a time.
+  const sized = async () => {
+    const s = await page.evaluate(() => window.synopset.pixelStats());
+    const box = await page.$eval('#view', (el) => {
+      const r = el.getBoundingClientRect();
+      return { w: r.width, h: r.height, dpr: devicePixelRatio };
+    });
+    return { s, w: Math.round(box.w * box.dpr), h: Math.round(box.h * box.dpr) };
+  };
+  const { s, w, h } = await until('the canvas to match the view size in device pixels', async () => {
+    const r = await sized();
+    if (r.s.width === r.w && r.s.height === r.h) return r;
+    throw new Error(`canvas ${r.s.width}x${r.s.height}, view ${r.w}x${r.h}`);
   });
-  assert.equal(s.width, Math.round(box.w * box.dpr), 'canvas matches the view width in device pixels');
-  assert.equal(s.height, Math.round(box.h * box.dpr), 'canvas matches the view height in device pixels');
+  assert.equal(s.width, w, 'canvas matches the view width in device pixels');
+  assert.equal(s.height, h, 'canvas matches the view height in device pixels');
   const state = await page.evaluate(() => window.synopset.state);
   assert.equal(state.role, 'control');
   assert.equal(state.session, 'e2e');

@@ -125,6 +125,8 @@ void parse_classic_row(Topology& t, const LineReader::Line& line, const std::str
       !parse_int(fields[3], n5))
     throw ParseError(file, line.number, "expected 'strand base n3 n5', got '" + std::string(line.text) + "'");
   if (strand < 1) throw ParseError(file, line.number, "strand id must be >= 1");
+  // Every strand has a nucleotide, so an id above N is wrong (and would allocate up to it).
+  if (strand > n) throw ParseError(file, line.number, "strand id " + std::to_string(strand) + " exceeds N");
   if (n3 < -1 || n3 >= n || n5 < -1 || n5 >= n)
     throw ParseError(file, line.number, "neighbour index out of range [-1, " + std::to_string(n - 1) + "]");
   long long custom = 0;

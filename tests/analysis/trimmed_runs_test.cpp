@@ -1,0 +1,80 @@
+// The committed trimmed oxDNA runs (tests/data/oxdna-runs): real data that a plain clone always has. Steps,
+// pairs and HB energies against oxDNA's own output for every frame (the full runs: hbond_test.cpp).
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "synopset/analysis/hbond.hpp"
+#include "synopset/analysis/model.hpp"
+#include "test_data.hpp"
+#include "test_support.hpp"
+
+using namespace synopset::analysis;
+using namespace synopset::analysis::test;
+namespace tr = synopset::trajectory;
+
+namespace {
+
+struct Trimmed {
+  std::string name, top;
+  std::size_t frames;
+};
+
+const std::vector<Trimmed> kRuns = {
+    {"duplex20-melt", "generated.top", 60},
+    {"hairpin-vmmc", "initial.top", 120},
+    {"duplex20-pbc", "new_generated.top", 40},
+    {"tetrahedron-25C", "tetra.top", 8},
+};
+
+std::vector<std::int64_t> frame_steps(const fs::path& p) {
+  std::vector<std::int64_t> out;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::int64_t k, step;
+    s >> k >> step;
+    out.push_back(step);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("trimmed oxDNA runs: steps, pairs and HB energies equal oxDNA's in every frame",
+          "[hbond][trimmed]") {
+  TempDir tmp;
+  for (const auto& run : kRuns) {
+    SECTION(run.name) {
+      const fs::path dir = synopset::test::fixtures("oxdna-runs/" + run.name);
+      const tr::Topology top = tr::read_topology(dir / run.top);
+      auto store = open_store(dir / "trajectory.dat", top.size(), tmp.path());
+      const auto steps = frame_steps(dir / "frame_steps.txt");
+      const auto truth = read_hb_truth(dir / "hb_truth.txt");
+      const auto energies = read_hb_energies(dir / "hb_energy_pairs.txt");
+      REQUIRE(store->frame_count() == run.frames);
+      REQUIRE(steps.size() == run.frames);
+      REQUIRE(truth.size() == run.frames);
+      REQUIRE(energies.size() == run.frames);
+      PairingSettings settings;
+      settings.model = model_from_directory(dir).value_or(Model::oxdna2);
+      PairFinder finder(top, settings);
+      tr::Frame frame;
+      std::vector<Pair> pairs;
+      std::size_t total_pairs = 0;
+      for (std::size_t f = 0; f < run.frames; ++f) {
+        INFO(run.name << " frame " << f);
+        REQUIRE(store->step(f) == steps[f]);
+        store->read_frame(f, frame);
+        finder.find_into(frame, pairs);
+        REQUIRE(ij(pairs) == truth[f]);
+        total_pairs += pairs.size();
+        for (const auto& [key, e] : energies[f])
+          if (std::fabs(e) >= 1e-6)
+            REQUIRE(std::fabs(hb_energy(top, frame, key.first, key.second, settings) - e) < 2e-3);
+      }
+      CHECK(total_pairs > 0);
+    }
+  }
+}
