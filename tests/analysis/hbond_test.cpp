@@ -41,7 +41,6 @@ void wrap_frame(const tr::Topology& top, tr::Frame& f, Wrap w) {
 
 TEST_CASE("model is read from the oxDNA input files", "[hbond]") {
   for (const auto& d : all_datasets()) {
-    if (!have_data(d.dir)) continue;
     INFO(d.name);
     const auto m = model_from_directory(d.dir);
     if (d.name == "snodin-plane-37C") {
@@ -56,7 +55,6 @@ TEST_CASE("model is read from the oxDNA input files", "[hbond]") {
 TEST_CASE("pairs equal hb_truth.txt in every frame of every dataset, raw and wrapped", "[hbond][exact]") {
   TempDir tmp;
   for (const auto& d : all_datasets()) {
-    if (!have_data(d.dir)) continue;
     const tr::Topology top = tr::read_topology(d.topology);
     auto store = open_store(d.trajectory, top.size(), tmp.path());
     const auto truth = read_hb_truth(d.dir / "hb_truth.txt");
@@ -120,7 +118,7 @@ EnergyDifference energy_difference(const Dataset& d, const fs::path& cache) {
 TEST_CASE("each E_HB is within 1e-5 of oxDNA's hb_energy_pairs.txt, mesh included", "[hbond][exact]") {
   TempDir tmp;
   for (const auto& d : all_datasets()) {
-    if (d.name == "duplex20-zstd-85C" || !have_data(d.dir)) continue;  // that run has only hb_truth.txt
+    if (d.name == "duplex20-zstd-85C") continue;  // that run has only hb_truth.txt
     const EnergyDifference diff = energy_difference(d, tmp.path());
     INFO(d.name << ": worst at " << diff.where);
     CHECK(diff.listed > 0);
@@ -131,8 +129,7 @@ TEST_CASE("each E_HB is within 1e-5 of oxDNA's hb_energy_pairs.txt, mesh include
 
 TEST_CASE("duplex20-zstd-85C frame 20: the borderline pair 18-21 is bonded, as oxDNA says",
           "[hbond][exact]") {
-  const Dataset d = all_datasets()[5];
-  if (!have_data(d.dir)) return;
+  const Dataset d = dataset("duplex20-zstd-85C");
   TempDir tmp;
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
@@ -150,8 +147,7 @@ TEST_CASE("duplex20-zstd-85C frame 20: the borderline pair 18-21 is bonded, as o
 }
 
 TEST_CASE("E_HB takes a1 and a3 as oxDNA does: normalised, a1 orthogonal to a3", "[hbond]") {
-  const Dataset d = all_datasets()[0];
-  if (!have_data(d.dir)) return;
+  const Dataset d = dataset("snodin-plane-37C");
   TempDir tmp;
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
@@ -183,8 +179,7 @@ TEST_CASE("E_HB takes a1 and a3 as oxDNA does: normalised, a1 orthogonal to a3",
 
 TEST_CASE("snodin: pairs equal the .dance Bonding_info of every frame", "[hbond][exact]") {
   TempDir tmp;
-  const Dataset d = all_datasets()[0];
-  if (!have_data(d.dir)) return;
+  const Dataset d = dataset("snodin-plane-37C");
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   const auto dance = read_dance_bonding(d.dir / "sim_10Frame.dance", top);
@@ -201,7 +196,6 @@ TEST_CASE("snodin: pairs equal the .dance Bonding_info of every frame", "[hbond]
 TEST_CASE("cell list agrees with brute force, also in small boxes and after wrapping", "[hbond]") {
   TempDir tmp;
   for (const auto& d : all_datasets()) {
-    if (!have_data(d.dir)) continue;
     const tr::Topology top = tr::read_topology(d.topology);
     auto store = open_store(d.trajectory, top.size(), tmp.path());
     const PairingSettings s = settings_for(d);
@@ -222,8 +216,7 @@ TEST_CASE("cell list agrees with brute force, also in small boxes and after wrap
 
 TEST_CASE("cell list agrees with brute force in boxes so small that the grid is dense", "[hbond]") {
   TempDir tmp;
-  for (const auto& d : {all_datasets()[1], all_datasets()[4]}) {
-    if (!have_data(d.dir)) continue;
+  for (const auto& d : {dataset("duplex20-melt"), dataset("tetrahedron-25C")}) {
     const tr::Topology top = tr::read_topology(d.topology);
     auto store = open_store(d.trajectory, top.size(), tmp.path());
     tr::Frame frame;
@@ -244,8 +237,7 @@ TEST_CASE("cell list agrees with brute force in boxes so small that the grid is 
 
 TEST_CASE("sequence-dependent strength scales the energy by the pair's well depth", "[hbond]") {
   TempDir tmp;
-  const Dataset d = all_datasets()[1];
-  if (!have_data(d.dir)) return;
+  const Dataset d = dataset("duplex20-melt");
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   tr::Frame frame;
@@ -265,8 +257,7 @@ TEST_CASE("sequence-dependent strength scales the energy by the pair's well dept
 
 TEST_CASE("non-complementary bases and backbone neighbours never pair", "[hbond]") {
   TempDir tmp;
-  const Dataset d = all_datasets()[4];
-  if (!have_data(d.dir)) return;
+  const Dataset d = dataset("tetrahedron-25C");
   const tr::Topology top = tr::read_topology(d.topology);
   auto store = open_store(d.trajectory, top.size(), tmp.path());
   tr::Frame frame;

@@ -20,10 +20,10 @@ namespace {
 struct Snodin {
   TempDir tmp;
   fs::path traj = tmp.path() / "traj.dat";
-  std::string text = read_text(all_datasets()[0].trajectory);
+  std::string text = read_text(dataset("snodin-plane-37C").trajectory);
   std::vector<std::size_t> starts = frame_starts(text);
-  tr::Topology top = tr::read_topology(all_datasets()[0].topology);
-  Design design = load_design(all_datasets()[0].dir / "sim_10Frame.dance", top);
+  tr::Topology top = tr::read_topology(dataset("snodin-plane-37C").topology);
+  Design design = load_design(dataset("snodin-plane-37C").dir / "sim_10Frame.dance", top);
   Snodin() { std::ofstream(traj, std::ios::binary) << text; }
   BondTableOptions options(const fs::path& cache_dir) const {
     BondTableOptions o;
@@ -74,7 +74,7 @@ TEST_CASE("a table never files its counts against rewritten content", "[table][f
   fresh.run();
   StrandCounts c;
   REQUIRE(fresh.counts(0, c));
-  CHECK(c.bonded == read_synopbond(all_datasets()[0].dir / "sim_10Frame.SynopBond")[9]);
+  CHECK(c.bonded == read_synopbond(dataset("snodin-plane-37C").dir / "sim_10Frame.SynopBond")[9]);
 }
 
 TEST_CASE("store->refresh calls before_reindex before the new index is in place", "[table][faults]") {
@@ -112,7 +112,7 @@ void check_damaged_cache(const std::function<void(std::string&)>& damage) {
   table.run();
   StrandCounts c;
   REQUIRE(table.counts(9, c));
-  CHECK(c.bonded == read_synopbond(all_datasets()[0].dir / "sim_10Frame.SynopBond")[9]);
+  CHECK(c.bonded == read_synopbond(dataset("snodin-plane-37C").dir / "sim_10Frame.SynopBond")[9]);
   SynopBondTable again(*store, s.top, s.design, s.options(s.tmp.path()));
   CHECK(again.frames_from_cache() == 10);  // rebuilt
   CHECK(again.cache_warning().empty());

@@ -11,6 +11,7 @@
 #include "synopset/net/dataset_files.hpp"
 #include "synopset/net/handle_request.hpp"
 #include "temp_dir.hpp"
+#include "test_data.hpp"
 
 using namespace synopset::net;
 using nlohmann::json;
@@ -52,7 +53,7 @@ struct SnodinCopy {
   ApiContext ctx{registry, metrics, {}};
   std::shared_ptr<Dataset> dataset;
   SnodinCopy() {
-    fs::copy(fs::path(SYNOPSET_SHARED_DATA) / "snodin-plane-37C", dir);
+    fs::copy(synopset::test::shared_data("snodin-plane-37C"), dir);
     text = read_text(traj);
     DatasetOptions o;
     o.cache_dir = tmp.path() / "cache";
@@ -128,7 +129,7 @@ TEST_CASE("a deleted trajectory is marked gone, and ready again when it is back"
 
 TEST_CASE("manifest paths stay inside the dataset directory unless allowed", "[net][faults]") {
   synopset::testing::TempDir tmp;
-  const fs::path shared = fs::path(SYNOPSET_SHARED_DATA) / "snodin-plane-37C";
+  const fs::path shared = synopset::test::shared_data("snodin-plane-37C");
   fs::create_directories(tmp.path() / "ds");
   fs::copy_file(shared / "generated.top", tmp.path() / "ds" / "generated.top");
   fs::copy_file(shared / "trajectory_sim_10Frame.dat", tmp.path() / "elsewhere.dat");
@@ -149,7 +150,7 @@ TEST_CASE("manifest paths stay inside the dataset directory unless allowed", "[n
 
 TEST_CASE("/api/datasets publishes basename:line: message, never file text", "[net][faults]") {
   synopset::testing::TempDir tmp;
-  const fs::path shared = fs::path(SYNOPSET_SHARED_DATA) / "snodin-plane-37C";
+  const fs::path shared = synopset::test::shared_data("snodin-plane-37C");
   const fs::path dir = tmp.path() / "ds";
   fs::create_directories(dir);
   fs::copy_file(shared / "trajectory_sim_10Frame.dat", dir / "traj.dat");

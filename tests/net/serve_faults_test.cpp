@@ -10,6 +10,7 @@
 
 #include "serve_process.hpp"
 #include "temp_dir.hpp"
+#include "test_data.hpp"
 
 using namespace synopset;
 using namespace synopset::testing;
@@ -18,7 +19,7 @@ TEST_CASE("serve: a directory with an empty trajectory fails alone", "[net][serv
   TempDir tmp;
   write_tiny_demo(tmp.path() / "tiny");
   std::filesystem::create_directories(tmp.path() / "empty");
-  std::filesystem::copy_file(SYNOPSET_SHARED_DATA "/snodin-plane-37C/generated.top",
+  std::filesystem::copy_file(synopset::test::shared_data("snodin-plane-37C/generated.top"),
                              tmp.path() / "empty/x.top");
   std::ofstream(tmp.path() / "empty/trajectory.dat").flush();  // no manifest: nothing to call the trajectory
   unsigned short port = 0;
