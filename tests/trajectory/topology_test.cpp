@@ -60,7 +60,7 @@ TEST_CASE("topology errors name file and line", "[topology]") {
   CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n1 T 0\n", "c.top"), Catch::Contains("c.top:3"));
   // Found by fuzz_topology: a huge strand id made the parser allocate strands up to it.
   CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n1555555555555555 T 0 -1\n", "h.top"),
-                    Catch::Contains("h.top:3") && Catch::Contains("exceeds N"));
+                    Catch::Contains("h.top:3") && Catch::Contains("outside [1, 1]"));
 }
 
 TEST_CASE("a strand id beyond the header is refused before anything grows to it", "[topology]") {
