@@ -37,9 +37,11 @@ status=0
 if ((run_tests)); then
   echo "sanitize: running the non-GL tests under ASan+UBSan"
   # Tests of programs not built here (GL, web, deploy, fuzz, load) are left out by label and name.
+  # Left out too: the test that runs the server out of file descriptors. UBSan's vptr check probes
+  # memory through a pipe(2), so with no descriptor left it reports "invalid vptr" on sound objects.
   (cd "$build_dir" && ASAN_OPTIONS="detect_leaks=1:abort_on_error=0" \
     ctest --output-on-failure -j "${SYNOPSET_BUILD_JOBS:-2}" -LE 'gl|fuzz|load' \
-    -E '^(web|deploy|fuzz|load)\.|_NOT_BUILT') || status=1
+    -E '^(web|deploy|fuzz|load)\.|_NOT_BUILT|^serve out of file descriptors') || status=1
 fi
 
 echo "sanitize: hostile-client smoke test against an ASan+UBSan server"
