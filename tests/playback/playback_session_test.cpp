@@ -47,8 +47,28 @@ TEST_CASE("level messages animate, auto level follows speed", "[playback]") {
   s.update(3.0);
   CHECK(s.view(10.0).level == Approx(1.0));
   CHECK(s.state(10.0).auto_level);
-  s.apply(p::Pause{}, 10.0);  // paused: time to read the most detailed level
-  CHECK(s.view(20.0).level == Approx(7.0));
+  s.apply(p::Pause{}, 10.0);  // paused: the level on screen stays
+  s.update(20.0);
+  CHECK(s.view(20.0).level == Approx(1.0));
+  CHECK(s.state(20.0).auto_level);
+  s.apply(p::Speed{2.0}, 20.0);  // slower, still paused: nothing changes until play
+  s.update(21.0);
+  CHECK(s.view(21.0).level == Approx(1.0));
+  s.apply(p::Play{}, 21.0);  // playing again resumes the speed bands
+  s.update(21.0);
+  CHECK(s.view(30.0).level == Approx(7.0));
+}
+
+TEST_CASE("auto level holds the level at the end of playback", "[playback]") {
+  PlaybackSession s(100, 0.0);
+  s.apply(p::AutoLevel{true}, 0.0);
+  s.apply(p::Speed{50.0}, 0.0);
+  s.apply(p::Play{}, 0.0);
+  s.update(0.5);
+  CHECK(s.view(1.5).level == Approx(4.0));
+  s.update(5.0);  // 100 frames at 50 frames/s: the end was reached at 2 s
+  CHECK_FALSE(s.state(5.0).playing);
+  CHECK(s.view(10.0).level == Approx(4.0));
 }
 
 TEST_CASE("screenshots are passed up, non-playback messages are refused", "[playback]") {

@@ -30,8 +30,10 @@ void PlaybackSession::set_frame_count(std::size_t frames, double now_s) {
 
 void PlaybackSession::update(double now_s) {
   clock_.update(now_s);
-  if (auto_level_) {
-    const double want = auto_level_for_speed(clock_.playing() ? clock_.speed() : 0.0);
+  // Paused or at the end, auto level holds the level on screen: a still is no reason to change the
+  // representation under the reader's eyes. Playing again resumes the speed bands.
+  if (auto_level_ && clock_.playing()) {
+    const double want = auto_level_for_speed(clock_.speed());
     if (want != level_.target()) level_.retarget(want, kAutoLevelDurationMs, LevelEasing::smooth, now_s);
   }
 }
