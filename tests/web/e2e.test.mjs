@@ -196,6 +196,8 @@ test('a click on the SynopBond figure seeks there', async () => {
   await until(`a drawn image of frame ${expected}`, () =>
     page.evaluate((f) => window.synopset.lastFrame?.frame === f, expected));
   assert.equal(await readoutFrame(page), expected);
+  // People read 1-based frame numbers, the API stays 0-based.
+  assert.match(await page.$eval('#frame-readout', (el) => el.textContent), new RegExp(`^frame ${expected + 1} of ${frames} `));
   await page.screenshot({ path: join(shots, '3-after-seek.png') });
 });
 

@@ -143,13 +143,15 @@ export class Controls {
     document.getElementById('controls').classList.toggle('locked', !steer);
   }
 
-  /** Shows the frame readout (frame index 0-based, of `frames`). */
+  /** Shows the frame readout: `frame` is the API's 0-based index; people read 1-based ("frame 10 of 10"). */
   showFrame(frame, step) {
     const e = this.el;
     const total = this.frames > 0 ? this.frames : '–';
-    e.readout.textContent = `frame ${frame} / ${total} · step ${step ?? '–'}`;
+    e.readout.textContent = `frame ${frame + 1} of ${total} · step ${step ?? '–'}`;
     e.readout.dataset.frame = String(frame);
     e.readout.dataset.step = String(step ?? '');
+    e.scrub.title = `frame ${frame + 1} of ${total}`;
+    e.scrub.setAttribute('aria-valuetext', e.scrub.title);
     if (!this.scrubbing) e.scrub.value = String(frame);
   }
 

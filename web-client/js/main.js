@@ -63,7 +63,7 @@ class App {
         if (this.canSteer()) this.send(msg.resize(w, h));
       },
       onDrawn: (f) => this.onDrawn(f),
-      onDecodeError: (f, e) => this.toast('image', `frame ${f.frame} could not be decoded: ${e.message}`),
+      onDecodeError: (f, e) => this.toast('image', `frame ${f.frame + 1} could not be decoded: ${e.message}`),
       onCamera: (op, a, b) => this.camera(op, a, b),
       canSteer: () => this.canSteer(),
     });

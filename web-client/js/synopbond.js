@@ -233,7 +233,7 @@ export class SynopBondFigure {
     if (this.total === 0) return '';
     for (const e of this.events) {
       if (Math.abs(this.frameToX_(g, e.frame) - x) <= 5 && Math.abs(this.eventY_(g, e) - y) <= 6) {
-        return `${e.text} — frame ${e.frame}${e.strand ? `, ${this.strandLabel(e.strand)}` : ''}`;
+        return `${e.text} — frame ${e.frame + 1}${e.strand ? `, ${this.strandLabel(e.strand)}` : ''}`;
       }
     }
     if (y < g.laneY || this.lengths.length === 0) return '';
@@ -244,8 +244,8 @@ export class SynopBondFigure {
       const frame = this.frameAt(x);
       const c = Math.min(this.columns - 1, Math.floor((frame / this.total) * this.columns));
       const col = this.cols[c];
-      text += col ? ` — bonded ${Math.round(col.bonded[id - 1] * 100)} % (frames ${col.from}–${col.to - 1})`
-        : ` — frame ${frame}: not analysed yet`;
+      text += col ? ` — bonded ${Math.round(col.bonded[id - 1] * 100)} % (frames ${col.from + 1}–${col.to})`
+        : ` — frame ${frame + 1}: not analysed yet`;
     }
     return text;
   }
