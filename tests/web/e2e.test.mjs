@@ -397,3 +397,31 @@ test('an unknown dataset gives a readable error and no reconnect loop', async ()
     await p.close();
   }
 });
+
+test('without ?dataset the page says it is loading the list, then offers a chooser with each state', async () => {
+  const p = await context.newPage();
+  p.errors = [];
+  p.on('pageerror', (e) => { p.errors.push(String(e)); });
+  let release;
+  const held = new Promise((r) => { release = r; });
+  await p.route(/\/api\/datasets$/, async (route) => {
+    await held; // keep the list pending long enough to see the loading state
+    await route.fulfill({ json: { datasets: [
+      { id: 'a', name: 'A', ready: true, progress: { phase: 'ready' } },
+      { id: 'b', name: 'B', ready: false, progress: { phase: 'indexing', index: { fraction: 0.4 } } },
+    ] } });
+  });
+  try {
+    await p.goto(base);
+    await until('loading status', () => p.$eval('#conn', (el) => el.dataset.state === 'loading'));
+    assert.match(await p.$eval('#conn-text', (el) => el.textContent), /loading datasets/);
+    release();
+    await until('the chooser', () => p.$('.chooser-card a'));
+    const links = await p.$$eval('.chooser-card a', (as) => as.map((a) => a.textContent));
+    assert.deepEqual(links, ['a — A', 'b — B · indexing 40 %']);
+    assert.equal(await p.$eval('#conn-text', (el) => el.textContent), 'choose a dataset');
+    assert.deepEqual(p.errors, []);
+  } finally {
+    await p.close();
+  }
+});

@@ -361,10 +361,14 @@ class App {
 
 /** Without ?dataset, pick the only dataset or show a chooser. */
 async function chooseDataset() {
+  pageStatus('loading', 'loading datasets…');
+  $('view-empty').textContent = 'Loading the list of datasets…';
   try {
     const body = await fetchJson('api/datasets');
     const list = Array.isArray(body) ? body : body?.datasets ?? [];
     if (list.length === 1) return list[0].id;
+    pageStatus('idle', list.length === 0 ? 'no datasets' : 'choose a dataset');
+    $('view-empty').textContent = '';
     const card = document.createElement('div');
     card.className = 'chooser';
     const inner = document.createElement('div');
@@ -373,15 +377,30 @@ async function chooseDataset() {
     for (const d of list) {
       const a = document.createElement('a');
       a.href = `?dataset=${encodeURIComponent(d.id)}`;
-      a.textContent = d.name && d.name !== d.id ? `${d.id} — ${d.name}` : d.id;
+      a.textContent = (d.name && d.name !== d.id ? `${d.id} — ${d.name}` : d.id) + datasetPhase(d);
       inner.append(a);
     }
     card.append(inner);
     $('view').append(card);
   } catch (e) {
+    pageStatus('failed', 'cannot list datasets');
     $('view-empty').textContent = `Cannot list datasets: ${e.message}`;
   }
   return null;
+}
+
+/** The connection badge before any WebSocket exists (loading the dataset list). */
+function pageStatus(state, text) {
+  $('conn').dataset.state = state;
+  $('conn-text').textContent = text;
+}
+
+/** " · indexing 40 %", " · failed: …" for a dataset of /api/datasets that is not ready. */
+function datasetPhase(d) {
+  const p = d.progress;
+  if (!p || p.phase === 'ready') return '';
+  if (p.phase === 'indexing') return ` · indexing ${Math.round((p.index?.fraction ?? 0) * 100)} %`;
+  return ` · ${p.phase}${p.error ? `: ${p.error}` : ''}`;
 }
 
 async function start() {
