@@ -216,6 +216,30 @@ test('a level click changes the image', async () => {
   assert.ok(diff > 2, `image changed too little after the level click (mean |Δ| = ${diff.toFixed(2)})`);
 });
 
+test('during a transition the level label and slider show the level of the image on screen', async () => {
+  const start = await page.evaluate(() => window.synopset.state.level);
+  const target = start < 4 ? 6 : 1;
+  await page.click(`.level-name[data-level="${target}"]`); // a smooth transition (LEVEL_TRANSITION_MS)
+  let ahead = 0;
+  const deadline = Date.now() + 8000;
+  while (Date.now() < deadline) {
+    const s = await page.evaluate(() => ({
+      label: Number(document.getElementById('view-level').dataset.level),
+      slider: Number(document.getElementById('level').value),
+      view: Number(document.getElementById('view').dataset.level),
+      image: window.synopset.lastFrame?.level, state: window.synopset.state.level,
+    }));
+    assert.equal(s.label, s.image, `label ${s.label} vs image ${s.image}`);
+    assert.equal(s.view, s.image, `#view data-level ${s.view} vs image ${s.image}`);
+    assert.ok(Math.abs(s.slider - s.image) < 0.011, `slider ${s.slider} vs image ${s.image}`);
+    if (Math.abs(s.state - s.image) > 0.05) ahead += 1;
+    if (Math.abs(s.image - target) < 1e-3) break;
+    await new Promise((r) => setTimeout(r, 40));
+  }
+  assert.ok(Math.abs((await page.evaluate(() => window.synopset.lastFrame.level)) - target) < 1e-3, 'reached the target');
+  if (!process.env.SYNOPSET_E2E_MOCK) assert.ok(ahead > 0, 'the state never ran ahead of the image: no transition was seen');
+});
+
 test('the keyboard steers: 1-7, space, arrows, ? overlay', async () => {
   await page.focus('#view');
   await page.keyboard.press('3');

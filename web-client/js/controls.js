@@ -164,20 +164,24 @@ export class Controls {
     this.nameButtons.forEach((b, i) => b.classList.toggle('active', Math.abs(level - (i + 1)) < 1e-3 || i + 1 === nearest && Math.abs(level - nearest) < 0.05));
   }
 
-  /** Reflects a `state` message. */
-  show(s) {
+  /**
+   * Reflects a `state` message. The frame readout, the level label and the level slider follow the
+   * image on screen (showFrame / showLevel from its header) once there is one: during a transition or
+   * playback the state runs ahead of the picture. `imageShown` says whether one is.
+   */
+  show(s, imageShown = false) {
     const e = this.el;
     this.playing = s.playing;
     this.frames = s.frames;
     e.play.setAttribute('aria-label', s.playing ? 'Pause' : 'Play');
     e.play.dataset.playing = String(s.playing);
     e.scrub.max = String(Math.max(0, s.frames - 1));
-    this.showFrame(s.frame, s.step);
+    if (!imageShown) this.showFrame(s.frame, s.step);
     if (!this.speedDragging) {
       e.speed.value = String(Math.round(sliderFromSpeed(Math.max(0.1, s.speed)) * 1000));
       e.speedOut.textContent = formatSpeed(s.speed);
     }
-    this.showLevel(s.level);
+    if (!imageShown) this.showLevel(s.level);
     e.autoCam.checked = s.auto_camera;
     e.autoLevel.checked = s.auto_level;
     e.follow.checked = s.follow;

@@ -199,9 +199,9 @@ class App {
       if (this.resync(s)) return;
     }
     if (s.role === 'control') this.lastOwnState = { ...s };
-    this.controls.show(s);
+    this.controls.show(s, this.drawn > 0);
     this.figure.setFramesTotal(s.frames);
-    this.figure.setFrame(s.frame);
+    if (this.drawn === 0) this.figure.setFrame(s.frame);
     this.showRole(s);
     if (first) this.strands.setEnabled(s.role === 'control');
   }
@@ -276,6 +276,9 @@ class App {
     this.controls.showFrame(f.frame, f.step);
     this.controls.showLevel(f.level);
     this.figure.setFrame(f.frame);
+    // Test hooks: what the image on screen shows (its header's level and frame).
+    $('view').dataset.level = String(f.level);
+    $('view').dataset.frame = String(f.frame);
   }
 
   onProgress(p) {
