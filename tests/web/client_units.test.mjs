@@ -3,7 +3,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { wsUrl } from '../../web-client/js/connection.js';
-import { rampColor } from '../../web-client/js/synopbond.js';
+import { PLOT_BACKGROUND, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
 import { moveItem } from '../../web-client/js/strands.js';
 import { formatSpeed } from '../../web-client/js/controls.js';
 
@@ -15,13 +15,27 @@ test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://h/', 'd', ''), 'ws://h/ws?dataset=d');
 });
 
-test('rampColor runs from the background (0) to the brightest green (1) and clamps', () => {
-  assert.equal(rampColor(0), 'rgb(26,34,46)');
-  assert.equal(rampColor(1), 'rgb(200,255,223)');
+/** CIE L* (D65) of a CSS "rgb(r,g,b)" string. */
+function lightness(css) {
+  const lin = (v) => { const c = v / 255; return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4; };
+  const [r, g, b] = css.match(/\d+/g).map(Number).map(lin);
+  const y = 0.2126729 * r + 0.7151522 * g + 0.072175 * b;
+  return y > 216 / 24389 ? 116 * Math.cbrt(y) - 16 : (24389 / 27) * y;
+}
+
+test('rampColor: L* falls monotonically from the plot background (0) to a deep green (1), and clamps', () => {
+  assert.equal(rampColor(0), PLOT_BACKGROUND);
   assert.equal(rampColor(-1), rampColor(0));
   assert.equal(rampColor(2), rampColor(1));
-  const lum = (c) => c.match(/\d+/g).map(Number).reduce((a, b) => a + b, 0);
-  for (let i = 0; i < 10; ++i) { const f = i / 10; assert.ok(lum(rampColor(f)) < lum(rampColor(f + 0.1)), `monotone at ${f}`); }
+  for (let i = 0; i < 100; ++i) {
+    const f = i / 100;
+    assert.ok(lightness(rampColor(f + 0.01)) < lightness(rampColor(f)), `L* falls at ${f}`);
+  }
+  assert.ok(lightness(rampColor(0)) > 95, 'starts near white');
+  assert.ok(lightness(rampColor(1)) < 30, 'ends deep');
+  const [r, g, b] = rampColor(1).match(/\d+/g).map(Number);
+  assert.ok(g > r && g > b, `ends green: ${rampColor(1)}`);
+  assert.match(rampGradientCss(), /^linear-gradient\(90deg, rgb\(247,252,245\) 0\.0%, .* rgb\(0,68,27\) 100\.0%\)$/);
 });
 
 test('moveItem reorders without mutating its input', () => {

@@ -449,3 +449,33 @@ test('without ?dataset the page says it is loading the list, then offers a choos
     await p.close();
   }
 });
+
+test('the SynopBond figure reads the paper way: deeper green where more is bonded', async () => {
+  await until('SynopBond columns drawn', () => page.evaluate(() => {
+    const c = document.getElementById('figure-canvas');
+    return c.width > 100 && c.height > 20;
+  }));
+  // Sample lane 0 of the figure at 10 %, 50 % and 90 % of the plot width, in device pixels.
+  const samples = await page.evaluate(() => {
+    const c = document.getElementById('figure-canvas');
+    const ctx = c.getContext('2d');
+    const dpr = devicePixelRatio || 1;
+    const gutter = 36 * dpr; // GUTTER_CSS
+    const y = Math.round(10 * dpr); // just under the event strip (8 CSS px): lane 0
+    return [0.1, 0.5, 0.9].map((f) => Array.from(ctx.getImageData(Math.round(gutter + f * (c.width - gutter)), y, 1, 1).data));
+  });
+  const lstar = ([r, g, b]) => {
+    const lin = (v) => { const x = v / 255; return x <= 0.04045 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4; };
+    const yy = 0.2126729 * lin(r) + 0.7151522 * lin(g) + 0.072175 * lin(b);
+    return yy > 216 / 24389 ? 116 * Math.cbrt(yy) - 16 : (24389 / 27) * yy;
+  };
+  for (const [r, g, b, a] of samples) {
+    assert.equal(a, 255, 'the lane is painted');
+    assert.ok(g >= r && g >= b, `a lane pixel off the green ramp: rgb(${r},${g},${b})`);
+  }
+  // The mock's strand 1 is fully bonded at the start and falls to 0 at the end: darker on the left.
+  if (process.env.SYNOPSET_E2E_MOCK) {
+    const [l0, , l2] = samples.map(lstar);
+    assert.ok(l0 + 20 < l2, `L* left ${l0.toFixed(1)} should be well below L* right ${l2.toFixed(1)}`);
+  }
+});

@@ -5,7 +5,7 @@
 import { FrameKind, frameMime, msg } from './protocol.js';
 import { Connection, wsUrl } from './connection.js';
 import { View } from './view.js';
-import { SynopBondFigure } from './synopbond.js';
+import { SynopBondFigure, rampGradientCss } from './synopbond.js';
 import { StrandPanel } from './strands.js';
 import { Controls } from './controls.js';
 
@@ -67,6 +67,7 @@ class App {
       onCamera: (op, a, b) => this.camera(op, a, b),
       canSteer: () => this.canSteer(),
     });
+    $('legend-ramp').style.background = rampGradientCss();
     this.figure = new SynopBondFigure($('figure-body'), $('figure-canvas'), {
       onSeek: (f) => this.send(msg.seek(f)),
       canSteer: () => this.canSteer(),

@@ -1,10 +1,19 @@
-// The SynopBond figure: one lane per strand, one column per frame range, colour depth = bonded fraction,
-// a red line at the current frame, event marks, click/drag to seek. Drawn from `synopbond` and `events`
-// messages; columns not analysed yet are drawn hatched so the figure fills in while analysis runs.
+// The SynopBond figure: one lane per strand, one column per frame range, colour depth = bonded fraction
+// (the paper's reading: deeper green, more bonds), a blue line at the current frame, event marks,
+// click/drag to seek. Drawn from `synopbond` and `events` messages; columns not analysed yet are drawn
+// hatched so the figure fills in while analysis runs.
 
 const GUTTER_CSS = 36; // lane labels
 const EVENT_STRIP_CSS = 8; // marks of events that concern the whole structure
-const RAMP = [[26, 34, 46], [31, 111, 74], [61, 220, 132], [200, 255, 223]];
+/**
+ * ColorBrewer's sequential Greens (9 classes): CIE L* falls monotonically from the plot's background
+ * (bonded fraction 0) to a deep green (1).
+ */
+export const RAMP = [[247, 252, 245], [229, 245, 224], [199, 233, 192], [161, 217, 155], [116, 196, 118],
+  [65, 171, 93], [35, 139, 69], [0, 109, 44], [0, 68, 27]];
+/** The plot's background: the ramp at 0, so an unbonded lane reads as empty. */
+export const PLOT_BACKGROUND = `rgb(${RAMP[0].join(',')})`;
+const CURSOR = '#2446d8'; // the current frame: blue, a colour no status and no ramp step has
 
 /** Bonded fraction in [0, 1] → CSS colour on the figure's ramp. */
 export function rampColor(f) {
@@ -13,6 +22,11 @@ export function rampColor(f) {
   const u = t - i;
   const c = RAMP[i].map((v, k) => Math.round(v + (RAMP[i + 1][k] - v) * u));
   return `rgb(${c[0]},${c[1]},${c[2]})`;
+}
+
+/** The ramp as a CSS gradient (the colour bar beside the figure's title). */
+export function rampGradientCss() {
+  return `linear-gradient(90deg, ${RAMP.map((c, i) => `rgb(${c.join(',')}) ${((100 * i) / (RAMP.length - 1)).toFixed(1)}%`).join(', ')})`;
 }
 
 export class SynopBondFigure {
@@ -139,10 +153,10 @@ export class SynopBondFigure {
     const ctx = this.ctx;
     ctx.setTransform(g.dpr, 0, 0, g.dpr, 0, 0);
     ctx.clearRect(0, 0, g.cssW, g.cssH);
-    ctx.fillStyle = '#121822';
+    ctx.fillStyle = PLOT_BACKGROUND;
     ctx.fillRect(g.plotX, g.laneY, g.plotW, g.cssH - g.laneY);
     if (this.total === 0 || this.lengths.length === 0) {
-      ctx.fillStyle = '#8a96a8';
+      ctx.fillStyle = '#5b6472';
       ctx.font = '12px system-ui, sans-serif';
       ctx.fillText('waiting for the analysis…', g.plotX + 8, g.cssH / 2 + 4);
       return;
@@ -150,7 +164,9 @@ export class SynopBondFigure {
     this.drawLanes_(ctx, g);
     this.drawEvents_(ctx, g);
     const x = this.frameToX_(g, this.frame);
-    ctx.fillStyle = '#ff3b3b';
+    ctx.fillStyle = '#ffffff';
+    ctx.fillRect(Math.round(x) - 2, 0, 4, g.cssH);
+    ctx.fillStyle = CURSOR;
     ctx.fillRect(Math.round(x) - 1, 0, 2, g.cssH);
   }
 
@@ -194,9 +210,9 @@ export class SynopBondFigure {
     const p = document.createElement('canvas');
     p.width = p.height = 6;
     const pc = p.getContext('2d');
-    pc.fillStyle = '#151b25';
+    pc.fillStyle = '#eceff3';
     pc.fillRect(0, 0, 6, 6);
-    pc.strokeStyle = '#232d3b';
+    pc.strokeStyle = '#c3c9d2';
     pc.beginPath();
     pc.moveTo(0, 6);
     pc.lineTo(6, 0);
@@ -244,7 +260,7 @@ export class SynopBondFigure {
       const frame = this.frameAt(x);
       const c = Math.min(this.columns - 1, Math.floor((frame / this.total) * this.columns));
       const col = this.cols[c];
-      text += col ? ` — bonded ${Math.round(col.bonded[id - 1] * 100)} % (frames ${col.from + 1}–${col.to})`
+      text += col ? ` — bonded ${Math.round(col.bonded[id - 1] * 100)} % (${col.to - col.from > 1 ? `frames ${col.from + 1}–${col.to}` : `frame ${col.to}`})`
         : ` — frame ${frame + 1}: not analysed yet`;
     }
     return text;
