@@ -3,7 +3,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 
 import { wsUrl } from '../../web-client/js/connection.js';
-import { PLOT_BACKGROUND, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
+import { PLOT_BACKGROUND, aggregateEvents, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
 import { moveItem } from '../../web-client/js/strands.js';
 import { formatSpeed } from '../../web-client/js/controls.js';
 
@@ -49,4 +49,15 @@ test('formatSpeed keeps the readout short', () => {
   assert.equal(formatSpeed(0.1), '0.1 fps');
   assert.equal(formatSpeed(25), '25 fps');
   assert.equal(formatSpeed(10000), '10,000 fps');
+});
+
+test('aggregateEvents bins marks by plot pixels and keeps every event', () => {
+  const events = [{ frame: 0, text: 'a' }, { frame: 1, text: 'b' }, { frame: 50, text: 'c' }, { frame: 99, text: 'd' }];
+  // 100 frames on 100 px in 8 px bins: frames 0 and 1 share bin 0, 50 is bin 6, 99 is bin 12.
+  const bins = aggregateEvents(events, 100, 100, 8);
+  assert.deepEqual(bins.map((b) => [b.from, b.to, b.count]), [[0, 1, 2], [50, 50, 1], [99, 99, 1]]);
+  assert.equal(bins.reduce((s, b) => s + b.count, 0), events.length);
+  // A wide plot separates them all.
+  assert.equal(aggregateEvents(events, 100, 10000, 8).length, 4);
+  assert.deepEqual(aggregateEvents([], 100, 100), []);
 });

@@ -68,6 +68,7 @@ class App {
       canSteer: () => this.canSteer(),
     });
     $('legend-ramp').style.background = rampGradientCss();
+    $('events-all').addEventListener('change', (e) => this.figure.setShowAllEvents(e.target.checked));
     this.figure = new SynopBondFigure($('figure-body'), $('figure-canvas'), {
       onSeek: (f) => this.send(msg.seek(f)),
       canSteer: () => this.canSteer(),

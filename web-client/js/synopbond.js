@@ -24,6 +24,27 @@ export function rampColor(f) {
   return `rgb(${c[0]},${c[1]},${c[2]})`;
 }
 
+const MARK_CSS = 8; // an event diamond's size: lanes thinner than this get aggregated marks
+const BIN_CSS = 8; // width of one aggregated mark's bin
+
+/**
+ * Events grouped into bins of `binPx` CSS pixels along a plot `plotW` wide showing `total` frames:
+ * [{from, to, count, events}] in frame order (from/to: the first and last event frame of the bin).
+ */
+export function aggregateEvents(events, total, plotW, binPx = BIN_CSS) {
+  const bins = new Map();
+  for (const e of events) {
+    const b = Math.floor((((e.frame + 0.5) / Math.max(1, total)) * plotW) / binPx);
+    let bin = bins.get(b);
+    if (!bin) bins.set(b, (bin = { from: e.frame, to: e.frame, count: 0, events: [] }));
+    bin.from = Math.min(bin.from, e.frame);
+    bin.to = Math.max(bin.to, e.frame);
+    bin.count += 1;
+    bin.events.push(e);
+  }
+  return [...bins.entries()].sort((a, b) => a[0] - b[0]).map(([, bin]) => bin);
+}
+
 /** The ramp as a CSS gradient (the colour bar beside the figure's title). */
 export function rampGradientCss() {
   return `linear-gradient(90deg, ${RAMP.map((c, i) => `rgb(${c.join(',')}) ${((100 * i) / (RAMP.length - 1)).toFixed(1)}%`).join(', ')})`;
@@ -68,6 +89,17 @@ export class SynopBondFigure {
       this.cols[c] = { from: m.frame_ranges[i][0], to: m.frame_ranges[i][1], bonded: m.bonded[i] };
     }
     this.redraw();
+  }
+
+  /** Every event mark on its lane even when lanes are thinner than the marks (the page's toggle). */
+  setShowAllEvents(on) {
+    this.showAllEvents = on;
+    this.redraw();
+  }
+
+  /** True when event marks are drawn as aggregated bins in the top strip. */
+  aggregating_(g) {
+    return !this.showAllEvents && g.laneH < MARK_CSS;
   }
 
   setEvents(events) {
@@ -229,17 +261,24 @@ export class SynopBondFigure {
   drawEvents_(ctx, g) {
     ctx.fillStyle = '#f5a524';
     ctx.strokeStyle = '#0f131a';
-    for (const e of this.events) {
-      const x = this.frameToX_(g, e.frame);
-      const y = this.eventY_(g, e);
+    const diamond = (x, y, r) => {
       ctx.beginPath();
-      ctx.moveTo(x, y - 4);
-      ctx.lineTo(x + 4, y);
-      ctx.lineTo(x, y + 4);
-      ctx.lineTo(x - 4, y);
+      ctx.moveTo(x, y - r);
+      ctx.lineTo(x + r, y);
+      ctx.lineTo(x, y + r);
+      ctx.lineTo(x - r, y);
       ctx.closePath();
       ctx.fill();
       ctx.stroke();
+    };
+    if (!this.aggregating_(g)) {
+      for (const e of this.events) diamond(this.frameToX_(g, e.frame), this.eventY_(g, e), 4);
+      return;
+    }
+    // Lanes thinner than a mark: one mark per bin in the top strip, bigger for more events.
+    for (const bin of aggregateEvents(this.events, this.total, g.plotW)) {
+      const x = this.frameToX_(g, (bin.from + bin.to) / 2);
+      diamond(x, g.laneY / 2, bin.count > 1 ? 4 : 3);
     }
   }
 
@@ -247,9 +286,18 @@ export class SynopBondFigure {
   describeAt(x, y) {
     const g = this.geometry_();
     if (this.total === 0) return '';
-    for (const e of this.events) {
-      if (Math.abs(this.frameToX_(g, e.frame) - x) <= 5 && Math.abs(this.eventY_(g, e) - y) <= 6) {
-        return `${e.text} — frame ${e.frame + 1}${e.strand ? `, ${this.strandLabel(e.strand)}` : ''}`;
+    const describe = (e) => `${e.text} — frame ${e.frame + 1}${e.strand ? `, ${this.strandLabel(e.strand)}` : ''}`;
+    if (this.aggregating_(g)) {
+      if (y < g.laneY) {
+        for (const bin of aggregateEvents(this.events, this.total, g.plotW)) {
+          if (Math.abs(this.frameToX_(g, (bin.from + bin.to) / 2) - x) > 5) continue;
+          if (bin.count === 1) return describe(bin.events[0]);
+          return `${bin.count} events, frames ${bin.from + 1}–${bin.to + 1}: ${bin.events.slice(0, 3).map((e) => e.text).join('; ')}${bin.count > 3 ? '; …' : ''}`;
+        }
+      }
+    } else {
+      for (const e of this.events) {
+        if (Math.abs(this.frameToX_(g, e.frame) - x) <= 5 && Math.abs(this.eventY_(g, e) - y) <= 6) return describe(e);
       }
     }
     if (y < g.laneY || this.lengths.length === 0) return '';
