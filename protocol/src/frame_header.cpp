@@ -1,7 +1,11 @@
 #include "synopset/protocol/frame_header.hpp"
 
+#include <cassert>
+
 namespace synopset::protocol {
 namespace {
+
+constexpr std::size_t kSequenceOffset = 8;
 
 template <typename T>
 void put_le(std::uint8_t* out, T value) {
@@ -26,7 +30,7 @@ std::array<std::uint8_t, FrameHeader::kSize> encode_header(const FrameHeader& h)
   out[3] = 'F';
   put_le<std::uint16_t>(&out[4], FrameHeader::kVersion);
   put_le<std::uint16_t>(&out[6], FrameHeader::kSize);
-  put_le(&out[8], h.sequence);
+  put_le(&out[kSequenceOffset], h.sequence);
   put_le(&out[12], h.frame);
   put_le(&out[16], h.step);
   put_le(&out[24], h.level_milli);
@@ -38,6 +42,11 @@ std::array<std::uint8_t, FrameHeader::kSize> encode_header(const FrameHeader& h)
   return out;
 }
 
+void write_sequence(std::span<std::uint8_t> frame, std::uint32_t sequence) {
+  assert(frame.size() >= FrameHeader::kSize && "write_sequence: not a frame");
+  put_le(frame.data() + kSequenceOffset, sequence);
+}
+
 std::optional<FrameHeader> decode_header(const std::uint8_t* d, std::size_t size) {
   if (size < FrameHeader::kSize) return std::nullopt;
   if (d[0] != 'S' || d[1] != 'Y' || d[2] != 'N' || d[3] != 'F') return std::nullopt;
@@ -46,7 +55,7 @@ std::optional<FrameHeader> decode_header(const std::uint8_t* d, std::size_t size
   const auto kind = get_le<std::uint16_t>(d + 36);
   if (kind > 2) return std::nullopt;
   FrameHeader h;
-  h.sequence = get_le<std::uint32_t>(d + 8);
+  h.sequence = get_le<std::uint32_t>(d + kSequenceOffset);
   h.frame = get_le<std::uint32_t>(d + 12);
   h.step = get_le<std::int64_t>(d + 16);
   h.level_milli = get_le<std::uint32_t>(d + 24);

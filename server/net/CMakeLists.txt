@@ -11,8 +11,11 @@ add_library(synopset_net
   src/handle_request.cpp
   src/render_service.cpp
   src/scene_builder.cpp
+  src/render_job.cpp
   src/stream.cpp
+  src/stream_policy.cpp
   src/stream_updates.cpp
+  src/wire_events.cpp
   src/shared_state.cpp
   src/websocket_session.cpp
   src/http_session.cpp

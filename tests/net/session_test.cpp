@@ -5,7 +5,6 @@
 #include <thread>
 
 #include <catch2/catch.hpp>
-#include <nlohmann/json.hpp>
 
 #include "server_fixture.hpp"
 #include "synopset/renderer/image.hpp"
@@ -277,35 +276,14 @@ TEST_CASE("a growing trajectory: playback stops at the end, or follows new frame
   std::uint32_t highest = 0;
   const auto end = std::chrono::steady_clock::now() + kDeadline;
   while (std::chrono::steady_clock::now() < end && highest < 79)
-    if (auto h = c->next_frame(kDeadline)) highest = std::max(highest, h->frame);
-    else break;
+    if (auto h = c->next_frame(kDeadline))
+      highest = std::max(highest, h->frame);
+    else
+      break;
   CHECK(highest == 79);
   auto s = c->next<p::State>(kDeadline);
   REQUIRE(s);
   CHECK(s->frames == 80);
-}
-
-TEST_CASE("events over WebSocket equal the REST /events answer", "[net][session][gl]") {
-  ServerFixture f;
-  REQUIRE(f.dataset->wait_ready(std::chrono::seconds(60)));
-  REQUIRE(f.dataset->table()->wait(std::chrono::seconds(120)));
-  auto c = f.connect();
-  auto ws = c->next<p::Events>(kDeadline);
-  REQUIRE(ws);
-  const auto rest = http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/events");
-  REQUIRE(rest.status == 200);
-  const auto j = nlohmann::json::parse(rest.body);
-  CHECK(j.at("complete") == true);
-  const auto& list = j.at("events");
-  REQUIRE(list.size() == ws->events.size());
-  CHECK(!ws->events.empty());  // the demo's script attaches and detaches staples
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    INFO("event " << i);
-    CHECK(list[i].at("frame") == ws->events[i].frame);
-    CHECK(list[i].at("kind") == ws->events[i].kind);
-    CHECK(list[i].at("strand") == ws->events[i].strand);
-    CHECK(list[i].at("text") == ws->events[i].text);
-  }
 }
 
 TEST_CASE("REST images frame the structure: levels 4 and 5 are centred and whole", "[net][session][gl]") {
@@ -313,8 +291,9 @@ TEST_CASE("REST images frame the structure: levels 4 and 5 are centred and whole
   REQUIRE(f.dataset->wait_ready(std::chrono::seconds(60)));
   for (const char* level : {"4", "4.5", "5"}) {
     INFO("level " << level);
-    const auto res = http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/frames/0/image?level=" + level +
-                                            "&width=320&height=200&format=png");
+    const auto res =
+        http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/frames/0/image?level=" + level +
+                               "&width=320&height=200&format=png");
     REQUIRE(res.status == 200);
     const auto img = renderer::decode_png(std::vector<std::uint8_t>(res.body.begin(), res.body.end()));
     REQUIRE(img.width == 320);
@@ -339,7 +318,8 @@ TEST_CASE("REST images frame the structure: levels 4 and 5 are centred and whole
   }
 }
 
-TEST_CASE("a seek answers at interactive quality, then the still view is refined once", "[net][session][gl]") {
+TEST_CASE("a seek answers at interactive quality, then the still view is refined once",
+          "[net][session][gl]") {
   ServerFixture f;
   auto c = f.connect();
   REQUIRE(c->next_frame(kDeadline));  // the first image: full quality, nothing follows it

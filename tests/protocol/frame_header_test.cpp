@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
@@ -62,4 +64,28 @@ TEST_CASE("bad headers are rejected", "[protocol]") {
   bad_kind[36] = 9;
   CHECK(decode_header(bad_kind.data(), bad_kind.size()) == std::nullopt);
   CHECK(decode_header(b.data(), b.size()).has_value());
+}
+
+TEST_CASE("write_sequence numbers an encoded frame and leaves every other byte alone", "[protocol]") {
+  FrameHeader h;
+  h.sequence = 0;
+  h.frame = 77;
+  h.step = 123456789;
+  h.payload_length = 3;
+  h.kind = FrameKind::stream_jpeg;
+  const auto head = encode_header(h);
+  std::vector<std::uint8_t> frame(head.begin(), head.end());
+  frame.insert(frame.end(), {0xFF, 0xD8, 0x01});
+  const auto before = frame;
+  write_sequence(frame, 0xA1B2C3D4);
+  auto back = decode_header(frame.data(), frame.size());
+  REQUIRE(back);
+  auto expected = h;
+  expected.sequence = 0xA1B2C3D4;
+  CHECK(*back == expected);
+  for (std::size_t i = 0; i < frame.size(); ++i)
+    if (i < 8 || i >= 12) CHECK(frame[i] == before[i]);
+  // The same as encoding the header with the number in the first place.
+  const auto direct = encode_header(expected);
+  CHECK(std::equal(direct.begin(), direct.end(), frame.begin()));
 }

@@ -2,7 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "synopset/renderer/image.hpp"
+#include "render_job.hpp"
 #include "websocket_session.hpp"
 
 namespace synopset::net {
@@ -10,6 +10,29 @@ namespace synopset::net {
 namespace {
 constexpr auto kAcceptBackoff = std::chrono::milliseconds(100);  ///< after EMFILE/ENFILE
 constexpr auto kOutOfDescriptorsLogEvery = std::chrono::minutes(1);
+
+/// The REST answer for a rendered image or its error.
+HttpResponse image_response(const RenderResult& r, bool png) {
+  switch (r.error) {
+    case RenderError::none:
+      break;
+    case RenderError::busy: {
+      auto busy = error_response(503, "busy", r.message);
+      busy.headers.emplace_back("Retry-After", "1");
+      return busy;
+    }
+    case RenderError::image_too_large:
+      return error_response(400, "image_too_large", r.message);
+    case RenderError::renderer_unavailable:
+      return error_response(503, "renderer_unavailable", r.message);
+    case RenderError::render_failed:
+      return error_response(500, "render_failed", r.message);
+  }
+  HttpResponse res;
+  res.content_type = png ? "image/png" : "image/jpeg";
+  res.body.assign(r.bytes->begin(), r.bytes->end());
+  return res;
+}
 }  // namespace
 
 HttpSession::HttpSession(tcp::socket&& socket, std::shared_ptr<SharedState> state, std::shared_ptr<void> slot)
@@ -118,41 +141,22 @@ void HttpSession::answer(const HttpResponse& r, bool head, bool keep_alive, unsi
 }
 
 void HttpSession::render_image(const ImageRequest& ir, bool keep_alive, unsigned version) {
-  // Rendered on the render thread, answered back on this session's strand.
-  auto self = shared_from_this();
-  const bool queued =
-      state_->render().try_post_image(id_, [self, ir, keep_alive, version](RenderContext& ctx) {
-        HttpResponse r;
-        if (!ctx.renderer) {
-          r = error_response(503, "renderer_unavailable", ctx.error);
-        } else {
-          try {
-            SceneBuilder builder(ir.dataset);
-            playback::ViewState v;
-            v.frame = static_cast<std::int64_t>(ir.frame);
-            v.level = ir.level;
-            v.width = ir.width;
-            v.height = ir.height;
-            renderer::Scene scene;
-            builder.build(v, renderer::Quality::full, scene);
-            ctx.renderer->render(scene, *ctx.image);
-            const auto bytes =
-                ir.png ? renderer::encode_png(*ctx.image) : ctx.jpeg->encode(*ctx.image, ir.jpeg_quality);
-            r.content_type = ir.png ? "image/png" : "image/jpeg";
-            r.body.assign(bytes.begin(), bytes.end());
-            self->state_->metrics().frames_rendered_total++;
-          } catch (const std::exception& e) {
-            r = error_response(500, "render_failed", e.what());
-          }
-        }
-        asio::post(self->stream_.get_executor(),
-                   [self, r, keep_alive, version] { self->answer(r, false, keep_alive, version); });
-      });
-  if (queued) return;
-  state_->metrics().images_refused_total++;
-  auto busy = error_response(503, "busy", "the render queue is full; retry in a second");
-  busy.headers.emplace_back("Retry-After", "1");
-  answer(busy, false, keep_alive, version);
+  RenderJob job;
+  job.dataset = ir.dataset;
+  job.view.frame = static_cast<std::int64_t>(ir.frame);
+  job.view.level = ir.level;
+  job.view.width = ir.width;
+  job.view.height = ir.height;
+  job.encoding = ir.png ? ImageEncoding::png : ImageEncoding::jpeg;
+  job.jpeg_quality = ir.jpeg_quality;
+  // Rendered on the render thread, answered on this session's strand.
+  submit_image(state_->render(), state_->metrics(), id_, std::move(job),
+               [self = shared_from_this(), png = ir.png, keep_alive, version](RenderResult r) {
+                 auto res = image_response(r, png);
+                 asio::post(self->stream_.get_executor(), [self, res = std::move(res), keep_alive, version] {
+                   self->answer(res, false, keep_alive, version);
+                 });
+               });
 }
 
 void HttpSession::on_write(bool close, beast::error_code ec, std::size_t) {

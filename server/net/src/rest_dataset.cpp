@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "synopset/trajectory/parse_error.hpp"
+#include "wire_events.hpp"
 
 namespace synopset::net {
 namespace {
@@ -263,13 +264,18 @@ HttpResponse stats(const Dataset& d, const std::map<std::string, std::string>& q
 }
 
 json events_json(const Dataset& d) {
+  const auto events = d.events();
+  const auto wire = wire_events(events, d.topology());
   json list = json::array();
-  for (const auto& e : d.events())
+  // The WebSocket message's fields, and the kind-specific value (REST only).
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const auto& e = wire.events[i];
     list.push_back({{"frame", e.frame},
-                    {"kind", std::string(analysis::to_string(e.kind))},
-                    {"strand", e.strand < 0 ? 0 : d.topology().strands[e.strand].id},
-                    {"value", e.value},
+                    {"kind", e.kind},
+                    {"strand", e.strand},
+                    {"value", events[i].value},
                     {"text", e.text}});
+  }
   return list;
 }
 

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 
 namespace synopset::protocol {
 
@@ -28,6 +29,10 @@ struct FrameHeader {
 
 /// Writes the 40 header bytes (magic "SYNF", version 1, header length 40, reserved 0).
 std::array<std::uint8_t, FrameHeader::kSize> encode_header(const FrameHeader& header);
+/// Rewrites the `sequence` field of an encoded frame (header + payload) in place: a frame is encoded
+/// once, before its sequence number is known, and numbered when it is sent. Asserts that `frame`
+/// holds at least a header.
+void write_sequence(std::span<std::uint8_t> frame, std::uint32_t sequence);
 /// Reads a header; empty when fewer than 40 bytes, a wrong magic, version or header length, or an
 /// unknown kind.
 std::optional<FrameHeader> decode_header(const std::uint8_t* data, std::size_t size);

@@ -121,6 +121,7 @@ struct State {
   std::string controller;  ///< client id of the controlling client
   std::string client;      ///< this client's id (beyond SPEC's list: needed for give_control)
   std::string dataset;     ///< dataset id (beyond SPEC's list)
+  bool operator==(const State&) const = default;
 };
 /// `synopbond`: the SynopBond figure aggregated to `columns` columns; this message carries columns
 /// [col_from, col_to), each with its frame range and per-strand bonded fraction (0..1).
@@ -147,10 +148,12 @@ struct Event {
   std::string kind;
   int strand = 0;  ///< 1-based strand id, 0 when the event concerns the whole structure
   std::string text;
+  bool operator==(const Event&) const = default;
 };
 /// `events` {events: [...]}
 struct Events {
   std::vector<Event> events;
+  bool operator==(const Events&) const = default;
 };
 /// `error` {code, message}
 struct Error {

@@ -17,7 +17,7 @@ struct Metrics {
   std::atomic<std::uint64_t> ws_messages_coalesced_total{0};  ///< a queued state/progress replaced
   std::atomic<std::uint64_t> connections_refused_total{0};    ///< over max_connections
   std::atomic<std::uint64_t> images_refused_total{0};         ///< REST images/screenshots: queue full
-  std::atomic<std::uint64_t> frames_rendered_total{0};
+  std::atomic<std::uint64_t> frames_rendered_total{0};        ///< stream frames, screenshots and REST images
   std::atomic<std::uint64_t> frames_sent_total{0};
   std::atomic<std::uint64_t> frames_skipped_total{0};  ///< a client had two frames unacknowledged
   std::atomic<std::uint64_t> bytes_sent_total{0};

@@ -1,0 +1,174 @@
+#pragma once
+// Private: every decision of a stream (see Stream), without sockets, strands, timers or GL.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "client_link.hpp"
+#include "synopset/playback/playback_session.hpp"
+#include "synopset/protocol/messages.hpp"
+#include "synopset/renderer/scene.hpp"
+
+namespace synopset::net {
+
+/// What the dataset looked like at a tick, read by the caller; the policy only compares it.
+struct DatasetFacts {
+  bool ready = false;  ///< indexed: frames can be played
+  std::size_t frames = 0;
+  bool failed = false;  ///< the dataset cannot be served; `error` says why
+  std::string error;
+  bool has_table = false;       ///< the SynopBond table exists (SynopBond and events can be sent)
+  std::size_t bonds_done = 0;   ///< frames the table has analysed
+  bool bonds_complete = false;  ///< the table is complete
+  protocol::Progress progress;  ///< the `progress` message as of now
+};
+
+/// One thing the caller must do, in the order given.
+namespace action {
+/// Send a JSON message to member `to` (empty: every member) with the given coalescing.
+struct Send {
+  std::string to;
+  protocol::ServerMessage message;
+  Coalesce coalesce = Coalesce::none;
+};
+/// Send the `synopbond` message to member `to`, aggregated to `columns` columns (1..kMaxColumns;
+/// fewer when the trajectory has fewer frames).
+struct SendSynopBond {
+  std::string to;
+  int columns = 1;
+};
+/// Send the `events` message to member `to` (empty: every member).
+struct SendEvents {
+  std::string to;
+};
+/// Send a numbered binary frame to member `to` (the buffer is shared by every member).
+struct SendFrame {
+  std::string to;
+  std::shared_ptr<const std::vector<std::uint8_t>> frame;
+};
+/// A frame was not sent to `to`: it has StreamPolicy::kMaxUnacked unacknowledged (count it).
+struct SkipFrame {
+  std::string to;
+};
+/// Render `view` at `quality`; answer with StreamPolicy::rendered. At most one is in flight.
+struct Render {
+  playback::ViewState view;
+  renderer::Quality quality = renderer::Quality::full;
+};
+/// Render a full-quality screenshot of `view` for member `to` and send it to that member alone.
+struct Screenshot {
+  std::string to;
+  playback::ViewState view;
+  protocol::ImageFormat format = protocol::ImageFormat::png;
+};
+/// Call StreamPolicy::timer at `at_s` (stream seconds). At most one timer is armed.
+struct ArmTimer {
+  double at_s = 0.0;
+};
+}  // namespace action
+
+using Action = std::variant<action::Send, action::SendSynopBond, action::SendEvents, action::SendFrame,
+                            action::SkipFrame, action::Render, action::Screenshot, action::ArmTimer>;
+using Actions = std::vector<Action>;
+
+/// The decisions of one stream as a pure state machine: time (seconds since the stream began) and
+/// events in, actions out, like playback::PlaybackSession::apply. It decides who controls (the first
+/// member; take_control, give_control; the longest-watching member when the controller leaves), the
+/// ack window (at most kMaxUnacked frames unacknowledged per member: a member that is behind skips
+/// frames), when to render and at which quality (nothing while the view equals the last one rendered;
+/// interactive while it changes, refined once at full quality when still), and when `state`,
+/// `progress`, `synopbond`, `events` and errors go out. Not thread-safe: the caller serialises calls.
+class StreamPolicy {
+ public:
+  static constexpr std::size_t kMaxUnacked = 2;
+  static constexpr double kStateWhilePlayingS = 0.5;  ///< `state` refresh while only the frame changes
+  /// A still view shown at interactive quality is drawn again at full quality after this long.
+  static constexpr double kRefineAfterS = 0.25;
+  static constexpr double kSynopbondIntervalS = 1.0;  ///< refinements while the analysis runs
+  static constexpr double kEventsIntervalS = 2.0;
+  static constexpr int kMaxColumns = 4096;  ///< SynopBond columns a member may ask for (hello.width)
+
+  struct Settings {
+    std::string name;        ///< session name (`state.session`)
+    std::string dataset_id;  ///< `state.dataset`
+    double max_frames_per_second = 30.0;
+  };
+  /// The trajectory step of a frame (only asked while the dataset is ready).
+  using StepOf = std::function<std::int64_t(std::size_t frame)>;
+
+  StreamPolicy(Settings settings, StepOf step_of);
+
+  /// A member joined (it gets frames after its `hello`). The caller then ticks.
+  Actions join(const std::string& id, double now_s);
+  /// A member left (an unknown id is ignored).
+  Actions leave(const std::string& id, double now_s);
+  /// A parsed message from member `id`.
+  Actions message(const std::string& id, const protocol::ClientMessage& message, double now_s);
+  /// Periodic: the dataset's state now.
+  Actions tick(const DatasetFacts& facts, double now_s);
+  /// The Render in flight finished: `frame` is a frame message with sequence 0 (numbered here), or
+  /// null with `error` saying why.
+  Actions rendered(std::shared_ptr<std::vector<std::uint8_t>> frame, const std::string& error, double now_s);
+  /// The timer armed by ArmTimer fired.
+  Actions timer(double now_s);
+
+  const std::string& controller() const { return controller_; }
+  std::size_t members() const { return members_.size(); }
+
+ private:
+  struct Member {
+    std::string id;
+    bool greeted = false;  ///< hello received: frames may be sent
+    int columns = 0;       ///< SynopBond columns for this member
+    std::vector<std::uint32_t> unacked;
+    std::uint32_t last_sent = 0;
+    std::size_t synopbond_done = static_cast<std::size_t>(-1);
+  };
+  Member* find(const std::string& id);
+  Actions take();
+  void hello(Member& m, const protocol::ClientMessage& message, double now);
+  void control_message(Member& m, const protocol::ClientMessage& message, double now);
+  void send(const std::string& to, protocol::ServerMessage message);
+  protocol::State state_for(const Member& m, double now) const;
+  /// The fields of `state` whose change is worth a message before the next periodic one.
+  protocol::State state_key(double now) const;
+  void broadcast_state(double now);
+  void maybe_render(double now);
+  void schedule(double at_s);
+  void deliver(Member& m);
+  void screenshot(const Member& m, const protocol::Screenshot& shot, double now);
+  void send_synopbond(Member& m);
+  void send_events(const std::string& to, double now);
+  void send_progress();
+  playback::ViewState view_at(double now) const;
+
+  Settings settings_;
+  StepOf step_of_;
+  Actions out_;
+  std::vector<Member> members_;
+  std::string controller_;
+  DatasetFacts facts_;  ///< as of the last tick
+  bool ready_ = false;  ///< the dataset was ready at a tick
+  playback::PlaybackSession playback_;
+  bool timer_armed_ = false;
+  bool render_in_flight_ = false;
+  std::optional<playback::ViewState> last_view_;
+  bool last_interactive_ = false;  ///< the last render was at interactive quality: refine when still
+  double last_render_start_s_ = -1.0;
+  std::uint32_t seq_ = 0;
+  std::shared_ptr<const std::vector<std::uint8_t>> last_frame_;
+  std::optional<protocol::State> last_state_key_;
+  double last_state_s_ = 0.0;
+  std::size_t events_frames_sent_ = static_cast<std::size_t>(-1);
+  double last_synopbond_s_ = -10.0;
+  double last_events_s_ = -10.0;
+  bool render_error_sent_ = false;   ///< render_failed was sent; cleared by the next good frame
+  bool dataset_error_sent_ = false;  ///< dataset_failed was sent (once per stream)
+};
+
+}  // namespace synopset::net

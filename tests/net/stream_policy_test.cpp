@@ -1,0 +1,448 @@
+// StreamPolicy alone: messages and time in, actions out. No sockets, no GL, no dataset.
+#include <catch2/catch.hpp>
+
+#include "stream_policy.hpp"
+#include "synopset/protocol/frame_header.hpp"
+
+using namespace synopset;
+using namespace synopset::net;
+namespace p = synopset::protocol;
+
+namespace {
+
+template <typename T>
+std::vector<T> all(const Actions& actions) {
+  std::vector<T> out;
+  for (const auto& a : actions)
+    if (const auto* x = std::get_if<T>(&a)) out.push_back(*x);
+  return out;
+}
+
+template <typename T>
+std::vector<T> to(const Actions& actions, const std::string& member) {
+  std::vector<T> out;
+  for (const auto& x : all<T>(actions))
+    if (x.to == member) out.push_back(x);
+  return out;
+}
+
+/// The JSON messages of type M in `actions`, with their recipients.
+template <typename M>
+std::vector<std::pair<std::string, M>> sent(const Actions& actions) {
+  std::vector<std::pair<std::string, M>> out;
+  for (const auto& s : all<action::Send>(actions))
+    if (const auto* m = std::get_if<M>(&s.message)) out.emplace_back(s.to, *m);
+  return out;
+}
+
+std::vector<std::string> error_codes(const Actions& actions, const std::string& member) {
+  std::vector<std::string> out;
+  for (const auto& [who, e] : sent<p::Error>(actions))
+    if (who == member || who.empty()) out.push_back(e.code);
+  return out;
+}
+
+/// A rendered frame as the render path hands it back: a header with sequence 0 and a payload.
+std::shared_ptr<std::vector<std::uint8_t>> frame_bytes() {
+  p::FrameHeader h;
+  h.payload_length = 2;
+  const auto head = p::encode_header(h);
+  auto out = std::make_shared<std::vector<std::uint8_t>>(head.begin(), head.end());
+  out->push_back(0xFF);
+  out->push_back(0xD8);
+  return out;
+}
+
+std::uint32_t sequence(const action::SendFrame& f) {
+  return p::decode_header(f.frame->data(), f.frame->size())->sequence;
+}
+
+DatasetFacts ready_facts(std::size_t frames = 100, std::size_t done = 0, bool complete = false) {
+  DatasetFacts f;
+  f.ready = true;
+  f.frames = frames;
+  f.has_table = true;
+  f.bonds_done = done;
+  f.bonds_complete = complete;
+  f.progress.stage = p::Stage::bonds;
+  f.progress.done = static_cast<double>(done);
+  f.progress.total = static_cast<double>(frames);
+  return f;
+}
+
+/// A policy over a ready 100-frame dataset (step = 10 x frame), with the test's own clock.
+struct Fixture {
+  StreamPolicy policy{{"lab", "demo", 30.0}, [](std::size_t f) { return static_cast<std::int64_t>(10 * f); }};
+  double now = 0.0;
+
+  Actions at(double t, const std::function<Actions(StreamPolicy&, double)>& f) {
+    now = t;
+    return f(policy, now);
+  }
+  Actions join(const std::string& id) { return policy.join(id, now); }
+  Actions msg(const std::string& id, const p::ClientMessage& m) { return policy.message(id, m, now); }
+  Actions tick(const DatasetFacts& facts = ready_facts()) { return policy.tick(facts, now); }
+  /// The render in flight finishes now with a good frame.
+  Actions done() { return policy.rendered(frame_bytes(), "", now); }
+  /// Joins, ticks the dataset ready and says hello: the first render is asked for.
+  Actions greet(const std::string& id) {
+    join(id);
+    tick();
+    return msg(id, p::Hello{320, 200, 80});
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the first member controls, control is taken, given and passed on when the controller leaves",
+          "[net][policy]") {
+  Fixture f;
+  auto a = f.join("a");
+  REQUIRE(sent<p::State>(a).size() == 1);
+  CHECK(sent<p::State>(a)[0].second.role == p::Role::control);
+  CHECK(sent<p::State>(a)[0].second.session == "lab");
+  CHECK(sent<p::State>(a)[0].second.dataset == "demo");
+  f.tick();
+  auto b = f.join("b");
+  // Everyone hears of the new member; b watches a.
+  const auto states = sent<p::State>(b);
+  REQUIRE(states.size() == 2);
+  for (const auto& [who, s] : states) {
+    CHECK(s.controller == "a");
+    CHECK(s.client == who);
+    CHECK(s.role == (who == "a" ? p::Role::control : p::Role::watch));
+  }
+  CHECK(error_codes(f.msg("b", p::Play{}), "b") == std::vector<std::string>{"not_controller"});
+  // A viewer's viewport follows the controller's: not an error.
+  CHECK(f.msg("b", p::Resize{640, 480}).empty());
+  CHECK(f.msg("b", p::Quality{50}).empty());
+  CHECK(error_codes(f.msg("b", p::GiveControl{"b"}), "b") == std::vector<std::string>{"not_controller"});
+  CHECK(error_codes(f.msg("a", p::GiveControl{"nobody"}), "a") == std::vector<std::string>{"no_such_client"});
+  CHECK(f.policy.controller() == "a");
+  auto given = f.msg("a", p::GiveControl{"b"});
+  CHECK(f.policy.controller() == "b");
+  REQUIRE(sent<p::State>(given).size() == 2);
+  for (const auto& [who, s] : sent<p::State>(given))
+    CHECK(s.role == (who == "b" ? p::Role::control : p::Role::watch));
+  CHECK(error_codes(f.msg("a", p::Seek{3}), "a") == std::vector<std::string>{"not_controller"});
+  f.msg("a", p::TakeControl{});
+  CHECK(f.policy.controller() == "a");
+  f.join("c");
+  // The controller leaves: the longest-watching member (b) controls.
+  auto left = f.policy.leave("a", f.now);
+  CHECK(f.policy.controller() == "b");
+  REQUIRE(sent<p::State>(left).size() == 2);
+  for (const auto& [who, s] : sent<p::State>(left)) CHECK(s.controller == "b");
+  // A viewer leaving changes nothing for the others.
+  CHECK(f.policy.leave("c", f.now).empty());
+  f.policy.leave("b", f.now);
+  CHECK(f.policy.controller().empty());
+  CHECK(f.policy.members() == 0);
+}
+
+TEST_CASE("control messages before the dataset is ready are refused, the viewport is not", "[net][policy]") {
+  Fixture f;
+  f.join("a");
+  DatasetFacts indexing;
+  indexing.progress.stage = p::Stage::index;
+  f.tick(indexing);
+  CHECK(error_codes(f.msg("a", p::Seek{3}), "a") == std::vector<std::string>{"not_ready"});
+  CHECK(error_codes(f.msg("a", p::Resize{640, 480}), "a").empty());
+  auto hello = f.msg("a", p::Hello{320, 200, 80});
+  CHECK(all<action::Render>(hello).empty());  // nothing to draw yet
+  CHECK(all<action::Screenshot>(f.msg("a", p::Screenshot{})).empty());
+  auto ready = f.tick();
+  REQUIRE(all<action::Render>(ready).size() == 1);
+  CHECK(all<action::Render>(ready)[0].view.width == 320);
+}
+
+TEST_CASE("a member two frames behind gets no frames until it acks, then the latest", "[net][policy]") {
+  Fixture f;
+  auto first = f.greet("a");
+  REQUIRE(all<action::Render>(first).size() == 1);
+  auto d1 = f.at(1.0, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  REQUIRE(to<action::SendFrame>(d1, "a").size() == 1);
+  CHECK(sequence(to<action::SendFrame>(d1, "a")[0]) == 1);
+  f.at(2.0, [](auto& s, double t) { return s.message("a", p::Seek{5}, t); });
+  auto d2 = f.at(2.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  REQUIRE(to<action::SendFrame>(d2, "a").size() == 1);
+  CHECK(sequence(to<action::SendFrame>(d2, "a")[0]) == 2);
+  // Two unacknowledged: a change is not even rendered.
+  auto blocked = f.at(3.0, [](auto& s, double t) { return s.message("a", p::Seek{6}, t); });
+  CHECK(all<action::Render>(blocked).empty());
+  // An old ack frees one place: the change is rendered and sent.
+  auto ack = f.at(4.0, [](auto& s, double t) { return s.message("a", p::Ack{1}, t); });
+  REQUIRE(all<action::Render>(ack).size() == 1);
+  CHECK(all<action::Render>(ack)[0].view.frame == 6);
+  CHECK(all<action::Render>(ack)[0].view.step == 60);
+  auto d3 = f.at(4.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  REQUIRE(to<action::SendFrame>(d3, "a").size() == 1);
+  CHECK(sequence(to<action::SendFrame>(d3, "a")[0]) == 3);
+  CHECK(all<action::SkipFrame>(d3).empty());
+}
+
+TEST_CASE("a slow member skips frames while a fast one gets every frame", "[net][policy]") {
+  Fixture f;
+  f.greet("fast");
+  f.join("slow");
+  f.msg("slow", p::Hello{320, 200, 80});
+  auto step = [&](double t, std::int64_t frame) {
+    f.at(t, [&](auto& s, double now) { return s.message("fast", p::Seek{frame}, now); });
+    return f.at(t + 0.1, [](auto& s, double now) { return s.rendered(frame_bytes(), "", now); });
+  };
+  auto d1 = f.at(0.5, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  CHECK(to<action::SendFrame>(d1, "slow").size() == 1);
+  f.msg("fast", p::Ack{1});
+  auto d2 = step(1.0, 10);
+  CHECK(to<action::SendFrame>(d2, "fast").size() == 1);
+  CHECK(to<action::SendFrame>(d2, "slow").size() == 1);  // its second unacknowledged
+  f.msg("fast", p::Ack{2});
+  for (int k = 0; k < 3; ++k) {
+    auto d = step(2.0 + k, 20 + k);
+    REQUIRE(to<action::SendFrame>(d, "fast").size() == 1);
+    CHECK(sequence(to<action::SendFrame>(d, "fast")[0]) == static_cast<std::uint32_t>(3 + k));
+    CHECK(to<action::SendFrame>(d, "slow").empty());
+    CHECK(to<action::SkipFrame>(d, "slow").size() == 1);
+    f.msg("fast", p::Ack{static_cast<std::uint32_t>(3 + k)});
+  }
+  // The slow one acks: it gets the newest frame, not the ones it missed.
+  auto caught_up = f.at(6.0, [](auto& s, double t) { return s.message("slow", p::Ack{2}, t); });
+  REQUIRE(to<action::SendFrame>(caught_up, "slow").size() == 1);
+  CHECK(sequence(to<action::SendFrame>(caught_up, "slow")[0]) == 5);
+  // Every member is sent the same buffer.
+  auto d = step(7.0, 40);
+  REQUIRE(all<action::SendFrame>(d).size() == 2);
+  CHECK(all<action::SendFrame>(d)[0].frame == all<action::SendFrame>(d)[1].frame);
+}
+
+TEST_CASE("the first image is drawn at full quality, then nothing while the view is unchanged",
+          "[net][policy]") {
+  Fixture f;
+  auto first = f.greet("a");
+  REQUIRE(all<action::Render>(first).size() == 1);
+  CHECK(all<action::Render>(first)[0].quality == renderer::Quality::full);
+  // Another render is never asked for while one is in flight.
+  CHECK(all<action::Render>(f.msg("a", p::Seek{2})).empty());
+  f.at(0.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  // The seek made during the render is drawn next.
+  f.at(1.0, [](auto& s, double t) { return s.timer(t); });
+  f.at(1.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  f.at(2.0, [](auto& s, double t) { return s.timer(t); });
+  f.at(2.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  f.msg("a", p::Ack{3});
+  for (double t : {3.0, 4.0, 5.0}) {
+    auto tick = f.at(t, [](auto& s, double now) { return s.tick(ready_facts(), now); });
+    CHECK(all<action::Render>(tick).empty());
+    CHECK(all<action::Render>(f.policy.timer(t)).empty());
+    CHECK(all<action::Render>(f.msg("a", p::Ack{3})).empty());
+  }
+  // A message that changes the state but not the image (follow) renders nothing either.
+  auto follow = f.msg("a", p::Follow{true});
+  CHECK(sent<p::State>(follow).size() == 1);
+  CHECK(all<action::Render>(follow).empty());
+}
+
+TEST_CASE("a change is drawn at interactive quality, the still view is refined once at full quality",
+          "[net][policy]") {
+  Fixture f;
+  f.greet("a");
+  f.at(0.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  f.msg("a", p::Ack{1});
+  auto seek = f.at(1.0, [](auto& s, double t) { return s.message("a", p::Seek{9}, t); });
+  REQUIRE(all<action::Render>(seek).size() == 1);
+  CHECK(all<action::Render>(seek)[0].quality == renderer::Quality::interactive);
+  // Drawn quickly: the refinement waits until the view has been still for kRefineAfterS.
+  auto fast = f.at(1.05, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  CHECK(all<action::Render>(fast).empty());
+  REQUIRE(all<action::ArmTimer>(fast).size() == 1);
+  CHECK(all<action::ArmTimer>(fast)[0].at_s == Approx(1.0 + StreamPolicy::kRefineAfterS));
+  auto refine = f.at(1.0 + StreamPolicy::kRefineAfterS, [](auto& s, double t) { return s.timer(t); });
+  REQUIRE(all<action::Render>(refine).size() == 1);
+  CHECK(all<action::Render>(refine)[0].quality == renderer::Quality::full);
+  CHECK(all<action::Render>(refine)[0].view.frame == 9);
+  auto refined = f.at(1.5, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  CHECK(all<action::Render>(refined).empty());
+  CHECK(all<action::ArmTimer>(refined).empty());
+  CHECK(all<action::Render>(f.at(3.0, [](auto& s, double t) { return s.timer(t); })).empty());
+
+  SECTION("while playing every image is interactive, and the end of playback is refined") {
+    f.msg("a", p::Ack{3});
+    f.msg("a", p::Speed{10.0});
+    std::vector<renderer::Quality> qualities;
+    bool in_flight = false, armed = false;
+    auto collect = [&](const Actions& a) {
+      for (const auto& r : all<action::Render>(a)) {
+        qualities.push_back(r.quality);
+        in_flight = true;
+      }
+      armed = armed || !all<action::ArmTimer>(a).empty();
+    };
+    collect(f.at(4.0, [](auto& s, double t) { return s.message("a", p::Play{}, t); }));
+    std::uint32_t seq = 3;
+    for (double t = 4.0; t < 30.0;) {
+      t += 0.1;
+      if (in_flight) {
+        in_flight = false;
+        collect(f.at(t, [](auto& s, double now) { return s.rendered(frame_bytes(), "", now); }));
+        collect(f.msg("a", p::Ack{++seq}));
+      } else if (armed) {
+        armed = false;
+        collect(f.at(t, [](auto& s, double now) { return s.timer(now); }));
+      } else {
+        break;
+      }
+    }
+    // About 90 frames to the end at 10 frames/s, then one refinement of the last frame.
+    REQUIRE(qualities.size() > 20);
+    CHECK(f.now < 30.0);
+    CHECK(qualities.back() == renderer::Quality::full);
+    for (std::size_t k = 0; k + 1 < qualities.size(); ++k)
+      CHECK(qualities[k] == renderer::Quality::interactive);
+  }
+}
+
+TEST_CASE("state goes out when more than the frame changes, and every half second while playing",
+          "[net][policy]") {
+  Fixture f;
+  f.greet("a");
+  f.at(0.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  f.msg("a", p::Ack{1});
+  auto play = f.at(1.0, [](auto& s, double t) { return s.message("a", p::Play{}, t); });
+  const auto play_states = sent<p::State>(play);
+  REQUIRE(play_states.size() == 1);
+  CHECK(play_states[0].second.playing);
+  for (const auto& s : all<action::Send>(play))
+    if (std::holds_alternative<p::State>(s.message)) CHECK(s.coalesce == Coalesce::state);
+  // At 30 frames/s for 2 s: a state about every kStateWhilePlayingS, not one per image.
+  int states = 0;
+  std::uint32_t seq = 1;
+  for (double t = 1.05; t < 3.0; t += 0.05) {
+    auto d = f.at(t, [](auto& s, double now) { return s.rendered(frame_bytes(), "", now); });
+    states += static_cast<int>(sent<p::State>(d).size());
+    f.msg("a", p::Ack{++seq});
+    if (all<action::Render>(d).empty()) f.at(t + 0.02, [](auto& s, double now) { return s.timer(now); });
+  }
+  CHECK(states >= 3);
+  CHECK(states <= 4);
+  // A change of more than the frame goes out at once.
+  auto speed = f.at(3.1, [](auto& s, double t) { return s.message("a", p::Speed{5.0}, t); });
+  REQUIRE(sent<p::State>(speed).size() == 1);
+  CHECK(sent<p::State>(speed)[0].second.speed == 5.0);
+  CHECK(sent<p::State>(speed)[0].second.step == 10 * sent<p::State>(speed)[0].second.frame);
+}
+
+TEST_CASE("progress, synopbond and events: what goes out at each tick, and to whom", "[net][policy]") {
+  Fixture f;
+  f.join("a");
+  f.msg("a", p::Hello{640, 200, 80});
+  DatasetFacts indexing;
+  indexing.progress.stage = p::Stage::index;
+  indexing.progress.done = 40;
+  auto t0 = f.tick(indexing);
+  REQUIRE(sent<p::Progress>(t0).size() == 1);
+  CHECK(sent<p::Progress>(t0)[0].first.empty());  // every member
+  CHECK(sent<p::Progress>(t0)[0].second.done == 40);
+  CHECK(all<action::Send>(t0)[0].coalesce == Coalesce::progress);
+  CHECK(all<action::SendSynopBond>(t0).empty());
+  // Ready: the figure for every greeted member, the events for all, the first image.
+  auto ready = f.at(0.5, [](auto& s, double t) { return s.tick(ready_facts(100, 10), t); });
+  REQUIRE(all<action::SendSynopBond>(ready).size() == 1);
+  CHECK(all<action::SendSynopBond>(ready)[0].to == "a");
+  CHECK(all<action::SendSynopBond>(ready)[0].columns == 640);
+  REQUIRE(all<action::SendEvents>(ready).size() == 1);
+  CHECK(all<action::SendEvents>(ready)[0].to.empty());
+  CHECK(all<action::Render>(ready).size() == 1);
+  // A member greeted later gets both at once, alone.
+  f.join("b");
+  auto hello = f.msg("b", p::Hello{5000, 200, 80});
+  REQUIRE(all<action::SendSynopBond>(hello).size() == 1);
+  CHECK(all<action::SendSynopBond>(hello)[0].to == "b");
+  CHECK(all<action::SendSynopBond>(hello)[0].columns == StreamPolicy::kMaxColumns);
+  REQUIRE(all<action::SendEvents>(hello).size() == 1);
+  CHECK(all<action::SendEvents>(hello)[0].to == "b");
+  // While the analysis runs: progress every tick, SynopBond refinements at most once a second,
+  // events at most every two seconds, and only when the table has grown.
+  int synopbond = 0, events = 0, progress = 0;
+  for (int k = 1; k <= 20; ++k) {
+    const double t = 0.5 + 0.25 * k;
+    auto tick = f.at(t, [k](auto& s, double now) { return s.tick(ready_facts(100, 10 + k), now); });
+    synopbond += static_cast<int>(all<action::SendSynopBond>(tick).size());
+    events += static_cast<int>(all<action::SendEvents>(tick).size());
+    progress += static_cast<int>(sent<p::Progress>(tick).size());
+  }
+  CHECK(progress == 20);
+  CHECK(synopbond == 2 * 5);  // two members, at 1.5, 2.5, 3.5, 4.5, 5.5 s
+  CHECK(events == 2);         // at 2.5 and 4.5 s
+  // Complete: the last refinement and events at once, then silence.
+  auto complete = f.at(5.6, [](auto& s, double t) { return s.tick(ready_facts(100, 100, true), t); });
+  CHECK(all<action::SendSynopBond>(complete).size() == 2);
+  CHECK(all<action::SendEvents>(complete).size() == 1);
+  CHECK(sent<p::Progress>(complete).size() == 1);
+  auto after = f.at(5.7, [](auto& s, double t) { return s.tick(ready_facts(100, 100, true), t); });
+  CHECK(after.empty());
+}
+
+TEST_CASE("a dataset failure is reported once, whatever the renders do", "[net][policy]") {
+  Fixture f;
+  f.greet("a");
+  DatasetFacts failed = ready_facts();
+  failed.failed = true;
+  failed.error = "trajectory.dat:12: bad line";
+
+  SECTION("before any render failure, and not again after a good frame") {
+    auto t1 = f.tick(failed);
+    REQUIRE(sent<p::Error>(t1).size() == 1);
+    CHECK(sent<p::Error>(t1)[0].second.code == "dataset_failed");
+    CHECK(sent<p::Error>(t1)[0].second.message == failed.error);
+    CHECK(sent<p::Error>(t1)[0].first.empty());
+    CHECK(sent<p::Error>(f.tick(failed)).empty());
+    f.at(0.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+    CHECK(sent<p::Error>(f.at(1.0, [&](auto& s, double t) { return s.tick(failed, t); })).empty());
+  }
+  SECTION("after a render failure") {
+    auto bad = f.at(0.1, [](auto& s, double t) { return s.rendered(nullptr, "out of memory", t); });
+    REQUIRE(sent<p::Error>(bad).size() == 1);
+    CHECK(sent<p::Error>(bad)[0].second.code == "render_failed");
+    auto t1 = f.tick(failed);
+    REQUIRE(sent<p::Error>(t1).size() == 1);
+    CHECK(sent<p::Error>(t1)[0].second.code == "dataset_failed");
+  }
+}
+
+TEST_CASE("a render failure is reported once and not retried until the view changes", "[net][policy]") {
+  Fixture f;
+  f.greet("a");
+  auto bad = f.at(0.1, [](auto& s, double t) { return s.rendered(nullptr, "renderer unavailable", t); });
+  CHECK(error_codes(bad, "a") == std::vector<std::string>{"render_failed"});
+  CHECK(all<action::Render>(bad).empty());
+  CHECK(all<action::Render>(f.at(1.0, [](auto& s, double t) { return s.timer(t); })).empty());
+  auto seek = f.at(2.0, [](auto& s, double t) { return s.message("a", p::Seek{4}, t); });
+  REQUIRE(all<action::Render>(seek).size() == 1);
+  CHECK(sent<p::Error>(f.at(2.1, [](auto& s, double t) { return s.rendered(nullptr, "again", t); })).empty());
+  f.at(3.0, [](auto& s, double t) { return s.message("a", p::Seek{5}, t); });
+  f.at(3.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  f.at(4.0, [](auto& s, double t) { return s.message("a", p::Seek{6}, t); });
+  // After a good frame a new failure is news again.
+  CHECK(error_codes(f.at(4.1, [](auto& s, double t) { return s.rendered(nullptr, "lost", t); }), "a") ==
+        std::vector<std::string>{"render_failed"});
+}
+
+TEST_CASE("a screenshot is the current view at the asked size, for the asking member alone",
+          "[net][policy]") {
+  Fixture f;
+  f.greet("a");
+  f.join("b");
+  f.msg("a", p::Seek{12});
+  auto shot = f.msg("b", p::Screenshot{p::ImageFormat::jpeg, 800, 600});
+  REQUIRE(all<action::Screenshot>(shot).size() == 1);
+  const auto s = all<action::Screenshot>(shot)[0];
+  CHECK(s.to == "b");
+  CHECK(s.format == p::ImageFormat::jpeg);
+  CHECK(s.view.frame == 12);
+  CHECK(s.view.step == 120);
+  CHECK(s.view.width == 800);
+  CHECK(s.view.height == 600);
+  const auto same = all<action::Screenshot>(f.msg("a", p::Screenshot{p::ImageFormat::png, 0, 0}))[0];
+  CHECK(same.view.width == 320);
+  CHECK(same.view.height == 200);
+}
