@@ -28,3 +28,7 @@ target_link_libraries(synopset_net
          Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
 target_precompile_headers(synopset_net PRIVATE src/beast.hpp <nlohmann/json.hpp> <spdlog/spdlog.h>)
+# Beast-free by design: compiled without the precompiled header, so that an include of Beast, asio or
+# nlohmann there fails to compile here rather than hiding behind it.
+set_source_files_properties(src/stream_policy.cpp src/render_job.cpp src/wire_events.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
