@@ -4,6 +4,7 @@ add_library(synopset_renderer STATIC
   src/layout_auto.cpp
   src/view.cpp
   src/colours.cpp
+  src/quality.cpp
   src/ballchain.cpp
   src/level_common.cpp
   src/level1_progress_bar.cpp

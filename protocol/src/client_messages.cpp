@@ -26,6 +26,8 @@ ClientMessage read_hello(FieldReader& r) {
   m.width = r.integer("width", 1, kMaxPixels, m.width);
   m.height = r.integer("height", 1, kMaxPixels, m.height);
   m.quality = r.integer("quality", 1, 100, m.quality);
+  if (r.find("palette"))
+    m.palette = r.choice("palette", {"default", "cvd"}) == "cvd" ? ColourPalette::cvd : ColourPalette::standard;
   check_area(m.width, m.height);
   return m;
 }
@@ -118,7 +120,9 @@ const char* op_name(CameraOp op) {
 
 struct ClientJson {
   json operator()(const Hello& m) const {
-    return {{"width", m.width}, {"height", m.height}, {"quality", m.quality}};
+    json j = {{"width", m.width}, {"height", m.height}, {"quality", m.quality}};
+    if (m.palette) j["palette"] = palette_name(*m.palette);
+    return j;
   }
   json operator()(const Play&) const { return json::object(); }
   json operator()(const Pause&) const { return json::object(); }
@@ -153,6 +157,10 @@ constexpr const char* kClientTypes[] = {
 static_assert(std::size(kClientTypes) == std::variant_size_v<ClientMessage>);
 
 }  // namespace
+
+const char* palette_name(ColourPalette palette) {
+  return palette == ColourPalette::cvd ? "cvd" : "default";
+}
 
 ParseResult<ClientMessage> parse_client_message(std::string_view text) {
   return parse_with<ClientMessage>(text, read_by_type);

@@ -1,4 +1,6 @@
 // Server -> client JSON messages: serialisation, and parsing for clients, tests and benchmarks.
+#include <cctype>
+
 #include <nlohmann/json.hpp>
 
 #include "field_reader.hpp"
@@ -53,10 +55,13 @@ struct ServerJson {
       list.push_back({{"frame", e.frame}, {"kind", e.kind}, {"strand", e.strand}, {"text", e.text}});
     return {{"events", list}};
   }
+  json operator()(const Palette& m) const {
+    return {{"name", palette_name(m.name)}, {"status", m.status}, {"base", m.base}, {"element", m.element}};
+  }
   json operator()(const Error& m) const { return {{"code", m.code}, {"message", m.message}}; }
 };
 
-constexpr const char* kServerTypes[] = {"state", "synopbond", "progress", "events", "error"};
+constexpr const char* kServerTypes[] = {"state", "synopbond", "progress", "events", "palette", "error"};
 static_assert(std::size(kServerTypes) == std::variant_size_v<ServerMessage>);
 
 State read_state(FieldReader& r) {
@@ -131,11 +136,44 @@ Events read_events(FieldReader& r) {
   return m;
 }
 
+bool is_hex_colour(const std::string& s) {
+  if (s.size() != 7 || s[0] != '#') return false;
+  for (std::size_t i = 1; i < 7; ++i)
+    if (!std::isxdigit(static_cast<unsigned char>(s[i]))) return false;
+  return true;
+}
+
+// An object with exactly these keys, each a "#rrggbb" string.
+std::map<std::string, std::string> read_colours(FieldReader& r, const char* key,
+                                                std::initializer_list<const char*> keys) {
+  const auto* v = r.find(key);
+  if (!v || !v->is_object() || v->size() != keys.size())
+    throw FieldError(std::string(key) + ": expected an object with " + std::to_string(keys.size()) + " colours");
+  std::map<std::string, std::string> out;
+  for (const char* k : keys) {
+    auto it = v->find(k);
+    if (it == v->end() || !it->is_string() || !is_hex_colour(it->get<std::string>()))
+      throw FieldError(std::string(key) + "." + k + ": expected \"#rrggbb\"");
+    out[k] = it->get<std::string>();
+  }
+  return out;
+}
+
+Palette read_palette(FieldReader& r) {
+  Palette m;
+  m.name = r.choice("name", {"default", "cvd"}) == "cvd" ? ColourPalette::cvd : ColourPalette::standard;
+  m.status = read_colours(r, "status", {"correct", "single", "unbonded", "incorrect"});
+  m.base = read_colours(r, "base", {"A", "C", "G", "T", "other"});
+  m.element = read_colours(r, "element", {"C", "N", "O", "P", "H", "other"});
+  return m;
+}
+
 ServerMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "state") return read_state(r);
   if (type == "synopbond") return read_synopbond(r);
   if (type == "progress") return read_progress(r);
   if (type == "events") return read_events(r);
+  if (type == "palette") return read_palette(r);
   if (type == "error") return Error{r.string("code", 64), r.string("message", 1 << 16, "")};
   throw UnknownType("unknown message type '" + type.substr(0, 64) + "'");
 }

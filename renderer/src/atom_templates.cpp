@@ -97,21 +97,4 @@ const AtomTemplates& atom_templates() {
   return table;
 }
 
-glm::vec3 element_colour(char element) {
-  switch (element) {
-    case 'C':
-      return {0.56f, 0.56f, 0.56f};
-    case 'N':
-      return {0.19f, 0.31f, 0.97f};
-    case 'O':
-      return {1.0f, 0.05f, 0.05f};
-    case 'P':
-      return {1.0f, 0.5f, 0.0f};
-    case 'H':
-      return {1.0f, 1.0f, 1.0f};
-    default:
-      return {1.0f, 0.6f, 0.8f};
-  }
-}
-
 }  // namespace synopset::renderer

@@ -40,6 +40,7 @@ class ProgressBar final : public Representation {
     const StrandChain chain = progress_bar_chain(scene, view);
     DrawLayer layer;
     layer.sequential_edges = sequential_edges(scene);
+    layer.sequential_colours = sequential_colours(scene.palette);
     layer.halo_width_px = 0.0f;
     layer.ao_radius = chain.radius;
     ChainSpec spec = chain_spec(chain, {}, {}, /*shade3d=*/0.0f, /*sequential_mix=*/1.0f);

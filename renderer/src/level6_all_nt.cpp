@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level5_precise_snakes.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "transition_levels.hpp"
@@ -109,7 +110,7 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
       const glm::vec3 full = scene.positions[i] + style.base_offset * a1;
       const glm::vec3 centre = b + g * (full - b);
       const Status st = i < scene.status.size() ? scene.status[i] : Status::unbonded;
-      const Rgba8 status = pack_rgba(status_colour(st));
+      const Rgba8 status = pack_rgba(status_colour(st, scene.palette));
       const glm::vec3 to_eye = centre - view.eye;
       const bool near = glm::dot(to_eye, to_eye) < near2;
       const Base base = i < scene.base.size() ? scene.base[i] : Base::other;

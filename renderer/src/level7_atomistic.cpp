@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "synopset/renderer/atom_templates.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "transition_levels.hpp"
 
@@ -36,7 +37,7 @@ std::size_t append_atoms(const Scene& scene, const View& view, DrawLayer& layer)
       const glm::vec3 a2 = glm::cross(a3, a1);
       const Base base = i < scene.base.size() ? scene.base[i] : Base::other;
       const Rgba8 status =
-          pack_rgba(status_colour(i < scene.status.size() ? scene.status[i] : Status::unbonded));
+          pack_rgba(status_colour(i < scene.status.size() ? scene.status[i] : Status::unbonded, scene.palette));
       for (const TemplateAtom& atom : templates.of(base)) {
         const glm::vec3 p = place_atom(atom, scene.positions[i], a1, a2, a3);
         if (!view.sphere_visible(p, atom.radius)) continue;

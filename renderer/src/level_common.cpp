@@ -81,7 +81,8 @@ void heatbar_colours(const Scene& scene, int s, std::vector<Rgba8>& inside, std:
   contour.resize(strand.nucleotides.size());
   for (std::size_t i = 0; i < strand.nucleotides.size(); ++i) {
     const auto nt = std::size_t(strand.nucleotides[i]);
-    contour[i] = pack_rgba(status_colour(nt < scene.status.size() ? scene.status[nt] : Status::unbonded));
+    contour[i] = pack_rgba(
+        status_colour(nt < scene.status.size() ? scene.status[nt] : Status::unbonded, scene.palette));
   }
 }
 

@@ -3,6 +3,7 @@
 #include <functional>
 #include <vector>
 
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/draw_list.hpp"
 #include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"

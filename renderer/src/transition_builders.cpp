@@ -42,6 +42,7 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
   const BarToHeatbars blend = bar_to_heatbars(t);
   DrawLayer layer;
   layer.sequential_edges = sequential_edges(scene);
+  layer.sequential_colours = sequential_colours(scene.palette);
   layer.halo_width_px = blend.shade3d * heatbar_halo_px(view, targets);
   StrandChain chain;
   for (std::size_t s = 0; s < targets.size(); ++s) {

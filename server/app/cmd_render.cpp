@@ -16,9 +16,10 @@
 #include "synopset/analysis/smoothed_trajectory.hpp"
 #include "synopset/analysis/status.hpp"
 #include "synopset/analysis/unwrap.hpp"
+#include "synopset/net/dataset.hpp"
 #include "synopset/renderer/camera_auto.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/layout.hpp"
-#include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 #include "synopset/trajectory/topology.hpp"
@@ -33,7 +34,7 @@ namespace tr = synopset::trajectory;
 
 struct RenderArgs {
   std::string topology, trajectory, design, layout2d, layout3d, output, size = "1280x720";
-  std::string quality = "full", camera = "auto", pbc = "center", model, egl = "auto";
+  std::string quality = "full", camera = "auto", pbc = "center", model, egl = "auto", palette = "default";
   long long frame = 0;
   float level = 1.0f;
   int jpeg_quality = 90;
@@ -162,14 +163,18 @@ rd::Scene build_scene(const RenderArgs& args, Size size) {
   scene.height = size.h;
   scene.level = args.level;
   scene.quality = args.quality == "interactive" ? rd::Quality::interactive : rd::Quality::full;
+  scene.palette = *rd::parse_palette(args.palette);  // CLI checks the choice
   std::vector<rd::StrandShape> shapes;
   std::vector<std::vector<std::int32_t>> strand_nts;
+  std::vector<std::string> warnings;
+  const auto colours = net::strand_colours(top, args.topology, warnings);
+  for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   for (std::size_t s = 0; s < top.strands.size(); ++s) {
     rd::SceneStrand st;
     st.id = top.strands[s].id;
     st.nucleotides = top.strands[s].five_to_three;
     st.circular = top.strands[s].circular;
-    st.colour = rd::identity_colour(int(s));
+    st.colour = colours[s];
     strand_nts.push_back(st.nucleotides);
     shapes.push_back({st.id, int(st.nucleotides.size()), !top.new_format});
     scene.strands.push_back(std::move(st));
@@ -240,6 +245,8 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"center", "centre", "box", "none"}));
   cmd->add_option("--model", args->model,
                   "oxdna2 or oxdna1 (default: from the dataset's input file, else oxdna2)");
+  cmd->add_option("--palette", args->palette, "Status colours: default or cvd (colour-blind safe)")
+      ->check(CLI::IsMember({"default", "cvd"}));
   cmd->add_option("--jpeg-quality", args->jpeg_quality, "JPEG quality 1-100")->check(CLI::Range(1, 100));
   cmd->add_option("--egl", args->egl, "EGL platform: auto, device or surfaceless")
       ->check(CLI::IsMember({"auto", "device", "surfaceless"}));

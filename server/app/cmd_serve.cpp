@@ -11,6 +11,7 @@
 #include "synopset/demo/demo_writer.hpp"
 #include "synopset/net/dataset_files.hpp"
 #include "synopset/net/server.hpp"
+#include "synopset/renderer/colours.hpp"
 
 namespace synopset::app {
 namespace {
@@ -21,6 +22,7 @@ struct ServeArgs {
   std::string config_file;
   std::string log_level = "info";
   std::string model;
+  std::string palette = "default";
   net::ServerConfig server;
   std::string web_root;
   bool allow_outside_paths = false;
@@ -82,6 +84,9 @@ int run_serve(ServeArgs& a) {
     dopt.cache_dir = a.common.cache_dir;
     dopt.threads = a.common.threads;
     dopt.model = a.model;
+    const auto palette = renderer::parse_palette(a.palette);
+    if (!palette) throw std::runtime_error("--palette must be default or cvd, got '" + a.palette + "'");
+    dopt.palette = *palette;
     dopt.allow_outside_paths = a.allow_outside_paths;
     std::vector<fs::path> dirs(a.datasets.begin(), a.datasets.end());
     if (dirs.empty()) dirs.push_back(bundled_demo(cache_dir));
@@ -131,6 +136,9 @@ void add_serve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-fps", a->server.max_frames_per_second, "Frames per second per stream at most")
       ->capture_default_str();
   cmd->add_option("--io-threads", a->server.io_threads, "Network threads")->capture_default_str();
+  cmd->add_option("--palette", a->palette, "Status colours of sessions whose hello names none: default or cvd")
+      ->check(CLI::IsMember({"default", "cvd"}))
+      ->capture_default_str();
   cmd->add_option("--model", a->model, "oxdna2 or oxdna1 (default: dataset.json, input* files, else oxdna2)");
   cmd->add_flag("--allow-outside-paths", a->allow_outside_paths,
                 "Let dataset.json paths point outside the dataset directory");

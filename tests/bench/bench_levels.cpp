@@ -13,6 +13,7 @@
 
 #include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/image.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "test_scenes.hpp"
@@ -32,7 +33,7 @@ Scene generated_scene(std::size_t nucleotides) {
     for (int strand = 0; strand < 2; ++strand) {
       SceneStrand st;
       st.id = int(s.strands.size()) + 1;
-      st.colour = identity_colour(int(s.strands.size()));
+      st.colour = strand_colour(s.strands.size());
       for (int k = 0; k < bp; ++k) {
         const int j = strand == 0 ? k : bp - 1 - k;  // 5'->3' runs opposite on the partner
         const float th = 0.6f * float(j) + (strand == 0 ? 0.0f : 3.14159f);

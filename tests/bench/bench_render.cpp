@@ -15,6 +15,7 @@
 #include "synopset/analysis/design.hpp"
 #include "synopset/analysis/status.hpp"
 #include "synopset/renderer/layout.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "synopset/trajectory/topology.hpp"
@@ -46,7 +47,7 @@ Scene demo_scene(const std::filesystem::path& dir) {
     SceneStrand st;
     st.id = top.strands[i].id;
     st.nucleotides = top.strands[i].five_to_three;
-    st.colour = identity_colour(int(i));
+    st.colour = strand_colour(i);
     shapes.push_back({st.id, int(st.nucleotides.size()), !top.new_format});
     s.strands.push_back(std::move(st));
   }
@@ -77,7 +78,7 @@ Scene generated_scene(std::size_t nucleotides) {
     for (int strand = 0; strand < 2; ++strand) {
       SceneStrand st;
       st.id = int(s.strands.size()) + 1;
-      st.colour = identity_colour(int(s.strands.size()));
+      st.colour = strand_colour(s.strands.size());
       for (int k = 0; k < bp; ++k) {
         const int j = strand == 0 ? k : bp - 1 - k;
         const float th = 0.6f * float(j) + (strand == 0 ? 0.0f : 3.14159f);

@@ -11,7 +11,7 @@ using namespace synopset::protocol;
 using nlohmann::json;
 
 namespace {
-const std::set<std::string> kServerTypes = {"state", "synopbond", "progress", "events", "error"};
+const std::set<std::string> kServerTypes = {"state", "synopbond", "progress", "events", "palette", "error"};
 }  // namespace
 
 TEST_CASE("every fixture parses and serialises back to itself", "[protocol]") {
@@ -51,6 +51,7 @@ TEST_CASE("fixtures carry the values of their files", "[protocol]") {
   CHECK(h.width == 1280);
   CHECK(h.height == 720);
   CHECK(h.quality == 80);
+  CHECK(h.palette == ColourPalette::cvd);
   auto level = parse_client_message(read_fixture("level.json"));
   REQUIRE(level);
   CHECK(std::get<Level>(*level.message).target == 4.0);
@@ -61,6 +62,36 @@ TEST_CASE("fixtures carry the values of their files", "[protocol]") {
   CHECK(s.frame_ranges.size() == 2);
   CHECK(s.frame_ranges[1] == std::pair<std::int64_t, std::int64_t>{5, 10});
   CHECK(s.bonded[1][1] == Approx(0.25));
+}
+
+TEST_CASE("hello.palette is optional, palette messages carry every colour as #rrggbb", "[protocol]") {
+  auto plain = parse_client_message(R"({"type":"hello","width":64,"height":64,"quality":50})");
+  REQUIRE(plain);
+  CHECK_FALSE(std::get<Hello>(*plain.message).palette);
+  CHECK(json::parse(to_json(*plain.message)).count("palette") == 0);
+  auto standard = parse_client_message(R"({"type":"hello","width":64,"height":64,"palette":"default"})");
+  REQUIRE(standard);
+  CHECK(std::get<Hello>(*standard.message).palette == ColourPalette::standard);
+  CHECK(parse_client_message(R"({"type":"hello","width":64,"height":64,"palette":"CVD"})").error.code ==
+        "bad_message");
+  CHECK_FALSE(parse_client_message(R"({"type":"hello","width":64,"height":64,"palette":1})"));
+
+  auto p = parse_server_message(read_fixture("palette.json"));
+  REQUIRE(p);
+  const auto& pal = std::get<Palette>(*p.message);
+  CHECK(pal.name == ColourPalette::cvd);
+  CHECK(pal.status.at("incorrect") == "#d55e00");
+  CHECK(pal.base.size() == 5);
+  CHECK(pal.element.size() == 6);
+  json bad = json::parse(read_fixture("palette.json"));
+  bad["status"]["correct"] = "#09e73";
+  CHECK_FALSE(parse_server_message(bad.dump()));
+  bad = json::parse(read_fixture("palette.json"));
+  bad["base"].erase("T");
+  CHECK_FALSE(parse_server_message(bad.dump()));
+  bad = json::parse(read_fixture("palette.json"));
+  bad["element"]["X"] = "#000000";
+  CHECK_FALSE(parse_server_message(bad.dump()));
 }
 
 TEST_CASE("malformed client messages give the listed error code", "[protocol]") {

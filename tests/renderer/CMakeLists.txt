@@ -9,6 +9,7 @@ add_executable(test_renderer
   layout_auto_test.cpp
   ballchain_test.cpp
   level_chains_test.cpp
+  colours_test.cpp
   image_codec_test.cpp
   # engineer L's pure tests
   atom_templates_test.cpp

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "synopset/renderer/layout.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "synopset/renderer/representation.hpp"
@@ -44,7 +45,7 @@ int nearest_status(glm::vec3 c) {
   int best = -1;
   float best_d = 1e9f;
   for (int i = 0; i < 4; ++i) {
-    const float d = glm::length(chroma(c) - chroma(status_colour(kinds[i])));
+    const float d = glm::length(chroma(c) - chroma(status_colour(kinds[i], Palette::standard)));
     if (d < best_d) best_d = d, best = i;
   }
   return best;

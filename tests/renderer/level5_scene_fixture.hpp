@@ -9,6 +9,7 @@
 
 #include "synopset/analysis/display.hpp"
 #include "synopset/analysis/unwrap.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/scene.hpp"
 #include "synopset/trajectory/topology.hpp"
@@ -68,7 +69,7 @@ inline renderer::Scene scene_of(const Dataset& ds, std::size_t index, analysis::
     st.id = ds.topology.strands[s].id;
     st.nucleotides = ds.topology.strands[s].five_to_three;
     st.circular = ds.topology.strands[s].circular;
-    st.colour = renderer::identity_colour(int(s));
+    st.colour = renderer::strand_colour(s);
     scene.strands.push_back(st);
   }
   return scene;

@@ -6,6 +6,7 @@
 #include "level5_scene_fixture.hpp"
 #include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/level6_all_nt.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/view.hpp"
 
@@ -48,7 +49,7 @@ TEST_CASE("All-NT: base type colours appear only near the camera", "[allnt]") {
   CHECK(far.base_coloured == 0);
   CHECK(near.base_coloured > 0);
   // Sticks keep the status colour even close up.
-  const Rgba8 green = pack_rgba(status_colour(Status::correct));
+  const Rgba8 green = pack_rgba(status_colour(Status::correct, Palette::standard));
   std::size_t green_sticks = 0;
   for (const auto& inst : near_layer.meshes[1].instances) green_sticks += inst.colour == green ? 1 : 0;
   CHECK(green_sticks == near.base_sticks);

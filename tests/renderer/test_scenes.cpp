@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "synopset/renderer/layout.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
@@ -25,7 +26,7 @@ Scene small_scene(int width, int height) {
   for (int s = 0; s < 3; ++s) {
     SceneStrand strand;
     strand.id = s + 1;
-    strand.colour = identity_colour(s);
+    strand.colour = strand_colour(std::size_t(s));
     const int n = s == 0 ? 12 : s == 1 ? 8 : 20;
     for (int i = 0; i < n; ++i) strand.nucleotides.push_back(next++);
     scene.strands.push_back(strand);
@@ -55,7 +56,7 @@ Scene snodin_scene(int width, int height) {
     SceneStrand strand;
     strand.id = top.strands[s].id;
     strand.nucleotides = top.strands[s].five_to_three;
-    strand.colour = identity_colour(int(s));
+    strand.colour = strand_colour(s);
     scene.strands.push_back(strand);
     shapes.push_back({strand.id, int(strand.nucleotides.size()), !top.new_format});
   }

@@ -74,3 +74,25 @@ TEST_CASE("a strand id beyond the header is refused before anything grows to it"
   CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n2 T 0 -1\n", "two.top"),
                     Catch::StartsWith("two.top:3:") && Catch::Contains("strand id 2"));
 }
+
+TEST_CASE("new format: color= as #rrggbb or oxView's integer, with the strand's line", "[topology]") {
+  const Topology t = parse_topology(
+      "6 3 5->3\nACG color=#3355AA\n\nGT type=DNA color=16711680\nA\n", "colours.top");
+  REQUIRE(t.strand_count() == 3);
+  CHECK(t.strands[0].colour == 0x3355aau);
+  CHECK(t.strands[0].line == 2);
+  CHECK(t.strands[1].colour == 0xff0000u);
+  CHECK(t.strands[1].line == 4);
+  CHECK_FALSE(t.strands[2].colour);
+  CHECK(t.strands[2].line == 5);
+  for (const char* bad : {"#12345", "#12345g", "-1", "16777216", "red", "#1234567"}) {
+    INFO(bad);
+    try {
+      parse_topology(std::string("2 1 5->3\nAC color=") + bad + "\n", "bad.top");
+      FAIL("no error");
+    } catch (const ParseError& e) {
+      CHECK(std::string(e.what()).find("bad.top:2") != std::string::npos);
+      CHECK(std::string(e.what()).find("color") != std::string::npos);
+    }
+  }
+}

@@ -51,7 +51,6 @@ class GeometryPass {
     int index_count = 0;
   };
   std::array<UnitMesh, 4> unit_meshes_;  // indexed by 2 * MeshKind + coarse
-  std::array<glm::vec3, 4> seq_colours_;
 };
 
 /// Trilateral filter of the normal buffer into targets.smoothed.

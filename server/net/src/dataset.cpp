@@ -6,19 +6,13 @@
 
 #include "synopset/analysis/display.hpp"
 #include "synopset/analysis/unwrap.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/layout.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 
 namespace synopset::net {
 namespace fs = std::filesystem;
 namespace {
-
-/// Categorical identity colours (Tableau 10, then a lighter set).
-constexpr float kPalette[][3] = {
-    {0.306f, 0.475f, 0.655f}, {0.949f, 0.557f, 0.169f}, {0.463f, 0.718f, 0.698f}, {0.882f, 0.341f, 0.349f},
-    {0.929f, 0.788f, 0.282f}, {0.690f, 0.478f, 0.631f}, {1.000f, 0.616f, 0.655f}, {0.612f, 0.459f, 0.373f},
-    {0.729f, 0.690f, 0.675f}, {0.345f, 0.631f, 0.310f}, {0.635f, 0.784f, 0.925f}, {1.000f, 0.737f, 0.475f},
-    {0.651f, 0.851f, 0.804f}, {0.808f, 0.639f, 0.886f}, {0.812f, 0.812f, 0.475f}, {0.600f, 0.600f, 0.600f}};
 
 analysis::PairingSettings settings_for(const DatasetFiles& files, const DatasetOptions& options) {
   analysis::PairingSettings s;
@@ -47,6 +41,21 @@ std::vector<glm::vec3> display_positions(const trajectory::Topology& top, trajec
 }
 
 }  // namespace
+
+std::vector<glm::vec3> strand_colours(const trajectory::Topology& topology, const std::string& topology_file,
+                                      std::vector<std::string>& warnings) {
+  std::vector<glm::vec3> out;
+  for (const auto& st : topology.strands) {
+    const auto choice = renderer::choose_strand_colour(st.colour, out.size());
+    if (choice.replaced)
+      warnings.push_back(topology_file + ":" + std::to_string(st.line) + ": strand " + std::to_string(st.id) +
+                         " color=" + renderer::to_hex(renderer::from_rgb24(*st.colour)) +
+                         " could pass for a status colour; drawn in " + renderer::to_hex(choice.colour) +
+                         " instead");
+    out.push_back(choice.colour);
+  }
+  return out;
+}
 
 Dataset::Dataset(DatasetFiles files, DatasetOptions options)
     : files_(std::move(files)), options_(std::move(options)) {}
@@ -133,14 +142,16 @@ void Dataset::build_scene_template() {
   const auto& top = *topology_;
   std::vector<renderer::StrandShape> shapes;
   std::vector<std::vector<std::int32_t>> strand_nts;
+  std::vector<std::string> warnings;
+  const auto colours = strand_colours(top, files_.topology.string(), warnings);
+  for (const auto& w : warnings) spdlog::warn("{}", w);
   for (std::size_t s = 0; s < top.strand_count(); ++s) {
     const auto& st = top.strands[s];
     renderer::SceneStrand ss;
     ss.id = st.id;
     ss.nucleotides = st.five_to_three;
     ss.circular = st.circular;
-    const auto& c = kPalette[s % std::size(kPalette)];
-    ss.colour = {c[0], c[1], c[2]};
+    ss.colour = colours[s];
     scene->strands.push_back(ss);
     shapes.push_back({st.id, static_cast<int>(st.nucleotides.size()), !top.new_format});
     strand_nts.push_back(st.five_to_three);

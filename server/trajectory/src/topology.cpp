@@ -69,12 +69,28 @@ Header parse_header(const LineReader::Line& line, const std::string& file) {
   return h;
 }
 
+// `color=` value: "#rrggbb" or a decimal integer 0..0xFFFFFF (oxView writes colours as integers).
+std::uint32_t parse_colour(std::string_view v, const LineReader::Line& line, const std::string& file) {
+  long long out = -1;
+  if (v.size() == 7 && v.front() == '#') {
+    auto [p, ec] = std::from_chars(v.data() + 1, v.data() + v.size(), out, 16);
+    if (ec != std::errc() || p != v.data() + v.size()) out = -1;
+  } else if (!parse_int(v, out)) {
+    out = -1;
+  }
+  if (out < 0 || out > 0xffffff)
+    throw ParseError(file, line.number,
+                     "color must be #rrggbb or an integer 0..16777215, got '" + std::string(v) + "'");
+  return static_cast<std::uint32_t>(out);
+}
+
 // New format: one strand per line, sequence 5'->3' then key=value tokens.
 void parse_new_strand(Topology& t, const LineReader::Line& line, const std::string& file) {
   auto fields = split_fields(line.text);
   const auto strand = static_cast<std::int32_t>(t.strands.size());
   Strand st;
   st.id = strand + 1;
+  st.line = line.number;
   for (std::size_t f = 1; f < fields.size(); ++f) {
     auto eq = fields[f].find('=');
     if (eq == std::string_view::npos)
@@ -87,6 +103,8 @@ void parse_new_strand(Topology& t, const LineReader::Line& line, const std::stri
     } else if (key == "type") {
       if (value != "dna" && value != "rna") throw ParseError(file, line.number, "type must be DNA or RNA");
       st.rna = value == "rna";
+    } else if (key == "color") {
+      st.colour = parse_colour(value, line, file);
     }  // other keys (oxDNA allows more) are ignored
   }
   const std::string_view seq = fields.empty() ? std::string_view{} : fields[0];

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -20,11 +21,16 @@ constexpr bool image_size_allowed(std::int64_t width, std::int64_t height) {
 
 // Client -> server messages (SPEC §5). JSON objects with a "type"; field names are those below.
 
-/// `hello` {width, height, quality}: the first message; the viewport in device pixels, JPEG quality 1..100.
+/// Status colours: "default" (green, light green, grey, red) or the colour-blind-safe "cvd".
+enum class ColourPalette { standard, cvd };
+
+/// `hello` {width, height, quality, palette}: the first message; the viewport in device pixels, JPEG
+/// quality 1..100; `palette` "default" | "cvd" (absent: the server's default, `serve --palette`).
 struct Hello {
   int width = 1280;
   int height = 720;
   int quality = 80;
+  std::optional<ColourPalette> palette;
 };
 struct Play {};
 struct Pause {};
@@ -152,13 +158,21 @@ struct Event {
 struct Events {
   std::vector<Event> events;
 };
+/// `palette` {name, status, base, element}: the colours the images use, "#rrggbb" each. `status`
+/// has correct, single, unbonded, incorrect; `base` A, C, G, T, other; `element` C, N, O, P, H, other.
+struct Palette {
+  ColourPalette name = ColourPalette::standard;
+  std::map<std::string, std::string> status;
+  std::map<std::string, std::string> base;
+  std::map<std::string, std::string> element;
+};
 /// `error` {code, message}
 struct Error {
   std::string code;
   std::string message;
 };
 
-using ServerMessage = std::variant<State, SynopBond, Progress, Events, Error>;
+using ServerMessage = std::variant<State, SynopBond, Progress, Events, Palette, Error>;
 
 /// The outcome of parsing a message: the message, or an error code (`bad_json`, `bad_message`,
 /// `unknown_type`) with a human-readable message.
@@ -177,6 +191,9 @@ ParseResult<ServerMessage> parse_server_message(std::string_view text);
 /// Serialises a message as a compact JSON object with its "type".
 std::string to_json(const ClientMessage& message);
 std::string to_json(const ServerMessage& message);
+
+/// "default" or "cvd".
+const char* palette_name(ColourPalette palette);
 
 /// The `type` string of a message.
 const char* type_name(const ClientMessage& message);

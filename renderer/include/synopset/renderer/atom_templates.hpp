@@ -49,7 +49,4 @@ inline glm::vec3 place_atom(const TemplateAtom& atom, glm::vec3 r, glm::vec3 a1,
   return r + atom.local.x * a1 + atom.local.y * a2 + atom.local.z * a3;
 }
 
-/// Element colour (CPK-like): C grey, N blue, O red, P orange, others pink.
-glm::vec3 element_colour(char element);
-
 }  // namespace synopset::renderer

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -77,6 +78,8 @@ struct DrawLayer {
   /// Sequential scheme (Progress Bar): u in [0, e.x) correct, [e.x, e.y) single, [e.y, e.z)
   /// unbonded, [e.z, 1] incorrect.
   glm::vec4 sequential_edges{1.0f};
+  /// Colours of the four parts of the sequential scheme (colours.hpp: sequential_colours).
+  std::array<glm::vec3, 4> sequential_colours{};
   float halo_width_px = 3.0f;  ///< contour band width in output pixels
   /// A neighbour this much farther away (world units) counts as an edge for the contour band.
   float halo_depth_threshold = 1.0f;

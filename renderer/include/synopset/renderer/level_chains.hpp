@@ -30,12 +30,8 @@ std::vector<StrandChain> schematic2d_chains(const Scene& scene, const View& view
 /// Schematic-3D (level 4): the 3D layout in world units.
 std::vector<StrandChain> schematic3d_chains(const Scene& scene, const View& view);
 
-/// Colours (SPEC §4).
-glm::vec3 status_colour(Status s);
-glm::vec3 identity_colour(int strand_index);  ///< categorical palette, cycles
-glm::vec3 base_colour(Base b);
-
-/// Heatbar colouring of strand s: inside = identity colour, contour = status per nucleotide.
+/// Heatbar colouring of strand s: inside = identity colour, contour = status per nucleotide in the
+/// scene's palette.
 void heatbar_colours(const Scene& scene, int s, std::vector<Rgba8>& inside, std::vector<Rgba8>& contour);
 /// Status counts in SPEC order (correct, incorrect, unbonded, single, single_bonded).
 std::array<int, 5> status_counts(const Scene& scene);

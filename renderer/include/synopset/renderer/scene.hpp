@@ -11,6 +11,10 @@ namespace synopset::renderer {
 /// A nucleotide's bonding status (mirrors the analysis statuses, SPEC §3).
 enum class Status : std::uint8_t { correct = 0, incorrect = 1, unbonded = 2, single = 3, single_bonded = 4 };
 
+/// Which status colours are drawn (colours.hpp): `standard` ("default": green, light green, grey,
+/// red) or the colour-blind-safe `cvd` palette.
+enum class Palette : std::uint8_t { standard, cvd };
+
 /// Base type codes as oxDNA numbers them (A = 0, G = 1, C = 2, T/U = 3); anything else is `other`.
 enum class Base : std::uint8_t { A = 0, G = 1, C = 2, T = 3, other = 4 };
 
@@ -20,7 +24,7 @@ struct SceneStrand {
   int id = 0;                             ///< 1-based strand id, as in the topology file
   std::vector<std::int32_t> nucleotides;  ///< global indices, 5' -> 3'
   bool circular = false;
-  glm::vec3 colour{0.5f};  ///< identity colour, linear-ish sRGB in [0, 1]
+  glm::vec3 colour{0.5f};  ///< identity colour, sRGB in [0, 1] (colours.hpp: strand_colour)
 };
 
 /// Quality presets (SPEC §6): `interactive` lowers the internal resolution and the AO sample count.
@@ -82,7 +86,8 @@ struct Scene {
   Quality quality = Quality::full;
   int width = 1280;  ///< output image size in pixels
   int height = 720;
-  glm::vec3 background{1.0f};
+  glm::vec3 background{1.0f};  ///< clear colour (colours.hpp: kRendererBackground)
+  Palette palette = Palette::standard;  ///< status colours at every level
 
   std::size_t size() const { return positions.size(); }
 };

@@ -22,6 +22,12 @@
 
 namespace synopset::net {
 
+/// Identity colours of a topology's strands (colours.hpp: choose_strand_colour): each strand's
+/// `color=` unless it could pass for a status colour, then (and without one) the generated colour.
+/// Each replaced colour adds one warning "topology_file:line: ..." to `warnings`.
+std::vector<glm::vec3> strand_colours(const trajectory::Topology& topology, const std::string& topology_file,
+                                      std::vector<std::string>& warnings);
+
 /// How datasets are opened.
 struct DatasetOptions {
   std::filesystem::path cache_dir;  ///< empty: the default cache location (SPEC §3)
@@ -29,6 +35,8 @@ struct DatasetOptions {
   std::string model;                ///< overrides the manifest and input* files when set
   bool allow_outside_paths =
       false;  ///< manifest paths may leave the dataset directory (`serve --allow-outside-paths`)
+  /// Status colours of streams whose `hello` names no palette (`serve --palette`).
+  renderer::Palette palette = renderer::Palette::standard;
 };
 
 /// Where a dataset's background work stands. `gone`: the trajectory was deleted while served; the frames
@@ -73,6 +81,7 @@ class Dataset {
   std::size_t refresh();
 
   const DatasetFiles& files() const { return files_; }
+  const DatasetOptions& options() const { return options_; }
   const std::string& id() const { return files_.id; }
   bool ready() const { return ready_.load(); }
   DatasetProgress progress() const;

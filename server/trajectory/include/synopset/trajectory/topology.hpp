@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -19,6 +20,10 @@ struct Strand {
   bool rna = false;
   std::vector<std::int32_t> nucleotides;    ///< file order (classic: 3'->5', new format: 5'->3')
   std::vector<std::int32_t> five_to_three;  ///< 5' -> 3'
+  /// `color=` of a new-format strand line as 0xRRGGBB (`#rrggbb`, or oxView's integer); whether it is
+  /// drawn is the colour system's decision (renderer/colours.hpp).
+  std::optional<std::uint32_t> colour;
+  std::size_t line = 0;  ///< 1-based line of the strand in a new-format file; 0 for the classic format
 };
 
 /// The topology model both formats read into. Every nucleotide index is the 0-based row index of the
