@@ -6,6 +6,7 @@ add_library(synopset_net
   src/dataset_files.cpp
   src/dataset.cpp
   src/dataset_registry.cpp
+  src/palette_message.cpp
   src/metrics.cpp
   src/rest_dataset.cpp
   src/handle_request.cpp

@@ -8,6 +8,7 @@
 
 #include "synopset/net/dataset_files.hpp"
 #include "synopset/net/handle_request.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "temp_dir.hpp"
 #include "test_data.hpp"
 
@@ -75,6 +76,14 @@ TEST_CASE("dataset metadata, strands and one frame's bonds", "[net][rest]") {
   REQUIRE(strands.size() == 13);
   CHECK(strands[0].at("length") == 384);
   CHECK(strands[1].at("sequence").get<std::string>().size() == 32);
+  // Identity colours as drawn: the generated ones (a classic topology has no color=), none of them
+  // close to a status colour (the old Tableau palette made strand 4 red).
+  for (std::size_t k = 0; k < 13; ++k) {
+    const std::string hex = strands[k].at("colour");
+    CHECK(hex == synopset::renderer::to_hex(synopset::renderer::strand_colour(k)));
+    CHECK(synopset::renderer::delta_e_from_statuses(synopset::renderer::from_rgb24(
+              std::uint32_t(std::stoul(hex.substr(1), nullptr, 16)))) >= 20.0);
+  }
   auto bonds = s.get_json(kBase + "/frames/0/bonds");
   CHECK(bonds.at("frame") == 0);
   CHECK(bonds.at("step") == 1000);

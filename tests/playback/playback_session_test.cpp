@@ -60,3 +60,16 @@ TEST_CASE("screenshots are passed up, non-playback messages are refused", "[play
   auto b = s.apply(p::Ack{3}, 0.0);
   CHECK(b.error);
 }
+
+TEST_CASE("hello's palette reaches the view, a hello without one keeps it", "[playback]") {
+  PlaybackSession s(10, 0.0);
+  CHECK_FALSE(s.view(0.0).palette);
+  const ViewState before = s.view(0.0);
+  s.apply(p::Hello{320, 200, 70, p::ColourPalette::cvd}, 0.0);
+  CHECK(s.view(0.0).palette == p::ColourPalette::cvd);
+  CHECK_FALSE(s.view(0.0) == before);  // a palette change re-renders
+  s.apply(p::Hello{320, 200, 70, std::nullopt}, 0.0);
+  CHECK(s.view(0.0).palette == p::ColourPalette::cvd);
+  s.apply(p::Hello{320, 200, 70, p::ColourPalette::standard}, 0.0);
+  CHECK(s.view(0.0).palette == p::ColourPalette::standard);
+}

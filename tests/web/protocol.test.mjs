@@ -53,6 +53,9 @@ test('server fixtures decode from their JSON text', () => {
 
 test('builders produce the documented field names', () => {
   assert.deepEqual(JSON.parse(P.msg.hello(640, 480, 80)), { type: 'hello', width: 640, height: 480, quality: 80 });
+  assert.deepEqual(JSON.parse(P.msg.hello(640, 480, 80, 'cvd')),
+    { type: 'hello', width: 640, height: 480, quality: 80, palette: 'cvd' });
+  assert.throws(() => P.msg.hello(640, 480, 80, 'protanopia'), P.ProtocolError);
   assert.deepEqual(JSON.parse(P.msg.seek(12)), { type: 'seek', frame: 12 });
   assert.deepEqual(JSON.parse(P.msg.step(-1)), { type: 'step', delta: -1 });
   assert.deepEqual(JSON.parse(P.msg.speed(250)), { type: 'speed', frames_per_second: 250 });
@@ -236,4 +239,18 @@ test('the client refuses images over the bounds of limits.json, as the server do
   assert.doesNotThrow(() => P.msg.hello(3840, 2160, 80));
   assert.throws(() => P.msg.hello(3841, 2160, 80), P.ProtocolError);
   assert.throws(() => P.msg.resize(limits.max_image_side + 1, 1), P.ProtocolError);
+});
+
+test('palette messages carry every status, base and element colour as #rrggbb', () => {
+  const good = JSON.parse(readFileSync(join(fixtureDir, 'palette.json'), 'utf8'));
+  assert.equal(P.decodeServerText(JSON.stringify(good)).status.incorrect, '#d55e00');
+  const bad = (edit) => {
+    const m = structuredClone(good);
+    edit(m);
+    assert.throws(() => P.validateServerMessage(m), P.ProtocolError);
+  };
+  bad((m) => { m.name = 'protanopia'; });
+  bad((m) => { m.status.correct = 'green'; });
+  bad((m) => { delete m.base.T; });
+  bad((m) => { m.element.X = '#000000'; });
 });

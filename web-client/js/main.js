@@ -2,7 +2,7 @@
 // The page URL names the dataset (?dataset=ID) and the session (&session=NAME); without a session a
 // fresh name is made and written into the URL so a reload resumes it. A shared link opens the same
 // session; the server makes later joiners watchers.
-import { FrameKind, frameMime, msg } from './protocol.js';
+import { FrameKind, PALETTES, frameMime, msg } from './protocol.js';
 import { Connection, wsUrl } from './connection.js';
 import { View } from './view.js';
 import { SynopBondFigure } from './synopbond.js';
@@ -31,8 +31,11 @@ async function fetchJson(path) {
 }
 
 class App {
-  constructor(dataset, session) {
+  constructor(dataset, session, palette) {
     this.dataset = dataset;
+    this.palette = palette; // 'default' | 'cvd' | undefined (the server's default), sent in hello
+    this.colours = null; // the last `palette` message: status, base and element colours as drawn
+    this.strandColours = new Map(); // strand id -> "#rrggbb" (/strands)
     this.session = session;
     this.state = null;
     this.lastOwnState = null; // last state while we controlled: restored after a reconnect if the server lost it
@@ -132,6 +135,7 @@ class App {
         list.forEach((s, i) => {
           const id = s.id ?? s.strand ?? i + 1;
           if (s.name) this.names.set(id, s.name);
+          if (typeof s.colour === 'string') this.strandColours.set(id, s.colour);
         });
         this.figure.setNames(this.names);
         this.strands.set(this.figure.lengths, this.strandOrder, this.names);
@@ -160,7 +164,7 @@ class App {
 
   onOpen(reconnect) {
     const { width, height } = this.view.targetSize();
-    this.send(msg.hello(width, height, this.quality));
+    this.send(msg.hello(width, height, this.quality, this.palette));
     this.resyncPending = reconnect;
     this.stateOnThisConnection = false;
   }
@@ -174,6 +178,9 @@ class App {
         return undefined;
       case 'progress': return this.onProgress(m);
       case 'events': return this.figure.setEvents(m.events);
+      case 'palette':
+        this.colours = m;
+        return undefined;
       case 'error':
         // An error before any state on this connection means the server refused it: stop retrying.
         if (!this.stateOnThisConnection) {
@@ -395,7 +402,8 @@ async function start() {
   u.searchParams.set('dataset', dataset);
   u.searchParams.set('session', session);
   history.replaceState(null, '', u);
-  const app = new App(dataset, session);
+  const palette = PALETTES.includes(params.get('palette')) ? params.get('palette') : undefined;
+  const app = new App(dataset, session, palette);
   // A small read-only hook for tests and debugging.
   window.synopset = {
     get state() { return app.state; },

@@ -72,6 +72,8 @@ function needArray(obj, key, where) {
 const CAMERA_OPS = ['orbit', 'zoom', 'pan', 'reset'];
 const EASINGS = ['linear', 'smooth'];
 const SHOT_FORMATS = ['png', 'jpeg'];
+/** Status colour palettes: the default one and the colour-blind-safe one. */
+export const PALETTES = Object.freeze(['default', 'cvd']);
 
 /**
  * Validators for every client → server message type; each throws ProtocolError on bad fields.
@@ -81,6 +83,7 @@ const CLIENT_CHECKS = {
   hello: (m, w) => {
     needImageSize(m, w, 1);
     needNum(m, 'quality', w, { int: true, min: 1, max: 100 });
+    if (m.palette !== undefined) needOneOf(m, 'palette', w, PALETTES);
   },
   play: () => {},
   pause: () => {},
@@ -162,7 +165,9 @@ export function encodeClient(type, fields = {}) {
 
 // Convenience builders; each returns the JSON text to send.
 export const msg = Object.freeze({
-  hello: (width, height, quality) => encodeClient('hello', { width, height, quality }),
+  /** `palette` ('default' | 'cvd') is left out when undefined: the server's default applies. */
+  hello: (width, height, quality, palette) =>
+    encodeClient('hello', palette === undefined ? { width, height, quality } : { width, height, quality, palette }),
   play: () => encodeClient('play'),
   pause: () => encodeClient('pause'),
   seek: (frame) => encodeClient('seek', { frame }),
@@ -188,6 +193,14 @@ export const msg = Object.freeze({
 
 // ---------------------------------------------------------------------------------------------
 // Server → client JSON
+
+const HEX_COLOUR = /^#[0-9a-fA-F]{6}$/;
+/** Colours a `palette` message carries, by group. */
+export const PALETTE_KEYS = Object.freeze({
+  status: ['correct', 'single', 'unbonded', 'incorrect'],
+  base: ['A', 'C', 'G', 'T', 'other'],
+  element: ['C', 'N', 'O', 'P', 'H', 'other'],
+});
 
 const SERVER_CHECKS = {
   state: (m, w) => {
@@ -246,6 +259,19 @@ const SERVER_CHECKS = {
       need(isInt(e.strand) || e.strand === null, `${at}: 'strand' must be an integer`, 'strand');
       needStr(e, 'text', at);
     });
+  },
+  palette: (m, w) => {
+    needOneOf(m, 'name', w, PALETTES);
+    for (const [group, keys] of Object.entries(PALETTE_KEYS)) {
+      const colours = m[group];
+      need(colours && typeof colours === 'object' && !Array.isArray(colours), `${w}: '${group}' must be an object`,
+        group);
+      const got = Object.keys(colours).sort().join();
+      need(got === [...keys].sort().join(), `${w}: '${group}' must have exactly ${keys.join(', ')}`, group);
+      for (const k of keys) {
+        need(HEX_COLOUR.test(colours[k]), `${w}: '${group}.${k}' must be "#rrggbb"`, group);
+      }
+    }
   },
   error: (m, w) => {
     needStr(m, 'code', w);

@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
+#include "synopset/renderer/colours.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 
 namespace synopset::net {
@@ -97,6 +98,7 @@ HttpResponse dataset_metadata(const Dataset& d) {
 HttpResponse dataset_strands(const Dataset& d) {
   const auto& top = d.topology();
   const auto designed = d.design().designed_per_strand(top);
+  const auto scene = d.scene_template();  // identity colours, as drawn
   json list = json::array();
   for (std::size_t s = 0; s < top.strand_count(); ++s) {
     const auto& st = top.strands[s];
@@ -105,6 +107,7 @@ HttpResponse dataset_strands(const Dataset& d) {
                     {"circular", st.circular},
                     {"sequence", top.sequence_5to3(s)},
                     {"designed", designed[s]},
+                    {"colour", renderer::to_hex(scene->strands[s].colour)},
                     {"nucleotides_5to3", st.five_to_three}});
   }
   return json_response({{"strands", list}});

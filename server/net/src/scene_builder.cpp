@@ -9,6 +9,7 @@
 #include "synopset/analysis/display.hpp"
 #include "synopset/analysis/status.hpp"
 #include "synopset/analysis/unwrap.hpp"
+#include "synopset/net/palette_message.hpp"
 
 namespace synopset::net {
 namespace {
@@ -91,6 +92,7 @@ void SceneBuilder::build(const playback::ViewState& view, renderer::Quality qual
   if (scene.strand_order.size() != scene.strands.size()) scene.strand_order.clear();
   scene.level = static_cast<float>(view.level);
   scene.quality = quality;
+  scene.palette = session_palette(view, *dataset_);
   scene.width = view.width;
   scene.height = view.height;
   apply_camera(view, scene);

@@ -86,6 +86,7 @@ Applied PlaybackSession::apply(const protocol::ClientMessage& message, double no
             width_ = m.width;
             height_ = m.height;
             jpeg_quality_ = m.quality;
+            if (m.palette) palette_ = m.palette;
             return Applied{false, true, {}, {}};
           },
           [&](const p::Resize& m) {
@@ -124,6 +125,7 @@ ViewState PlaybackSession::view(double now_s) const {
   v.height = height_;
   v.jpeg_quality = jpeg_quality_;
   v.strand_order = strand_order_;
+  v.palette = palette_;
   return v;
 }
 

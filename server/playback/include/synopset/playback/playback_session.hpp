@@ -54,6 +54,7 @@ class PlaybackSession {
   int height_ = 720;
   int jpeg_quality_ = 80;
   std::vector<int> strand_order_;
+  std::optional<protocol::ColourPalette> palette_;
 };
 
 }  // namespace synopset::playback
