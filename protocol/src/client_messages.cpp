@@ -27,7 +27,8 @@ ClientMessage read_hello(FieldReader& r) {
   m.height = r.integer("height", 1, kMaxPixels, m.height);
   m.quality = r.integer("quality", 1, 100, m.quality);
   if (r.find("palette"))
-    m.palette = r.choice("palette", {"default", "cvd"}) == "cvd" ? ColourPalette::cvd : ColourPalette::standard;
+    m.palette =
+        r.choice("palette", {"default", "cvd"}) == "cvd" ? ColourPalette::cvd : ColourPalette::standard;
   check_area(m.width, m.height);
   return m;
 }

@@ -148,7 +148,8 @@ std::map<std::string, std::string> read_colours(FieldReader& r, const char* key,
                                                 std::initializer_list<const char*> keys) {
   const auto* v = r.find(key);
   if (!v || !v->is_object() || v->size() != keys.size())
-    throw FieldError(std::string(key) + ": expected an object with " + std::to_string(keys.size()) + " colours");
+    throw FieldError(std::string(key) + ": expected an object with " + std::to_string(keys.size()) +
+                     " colours");
   std::map<std::string, std::string> out;
   for (const char* k : keys) {
     auto it = v->find(k);

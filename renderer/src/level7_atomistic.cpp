@@ -36,8 +36,8 @@ std::size_t append_atoms(const Scene& scene, const View& view, DrawLayer& layer)
       a1 = glm::length(a1) > 1e-8f ? glm::normalize(a1) : glm::vec3(1, 0, 0);
       const glm::vec3 a2 = glm::cross(a3, a1);
       const Base base = i < scene.base.size() ? scene.base[i] : Base::other;
-      const Rgba8 status =
-          pack_rgba(status_colour(i < scene.status.size() ? scene.status[i] : Status::unbonded, scene.palette));
+      const Rgba8 status = pack_rgba(
+          status_colour(i < scene.status.size() ? scene.status[i] : Status::unbonded, scene.palette));
       for (const TemplateAtom& atom : templates.of(base)) {
         const glm::vec3 p = place_atom(atom, scene.positions[i], a1, a2, a3);
         if (!view.sphere_visible(p, atom.radius)) continue;

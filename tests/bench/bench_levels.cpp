@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "synopset/renderer/camera_auto.hpp"
-#include "synopset/renderer/image.hpp"
 #include "synopset/renderer/colours.hpp"
+#include "synopset/renderer/image.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "test_scenes.hpp"

@@ -43,7 +43,8 @@ TEST_CASE("the palette message holds the active palette's colours, as in the fix
   CHECK(nlohmann::json::parse(protocol::to_json(cvd)) == nlohmann::json::parse(text.str()));
   const auto standard = net::palette_message(rd::Palette::standard);
   CHECK(standard.name == protocol::ColourPalette::standard);
-  CHECK(standard.status.at("incorrect") == rd::to_hex(rd::status_colour(rd::Status::incorrect, rd::Palette::standard)));
+  CHECK(standard.status.at("incorrect") ==
+        rd::to_hex(rd::status_colour(rd::Status::incorrect, rd::Palette::standard)));
   CHECK(standard.base == cvd.base);
   CHECK(standard.element == cvd.element);
   // A stream without a hello palette draws with the server's default.

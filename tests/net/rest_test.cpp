@@ -81,8 +81,8 @@ TEST_CASE("dataset metadata, strands and one frame's bonds", "[net][rest]") {
   for (std::size_t k = 0; k < 13; ++k) {
     const std::string hex = strands[k].at("colour");
     CHECK(hex == synopset::renderer::to_hex(synopset::renderer::strand_colour(k)));
-    CHECK(synopset::renderer::delta_e_from_statuses(synopset::renderer::from_rgb24(
-              std::uint32_t(std::stoul(hex.substr(1), nullptr, 16)))) >= 20.0);
+    CHECK(synopset::renderer::delta_e_from_statuses(
+              synopset::renderer::from_rgb24(std::uint32_t(std::stoul(hex.substr(1), nullptr, 16)))) >= 20.0);
   }
   auto bonds = s.get_json(kBase + "/frames/0/bonds");
   CHECK(bonds.at("frame") == 0);

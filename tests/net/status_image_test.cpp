@@ -111,7 +111,8 @@ const float kLevels[] = {1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f};
 
 }  // namespace
 
-TEST_CASE("REST images of a frame with 2 misbonded nucleotides of 768 show that much red", "[net][gl][colours]") {
+TEST_CASE("REST images of a frame with 2 misbonded nucleotides of 768 show that much red",
+          "[net][gl][colours]") {
   std::size_t frame = 0;
   testing::ServerFixture f(30, {}, [&](const fs::path& dir) { frame = write_two_misbond_design(dir); });
   REQUIRE(f.dataset->wait_ready(std::chrono::seconds(120)));
@@ -127,8 +128,9 @@ TEST_CASE("REST images of a frame with 2 misbonded nucleotides of 768 show that 
   }
 }
 
-TEST_CASE("synopset render of a frame with 2 misbonded nucleotides of 768 shows that much red, in both palettes",
-          "[net][gl][colours]") {
+TEST_CASE(
+    "synopset render of a frame with 2 misbonded nucleotides of 768 shows that much red, in both palettes",
+    "[net][gl][colours]") {
   testing::TempDir tmp;
   const fs::path dir = tmp.path() / "demo";
   demo::DemoOptions o;
@@ -138,18 +140,18 @@ TEST_CASE("synopset render of a frame with 2 misbonded nucleotides of 768 shows 
   demo::write_demo(dir, o);
   const std::size_t frame = write_two_misbond_design(dir);
   for (const char* palette : {"default", "cvd"}) {
-    const glm::vec3 red = renderer::status_colour(renderer::Status::incorrect, *renderer::parse_palette(palette));
+    const glm::vec3 red =
+        renderer::status_colour(renderer::Status::incorrect, *renderer::parse_palette(palette));
     for (float level : kLevels) {
       const fs::path png = tmp.path() / "out.png";
-      const std::string cmd = std::string(SYNOPSET_BINARY) + " render " + (dir / demo::kTopologyFile).string() +
-                              " " + (dir / demo::kTrajectoryFile).string() + " --frame " + std::to_string(frame) +
-                              " --level " + std::to_string(level) + " --design " +
-                              (dir / demo::kPairsFile).string() + " --layout2d " +
-                              (dir / demo::kLayout2dFile).string() + " --layout3d " +
-                              (dir / demo::kLayout3dFile).string() + " --model oxdna2 --palette " + palette +
-                              " --size " + std::to_string(kWidth) + "x" + std::to_string(kHeight) +
-                              " --cache-dir " + (tmp.path() / "cache").string() + " -o " + png.string() +
-                              " 2>/dev/null";
+      const std::string cmd =
+          std::string(SYNOPSET_BINARY) + " render " + (dir / demo::kTopologyFile).string() + " " +
+          (dir / demo::kTrajectoryFile).string() + " --frame " + std::to_string(frame) + " --level " +
+          std::to_string(level) + " --design " + (dir / demo::kPairsFile).string() + " --layout2d " +
+          (dir / demo::kLayout2dFile).string() + " --layout3d " + (dir / demo::kLayout3dFile).string() +
+          " --model oxdna2 --palette " + palette + " --size " + std::to_string(kWidth) + "x" +
+          std::to_string(kHeight) + " --cache-dir " + (tmp.path() / "cache").string() + " -o " +
+          png.string() + " 2>/dev/null";
       INFO(cmd);
       REQUIRE(std::system(cmd.c_str()) == 0);
       INFO("palette " << palette);

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <memory>
 
-#include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/colours.hpp"
+#include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "synopset/renderer/representation.hpp"

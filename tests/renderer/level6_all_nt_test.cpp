@@ -5,8 +5,8 @@
 
 #include "level5_scene_fixture.hpp"
 #include "synopset/renderer/camera_auto.hpp"
-#include "synopset/renderer/level6_all_nt.hpp"
 #include "synopset/renderer/colours.hpp"
+#include "synopset/renderer/level6_all_nt.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/view.hpp"
 

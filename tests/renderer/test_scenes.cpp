@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/colours.hpp"
+#include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"

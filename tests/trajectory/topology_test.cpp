@@ -76,8 +76,8 @@ TEST_CASE("a strand id beyond the header is refused before anything grows to it"
 }
 
 TEST_CASE("new format: color= as #rrggbb or oxView's integer, with the strand's line", "[topology]") {
-  const Topology t = parse_topology(
-      "6 3 5->3\nACG color=#3355AA\n\nGT type=DNA color=16711680\nA\n", "colours.top");
+  const Topology t =
+      parse_topology("6 3 5->3\nACG color=#3355AA\n\nGT type=DNA color=16711680\nA\n", "colours.top");
   REQUIRE(t.strand_count() == 3);
   CHECK(t.strands[0].colour == 0x3355aau);
   CHECK(t.strands[0].line == 2);

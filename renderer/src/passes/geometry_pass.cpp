@@ -132,7 +132,8 @@ void GeometryPass::run(const DrawLayer& layer, const FrameInfo& frame, RenderTar
     glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
     glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_proj"), 1, GL_FALSE, glm::value_ptr(proj));
     glProgramUniform4fv(p, glGetUniformLocation(p, "u_edges"), 1, glm::value_ptr(layer.sequential_edges));
-    glProgramUniform3fv(p, glGetUniformLocation(p, "u_seq_colours"), 4, glm::value_ptr(layer.sequential_colours[0]));
+    glProgramUniform3fv(p, glGetUniformLocation(p, "u_seq_colours"), 4,
+                        glm::value_ptr(layer.sequential_colours[0]));
     glBindVertexArray(empty_vao_.get());
     counted(0, [&] { glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(layer.spheres.size())); });
   }

@@ -17,10 +17,12 @@ protocol::Palette palette_message(renderer::Palette palette) {
   using renderer::Status;
   using renderer::to_hex;
   protocol::Palette m;
-  m.name = palette == renderer::Palette::cvd ? protocol::ColourPalette::cvd : protocol::ColourPalette::standard;
-  const std::pair<const char*, Status> statuses[] = {
-      {"correct", Status::correct}, {"single", Status::single}, {"unbonded", Status::unbonded},
-      {"incorrect", Status::incorrect}};
+  m.name =
+      palette == renderer::Palette::cvd ? protocol::ColourPalette::cvd : protocol::ColourPalette::standard;
+  const std::pair<const char*, Status> statuses[] = {{"correct", Status::correct},
+                                                     {"single", Status::single},
+                                                     {"unbonded", Status::unbonded},
+                                                     {"incorrect", Status::incorrect}};
   for (const auto& [name, s] : statuses) m.status[name] = to_hex(renderer::status_colour(s, palette));
   const std::pair<const char*, Base> bases[] = {
       {"A", Base::A}, {"C", Base::C}, {"G", Base::G}, {"T", Base::T}, {"other", Base::other}};

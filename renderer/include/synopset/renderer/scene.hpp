@@ -86,7 +86,7 @@ struct Scene {
   Quality quality = Quality::full;
   int width = 1280;  ///< output image size in pixels
   int height = 720;
-  glm::vec3 background{1.0f};  ///< clear colour (colours.hpp: kRendererBackground)
+  glm::vec3 background{1.0f};           ///< clear colour (colours.hpp: kRendererBackground)
   Palette palette = Palette::standard;  ///< status colours at every level
 
   std::size_t size() const { return positions.size(); }

@@ -30,7 +30,7 @@ struct ViewState {
   int width = 1280;
   int height = 720;
   int jpeg_quality = 80;
-  std::vector<int> strand_order;   ///< 1-based strand ids; empty = topology order
+  std::vector<int> strand_order;  ///< 1-based strand ids; empty = topology order
   /// Status colours from the controller's hello; empty: the server's default (`serve --palette`).
   std::optional<protocol::ColourPalette> palette;
   std::uint64_t data_version = 0;  ///< bumped by the caller when the data behind a frame changes
