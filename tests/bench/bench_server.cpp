@@ -129,7 +129,7 @@ void serving_rss(const Args& a, const net::DatasetOptions& dopt, net::RenderServ
   Served s(dir, dopt, render);
   const auto& dataset = s.dataset;
   testing::WsClient c(s.server->port(), "/ws?dataset=" + dataset->id());
-  c.send(p::Hello{a.width, a.height, 80});
+  c.send(p::Hello{a.width, a.height, 80, std::nullopt});
   c.send(p::Speed{50.0});
   c.send(p::Play{});
   const double t_end = bench::now_s() + (a.quick ? 5.0 : 15.0);
@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
         std::vector<std::unique_ptr<testing::WsClient>> clients;
         for (int i = 0; i < n; ++i) {
           clients.push_back(std::make_unique<testing::WsClient>(server.port(), target));
-          clients.back()->send(p::Hello{a.width, a.height, 80});
+          clients.back()->send(p::Hello{a.width, a.height, 80, std::nullopt});
           clients.back()->send(p::Level{static_cast<double>(level), 0.0, p::Easing::linear});
         }
         for (auto& c : clients)

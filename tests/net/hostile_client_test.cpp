@@ -62,7 +62,7 @@ TEST_CASE("a seek storm from a client that does not read: the server survives, t
   ServerFixture f(2000);
   REQUIRE(f.dataset->wait_ready(kDeadline));
   SlowReader storm(f.port(), f.ws_target());
-  storm.send(p::Hello{640, 360, 80});
+  storm.send(p::Hello{640, 360, 80, std::nullopt});
   constexpr int kSeeks = 30000;
   for (int i = 0; i < kSeeks; ++i) storm.send(p::Seek{i % 1999});
   storm.send(p::Seek{1234});

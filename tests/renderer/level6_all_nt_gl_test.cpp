@@ -14,8 +14,8 @@ using namespace synopset::renderer;
 
 namespace {
 
-// Pixels clearly of the A (red), T (yellow) or C (blue) base colours; with every status `correct`
-// (green) and grey strands nothing else in the image has those hues.
+// Pixels clearly of the base colours (colours.hpp): G (magenta-red), T (amber), A and C (blues); with
+// every status `correct` (green) and grey strands nothing else in the image has those hues.
 int base_coloured_pixels(const Image& img) {
   int n = 0;
   for (std::size_t i = 0; i < img.rgba.size(); i += 4) {

@@ -26,15 +26,16 @@ Scene atomistic_scene(const synopset::test::Dataset& ds) {
 }
 
 struct Hues {
-  int red = 0, blue = 0;
+  int magenta = 0, blue = 0;
 };
-// Oxygen (red) and nitrogen (blue) atoms blended with a grey strand stay clearly red or blue; carbon,
-// the grey halo and the background are neither.
+// Oxygen (magenta, colours.hpp: element_colour; no longer the incorrect status's red) and nitrogen
+// (blue) atoms blended with a grey strand stay clearly magenta or blue; carbon, the grey halo and the
+// background are neither.
 Hues element_hues(const Image& img) {
   Hues h;
   for (std::size_t i = 0; i < img.rgba.size(); i += 4) {
     const int r = img.rgba[i], g = img.rgba[i + 1], b = img.rgba[i + 2];
-    h.red += r > g + 60 && r > b + 60;
+    h.magenta += r > g + 60 && b > g + 40;
     h.blue += b > r + 50 && b > g + 40;
   }
   return h;
@@ -75,10 +76,10 @@ TEST_CASE("Atomistic: the GPU draws the template's atom count per nucleotide", "
       INFO("base " << int(b) << ", nucleotide " << nt);
       CHECK(gl->last_counts().sphere_instances == atoms);
       const Hues h = element_hues(img);
-      INFO("red pixels " << h.red << ", blue pixels " << h.blue);
-      CHECK(h.red > 100);
+      INFO("magenta pixels " << h.magenta << ", blue pixels " << h.blue);
+      CHECK(h.magenta > 100);
       CHECK(h.blue > 100);
-      if (h.red <= 100 || h.blue <= 100) renderer::test::save_image(img, "atomistic_one_" + std::to_string(nt));
+      if (h.magenta <= 100 || h.blue <= 100) renderer::test::save_image(img, "atomistic_one_" + std::to_string(nt));
     }
     CHECK(found >= 2);
   }
