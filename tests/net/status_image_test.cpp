@@ -98,7 +98,8 @@ void check_red(const renderer::Image& img, float level, glm::vec3 incorrect) {
   const double expected = kMisbonded / kNucleotides;
   CHECK(c.fraction() <= 3.0 * expected);
   if (level < 4.5f) CHECK(c.red > 0);
-  if (level == 1.0f) CHECK(c.fraction() >= 0.5 * expected);  // the bar: red is 2/768 of its length
+  // The bar: red is the last 2/768 of its length, inside its rounded end cap (less than its share of area).
+  if (level == 1.0f) CHECK(c.fraction() >= 0.25 * expected);
 }
 
 renderer::Image read_png(const fs::path& path) {
@@ -109,7 +110,33 @@ renderer::Image read_png(const fs::path& path) {
 
 const float kLevels[] = {1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f};
 
+bool reads_as(glm::vec3 colour, glm::vec3 status, float shade) {
+  renderer::Image img;
+  img.width = 2;
+  img.height = 1;
+  const glm::vec3 shaded = renderer::from_rgb24(renderer::to_rgb24(colour * shade));
+  img.rgba = {255, 255, 255, 255, 0, 0, 0, 255};  // the first pixel is the background
+  for (int c = 0; c < 3; ++c) img.rgba[4 + std::size_t(c)] = std::uint8_t(shaded[c] * 255.0f + 0.5f);
+  return count_status_pixels(img, status).red == 1;
+}
+
 }  // namespace
+
+TEST_CASE("the red-pixel count sees the old palettes' reds and none of the new colours", "[net][colours]") {
+  using renderer::Palette;
+  const glm::vec3 red = renderer::status_colour(renderer::Status::incorrect, Palette::standard);
+  for (float shade : {1.0f, 0.7f}) {
+    CHECK(reads_as(red, red, shade));
+    CHECK(reads_as(renderer::from_rgb24(0xe15759), red, shade));  // the server's old strand 4
+    CHECK(reads_as({0.91f, 0.30f, 0.24f}, red, shade));           // the old adenine
+    for (std::size_t s = 0; s < 32; ++s) CHECK_FALSE(reads_as(renderer::strand_colour(s), red, shade));
+    for (auto b : {renderer::Base::A, renderer::Base::C, renderer::Base::G, renderer::Base::T})
+      CHECK_FALSE(reads_as(renderer::base_colour(b), red, shade));
+    for (char e : {'C', 'N', 'O', 'P', 'H'}) CHECK_FALSE(reads_as(renderer::element_colour(e), red, shade));
+    for (auto st : {renderer::Status::correct, renderer::Status::single, renderer::Status::unbonded})
+      CHECK_FALSE(reads_as(renderer::status_colour(st, Palette::standard), red, shade));
+  }
+}
 
 TEST_CASE("REST images of a frame with 2 misbonded nucleotides of 768 show that much red",
           "[net][gl][colours]") {
