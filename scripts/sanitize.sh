@@ -27,7 +27,7 @@ if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cc
 cmake -S "$repo" -B "$build_dir" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" "${launcher[@]}" >/dev/null
 # The tests without the label gl (they render nothing), and the server they and the smoke test run.
-targets=(synopset test_trajectory test_analysis test_bonds_command test_protocol test_playback test_demo
+targets=(synopset test_trajectory test_analysis test_app test_protocol test_playback test_demo
   test_net test_renderer test_renderer_levels)
 cmake --build "$build_dir" -j "${SYNOPSET_BUILD_JOBS:-2}" --target "${targets[@]}"
 

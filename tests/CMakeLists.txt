@@ -1,4 +1,6 @@
-# Test executables mirror the modules. Pure tests need nothing; GL tests carry the CTest label `gl`.
+# Test executables mirror the modules; app/ holds the binary-level tests. File names state the tier:
+# *_test.cpp pure (needs nothing), *_gl_test.cpp renders (GL, CTest label `gl`), *_process_test.cpp runs
+# build/synopset as a process (only tests/app, the one place that waits for the executable).
 # Tests write only to temp dirs. They read the repository's fixtures (tests/data, SYNOPSET_FIXTURES) and
 # the external real samples under $SYNOPSET_TEST_DATA, looked up at run time (test_data.hpp; relative to
 # the repository root, default ../shared/data). A test whose external data is absent prints
@@ -7,8 +9,7 @@ add_library(synopset_test_data STATIC test_data.cpp)
 target_include_directories(synopset_test_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(synopset_test_data PUBLIC
   SYNOPSET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SYNOPSET_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SYNOPSET_BINARY="$<TARGET_FILE:synopset>")
+  SYNOPSET_FIXTURES="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_library(synopset_test_main STATIC test_main.cpp)
 target_link_libraries(synopset_test_main PUBLIC Catch2::Catch2 synopset_test_data)
 set(SYNOPSET_SKIP_PROPERTIES SKIP_RETURN_CODE 77)
@@ -23,6 +24,7 @@ add_subdirectory(renderer)
 add_subdirectory(protocol)
 add_subdirectory(playback)
 add_subdirectory(net)
+add_subdirectory(app)
 add_subdirectory(deploy)
 add_subdirectory(web)
 add_subdirectory(fuzz)

@@ -1,4 +1,3 @@
 add_executable(test_demo demo_test.cpp)
 target_link_libraries(test_demo PRIVATE synopset::demo synopset::trajectory synopset::analysis synopset_test_main)
-add_dependencies(test_demo synopset)
 catch_discover_tests(test_demo PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})

@@ -2,9 +2,6 @@
 // code, checked against oxDNA's own pair lists), the written files, determinism.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -197,23 +194,4 @@ TEST_CASE("write_demo: files the readers accept, deterministic per seed", "[demo
   demo::write_demo(c.path(), o);
   CHECK(read_file(a / demo::kTrajectoryFile) != read_file(c / demo::kTrajectoryFile));
   CHECK(read_file(a / demo::kTopologyFile) == read_file(c / demo::kTopologyFile));
-}
-
-TEST_CASE("synopset demo as a process, then synopset info on its output", "[demo]") {
-  TempDir dir;
-  const std::string bin = SYNOPSET_BINARY;
-  const std::string out = (dir / "d").string();
-  const std::string cmd =
-      "'" + bin + "' demo '" + out + "' --nucleotides 128 --frames 25 --kind assembly --seed 9 2>/dev/null";
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  const std::string info = "'" + bin + "' info '" + out + "/demo.top' '" + out +
-                           "/trajectory.dat' --cache-dir '" + (dir / "c").string() + "' > '" +
-                           (dir / "info.json").string() + "'";
-  REQUIRE(std::system(info.c_str()) == 0);
-  const std::string json = read_file(dir / "info.json");
-  CHECK_THAT(json, Catch::Contains("\"nucleotides\":128") && Catch::Contains("\"frames\":25") &&
-                       Catch::Contains("\"columns\":15") && Catch::Contains("\"first_step\":1000"));
-  const std::string bad = "'" + bin + "' demo '" + out + "' --kind sideways 2>/dev/null";
-  const int rc = std::system(bad.c_str());
-  CHECK(WEXITSTATUS(rc) != 0);
 }

@@ -1,63 +1,14 @@
 // REST answers on a real dataset (the paper authors' sample), through handle_request: no sockets.
-#include <array>
-#include <cstdio>
-#include <memory>
-
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "synopset/net/dataset_files.hpp"
-#include "synopset/net/handle_request.hpp"
-#include "temp_dir.hpp"
-#include "test_data.hpp"
+#include "snodin_server.hpp"
 
 using namespace synopset::net;
 using nlohmann::json;
+using synopset::testing::kBase;
+using synopset::testing::SnodinServer;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string run_command(const std::string& cmd) {
-  std::string out;
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  REQUIRE(p);
-  std::array<char, 4096> buf{};
-  std::size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p.get())) > 0) out.append(buf.data(), n);
-  return out;
-}
-
-struct SnodinServer {
-  synopset::testing::TempDir cache;
-  DatasetRegistry registry;
-  Metrics metrics;
-  ApiContext ctx{registry, metrics, {}};
-  std::shared_ptr<Dataset> dataset;
-  SnodinServer() {
-    DatasetOptions o;
-    o.cache_dir = cache.path();
-    dataset = std::make_shared<Dataset>(discover_dataset(synopset::test::shared_data("snodin-plane-37C")), o);
-    registry.add(dataset);
-    registry.start_all();
-    REQUIRE(dataset->wait_ready(std::chrono::seconds(120)));
-    REQUIRE(dataset->table()->wait(std::chrono::seconds(120)));
-  }
-  HttpResponse get(const std::string& target) {
-    auto r = handle_request({"GET", target}, ctx);
-    REQUIRE(std::holds_alternative<HttpResponse>(r));
-    return std::get<HttpResponse>(r);
-  }
-  json get_json(const std::string& target, int status = 200) {
-    auto r = get(target);
-    INFO(target << " -> " << r.body.substr(0, 300));
-    REQUIRE(r.status == status);
-    return json::parse(r.body);
-  }
-};
-
-const std::string kBase = "/api/datasets/snodin-plane-37C";
-
-}  // namespace
 
 TEST_CASE("dataset metadata, strands and one frame's bonds", "[net][rest]") {
   SnodinServer s;
@@ -85,25 +36,6 @@ TEST_CASE("dataset metadata, strands and one frame's bonds", "[net][rest]") {
   // The per-strand counts of the frame agree with the SynopBond table's first row.
   auto row = s.get_json(kBase + "/synopbond?from=0&to=1").at("frames").at(0).at("bonded");
   for (std::size_t k = 0; k < 13; ++k) CHECK(bonds["strands"][k].at("bonded") == row[k]);
-}
-
-TEST_CASE("REST synopbond equals `synopset bonds` for the same dataset", "[net][rest]") {
-  SnodinServer s;
-  const fs::path d = synopset::test::shared_data("snodin-plane-37C");
-  synopset::testing::TempDir cli_cache;  // its own cache: the CLI must compute, not reuse the server's
-  const std::string cli = std::string(SYNOPSET_BINARY) + " bonds " + (d / "generated.top").string() + " " +
-                          (d / "trajectory_sim_10Frame.dat").string() + " --design " +
-                          (d / "sim_10Frame.dance").string() + " --cache-dir " + cli_cache.path().string();
-  const auto csv = run_command(cli + " --format csv");
-  REQUIRE_FALSE(csv.empty());
-  auto rest_csv = s.get(kBase + "/synopbond?format=csv");
-  CHECK(rest_csv.content_type == "text/csv");
-  CHECK(rest_csv.body == csv);
-  const auto cli_json = json::parse(run_command(cli + " --format json"));
-  const auto rest = s.get_json(kBase + "/synopbond");
-  CHECK(rest.at("frames") == cli_json.at("frames"));
-  CHECK(rest.at("strand_lengths") == cli_json.at("strand_lengths"));
-  CHECK(rest.at("design_source") == cli_json.at("design_source"));
 }
 
 TEST_CASE("synopbond buckets, stats and events", "[net][rest]") {

@@ -12,8 +12,8 @@
 #include <thread>
 #include <vector>
 
+#include "../net/ws_client.hpp"
 #include "synopset/demo/demo_writer.hpp"
-#include "ws_client.hpp"
 
 namespace synopset::testing {
 

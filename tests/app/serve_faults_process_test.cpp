@@ -8,8 +8,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../net/temp_dir.hpp"
 #include "serve_process.hpp"
-#include "temp_dir.hpp"
 #include "test_data.hpp"
 
 using namespace synopset;

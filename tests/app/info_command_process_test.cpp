@@ -6,8 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "../trajectory/test_util.hpp"
 #include "test_data.hpp"
-#include "test_util.hpp"
 
 using synopset::test::read_file;
 using synopset::test::TempDir;

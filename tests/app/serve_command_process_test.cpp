@@ -10,8 +10,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../net/temp_dir.hpp"
 #include "serve_process.hpp"
-#include "temp_dir.hpp"
 
 using namespace synopset;
 using namespace synopset::testing;

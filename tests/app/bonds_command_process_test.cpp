@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "test_support.hpp"
+#include "../analysis/test_support.hpp"
 
 using namespace synopset::analysis::test;
 namespace tr = synopset::trajectory;

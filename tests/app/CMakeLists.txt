@@ -1,0 +1,15 @@
+# Binary-level tests: each runs build/synopset as a process (`info`, `bonds`, `demo`, `serve`), so this
+# is the only test program that waits for the whole application (Beast and the renderer included).
+add_executable(test_app
+  info_command_process_test.cpp
+  bonds_command_process_test.cpp
+  demo_command_process_test.cpp
+  rest_bonds_process_test.cpp
+  serve_command_process_test.cpp
+  serve_faults_process_test.cpp
+)
+target_link_libraries(test_app PRIVATE synopset::net synopset::demo synopset::analysis synopset::trajectory
+                                       Boost::headers nlohmann_json::nlohmann_json synopset_test_main)
+target_compile_definitions(test_app PRIVATE SYNOPSET_BINARY="$<TARGET_FILE:synopset>")
+add_dependencies(test_app synopset)
+catch_discover_tests(test_app PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
