@@ -21,10 +21,9 @@ add_library(synopset_renderer STATIC
   src/passes/ao_pass.cpp
   src/passes/shading_pass.cpp
   src/passes/halo_pass.cpp
-  # engineer L: levels 5-7, transitions, camera (add yours here)
+  # levels 5-7, transitions, camera
   src/atom_templates.cpp
   src/camera_auto.cpp
-  src/transition_animator.cpp
   src/transition_math.cpp
   src/transition_builders.cpp
   src/level5_precise_snakes.cpp
@@ -41,7 +40,7 @@ embed_text(synopset_renderer synopset::renderer::shaders
   shaders/mesh.vert shaders/mesh.frag
   shaders/fullscreen.vert
   shaders/smooth_normals.frag shaders/ao.frag shaders/shade.frag shaders/halo.frag)
-# engineer L: the atom template table (renderer/data, made by tools/atom_templates.py), embedded.
+# The atom template table (renderer/data, made by tools/atom_templates.py), embedded.
 add_library(synopset_renderer_data OBJECT)
 embed_text(synopset_renderer_data synopset::renderer::data data/atom_templates.tsv)
 target_link_libraries(synopset_renderer PRIVATE synopset_renderer_data)

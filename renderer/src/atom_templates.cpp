@@ -1,4 +1,4 @@
-#include "synopset/renderer/atom_templates.hpp"
+#include "atom_templates.hpp"
 
 #include <algorithm>
 #include <charconv>

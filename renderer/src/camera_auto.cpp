@@ -6,8 +6,8 @@
 #include <glm/geometric.hpp>
 
 #include "synopset/renderer/level_chains.hpp"
-#include "synopset/renderer/transition_math.hpp"
 #include "synopset/renderer/view.hpp"
+#include "transition_math.hpp"
 
 namespace synopset::renderer {
 

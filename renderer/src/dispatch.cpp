@@ -1,13 +1,13 @@
-// Maps the continuous level L (SPEC §4) to representations and transitions. Engineer L registers
-// levels 5-7, the six transitions and the transition views in the tables below.
+// Maps the continuous level L (SPEC §4) to representations and transitions: levels 1-7, the six
+// transitions and the transition views are registered in the tables below.
 #include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "levels.hpp"
+#include "representation.hpp"
 #include "synopset/renderer/layout.hpp"
-#include "synopset/renderer/representation.hpp"
 #include "transition_levels.hpp"
 
 namespace synopset::renderer {
@@ -24,7 +24,7 @@ const Representation* level_table(int k) {
       return &detail::schematic2d_representation();
     case 4:
       return &detail::schematic3d_representation();
-    // levels 5-7: engineer L
+    // levels 5-7
     case 5:
       return &detail::precise_snakes_representation();
     case 6:
@@ -39,7 +39,7 @@ const Representation* level_table(int k) {
 /// Transition k -> k+1 (index k = 1..6); nullptr: the nearer level is drawn instead.
 TransitionBuilder transition_table(int k) {
   switch (k) {
-    // transitions: engineer L
+    // transitions
     case 1:
     case 2:
     case 3:
@@ -56,7 +56,7 @@ TransitionBuilder transition_table(int k) {
 /// View during transition k -> k+1 (camera interpolation); nullptr: the nearer level's view.
 ViewBuilder transition_view_table(int k) {
   switch (k) {
-    // transition views: engineer L
+    // transition views
     case 3:
       return &detail::transition_view_3to4;
     case 4:

@@ -16,8 +16,10 @@ std::string location(const std::string& file, std::size_t line) {
   return file + ":" + std::to_string(line);
 }
 
+// SPEC §2's rule, as every reader applies it (server/trajectory's text_lines.hpp, which the renderer may
+// not include): blanks are spaces and tabs; lines end at LF, CRLF or a lone CR.
 bool is_blank(char ch) {
-  return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\v' || ch == '\f';
+  return ch == ' ' || ch == '\t';
 }
 
 /// Splits a line into blank/tab separated tokens.
@@ -82,11 +84,11 @@ LayoutFile parse_layout(std::string_view text, const std::string& file) {
   out.file = file;
   std::size_t line_no = 0, pos = 0;
   while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
+    std::size_t end = text.find_first_of("\r\n", pos);
     if (end == std::string_view::npos) end = text.size();
     ++line_no;
     auto toks = tokens_of(text.substr(pos, end - pos));
-    pos = end + 1;
+    pos = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
     if (toks.empty()) continue;
     out.entries.push_back(parse_line(toks, file, line_no));
   }

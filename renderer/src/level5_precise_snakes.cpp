@@ -1,6 +1,6 @@
 // Level 5, Precise Snakes (SPEC §4): Ballchain tubes through the time-smoothed backbone sites of each
 // strand, broken at periodic crossings; identity colour inside, status contour.
-#include "synopset/renderer/level5_precise_snakes.hpp"
+#include "level5_precise_snakes.hpp"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 // Level 6, All-NT (SPEC §4): per nucleotide a backbone sphere (strand colour), sticks along the
 // backbone, a base ellipsoid oriented by a1/a3 and a stick to it (status colour; the base type colour
 // close to the camera). Instanced unit meshes.
-#include "synopset/renderer/level6_all_nt.hpp"
+#include "level6_all_nt.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "synopset/renderer/level5_precise_snakes.hpp"
+#include "level5_precise_snakes.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "transition_levels.hpp"
 

@@ -1,12 +1,12 @@
 // Level 7, Atomistic (SPEC §4): van der Waals impostor spheres of every template atom, element colour
 // blended with the strand colour, status colour as the halo.
-#include "synopset/renderer/level7_atomistic.hpp"
+#include "level7_atomistic.hpp"
 
 #include <algorithm>
 
 #include <glm/geometric.hpp>
 
-#include "synopset/renderer/atom_templates.hpp"
+#include "atom_templates.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "transition_levels.hpp"
 

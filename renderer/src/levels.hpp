@@ -1,6 +1,6 @@
 #pragma once
 // The representations of levels 1-4 (private; dispatch.cpp maps levels to them).
-#include "synopset/renderer/representation.hpp"
+#include "representation.hpp"
 
 namespace synopset::renderer::detail {
 

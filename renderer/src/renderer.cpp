@@ -12,7 +12,7 @@
 #include "gl/egl_context.hpp"
 #include "gl/gl_objects.hpp"
 #include "passes/passes.hpp"
-#include "synopset/renderer/representation.hpp"
+#include "representation.hpp"
 
 namespace synopset::renderer {
 namespace {

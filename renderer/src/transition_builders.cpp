@@ -5,12 +5,12 @@
 
 #include <glm/geometric.hpp>
 
+#include "level6_all_nt.hpp"
+#include "level7_atomistic.hpp"
 #include "level_common.hpp"
 #include "synopset/renderer/camera_auto.hpp"
-#include "synopset/renderer/level6_all_nt.hpp"
-#include "synopset/renderer/level7_atomistic.hpp"
-#include "synopset/renderer/transition_math.hpp"
 #include "transition_levels.hpp"
+#include "transition_math.hpp"
 
 namespace synopset::renderer::detail {
 namespace {

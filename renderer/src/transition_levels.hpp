@@ -1,10 +1,10 @@
 #pragma once
-// Levels 5-7 and the six transitions (private; dispatch.cpp maps levels to them). Engineer L.
+// Levels 5-7 and the six transitions (private; dispatch.cpp maps levels to them).
 #include <vector>
 
+#include "level5_precise_snakes.hpp"
+#include "representation.hpp"
 #include "synopset/renderer/draw_list.hpp"
-#include "synopset/renderer/level5_precise_snakes.hpp"
-#include "synopset/renderer/representation.hpp"
 
 namespace synopset::renderer::detail {
 

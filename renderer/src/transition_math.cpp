@@ -1,4 +1,4 @@
-#include "synopset/renderer/transition_math.hpp"
+#include "transition_math.hpp"
 
 #include <algorithm>
 #include <cassert>

@@ -10,6 +10,7 @@ add_library(synopset_analysis
   src/status.cpp
   src/bond_cache.cpp
   src/synopbond_table.cpp
+  src/synopbond_rows.cpp
   src/events.cpp
   src/display.cpp
   src/smoothed_trajectory.cpp

@@ -17,6 +17,7 @@
 #include "synopset/analysis/design.hpp"
 #include "synopset/analysis/hbond.hpp"
 #include "synopset/analysis/model.hpp"
+#include "synopset/analysis/synopbond_rows.hpp"
 #include "synopset/analysis/synopbond_table.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 #include "synopset/trajectory/topology.hpp"
@@ -39,12 +40,7 @@ int thread_count(int requested) {
 
 an::PairingSettings settings_for(const BondsArgs& args) {
   an::PairingSettings s;
-  if (!args.model.empty()) {
-    s.model = *an::parse_model(args.model);  // validated by CLI11
-    return s;
-  }
-  const auto dir = std::filesystem::path(args.trajectory).parent_path();
-  s.model = an::model_from_directory(dir.empty() ? "." : dir).value_or(an::Model::oxdna2);
+  s.model = an::select_model(args.model, std::filesystem::path(args.trajectory).parent_path());
   return s;
 }
 
@@ -72,41 +68,14 @@ class ProgressPrinter {
   bool tty_ = ::isatty(STDERR_FILENO) != 0;
 };
 
-void write_csv(const an::SynopBondTable& table, const tr::TrajectoryStore& store, std::ostream& out) {
-  out << "frame,step";
-  for (std::size_t s = 0; s < table.strand_count(); ++s) out << ",s" << (s + 1);
-  out << "\n";
-  an::StrandCounts c;
-  for (std::size_t f = 0; f < table.frames_total(); ++f) {
-    table.counts(f, c);
-    out << f << "," << store.step(f);
-    for (auto b : c.bonded) out << "," << b;
-    out << "\n";
-  }
-}
-
-void write_json(const an::SynopBondTable& table, const tr::TrajectoryStore& store, std::ostream& out) {
-  // Streamed by hand: a run can have 10^6 frames.
-  const auto list = [&](const std::vector<std::uint32_t>& v) {
-    out << "[";
-    for (std::size_t k = 0; k < v.size(); ++k) out << (k ? "," : "") << v[k];
-    out << "]";
-  };
-  out << "{\"strands\":" << table.strand_count() << ",\"strand_lengths\":";
-  list(table.strand_lengths());
-  out << ",\"design_source\":" << nlohmann::json(table.design().source).dump()
-      << ",\"model\":" << nlohmann::json(std::string(an::to_string(table.settings().model))).dump()
-      << ",\"frames\":[";
-  an::StrandCounts c;
-  for (std::size_t f = 0; f < table.frames_total(); ++f) {
-    table.counts(f, c);
-    out << (f ? ",\n" : "\n") << "{\"frame\":" << f << ",\"step\":" << store.step(f) << ",\"bonded\":";
-    list(c.bonded);
-    out << ",\"correct\":";
-    list(c.correct);
-    out << "}";
-  }
-  out << "\n]}\n";
+void write_json(const an::SynopBondTable& table, std::ostream& out) {
+  const auto quoted = [](std::string_view v) { return nlohmann::json(std::string(v)).dump(); };
+  out << "{\"strands\":" << table.strand_count()
+      << ",\"strand_lengths\":" << nlohmann::json(table.strand_lengths()).dump()
+      << ",\"design_source\":" << quoted(table.design().source)
+      << ",\"model\":" << quoted(an::to_string(table.settings().model)) << ",\"frames\":";
+  an::write_synopbond_json_rows(table, 0, table.frames_total(), out);
+  out << "}\n";
 }
 
 // Every frame's pairs, computed in parallel blocks and written in frame order.
@@ -165,9 +134,9 @@ int run_bonds(const BondsArgs& args) {
     table.run();
     std::ios::sync_with_stdio(false);
     if (args.format == "json")
-      write_json(table, *store, std::cout);
+      write_json(table, std::cout);
     else
-      write_csv(table, *store, std::cout);
+      an::write_synopbond_csv(table, 0, table.frames_total(), std::cout);
     std::cout.flush();
     if (!args.pairs_out.empty()) {
       std::ofstream out(args.pairs_out, std::ios::binary | std::ios::trunc);

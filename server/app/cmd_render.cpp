@@ -53,6 +53,12 @@ Size parse_size(const std::string& s) {
   return out;
 }
 
+// renderer::Status mirrors analysis::Status value for value (the renderer may not see analysis types).
+static_assert(int(an::Status::correct) == int(rd::Status::correct) &&
+              int(an::Status::incorrect) == int(rd::Status::incorrect) &&
+              int(an::Status::unbonded) == int(rd::Status::unbonded) &&
+              int(an::Status::single) == int(rd::Status::single) &&
+              int(an::Status::single_bonded) == int(rd::Status::single_bonded));
 rd::Status to_renderer(an::Status s) {
   return rd::Status(static_cast<std::uint8_t>(s));
 }
@@ -143,13 +149,7 @@ rd::Scene build_scene(const RenderArgs& args, Size size) {
                                 " is out of range: " + args.trajectory + " has " +
                                 std::to_string(store->frame_count()) + " frames (0-based)");
   an::PairingSettings settings;
-  if (!args.model.empty()) {
-    auto m = an::parse_model(args.model);
-    if (!m) throw std::invalid_argument("--model must be oxdna2 or oxdna1, got '" + args.model + "'");
-    settings.model = *m;
-  } else if (auto m = an::model_from_directory(std::filesystem::path(args.trajectory).parent_path())) {
-    settings.model = *m;
-  }
+  settings.model = an::select_model(args.model, std::filesystem::path(args.trajectory).parent_path());
   const an::Design design = args.design.empty() ? an::infer_design(*store, top, settings)
                                                 : an::load_design(args.design, top, settings);
   std::cerr << "design: " << design.source << "\n";

@@ -28,12 +28,6 @@ struct ServeArgs {
   CLI::App* cmd = nullptr;
 };
 
-fs::path default_cache_dir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "synopset";
-  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "synopset";
-  return fs::temp_directory_path() / "synopset-cache";
-}
-
 /// Applies `--config FILE` keys (named like the long flags, '-' or '_') that were not given as flags.
 void apply_config(ServeArgs& a) {
   std::ifstream in(a.config_file);
@@ -76,8 +70,8 @@ int run_serve(ServeArgs& a) {
   try {
     if (!a.config_file.empty()) apply_config(a);
     spdlog::set_level(spdlog::level::from_str(a.log_level));
-    const fs::path cache_dir =
-        a.common.cache_dir.empty() ? default_cache_dir() : fs::path(a.common.cache_dir);
+    const fs::path cache_dir = a.common.cache_dir.empty() ? trajectory::TrajectoryStore::user_cache_dir()
+                                                          : fs::path(a.common.cache_dir);
     net::DatasetOptions dopt;
     dopt.cache_dir = a.common.cache_dir;
     dopt.threads = a.common.threads;

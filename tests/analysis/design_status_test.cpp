@@ -137,3 +137,15 @@ TEST_CASE("the five statuses, partner is the lowest-energy pair, misbonds count 
   CHECK(c.inter == std::vector<std::uint32_t>{0, 0});
   CHECK(to_string(Status::single_bonded) == "single_bonded");
 }
+
+TEST_CASE("blank lines in design files: blanks-only, CRLF and lone-CR lines, true line numbers", "[design]") {
+  TempDir tmp;
+  const tr::Topology top = tr::parse_topology("4 2\n1 A -1 1\n1 A 0 -1\n2 T -1 3\n2 T 2 -1\n", "d.top");
+  const auto p = tmp.path() / "pairs.txt";
+  // One line splitting for every reader (SPEC §2): a lone CR ends a line as in topologies and frames.
+  std::ofstream(p) << "\n \t\r\n0 3\r1 2\r\n\t\n";
+  const Design d = load_design(p, top);
+  CHECK(d.pairs() == std::vector<std::pair<std::int32_t, std::int32_t>>{{0, 3}, {1, 2}});
+  std::ofstream(p, std::ios::trunc) << "0 3\r\r \t\r1 x\n";
+  CHECK_THROWS_WITH(load_design(p, top), Catch::Contains("pairs.txt:4:"));
+}

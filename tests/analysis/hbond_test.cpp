@@ -286,3 +286,19 @@ TEST_CASE("RNA and unknown interaction types are refused", "[hbond]") {
   CHECK(parse_model("oxdna2") == Model::oxdna2);
   CHECK(!parse_model("oxdna3").has_value());
 }
+
+TEST_CASE("one model rule: the request, else the directory's input file, else oxdna2", "[hbond][model]") {
+  TempDir tmp;
+  CHECK(select_model("", tmp.path()) == Model::oxdna2);
+  { std::ofstream(tmp.path() / "input") << "interaction_type = DNA\n"; }
+  CHECK(select_model("", tmp.path()) == Model::oxdna1);
+  CHECK(select_model("oxdna2", tmp.path()) == Model::oxdna2);
+  CHECK_THROWS_WITH(select_model("oxdna3", tmp.path()), Catch::Contains("unknown model 'oxdna3'"));
+  // A trajectory named without a directory (`synopset render t.top t.dat`) has an empty parent path:
+  // that is the current directory, whose input file counts too.
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(tmp.path());
+  const auto here = select_model("", std::filesystem::path("trajectory.dat").parent_path());
+  std::filesystem::current_path(cwd);
+  CHECK(here == Model::oxdna1);
+}

@@ -5,9 +5,9 @@
 #include <fstream>
 #include <functional>
 
-#include "../../server/analysis/src/hash.hpp"  // to forge a matching payload checksum
 #include "synopset/analysis/design.hpp"
 #include "synopset/analysis/synopbond_table.hpp"
+#include "synopset/trajectory/hash.hpp"  // to forge a matching payload checksum
 #include "test_support.hpp"
 
 using namespace synopset::analysis;
@@ -136,7 +136,7 @@ TEST_CASE("a damaged SynopBond cache is rejected with a warning and rebuilt", "[
       const std::uint16_t v = 999;
       std::memcpy(b.data() + b.size() - 2, &v, 2);
       constexpr std::size_t kChecksumAt = 64, kPayloadAt = 72;  // bond_cache.hpp, version 3
-      detail::Hasher h;
+      synopset::trajectory::Hasher h;
       h.bytes(b.data() + kPayloadAt, b.size() - kPayloadAt);
       const std::uint64_t sum = h.value();
       std::memcpy(b.data() + kChecksumAt, &sum, 8);

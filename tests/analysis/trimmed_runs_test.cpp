@@ -2,9 +2,12 @@
 // pairs and HB energies against oxDNA's own output for every frame (the full runs: hbond_test.cpp).
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <sstream>
 
 #include "synopset/analysis/hbond.hpp"
 #include "synopset/analysis/model.hpp"
+#include "synopset/analysis/synopbond_rows.hpp"
+#include "synopset/analysis/synopbond_table.hpp"
 #include "test_data.hpp"
 #include "test_support.hpp"
 
@@ -77,4 +80,37 @@ TEST_CASE("trimmed oxDNA runs: steps, pairs and HB energies equal oxDNA's in eve
       CHECK(total_pairs > 0);
     }
   }
+}
+
+TEST_CASE("the SynopBond rows writer: CSV and JSON rows of the same frames, steps from the trajectory",
+          "[synopbond][rows]") {
+  TempDir tmp;
+  const fs::path dir = synopset::test::fixtures("oxdna-runs/duplex20-melt");
+  const tr::Topology top = tr::read_topology(dir / "generated.top");
+  auto store = open_store(dir / "trajectory.dat", top.size(), tmp.path());
+  BondTableOptions o;
+  o.cache_dir = tmp.path();
+  o.threads = 1;
+  SynopBondTable table(*store, top, infer_design(*store, top, o.settings), o);
+  table.run();
+  std::ostringstream csv, rows;
+  write_synopbond_csv(table, 2, 4, csv);
+  write_synopbond_json_rows(table, 2, 4, rows);
+  StrandCounts c2, c3;
+  REQUIRE(table.counts(2, c2));
+  REQUIRE(table.counts(3, c3));
+  const auto csv_row = [&](std::size_t f, const StrandCounts& c) {
+    return std::to_string(f) + "," + std::to_string(store->step(f)) + "," + std::to_string(c.bonded[0]) +
+           "," + std::to_string(c.bonded[1]) + "\n";
+  };
+  CHECK(csv.str() == "frame,step,s1,s2\n" + csv_row(2, c2) + csv_row(3, c3));
+  const auto json_row = [&](std::size_t f, const StrandCounts& c) {
+    return "{\"frame\":" + std::to_string(f) + ",\"step\":" + std::to_string(store->step(f)) +
+           ",\"bonded\":[" + std::to_string(c.bonded[0]) + "," + std::to_string(c.bonded[1]) +
+           "],\"correct\":[" + std::to_string(c.correct[0]) + "," + std::to_string(c.correct[1]) + "]}";
+  };
+  CHECK(rows.str() == "[\n" + json_row(2, c2) + ",\n" + json_row(3, c3) + "\n]");
+  std::ostringstream empty;
+  write_synopbond_json_rows(table, 5, 5, empty);
+  CHECK(empty.str() == "[\n]");
 }

@@ -7,27 +7,17 @@
 #include <sstream>
 
 #include "../analysis/test_support.hpp"
+#include "run_synopset.hpp"
 
 using namespace synopset::analysis::test;
 namespace tr = synopset::trajectory;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = synopset::testing::ProcessResult;
 
 Result run_bonds(const TempDir& tmp, const std::string& args) {
-  const std::string out = (tmp.path() / "out").string(), err = (tmp.path() / "err").string();
-  const std::string cmd = std::string("'") + SYNOPSET_BINARY + "' bonds " + args + " --cache-dir '" +
-                          (tmp.path() / "cache").string() + "' >'" + out + "' 2>'" + err + "'";
-  Result r;
-  const int rc = std::system(cmd.c_str());
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
+  return synopset::testing::run_synopset("bonds " + args, tmp.path());
 }
 
 std::string q(const fs::path& p) {

@@ -7,29 +7,18 @@
 #include <string>
 
 #include "../trajectory/test_util.hpp"
+#include "run_synopset.hpp"
 #include "test_data.hpp"
 
-using synopset::test::read_file;
 using synopset::test::TempDir;
 
 namespace {
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
+using Result = synopset::testing::ProcessResult;
 
 Result run_info(const std::string& top, const std::string& traj) {
   static TempDir tmp;
-  const std::string out = (tmp / "out").string(), err = (tmp / "err").string();
-  const std::string cmd = std::string("'") + SYNOPSET_BINARY + "' info '" + top + "' '" + traj +
-                          "' --cache-dir '" + (tmp / "cache").string() + "' >'" + out + "' 2>'" + err + "'";
-  Result r;
-  const int rc = std::system(cmd.c_str());
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
+  return synopset::testing::run_synopset("info '" + top + "' '" + traj + "'", tmp.path());
 }
 
 const std::string kFix = std::string(SYNOPSET_FIXTURES) + "/";

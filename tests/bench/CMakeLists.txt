@@ -9,12 +9,12 @@ add_executable(bench_report bench_report.cpp)
 target_link_libraries(bench_report PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 set_target_properties(bench_report PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
 
-# engineer A: SynopBond table throughput (768 nt replicated, 10^5 nt demo), parse vs pairing split.
+# SynopBond table throughput (768 nt replicated, 10^5 nt demo), parse vs pairing split.
 add_executable(bench_bonds bench_bonds.cpp)
 target_link_libraries(bench_bonds PRIVATE synopset::analysis synopset::demo synopset_test_data)
 set_target_properties(bench_bonds PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
 
-# engineer R: levels 1-4 frames/s (768 nt and 10^5 nt, 720p/1080p, interactive/full), render/read-back/JPEG apart.
+# Levels 1-4 frames/s (768 nt and 10^5 nt, 720p/1080p, interactive/full), render/read-back/JPEG apart.
 add_executable(bench_render bench_render.cpp)
 target_link_libraries(bench_render PRIVATE synopset_renderer_test_scenes synopset::analysis)
 set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")

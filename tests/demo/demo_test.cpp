@@ -1,4 +1,4 @@
-// The demo generator: tile geometry, oxDNA's pairing criterion on its frames (engineer A's analysis
+// The demo generator: tile geometry, oxDNA's pairing criterion on its frames (the analysis
 // code, checked against oxDNA's own pair lists), the written files, determinism.
 #include <catch2/catch.hpp>
 
@@ -168,7 +168,7 @@ TEST_CASE("write_demo: files the readers accept, deterministic per seed", "[demo
   CHECK(store->tail_warning().empty());
   CHECK_NOTHROW(store->validate());
   CHECK(std::filesystem::file_size(a / demo::kTrajectoryFile) == r.trajectory_bytes);
-  // The design as engineer A's loader reads it: a pairs file, every nucleotide designed.
+  // The design as the analysis loader reads it: a pairs file, every nucleotide designed.
   const auto design = analysis::load_design(a / demo::kPairsFile, top);
   CHECK(design.source == "pairs-file");
   CHECK(design.pairs().size() == top.size() / 2);

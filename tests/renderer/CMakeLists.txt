@@ -3,6 +3,9 @@
 add_library(synopset_renderer_test_scenes STATIC test_scenes.cpp)
 target_link_libraries(synopset_renderer_test_scenes PUBLIC synopset::renderer synopset::trajectory synopset_test_data)
 target_include_directories(synopset_renderer_test_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The tests reach the renderer's private headers (levels 5-7, transitions, atom templates) here; other
+# modules see only renderer/include.
+target_include_directories(synopset_renderer_test_scenes PUBLIC ${PROJECT_SOURCE_DIR}/renderer/src)
 
 add_executable(test_renderer
   layout_test.cpp
@@ -10,10 +13,8 @@ add_executable(test_renderer
   ballchain_test.cpp
   level_chains_test.cpp
   image_codec_test.cpp
-  # engineer L's pure tests
   atom_templates_test.cpp
   camera_auto_test.cpp
-  transition_animator_test.cpp
   transition_math_test.cpp
 )
 target_link_libraries(test_renderer PRIVATE synopset_renderer_test_scenes synopset::analysis synopset_test_main)
@@ -28,7 +29,7 @@ catch_discover_tests(test_renderer_gl PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPE
 add_executable(renderer_smoke smoke_render.cpp)
 target_link_libraries(renderer_smoke PRIVATE synopset_renderer_test_scenes)
 
-# engineer L: levels 5-7 and transitions on real data (pure), and their GL tests.
+# Levels 5-7 and transitions on real data (pure), and their GL tests.
 add_executable(test_renderer_levels
   level5_precise_snakes_test.cpp
   level6_all_nt_test.cpp
@@ -39,7 +40,7 @@ catch_discover_tests(test_renderer_levels PROPERTIES ${SYNOPSET_SKIP_PROPERTIES}
 add_executable(test_renderer_levels_gl transition_gl_test.cpp level6_all_nt_gl_test.cpp level7_atomistic_gl_test.cpp)
 target_link_libraries(test_renderer_levels_gl PRIVATE synopset_renderer_test_scenes synopset::analysis synopset_test_main)
 catch_discover_tests(test_renderer_levels_gl PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})
-# engineer L: benchmark of levels 5-7 and transitions (a program, not a test; see tests/bench/README.md).
+# Benchmark of levels 5-7 and transitions (a program, not a test; see tests/bench/README.md).
 add_executable(bench_levels ${PROJECT_SOURCE_DIR}/tests/bench/bench_levels.cpp)
 target_link_libraries(bench_levels PRIVATE synopset_renderer_test_scenes)
 target_include_directories(bench_levels PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -86,6 +86,19 @@ TEST_CASE("malformed layouts give file:line errors") {
   CHECK_THROWS_AS(read_layout("/nonexistent/z.finalShape"), LayoutError);
 }
 
+TEST_CASE("blank lines in a layout: blanks and tabs only, CRLF and lone-CR lines, true line numbers") {
+  // Line 4 is the empty line between two lone CRs; the last line has no newline.
+  const LayoutFile f =
+      parse_layout("\n \t\r\n1\t0\t0 0 0\t\r\r2\t0\t0 1 0\t\n\t \n3\t0\t1 1 0", "b.finalShape");
+  REQUIRE(f.entries.size() == 3);
+  CHECK(f.entries[0].line == 3);
+  CHECK(f.entries[1].line == 5);
+  CHECK(f.entries[2].line == 7);
+  CHECK(f.entries[1].strand_id == 2);
+  CHECK_THROWS_WITH(parse_layout("\r\n\t\n1\t0\t0 0\r\n", "c.finalShape"),
+                    Catch::Contains("c.finalShape:3:"));
+}
+
 TEST_CASE("fit_layout2d fits the bounding box into the viewport with a margin, aspect kept") {
   Layout l;
   l.strands.push_back({{{0, {-1.0f, -0.5f, 0.0f}}, {9, {1.0f, 0.5f, 0.0f}}}});

@@ -3,9 +3,9 @@
 
 #include <glm/geometric.hpp>
 
+#include "level5_precise_snakes.hpp"
 #include "level5_scene_fixture.hpp"
-#include "synopset/renderer/level5_precise_snakes.hpp"
-#include "synopset/renderer/representation.hpp"
+#include "representation.hpp"
 
 using namespace synopset;
 using namespace synopset::renderer;

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "level5_scene_fixture.hpp"
+#include "level6_all_nt.hpp"
 #include "synopset/renderer/camera_auto.hpp"
-#include "synopset/renderer/level6_all_nt.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "test_scenes.hpp"
 

@@ -4,8 +4,8 @@
 #include <glm/geometric.hpp>
 
 #include "level5_scene_fixture.hpp"
+#include "level6_all_nt.hpp"
 #include "synopset/renderer/camera_auto.hpp"
-#include "synopset/renderer/level6_all_nt.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/view.hpp"
 

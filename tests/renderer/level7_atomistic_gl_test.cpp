@@ -4,8 +4,8 @@
 
 #include <memory>
 
+#include "atom_templates.hpp"
 #include "level5_scene_fixture.hpp"
-#include "synopset/renderer/atom_templates.hpp"
 #include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "test_scenes.hpp"
@@ -78,7 +78,8 @@ TEST_CASE("Atomistic: the GPU draws the template's atom count per nucleotide", "
       INFO("red pixels " << h.red << ", blue pixels " << h.blue);
       CHECK(h.red > 100);
       CHECK(h.blue > 100);
-      if (h.red <= 100 || h.blue <= 100) renderer::test::save_image(img, "atomistic_one_" + std::to_string(nt));
+      if (h.red <= 100 || h.blue <= 100)
+        renderer::test::save_image(img, "atomistic_one_" + std::to_string(nt));
     }
     CHECK(found >= 2);
   }

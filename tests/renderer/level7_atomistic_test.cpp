@@ -3,10 +3,10 @@
 
 #include <glm/geometric.hpp>
 
+#include "atom_templates.hpp"
 #include "level5_scene_fixture.hpp"
-#include "synopset/renderer/atom_templates.hpp"
+#include "level7_atomistic.hpp"
 #include "synopset/renderer/camera_auto.hpp"
-#include "synopset/renderer/level7_atomistic.hpp"
 #include "synopset/renderer/view.hpp"
 
 using namespace synopset;

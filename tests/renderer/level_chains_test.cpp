@@ -3,9 +3,9 @@
 
 #include <glm/glm.hpp>
 
+#include "representation.hpp"
 #include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"
-#include "synopset/renderer/representation.hpp"
 #include "test_scenes.hpp"
 
 using namespace synopset::renderer;

@@ -8,10 +8,10 @@
 #include <cmath>
 #include <memory>
 
+#include "representation.hpp"
 #include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/renderer.hpp"
-#include "synopset/renderer/representation.hpp"
 #include "test_scenes.hpp"
 
 using namespace synopset::renderer;

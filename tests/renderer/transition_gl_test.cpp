@@ -8,9 +8,9 @@
 #include <memory>
 #include <queue>
 
+#include "level5_precise_snakes.hpp"
 #include "level5_scene_fixture.hpp"
 #include "synopset/renderer/camera_auto.hpp"
-#include "synopset/renderer/level5_precise_snakes.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "test_scenes.hpp"
 

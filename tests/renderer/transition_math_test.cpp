@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "synopset/renderer/transition_math.hpp"
+#include "transition_math.hpp"
 
 using namespace synopset::renderer;
 

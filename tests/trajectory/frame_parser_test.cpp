@@ -30,3 +30,16 @@ TEST_CASE("frame errors carry file, line and frame", "[frame]") {
                     Catch::Contains("expected 2"));
   CHECK_THROWS_WITH(parse_frame("t = 1\nc = 1 1 1\n", 1, {"f.dat", 1, 0}, f), Catch::Contains("f.dat:2"));
 }
+
+TEST_CASE("blank lines in a frame: before the header, between rows, blanks and tabs only", "[frame]") {
+  Frame f;
+  parse_frame("\n \t\nt = 5\n\r\nb = 2 2 2\n\t\n1 2 3 1 0 0 0 0 1\n  \n\r\n4 5 6 0 1 0 0 0 1\n \t\n", 2,
+              {"b.dat", 1, 0}, f);
+  CHECK(f.step == 5);
+  CHECK(f.r[1].x == 4);
+  CHECK_FALSE(f.has_energy);
+  // Line numbers count the blank lines.
+  CHECK_THROWS_WITH(parse_frame("t = 5\n\nb = 2 2 2\n \t\n1 2 3 1 0 0 0 0 1\n\n1 2 nan 1 0 0 0 0 1\n", 2,
+                                {"b.dat", 1, 0}, f),
+                    Catch::Contains("b.dat:7:") && Catch::Contains("non-finite"));
+}

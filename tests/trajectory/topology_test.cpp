@@ -74,3 +74,15 @@ TEST_CASE("a strand id beyond the header is refused before anything grows to it"
   CHECK_THROWS_WITH(parse_topology("2 1\n1 A -1 1\n2 T 0 -1\n", "two.top"),
                     Catch::StartsWith("two.top:3:") && Catch::Contains("strand id 2"));
 }
+
+TEST_CASE("blank lines in a topology: empty, blanks and tabs only, CRLF, anywhere, true line numbers",
+          "[topology]") {
+  const Topology t =
+      parse_topology("\n  \t\r\n3 1\r\n\r\n1 A -1 1\n \t \n1 C 0 2\r1 G 1 -1\n\n\t\n", "b.top");
+  CHECK(t.size() == 3);
+  CHECK(t.sequence_5to3(0) == "GCA");
+  CHECK_THROWS_WITH(parse_topology("\n\t\n2 1\n \n1 A -1 1\n1 X 0 -1\n", "l.top"),
+                    Catch::Contains("l.top:6"));
+  CHECK_THROWS_WITH(parse_topology("1 1\n1 A -1 -1\n\n \n1 A -1 -1\n", "m.top"),
+                    Catch::Contains("m.top:5") && Catch::Contains("more lines"));
+}

@@ -7,10 +7,11 @@
 #include <fstream>
 #include <vector>
 
-#include "hash.hpp"
+#include "synopset/trajectory/hash.hpp"
 
 namespace synopset::analysis::detail {
 namespace {
+using trajectory::Hasher;
 
 constexpr char kMagic[8] = {'S', 'Y', 'N', 'B', 'O', 'N', 'D', '1'};
 constexpr std::uint32_t kVersion = 3;  // 2: payload checksum; 3: pairs decided with oxDNA's f4 meshes

@@ -9,7 +9,7 @@
 
 #include "synopset/analysis/status.hpp"
 #include "synopset/trajectory/frame_parser.hpp"
-#include "text_util.hpp"
+#include "synopset/trajectory/text_lines.hpp"
 
 namespace synopset::analysis {
 
@@ -69,7 +69,16 @@ Design design_from_frame(const trajectory::Topology& topology, const std::vector
 
 namespace {
 
-using detail::Line;
+using Line = trajectory::LineReader::Line;
+using trajectory::LineReader;
+
+bool parse_long(std::string_view s, long& out) {
+  if (s.empty()) return false;
+  const char* b = s.data();
+  if (*b == '+') ++b;
+  auto [p, ec] = std::from_chars(b, s.data() + s.size(), out);
+  return ec == std::errc() && p == s.data() + s.size();
+}
 
 // `S.M.k` -> global index (S 1-based strand, k 0-based in the strand's topology order).
 bool parse_dance_id(std::string_view token, const trajectory::Topology& topology, std::int32_t& out,
@@ -77,7 +86,7 @@ bool parse_dance_id(std::string_view token, const trajectory::Topology& topology
   long v[3];
   for (int f = 0; f < 3; ++f) {
     const auto dot = f < 2 ? token.find('.') : token.size();
-    if (dot == std::string_view::npos || !detail::parse_long(token.substr(0, dot), v[f])) {
+    if (dot == std::string_view::npos || !parse_long(token.substr(0, dot), v[f])) {
       why = "expected S.1.k, got '" + std::string(token) + "'";
       return false;
     }
@@ -104,11 +113,11 @@ Design load_dance(const std::vector<Line>& lines, const trajectory::Topology& to
   bool in_section = false;
   for (const auto& l : lines) {
     if (l.text.rfind("##", 0) == 0) {
-      in_section = detail::trim(l.text.substr(2)) == "Target_bonding_configuration";
+      in_section = LineReader::trim(l.text.substr(2)) == "Target_bonding_configuration";
       continue;
     }
     if (!in_section || l.text.empty() || l.text[0] == '#') continue;
-    const auto tokens = detail::split_blanks(l.text);
+    const auto tokens = trajectory::split_fields(l.text);
     std::int32_t a = 0, b = 0;
     std::string why = "expected two ids S.1.k";
     if (tokens.size() != 2 || !parse_dance_id(tokens[0], topology, a, why) ||
@@ -126,9 +135,9 @@ Design load_pairs_file(const std::vector<Line>& lines, const trajectory::Topolog
   std::vector<std::size_t> numbers;
   for (const auto& l : lines) {
     if (l.text.empty() || l.text[0] == '#') continue;
-    const auto tokens = detail::split_blanks(l.text);
+    const auto tokens = trajectory::split_fields(l.text);
     long a = 0, b = 0;
-    if (tokens.size() != 2 || !detail::parse_long(tokens[0], a) || !detail::parse_long(tokens[1], b))
+    if (tokens.size() != 2 || !parse_long(tokens[0], a) || !parse_long(tokens[1], b))
       throw AnalysisError(file + ":" + std::to_string(l.number) +
                           ": expected a pair 'i j' of 0-based nucleotide indices, got '" +
                           std::string(l.text) + "'");
@@ -166,9 +175,9 @@ Design load_design(const std::filesystem::path& path, const trajectory::Topology
   std::ostringstream buf;
   buf << in.rdbuf();
   const std::string text = buf.str();
-  const std::vector<Line> lines = detail::split_lines(text);
+  const std::vector<Line> lines = trajectory::split_lines(text);
   for (const auto& l : lines)
-    if (l.text.rfind("##", 0) == 0 && detail::trim(l.text.substr(2)) == "Target_bonding_configuration")
+    if (l.text.rfind("##", 0) == 0 && LineReader::trim(l.text.substr(2)) == "Target_bonding_configuration")
       return load_dance(lines, topology, file);
   for (const auto& l : lines) {
     if (l.text.empty()) continue;

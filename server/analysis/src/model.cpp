@@ -61,7 +61,7 @@ std::optional<Model> model_from_input_file(const std::filesystem::path& path) {
 std::optional<Model> model_from_directory(const std::filesystem::path& dir) {
   std::vector<std::filesystem::path> inputs;
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+  for (const auto& entry : std::filesystem::directory_iterator(dir.empty() ? "." : dir, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.rfind("input", 0) == 0 && entry.is_regular_file(ec)) inputs.push_back(entry.path());
   }
@@ -69,6 +69,12 @@ std::optional<Model> model_from_directory(const std::filesystem::path& dir) {
   for (const auto& p : inputs)
     if (auto m = model_from_input_file(p)) return m;
   return std::nullopt;
+}
+
+Model select_model(std::string_view requested, const std::filesystem::path& dir) {
+  if (requested.empty()) return model_from_directory(dir).value_or(Model::oxdna2);
+  if (auto m = parse_model(requested)) return *m;
+  throw AnalysisError("unknown model '" + std::string(requested) + "' (expected oxdna2 or oxdna1)");
 }
 
 double hb_well_depth(const PairingSettings& settings, int type_p, int type_q) {

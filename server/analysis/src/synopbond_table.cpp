@@ -9,7 +9,7 @@
 
 #include "bond_cache.hpp"
 #include "count_store.hpp"
-#include "hash.hpp"
+#include "synopset/trajectory/hash.hpp"
 
 namespace synopset::analysis {
 namespace {
@@ -24,7 +24,7 @@ constexpr auto kSaveInterval = std::chrono::seconds(60);
 constexpr std::uint64_t kAlgorithmVersion = 1;  // bump when the counts' meaning changes
 
 std::uint64_t cache_key(const trajectory::Topology& top, const Design& design, const PairingSettings& s) {
-  detail::Hasher h;
+  trajectory::Hasher h;
   h.word(kAlgorithmVersion);
   h.values(top.base_type);
   h.values(top.n3);
@@ -34,13 +34,6 @@ std::uint64_t cache_key(const trajectory::Topology& top, const Design& design, c
   h.word(static_cast<std::uint64_t>(s.model));
   h.word(s.sequence_dependent ? 1 : 0);
   return h.value();
-}
-
-std::string hex64(std::uint64_t v) {
-  static const char* digits = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, v >>= 4) s[static_cast<std::size_t>(i)] = digits[v & 15];
-  return s;
 }
 
 }  // namespace
@@ -115,7 +108,7 @@ void SynopBondTable::load_cache() {
   std::filesystem::path base = trajectory::TrajectoryStore::cache_path(store_.path(), so);
   base.replace_extension("");
   cache_path_ = base;
-  cache_path_ += "-" + hex64(state_->key) + ".synopset-bonds";
+  cache_path_ += "-" + trajectory::hex64(state_->key) + ".synopset-bonds";
   const detail::CacheLoad loaded =
       detail::load_bond_cache(cache_path_, state_->key, store_, strand_lengths_, state_->counts);
   if (loaded.corrupt)

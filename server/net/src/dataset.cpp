@@ -22,14 +22,7 @@ constexpr float kPalette[][3] = {
 
 analysis::PairingSettings settings_for(const DatasetFiles& files, const DatasetOptions& options) {
   analysis::PairingSettings s;
-  const std::string name = !options.model.empty() ? options.model : files.model;
-  if (!name.empty()) {
-    auto m = analysis::parse_model(name);
-    if (!m) throw DatasetError(files.dir.string() + ": unknown model '" + name + "'");
-    s.model = *m;
-  } else if (auto m = analysis::model_from_directory(files.dir)) {
-    s.model = *m;
-  }
+  s.model = analysis::select_model(!options.model.empty() ? options.model : files.model, files.dir);
   return s;
 }
 

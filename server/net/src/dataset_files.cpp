@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "synopset/analysis/model.hpp"
 #include "synopset/net/http_types.hpp"
 
 namespace synopset::net {
@@ -94,7 +95,7 @@ DatasetFiles from_manifest(const fs::path& dir, const fs::path& manifest, bool a
   f.layout2d = path("layout2d");
   f.layout3d = path("layout3d");
   f.model = str("model");
-  if (!f.model.empty() && f.model != "oxdna2" && f.model != "oxdna1")
+  if (!f.model.empty() && !analysis::parse_model(f.model))
     throw DatasetError(manifest.string() + ": 'model' must be oxdna2 or oxdna1");
   if (auto it = j.find("strand_order"); it != j.end() && !it->is_null()) {
     if (!it->is_array()) throw DatasetError(manifest.string() + ": 'strand_order' must be an array");

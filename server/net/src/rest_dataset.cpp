@@ -7,6 +7,7 @@
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
+#include "synopset/analysis/synopbond_rows.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 
 namespace synopset::net {
@@ -135,45 +136,30 @@ HttpResponse frame_bonds(const Dataset& d, std::size_t frame) {
 
 namespace {
 
-HttpResponse synopbond_rows(const Dataset& d, const analysis::SynopBondTable& t, std::size_t from,
-                            std::size_t to, bool csv) {
-  const std::size_t strands = t.strand_count();
-  analysis::StrandCounts c;
+HttpResponse synopbond_rows(const analysis::SynopBondTable& t, std::size_t from, std::size_t to, bool csv) {
   std::ostringstream out;
-  json frames = json::array();
-  if (csv) {
-    out << "frame,step";
-    for (std::size_t s = 1; s <= strands; ++s) out << ",s" << s;
-    out << "\n";
-  }
-  for (std::size_t f = from; f < to; ++f) {
-    if (!t.counts(f, c)) continue;
-    if (csv) {
-      out << f << "," << d.step(f);
-      for (auto v : c.bonded) out << "," << v;
-      out << "\n";
-    } else {
-      frames.push_back({{"frame", f}, {"step", d.step(f)}, {"bonded", c.bonded}, {"correct", c.correct}});
-    }
-  }
   HttpResponse r;
   if (csv) {
+    analysis::write_synopbond_csv(t, from, to, out);
     r.content_type = "text/csv";
-    r.body = out.str();
   } else {
     json lengths = t.strand_lengths();
-    r.body = json{
-        {"strands", strands},
+    std::string head = json{
+        {"strands", t.strand_count()},
         {"strand_lengths", lengths},
         {"design_source", t.design().source},
         {"from", from},
         {"to", to},
         {"stride", 1},
         {"complete", t.complete()},
-        {"frames_done", t.frames_done()},
-        {"frames",
-         frames}}.dump();
+        {"frames_done",
+         t.frames_done()}}.dump();
+    head.pop_back();  // the closing brace: the rows follow, streamed by the one writer
+    out << head << ",\"frames\":";
+    analysis::write_synopbond_json_rows(t, from, to, out);
+    out << "}";
   }
+  r.body = out.str();
   return r;
 }
 
@@ -235,7 +221,7 @@ HttpResponse synopbond(const Dataset& d, const std::map<std::string, std::string
   if (from > to) return error_response(400, "bad_query", "'from' must not exceed 'to'");
   const auto fmt = query.count("format") ? query.at("format") : "json";
   if (fmt != "json" && fmt != "csv") return error_response(400, "bad_query", "'format' must be json or csv");
-  if (stride == 1) return synopbond_rows(d, *t, from, to, fmt == "csv");
+  if (stride == 1) return synopbond_rows(*t, from, to, fmt == "csv");
   return synopbond_buckets(*t, from, to, stride, fmt == "csv");
 }
 

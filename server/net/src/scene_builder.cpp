@@ -13,6 +13,13 @@
 namespace synopset::net {
 namespace {
 
+// renderer::Status mirrors analysis::Status value for value (the renderer may not see analysis types).
+static_assert(int(analysis::Status::correct) == int(renderer::Status::correct) &&
+              int(analysis::Status::incorrect) == int(renderer::Status::incorrect) &&
+              int(analysis::Status::unbonded) == int(renderer::Status::unbonded) &&
+              int(analysis::Status::single) == int(renderer::Status::single) &&
+              int(analysis::Status::single_bonded) == int(renderer::Status::single_bonded));
+
 /// Smoothing radius by level: full up to Precise Snakes, shrinking to 0 over the 5 -> 6 transition.
 int smoothing_radius(double level) {
   if (level <= 5.0) return analysis::kDefaultSmoothingRadius;

@@ -71,8 +71,7 @@ Applied PlaybackSession::apply(const protocol::ClientMessage& message, double no
           [&](const p::Follow& m) { return clock_.set_follow(m.enabled, now_s), both; },
           [&](const p::Level& m) {
             auto_level_ = false;  // an explicit level choice ends auto level
-            level_.retarget(m.target, m.duration_ms,
-                            m.easing == p::Easing::linear ? LevelEasing::linear : LevelEasing::smooth, now_s);
+            level_.retarget(m.target, m.duration_ms, m.easing, now_s);
             return both;
           },
           [&](const p::Camera& m) { return apply_camera(m); },

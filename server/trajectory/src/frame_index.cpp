@@ -9,33 +9,33 @@
 #include <memory>
 
 #include "frame_scan.hpp"
+#include "synopset/trajectory/hash.hpp"
 
 namespace synopset::trajectory {
 namespace {
 
 constexpr std::uint64_t kHeadBytes = 64 * 1024;
 constexpr std::uint64_t kSampleBytes = 64 * 1024;  // of the last frame: this much from each end
-constexpr char kMagic[8] = {'S', 'Y', 'N', 'I', 'D', 'X', '0', '1'};
+constexpr char kMagic[8] = {'S', 'Y', 'N', 'I', 'D', 'X', '0', '2'};  // 02: hash.hpp's hash
 
 struct CacheHeader {
   char magic[8];
   std::uint64_t nucleotides, frames, head_hash, last_hash, body_hash;
 };
 
-bool hash_range(int fd, std::uint64_t begin, std::uint64_t n, std::uint64_t& h) {
+bool hash_range(int fd, std::uint64_t begin, std::uint64_t n, Hasher& h) {
   std::unique_ptr<char[]> buf(new char[n ? n : 1]);
   if (!read_exact(fd, begin, buf.get(), n)) return false;
-  h = hash_bytes(buf.get(), n, h);
+  h.bytes(buf.get(), n);
   return true;
 }
 
-template <class T>
-std::uint64_t hash_vector(const std::vector<T>& v, std::uint64_t seed) {
-  return hash_bytes(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T), seed);
-}
-
 std::uint64_t body_hash(const FrameIndex& index) {
-  return hash_vector(index.steps, hash_vector(index.lines, hash_vector(index.offsets, 1)));
+  Hasher h;
+  h.values(index.offsets);
+  h.values(index.lines);
+  h.values(index.steps);
+  return h.value();
 }
 
 }  // namespace
@@ -44,29 +44,19 @@ std::uint64_t FrameIndex::head_bytes() const {
   return std::min(kHeadBytes, end());
 }
 
-std::uint64_t hash_bytes(const char* data, std::size_t n, std::uint64_t seed) {
-  // Word-at-a-time multiply-xorshift: about 8 GB/s, enough to tell changed content apart.
-  std::uint64_t h = seed ^ (n * 0xff51afd7ed558ccdull);
-  std::size_t i = 0;
-  for (; i + 8 <= n; i += 8) {
-    std::uint64_t w;
-    std::memcpy(&w, data + i, 8);
-    h = (h ^ w) * 0x9fb21c651e98df25ull;
-    h ^= h >> 29;
-  }
-  for (; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001b3ull;
-  h ^= h >> 32;
-  return h * 0xc4ceb9fe1a85ec53ull;
-}
-
 bool content_hashes(int fd, const FrameIndex& index, std::uint64_t& head, std::uint64_t& last) {
   head = 0;
   last = 0;
   if (index.frames() == 0) return true;
-  if (!hash_range(fd, 0, index.head_bytes(), head)) return false;
+  Hasher h_head, h_last;
+  if (!hash_range(fd, 0, index.head_bytes(), h_head)) return false;
+  head = h_head.value();
   const std::uint64_t b = index.offsets[index.frames() - 1], e = index.end();
-  if (e - b <= 2 * kSampleBytes) return hash_range(fd, b, e - b, last);
-  return hash_range(fd, b, kSampleBytes, last) && hash_range(fd, e - kSampleBytes, kSampleBytes, last);
+  const bool ok = e - b <= 2 * kSampleBytes ? hash_range(fd, b, e - b, h_last)
+                                            : hash_range(fd, b, kSampleBytes, h_last) &&
+                                                  hash_range(fd, e - kSampleBytes, kSampleBytes, h_last);
+  last = h_last.value();
+  return ok;
 }
 
 bool load_index_cache(const std::filesystem::path& file, std::uint64_t nucleotides, FrameIndex& out,

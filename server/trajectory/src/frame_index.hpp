@@ -25,9 +25,6 @@ struct FrameIndex {
 /// is too short to read them.
 bool content_hashes(int fd, const FrameIndex& index, std::uint64_t& head, std::uint64_t& last);
 
-/// 64-bit hash of a byte string (not cryptographic; detects changed content).
-std::uint64_t hash_bytes(const char* data, std::size_t n, std::uint64_t seed = 0x9e3779b97f4a7c15ull);
-
 /// Reads a cache file written by save_index_cache; false (and why) when it is missing or not usable
 /// for this many nucleotides.
 bool load_index_cache(const std::filesystem::path& file, std::uint64_t nucleotides, FrameIndex& out,

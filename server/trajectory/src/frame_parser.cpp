@@ -12,7 +12,7 @@
 
 #include "decimal.hpp"
 #include "synopset/trajectory/parse_error.hpp"
-#include "text_lines.hpp"
+#include "synopset/trajectory/text_lines.hpp"
 
 namespace synopset::trajectory {
 namespace {

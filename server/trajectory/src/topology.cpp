@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "synopset/trajectory/parse_error.hpp"
-#include "text_lines.hpp"
+#include "synopset/trajectory/text_lines.hpp"
 
 namespace synopset::trajectory {
 namespace {

@@ -16,6 +16,7 @@
 #include "frame_scan.hpp"
 #include "index_extend.hpp"
 #include "synopset/trajectory/frame_parser.hpp"
+#include "synopset/trajectory/hash.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 
 namespace synopset::trajectory {
@@ -51,22 +52,15 @@ std::uint64_t file_size(int fd) {
   return static_cast<std::uint64_t>(st.st_size);
 }
 
-std::string hex64(std::uint64_t v) {
-  static const char* digits = "0123456789abcdef";
-  std::string s(16, '0');
-  for (int i = 15; i >= 0; --i, v >>= 4) s[static_cast<std::size_t>(i)] = digits[v & 15];
-  return s;
-}
+}  // namespace
 
-std::filesystem::path user_cache_dir() {
+std::filesystem::path TrajectoryStore::user_cache_dir() {
   if (const char* x = std::getenv("XDG_CACHE_HOME"); x != nullptr && *x)
     return std::filesystem::path(x) / "synopset";
   if (const char* h = std::getenv("HOME"); h != nullptr && *h)
     return std::filesystem::path(h) / ".cache" / "synopset";
   return std::filesystem::temp_directory_path() / "synopset-cache";
 }
-
-}  // namespace
 
 std::filesystem::path TrajectoryStore::cache_path(const std::filesystem::path& trajectory,
                                                   const StoreOptions& options) {

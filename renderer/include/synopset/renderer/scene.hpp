@@ -40,7 +40,7 @@ QualitySettings quality_settings(Quality q);
 /// Orbit camera state in world (oxDNA) units. The view looks from
 /// target + distance * (cos(pitch) sin(yaw), sin(pitch), cos(pitch) cos(yaw)) towards target, +y up.
 /// Levels 1-3 ignore it and use the fixed front camera (see view.hpp). Auto-camera logic (SPEC §4)
-/// lives outside the renderer's core (engineer L's camera* files) and writes into this struct.
+/// lives outside the renderer's core (camera_auto.hpp) and writes into this struct.
 struct Camera {
   glm::vec3 target{0.0f};
   float distance = 60.0f;   ///< eye-to-target distance, > 0

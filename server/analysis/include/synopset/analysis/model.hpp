@@ -36,9 +36,16 @@ std::optional<Model> parse_model(std::string_view text);
 /// ("file:line: ...") for RNA or unknown interaction types and when the file cannot be read.
 std::optional<Model> model_from_input_file(const std::filesystem::path& path);
 
-/// Looks through the files named `input*` in `dir` (sorted by name) and returns the model of the first
-/// that names an interaction_type; nullopt when there is none. Throws like model_from_input_file.
+/// Looks through the files named `input*` in `dir` (sorted by name; empty means the current directory)
+/// and returns the model of the first that names an interaction_type; nullopt when there is none.
+/// Throws like model_from_input_file.
 std::optional<Model> model_from_directory(const std::filesystem::path& dir);
+
+/// The model a run uses (SPEC §3), the one rule of every subcommand and dataset: `requested` when not
+/// empty (a --model flag or a manifest's "model", spelled as parse_model accepts), else the first
+/// `input*` file in `dir` that names one, else oxdna2. Throws AnalysisError for an unknown `requested`
+/// and like model_from_directory.
+Model select_model(std::string_view requested, const std::filesystem::path& dir);
 
 /// HB well depth eps (oxDNA units) for bases of types p and q under `settings` (hbond.md).
 double hb_well_depth(const PairingSettings& settings, int type_p, int type_q);

@@ -100,6 +100,8 @@ class SynopBondTable {
   std::size_t frames_done() const;
   bool complete() const;
   const Design& design() const { return design_; }
+  /// The trajectory the table counts (its steps label the rows).
+  const trajectory::TrajectoryStore& store() const { return store_; }
   const PairingSettings& settings() const { return options_.settings; }
   std::size_t strand_count() const { return strand_lengths_.size(); }
   const std::vector<std::uint32_t>& strand_lengths() const { return strand_lengths_; }

@@ -1,8 +1,10 @@
 #pragma once
+#include "synopset/protocol/messages.hpp"
 
 namespace synopset::playback {
 
-enum class LevelEasing { linear, smooth };
+/// The easing of the `level` message (one enum for the protocol and the animation).
+using LevelEasing = protocol::Easing;
 
 /// The continuous level L in [1, 7] of a session, animated from where it is towards a target over a
 /// duration (SPEC §4: playback continues during transitions). A pure function of time; retargeting

@@ -94,6 +94,9 @@ class TrajectoryStore {
   /// The index cache file used for `trajectory` with these options (SPEC §3 "Caches").
   static std::filesystem::path cache_path(const std::filesystem::path& trajectory,
                                           const StoreOptions& options);
+  /// The per-user cache directory (SPEC §3): $XDG_CACHE_HOME/synopset, else ~/.cache/synopset, else
+  /// <temp>/synopset-cache. Used when no --cache-dir is given and the trajectory's directory is read-only.
+  static std::filesystem::path user_cache_dir();
 
  private:
   TrajectoryStore(std::filesystem::path path, std::size_t nucleotides, StoreOptions options);

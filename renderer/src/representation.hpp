@@ -18,7 +18,7 @@ class Representation {
 /// The representation of integer level k (1..7), or nullptr when this build has none.
 const Representation* representation_for_level(int k);
 
-/// A transition k -> k+1 at progress t in (0, 1). Engineer L registers them in dispatch.cpp.
+/// A transition k -> k+1 at progress t in (0, 1). dispatch.cpp registers them.
 using TransitionBuilder = void (*)(int k, float t, const Scene& scene, const View& view, DrawList& out);
 /// The view used at a level (fixed front camera at levels <= 3, scene.camera from 4 on).
 using ViewBuilder = View (*)(const Scene& scene, float level);

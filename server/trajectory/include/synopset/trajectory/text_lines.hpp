@@ -1,4 +1,6 @@
 #pragma once
+// The one line splitting of every text reader (topology, trajectory frames, design files; SPEC §2):
+// LF, CRLF and lone CR end lines; blanks are spaces and tabs; a line of blanks only is blank.
 #include <cstddef>
 #include <string_view>
 #include <vector>
@@ -47,6 +49,15 @@ class LineReader {
   std::size_t pos_ = 0;
   std::size_t line_;
 };
+
+/// All lines of `text` by LineReader's rules, for readers that look at a file more than once.
+inline std::vector<LineReader::Line> split_lines(std::string_view text) {
+  std::vector<LineReader::Line> out;
+  LineReader reader(text);
+  LineReader::Line line;
+  while (reader.next(line)) out.push_back(line);
+  return out;
+}
 
 /// Splits on blanks and tabs.
 inline std::vector<std::string_view> split_fields(std::string_view s) {
