@@ -8,11 +8,11 @@
 #include <cmath>
 #include <memory>
 
+#include "representation.hpp"
 #include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/renderer.hpp"
-#include "synopset/renderer/representation.hpp"
 #include "test_scenes.hpp"
 
 using namespace synopset::renderer;
