@@ -50,6 +50,10 @@ void add_demo_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--kind", args->kind, "Scripted process")
       ->check(CLI::IsMember({"assembly", "disassembly"}))
       ->capture_default_str();
+  cmd->add_flag(
+      "--compress", args->options.compress,
+      "Write the trajectory as oxDNA's compressed format (trajectory.zst.dat: an 8-byte header, one "
+      "zstd frame per configuration, level 3)");
   cmd->add_option("--seed", args->options.seed, "Random seed (same seed, same files)")->capture_default_str();
   add_common_options(*cmd, args->common);
   cmd->callback([args, &exit_code] { exit_code = run_demo(*args); });

@@ -186,7 +186,7 @@ inline Dataset dataset(const std::string& name) {
       {"hairpin-vmmc", {"initial.top", "trajectory.dat"}},
       {"duplex20-pbc", {"new_generated.top", "trajectory.dat"}},
       {"tetrahedron-25C", {"tetra.top", "trajectory.dat"}},
-      {"duplex20-zstd-85C", {"generated.top", "trajectory.dat"}},
+      {"duplex20-zstd-85C", {"generated.top", "trajectory.zst.dat"}},  // oxDNA's compressed format
   };
   const auto& [top, traj] = files.at(name);
   const fs::path dir = shared_data(name == "snodin-plane-37C" ? name : "oxdna-runs/" + name);
@@ -196,8 +196,8 @@ inline Dataset dataset(const std::string& name) {
 /// Every real dataset, or DataMissing when one is absent.
 inline std::vector<Dataset> all_datasets() {
   std::vector<Dataset> out;
-  for (const char* name :
-       {"snodin-plane-37C", "duplex20-melt", "hairpin-vmmc", "duplex20-pbc", "tetrahedron-25C", "duplex20-zstd-85C"})
+  for (const char* name : {"snodin-plane-37C", "duplex20-melt", "hairpin-vmmc", "duplex20-pbc",
+                           "tetrahedron-25C", "duplex20-zstd-85C"})
     out.push_back(dataset(name));
   return out;
 }

@@ -78,3 +78,31 @@ TEST_CASE("trimmed oxDNA runs: steps, pairs and HB energies equal oxDNA's in eve
     }
   }
 }
+
+TEST_CASE("the compressed oxDNA run (trajectory.zst.dat, copied whole): steps and pairs equal oxDNA's",
+          "[hbond][trimmed][zstd]") {
+  TempDir tmp;
+  const fs::path dir = synopset::test::fixtures("oxdna-runs/duplex20-zstd-85C");
+  const tr::Topology top = tr::read_topology(dir / "generated.top");
+  auto store = open_store(dir / "trajectory.zst.dat", top.size(), tmp.path());
+  const auto steps = frame_steps(dir / "frame_steps.txt");
+  const auto truth = read_hb_truth(dir / "hb_truth.txt");
+  REQUIRE(store->frame_count() == 100);
+  REQUIRE(steps.size() == 100);
+  REQUIRE(truth.size() == 100);
+  CHECK(store->tail_warning().empty());
+  PairingSettings settings;
+  settings.model = model_from_directory(dir).value_or(Model::oxdna2);
+  CHECK(settings.model == Model::oxdna2);
+  PairFinder finder(top, settings);
+  tr::Frame frame;
+  std::vector<Pair> pairs;
+  for (std::size_t f = 0; f < 100; ++f) {
+    INFO("frame " << f);
+    REQUIRE(store->step(f) == steps[f]);
+    store->read_frame(f, frame);
+    finder.find_into(frame, pairs);
+    REQUIRE(ij(pairs) == truth[f]);
+  }
+  CHECK(truth.front().size() == 18);
+}

@@ -1,6 +1,7 @@
 // Trajectory store benchmark (SPEC §6 "Open", "Frame access", "Memory"): on a generated trajectory of a
 // few GB, index throughput vs `cat FILE > /dev/null` (interleaved), reopen with the index cache, one-frame
-// parse, random seek + parse p50/p99 (pread vs mmap), peak RSS and RssAnon. Prints BENCH lines.
+// parse, random seek + parse p50/p99 (pread vs mmap), peak RSS and RssAnon; the same frames compressed
+// (oxDNA's zstd format) against text: index and read_frame. Prints BENCH lines.
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/statvfs.h>
@@ -205,6 +206,52 @@ void bench_seek(const trajectory::TrajectoryStore& store, const Args& a, double&
   print_figure(fm);
 }
 
+// The same demo frames as text and as oxDNA's compressed format (one zstd frame per configuration):
+// indexing without cache and read_frame at random frames (pread + decompress + parse), interleaved.
+void bench_zstd(const fs::path& dir, demo::DemoOptions o, const Args& a) {
+  o.frames = a.quick ? 500 : 4000;
+  const auto plain = demo::write_demo(dir / "plain", o);
+  o.compress = true;
+  const auto packed = demo::write_demo(dir / "zstd", o);
+  std::vector<double> text_s, zstd_s;
+  for (int r = 0; r < a.reps; ++r) {
+    text_s.push_back(time_index(plain.trajectory, plain.nucleotides, 0));
+    zstd_s.push_back(time_index(packed.trajectory, packed.nucleotides, 0));
+  }
+  const auto t = stats_of(text_s), z = stats_of(zstd_s);
+  const double frames = static_cast<double>(o.frames);
+  Figure fi{"zstd_index_frames_per_s", "frames/s",          "", "index of the same frames as text", "",
+            frames / z.median,         t.median / z.median, {}};
+  fi.stats = {frames / z.median, frames / z.max, frames / z.min, 0, z.n};
+  fi.note = std::to_string(o.frames) + " frames of 768 nt, " + std::to_string(packed.trajectory_bytes >> 20) +
+            " MiB compressed, " + std::to_string(plain.trajectory_bytes >> 20) + " MiB as text (indexed at " +
+            std::to_string(static_cast<int>(frames / t.median)) + " frames/s); page cache warm";
+  print_figure(fi);
+  trajectory::StoreOptions so;
+  so.use_cache = false;
+  auto ts = trajectory::TrajectoryStore::open(plain.trajectory, plain.nucleotides, so);
+  auto zs = trajectory::TrajectoryStore::open(packed.trajectory, packed.nucleotides, so);
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<std::size_t> pick(0, o.frames - 1);
+  std::vector<double> text_ms, zstd_ms;
+  trajectory::Frame f;
+  for (int s = 0; s < (a.quick ? 200 : 1000); ++s) {
+    const std::size_t k = pick(rng);
+    double t0 = now_s();
+    ts->read_frame(k, f);
+    text_ms.push_back(1000 * (now_s() - t0));
+    t0 = now_s();
+    zs->read_frame(k, f);
+    zstd_ms.push_back(1000 * (now_s() - t0));
+  }
+  const auto tr = stats_of(text_ms), zr = stats_of(zstd_ms);
+  Figure fr{"zstd_read_frame_768nt", "ms", "", "read_frame of the same frame as text", "", zr.median,
+            zr.median / tr.median,   zr};
+  fr.note =
+      "random frames, pread + decompress + parse; as text " + std::to_string(tr.median).substr(0, 5) + " ms";
+  print_figure(fr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -255,6 +302,7 @@ int main(int argc, char** argv) {
       auto bs = trajectory::TrajectoryStore::open(dir / "big" / demo::kTrajectoryFile, r.nucleotides, bo);
       bench_parse(*bs, "1e5nt");
     }
+    bench_zstd(dir / "zstd-vs-text", o, a);
     Figure rss{"bench_peak_rss", "MB", "", "", "", hwm, NAN, {}};
     rss.note = "VmHWM before the mmap comparison (mapped pages count in VmHWM), incl. generator buffers";
     print_figure(rss);

@@ -5,8 +5,9 @@ add_executable(test_trajectory
   store_test.cpp
   store_real_data_test.cpp
   info_command_test.cpp
+  zstd_test.cpp
 )
-target_link_libraries(test_trajectory PRIVATE synopset::trajectory synopset_test_main)
+target_link_libraries(test_trajectory PRIVATE synopset::trajectory synopset_test_main PkgConfig::ZSTD)
 # info_command_test runs build/synopset as a process.
 add_dependencies(test_trajectory synopset)
 catch_discover_tests(test_trajectory PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})

@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <unistd.h>
+#include <zstd.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -20,6 +21,9 @@ namespace {
 
 constexpr std::size_t kRowBytesMax = 15 * 24 + 2;
 constexpr std::size_t kBatchBytes = 8u << 20;
+constexpr int kZstdLevel = 3;
+// oxDNA's compressed trajectory header: magic `O X D 0x01`, header version 1, level, 2 reserved bytes.
+constexpr char kOxdHeader[8] = {'O', 'X', 'D', 0x01, 0x01, kZstdLevel, 0, 0};
 
 class OutFile {
  public:
@@ -82,14 +86,33 @@ std::string kind_name(Kind k) {
   return k == Kind::kAssembly ? "assembly" : "disassembly";
 }
 
+// Appends frame f to out: its text, or (compress) its text as one zstd frame.
+void append_frame(const Script& script, std::size_t f, const DemoOptions& o, std::string& out) {
+  if (!o.compress) return append_frame_text(script, f, o, out);
+  struct CCtx {
+    ZSTD_CCtx* ctx = ZSTD_createCCtx();
+    ~CCtx() { ZSTD_freeCCtx(ctx); }
+  };
+  thread_local CCtx c;
+  thread_local std::string text;
+  text.clear();
+  append_frame_text(script, f, o, text);
+  const std::size_t at = out.size();
+  out.resize(at + ZSTD_compressBound(text.size()));
+  const std::size_t n =
+      ZSTD_compressCCtx(c.ctx, out.data() + at, out.size() - at, text.data(), text.size(), kZstdLevel);
+  if (ZSTD_isError(n)) throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(n));
+  out.resize(at + n);
+}
+
 void write_manifest(const std::filesystem::path& path, const DemoOptions& o, const Tile& tile) {
   const std::string name = "SynopSet demo: origami-like tile " + kind_name(o.kind) + ", " +
                            std::to_string(tile.size()) + " nt, " + std::to_string(o.frames) +
                            " frames, seed " + std::to_string(o.seed);
   std::string s = "{\n  \"name\": \"" + name + "\",\n  \"topology\": \"" + kTopologyFile +
-                  "\",\n  \"trajectory\": \"" + kTrajectoryFile + "\",\n  \"design\": \"" + kPairsFile +
-                  "\",\n  \"layout2d\": \"" + kLayout2dFile + "\",\n  \"layout3d\": \"" + kLayout3dFile +
-                  "\",\n  \"model\": \"oxdna2\"\n}\n";
+                  "\",\n  \"trajectory\": \"" + (o.compress ? kCompressedTrajectoryFile : kTrajectoryFile) +
+                  "\",\n  \"design\": \"" + kPairsFile + "\",\n  \"layout2d\": \"" + kLayout2dFile +
+                  "\",\n  \"layout3d\": \"" + kLayout3dFile + "\",\n  \"model\": \"oxdna2\"\n}\n";
   OutFile(path).write(s);
 }
 
@@ -145,7 +168,10 @@ DemoResult write_demo(const std::filesystem::path& out_dir, const DemoOptions& o
   write_topology(out_dir / kTopologyFile, tile);
   write_pairs(out_dir / kPairsFile, tile);
   write_layouts(out_dir / kLayout2dFile, out_dir / kLayout3dFile, tile);
-  OutFile traj(out_dir / kTrajectoryFile);
+  const std::filesystem::path traj_path =
+      out_dir / (o.compress ? kCompressedTrajectoryFile : kTrajectoryFile);
+  OutFile traj(traj_path);
+  if (o.compress) traj.write(std::string(kOxdHeader, sizeof kOxdHeader));
   const int threads =
       o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::size_t per_batch = std::max<std::size_t>(1, kBatchBytes / (tile.size() * 140 + 200));
@@ -154,7 +180,7 @@ DemoResult write_demo(const std::filesystem::path& out_dir, const DemoOptions& o
     auto make = [&](std::size_t t) {
       bufs[t].clear();
       const std::size_t from = base + t * per_batch, to = std::min(o.frames, from + per_batch);
-      for (std::size_t f = from; f < to; ++f) append_frame_text(script, f, o, bufs[t]);
+      for (std::size_t f = from; f < to; ++f) append_frame(script, f, o, bufs[t]);
     };
     std::vector<std::thread> workers;
     for (std::size_t t = 1; t < bufs.size(); ++t) workers.emplace_back(make, t);
@@ -169,6 +195,7 @@ DemoResult write_demo(const std::filesystem::path& out_dir, const DemoOptions& o
   r.strands = tile.strands().size();
   r.frames = o.frames;
   r.trajectory_bytes = traj.bytes();
+  r.trajectory = traj_path;
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "synopset/net/http_types.hpp"
+#include "synopset/trajectory/trajectory_store.hpp"
 
 namespace synopset::net {
 namespace fs = std::filesystem;
@@ -127,20 +128,6 @@ std::string public_error(const std::string& message) {
   return head + rest;
 }
 
-bool has_several_frames(const fs::path& configuration) {
-  std::ifstream in(configuration, std::ios::binary);
-  std::string line;
-  int headers = 0;
-  while (std::getline(in, line)) {
-    const auto first = line.find_first_not_of(" \t");
-    if (first != std::string::npos && line.compare(first, 1, "t") == 0) {
-      const auto eq = line.find_first_not_of(" \t", first + 1);
-      if (eq != std::string::npos && line[eq] == '=' && ++headers >= 2) return true;
-    }
-  }
-  return false;
-}
-
 DatasetFiles discover_dataset(const fs::path& dir, bool allow_outside_paths) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw DatasetError(dir.string() + ": not a directory");
@@ -155,7 +142,7 @@ DatasetFiles discover_dataset(const fs::path& dir, bool allow_outside_paths) {
     if (ext == ".top") {
       tops.push_back(e.path());
     } else if (ext == ".dat" || ext == ".conf" || ext == ".oxdna") {
-      (has_several_frames(e.path()) ? trajs : configs).push_back(e.path());
+      (trajectory::TrajectoryStore::has_several_frames(e.path()) ? trajs : configs).push_back(e.path());
     } else if (ext == ".dance") {
       dances.push_back(e.path());
     } else if (ext == ".txt" && name.find("pairs") != std::string::npos) {

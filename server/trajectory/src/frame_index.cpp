@@ -15,7 +15,9 @@ namespace {
 
 constexpr std::uint64_t kHeadBytes = 64 * 1024;
 constexpr std::uint64_t kSampleBytes = 64 * 1024;  // of the last frame: this much from each end
+// One magic per encoding: a cache of a text file can never be taken for one of a zstd file.
 constexpr char kMagic[8] = {'S', 'Y', 'N', 'I', 'D', 'X', '0', '1'};
+constexpr char kMagicZstd[8] = {'S', 'Y', 'N', 'I', 'D', 'Z', '0', '1'};
 
 struct CacheHeader {
   char magic[8];
@@ -77,7 +79,8 @@ bool load_index_cache(const std::filesystem::path& file, std::uint64_t nucleotid
     return false;
   }
   CacheHeader h{};
-  if (!in.read(reinterpret_cast<char*>(&h), sizeof h) || std::memcmp(h.magic, kMagic, 8) != 0) {
+  if (!in.read(reinterpret_cast<char*>(&h), sizeof h) ||
+      (std::memcmp(h.magic, kMagic, 8) != 0 && std::memcmp(h.magic, kMagicZstd, 8) != 0)) {
     why = "index cache unreadable or of another version";
     return false;
   }
@@ -98,6 +101,7 @@ bool load_index_cache(const std::filesystem::path& file, std::uint64_t nucleotid
   }
   idx.head_hash = h.head_hash;
   idx.last_hash = h.last_hash;
+  idx.encoding = std::memcmp(h.magic, kMagicZstd, 8) == 0 ? Encoding::kZstd : Encoding::kText;
   out = std::move(idx);
   return true;
 }
@@ -105,7 +109,7 @@ bool load_index_cache(const std::filesystem::path& file, std::uint64_t nucleotid
 bool save_index_cache(const std::filesystem::path& file, std::uint64_t nucleotides, const FrameIndex& index) {
   if (index.frames() == 0) return false;
   CacheHeader h{};
-  std::memcpy(h.magic, kMagic, 8);
+  std::memcpy(h.magic, index.encoding == Encoding::kZstd ? kMagicZstd : kMagic, 8);
   h.nucleotides = nucleotides;
   h.frames = index.frames();
   h.head_hash = index.head_hash;

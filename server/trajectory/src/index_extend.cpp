@@ -8,6 +8,7 @@
 #include "frame_scan.hpp"
 #include "synopset/trajectory/frame_parser.hpp"
 #include "synopset/trajectory/parse_error.hpp"
+#include "zstd_frames.hpp"
 
 namespace synopset::trajectory {
 namespace {
@@ -98,6 +99,9 @@ void check_first_frame(int fd, const std::string& file, const FrameMark& a, cons
 
 TailIndex index_tail(int fd, const std::string& file, const FrameIndex& index, std::uint64_t size,
                      std::size_t nucleotides, int threads, const std::function<void(double)>& progress) {
+  const FileEncoding enc = detect_encoding(fd, size, file);
+  if (enc.encoding == Encoding::kZstd)
+    return index_zstd_tail(fd, file, index, enc.data_begin, size, nucleotides, threads, progress);
   TailIndex out;
   const std::uint64_t begin = index.end();
   if (size <= begin) return out;

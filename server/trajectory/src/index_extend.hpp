@@ -12,9 +12,11 @@ struct TailIndex {
   FrameIndex added;     ///< new complete frames (offsets/lines have one extra entry: the new end)
   std::string warning;  ///< incomplete last frame, empty when none
   std::uint64_t scanned = 0;
+  Encoding encoding = Encoding::kText;  ///< of the file, told by its first bytes
 };
 
-/// Indexes [index.end(), size) of the open file: finds frame headers, checks every new frame has enough
+/// Indexes [index.end(), size) of the open file; a zstd file (told by its first bytes) goes to
+/// index_zstd_tail (zstd_frames.hpp). Text: finds frame headers, checks every new frame has enough
 /// lines for `nucleotides` rows, and parses the last one to tell whether it is complete (an incomplete
 /// last frame is left out and reported in `warning`). Throws ParseError (file:line: frame K: ...) for
 /// malformed input.

@@ -17,6 +17,7 @@
 #include "index_extend.hpp"
 #include "synopset/trajectory/frame_parser.hpp"
 #include "synopset/trajectory/parse_error.hpp"
+#include "zstd_frames.hpp"
 
 namespace synopset::trajectory {
 
@@ -161,6 +162,8 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
     std::uint64_t head = 0, last = 0;
     if (!load_index_cache(cache, nucleotides_, cached, why)) {
       stats.cache_note = why;
+    } else if (cached.encoding != detect_encoding(f->fd, size, name).encoding) {
+      stats.cache_note = "index cache made for a file of another encoding (text / zstd)";
     } else if (size < cached.end() || !content_hashes(f->fd, cached, head, last) ||
                head != cached.head_hash || last != cached.last_hash) {
       stats.cache_note = "index cache stale (file shorter or changed)";
@@ -184,6 +187,7 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
   }
   if (base.frames() != before || result.reindexed)
     content_hashes(f->fd, base, base.head_hash, base.last_hash);
+  base.encoding = tail.encoding;
   base.tail_warning = tail.warning;
   result.new_frames = base.frames() - before;
   if (!tail.warning.empty()) result.warning += (result.warning.empty() ? "" : "; ") + tail.warning;
@@ -251,6 +255,7 @@ TrajectoryStore::FrameSpan TrajectoryStore::frame_span(std::size_t frame) const 
 void TrajectoryStore::read_frame(std::size_t frame, Frame& out) const {
   FrameSpan span;
   std::shared_ptr<File> f;
+  Encoding encoding = Encoding::kText;
   {
     std::shared_lock lock(mutex_);
     if (frame >= index_->frames())
@@ -259,7 +264,11 @@ void TrajectoryStore::read_frame(std::size_t frame, Frame& out) const {
                            std::to_string(index_->frames()) + " frames)");
     span = {index_->offsets[frame], index_->offsets[frame + 1], index_->lines[frame]};
     f = file_;
+    encoding = index_->encoding;
   }
+  if (encoding == Encoding::kZstd)
+    return read_zstd_frame(f->fd, path_.string(), span.begin, span.end, nucleotides_,
+                           static_cast<std::int64_t>(frame), out);
   thread_local std::string buf;
   buf.resize(span.end - span.begin);
   if (!read_exact(f->fd, span.begin, buf.data(), buf.size()))

@@ -16,6 +16,9 @@ struct DemoOptions {
   std::uint64_t seed = 1;
   int threads = 0;  ///< 0 = all cores
   std::uint64_t first_step = 1000, step_interval = 1000;
+  /// Write the trajectory as oxDNA's compressed format (`trajectory_compression = true`): an 8-byte
+  /// header, then one zstd frame (level 3) per configuration, to kCompressedTrajectoryFile.
+  bool compress = false;
   /// Called from the writing thread with the fraction of frames written.
   std::function<void(double)> progress;
 };
@@ -23,13 +26,15 @@ struct DemoOptions {
 /// What was written.
 struct DemoResult {
   std::size_t nucleotides = 0, strands = 0, frames = 0;
-  std::uint64_t trajectory_bytes = 0;
-  double seconds = 0;  ///< wall time of the whole write
+  std::uint64_t trajectory_bytes = 0;  ///< bytes of the trajectory file (compressed when compress)
+  std::filesystem::path trajectory;    ///< the trajectory file written
+  double seconds = 0;                  ///< wall time of the whole write
 };
 
 /// File names inside the output directory.
 inline constexpr const char* kTopologyFile = "demo.top";
 inline constexpr const char* kTrajectoryFile = "trajectory.dat";
+inline constexpr const char* kCompressedTrajectoryFile = "trajectory.zst.dat";  ///< with compress
 inline constexpr const char* kPairsFile = "design_pairs.txt";
 inline constexpr const char* kLayout2dFile = "demo.finalShape";
 inline constexpr const char* kLayout3dFile = "demo.finalShape3D";

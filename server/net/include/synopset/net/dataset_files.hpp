@@ -43,7 +43,4 @@ DatasetFiles discover_dataset(const std::filesystem::path& dir, bool allow_outsi
 /// The full message belongs in the server log.
 std::string public_error(const std::string& message);
 
-/// True when the configuration file holds more than one frame (reads only until the second `t =`).
-bool has_several_frames(const std::filesystem::path& configuration);
-
 }  // namespace synopset::net

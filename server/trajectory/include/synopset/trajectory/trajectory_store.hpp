@@ -40,11 +40,13 @@ struct IndexStats {
   double seconds = 0;               ///< wall time of the pass
 };
 
-/// A trajectory file: a frame index (byte offset, line and step of every complete frame, 24 bytes a
-/// frame) and frame access by pread (no mapping: a file that shrinks cannot fault, it only makes the
-/// read report an error). Memory does not grow with the file beyond the index. read_frame and the
-/// getters are safe to call from several threads; refresh() may run concurrently with them (it builds
-/// the new index aside and swaps it in under a writer lock). refresh() itself is not reentrant.
+/// A trajectory file, oxDNA text or zstd-compressed (oxDNA's `trajectory_compression` format or bare zstd
+/// frames, one configuration per zstd frame; told by the first bytes, whatever the name): a frame index (byte
+/// offset, line and step of every complete frame, 24 bytes a frame) and frame access by pread (no mapping: a
+/// file that shrinks cannot fault, it only makes the read report an error). Memory does not grow with the
+/// file beyond the index. read_frame and the getters are safe to call from several threads; refresh() may run
+/// concurrently with them (it builds the new index aside and swaps it in under a writer lock). refresh()
+/// itself is not reentrant.
 class TrajectoryStore {
  public:
   /// Opens and indexes (or reuses a valid index cache and indexes only the tail). `nucleotides` is the
@@ -79,7 +81,8 @@ class TrajectoryStore {
   /// frame numbers taken under another generation may name other content.
   std::uint64_t generation() const { return generation_.load(); }
 
-  /// Byte range [begin, end) of frame i's text and the line number of its `t = ` line.
+  /// Byte range [begin, end) of frame i's text and the line number of its `t = ` line; for a compressed
+  /// file the range of its zstd frame (compressed bytes) and line 0 (unknown).
   struct FrameSpan {
     std::uint64_t begin = 0, end = 0, line = 0;
   };
@@ -91,6 +94,9 @@ class TrajectoryStore {
   /// Parses every frame (on `threads` threads, 0 = all cores) and throws the ParseError of the first bad
   /// one. `progress` gets the fraction done.
   void validate(int threads = 0, const std::function<void(double)>& progress = {}) const;
+  /// True when the file holds more than one frame, text or compressed (reads only until the second
+  /// frame starts); false when it cannot be read.
+  static bool has_several_frames(const std::filesystem::path& file);
   /// The index cache file used for `trajectory` with these options (SPEC §3 "Caches").
   static std::filesystem::path cache_path(const std::filesystem::path& trajectory,
                                           const StoreOptions& options);
