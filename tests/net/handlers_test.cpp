@@ -177,3 +177,19 @@ TEST_CASE("a manifest names the files and the id, bad ids are refused", "[net]")
   std::ofstream(d / "dataset.json") << R"({"id": "../evil", "topology": "x.top", "trajectory": "x.traj"})";
   CHECK_THROWS_AS(discover_dataset(d), DatasetError);
 }
+
+TEST_CASE("a compressed trajectory is discovered as the trajectory, whatever its extension", "[net][zstd]") {
+  // The committed copy of oxDNA's compressed run: generated.top, trajectory.zst.dat (and files ignored by
+  // name). Read as text it has no `t =` line and was taken for a one-frame configuration.
+  const fs::path run = synopset::test::fixtures("oxdna-runs/duplex20-zstd-85C");
+  const auto f = discover_dataset(run);
+  CHECK(f.trajectory.filename() == "trajectory.zst.dat");
+  CHECK(f.topology.filename() == "generated.top");
+  CHECK(f.design.empty());
+  synopset::testing::TempDir tmp;
+  const fs::path d = tmp.path() / "renamed";
+  fs::create_directories(d);
+  fs::copy_file(run / "generated.top", d / "generated.top");
+  fs::copy_file(run / "trajectory.zst.dat", d / "run.oxdna");
+  CHECK(discover_dataset(d).trajectory.filename() == "run.oxdna");
+}
