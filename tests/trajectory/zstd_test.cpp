@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -288,5 +289,24 @@ TEST_CASE("the real oxDNA compressed sample reads frame for frame like its decom
     CHECK(a.r == b.r);
     CHECK(a.a1 == b.a1);
     CHECK(a.a3 == b.a3);
+  }
+}
+
+TEST_CASE("steps of many zstd frames are decoded on several threads, progress counts bytes",
+          "[store][zstd]") {
+  TempDir dir;
+  write_file(dir / "t.dat", kOxdHeader + zstd_frames(0, 300));
+  for (int threads : {1, 4}) {
+    StoreOptions o;
+    o.use_cache = false;
+    o.threads = threads;
+    std::vector<double> seen;
+    o.progress = [&](double p) { seen.push_back(p); };
+    auto s = TrajectoryStore::open(dir / "t.dat", kN, o);
+    INFO(threads << " threads");
+    check_frames(*s, 300);
+    REQUIRE(!seen.empty());
+    CHECK(seen.back() == 1.0);
+    CHECK(std::is_sorted(seen.begin(), seen.end()));
   }
 }
