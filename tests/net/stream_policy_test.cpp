@@ -88,7 +88,7 @@ struct Fixture {
   Actions greet(const std::string& id) {
     join(id);
     tick();
-    return msg(id, p::Hello{320, 200, 80});
+    return msg(id, p::Hello{320, 200, 80, std::nullopt});
   }
 };
 
@@ -148,7 +148,7 @@ TEST_CASE("control messages before the dataset is ready are refused, the viewpor
   f.tick(indexing);
   CHECK(error_codes(f.msg("a", p::Seek{3}), "a") == std::vector<std::string>{"not_ready"});
   CHECK(error_codes(f.msg("a", p::Resize{640, 480}), "a").empty());
-  auto hello = f.msg("a", p::Hello{320, 200, 80});
+  auto hello = f.msg("a", p::Hello{320, 200, 80, std::nullopt});
   CHECK(all<action::Render>(hello).empty());  // nothing to draw yet
   CHECK(all<action::Screenshot>(f.msg("a", p::Screenshot{})).empty());
   auto ready = f.tick();
@@ -185,7 +185,7 @@ TEST_CASE("a slow member skips frames while a fast one gets every frame", "[net]
   Fixture f;
   f.greet("fast");
   f.join("slow");
-  f.msg("slow", p::Hello{320, 200, 80});
+  f.msg("slow", p::Hello{320, 200, 80, std::nullopt});
   auto step = [&](double t, std::int64_t frame) {
     f.at(t, [&](auto& s, double now) { return s.message("fast", p::Seek{frame}, now); });
     return f.at(t + 0.1, [](auto& s, double now) { return s.rendered(frame_bytes(), "", now); });
@@ -334,7 +334,7 @@ TEST_CASE("state goes out when more than the frame changes, and every half secon
 TEST_CASE("progress, synopbond and events: what goes out at each tick, and to whom", "[net][policy]") {
   Fixture f;
   f.join("a");
-  f.msg("a", p::Hello{640, 200, 80});
+  f.msg("a", p::Hello{640, 200, 80, std::nullopt});
   DatasetFacts indexing;
   indexing.progress.stage = p::Stage::index;
   indexing.progress.done = 40;
@@ -354,7 +354,7 @@ TEST_CASE("progress, synopbond and events: what goes out at each tick, and to wh
   CHECK(all<action::Render>(ready).size() == 1);
   // A member greeted later gets both at once, alone.
   f.join("b");
-  auto hello = f.msg("b", p::Hello{5000, 200, 80});
+  auto hello = f.msg("b", p::Hello{5000, 200, 80, std::nullopt});
   REQUIRE(all<action::SendSynopBond>(hello).size() == 1);
   CHECK(all<action::SendSynopBond>(hello)[0].to == "b");
   CHECK(all<action::SendSynopBond>(hello)[0].columns == StreamPolicy::kMaxColumns);
