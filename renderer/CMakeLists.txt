@@ -2,6 +2,8 @@
 add_library(synopset_renderer STATIC
   src/layout.cpp
   src/layout_auto.cpp
+  src/layout_fit.cpp
+  src/orientation.cpp
   src/view.cpp
   src/colours.cpp
   src/ballchain.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -25,7 +26,57 @@ glm::vec3 eye_direction(const Camera& camera) {
           std::cos(camera.pitch) * std::cos(camera.yaw)};
 }
 
+/// The camera's right / up / back (towards the eye) unit vectors, as make_view builds them.
+struct Basis {
+  glm::vec3 right, up, back;
+};
+Basis basis_of(const Camera& camera) {
+  Basis b;
+  b.back = eye_direction(camera);
+  b.right = glm::normalize(glm::cross(glm::vec3(0.0f, 1.0f, 0.0f), b.back));
+  b.up = glm::cross(b.back, b.right);
+  return b;
+}
+
+/// tan of the half field of view, horizontally and vertically.
+glm::vec2 half_tangents(float fov_y_deg, float aspect) {
+  const float ty = std::tan(0.5f * fov_y_deg * kPi / 180.0f);
+  return {ty * std::max(aspect, 1e-3f), ty};
+}
+
 }  // namespace
+
+glm::vec3 projected_box_centre(const std::vector<glm::vec3>& points, const Camera& orientation) {
+  if (points.empty()) return glm::vec3(0.0f);
+  glm::dvec3 sum(0.0);
+  for (const glm::vec3& p : points) sum += glm::dvec3(p);
+  const glm::vec3 mean(sum / double(points.size()));
+  const Basis b = basis_of(orientation);
+  glm::vec2 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+  for (const glm::vec3& p : points) {
+    const glm::vec3 d = p - mean;
+    const glm::vec2 q(glm::dot(d, b.right), glm::dot(d, b.up));
+    lo = glm::min(lo, q);
+    hi = glm::max(hi, q);
+  }
+  const glm::vec2 mid = 0.5f * (lo + hi);
+  return mean + mid.x * b.right + mid.y * b.up;
+}
+
+float fit_distance_projected(const std::vector<glm::vec3>& points, const Camera& camera, float aspect,
+                             float margin, float padding) {
+  const Basis b = basis_of(camera);
+  const glm::vec2 tan_half = half_tangents(camera.fov_y_deg, aspect) / std::max(margin, 1e-3f);
+  float d = 0.0f;
+  for (const glm::vec3& p : points) {
+    const glm::vec3 v = p - camera.target;
+    // The point's depth from an eye at distance D is D - z; it fits when |x| + pad <= (D - z - pad) tan.
+    const float z = glm::dot(v, b.back) + padding;
+    const float x = std::abs(glm::dot(v, b.right)) + padding, y = std::abs(glm::dot(v, b.up)) + padding;
+    d = std::max({d, z + x / tan_half.x, z + y / tan_half.y});
+  }
+  return d;
+}
 
 float fit_distance(float radius, float fov_y_deg, float aspect) {
   const float half_y = 0.5f * fov_y_deg * kPi / 180.0f;
@@ -62,11 +113,15 @@ Camera camera_for_level(const Scene& scene, float level, const Camera& base) {
     return front;
   }
   const auto chains = schematic3d_chains(scene, make_view(c, scene.width, scene.height, r));
-  const glm::vec3 centre = chains_centroid(chains);
-  float radius = 0.0f;
-  for (const auto& ch : chains)
-    for (const glm::vec3& p : ch.points) radius = std::max(radius, glm::distance(p, centre) + ch.radius);
-  return fit_camera_sphere(c, centre, radius, aspect);
+  std::vector<glm::vec3> points;
+  AutoCameraSettings settings;
+  float tube = 0.0f;
+  for (const auto& ch : chains) {
+    points.insert(points.end(), ch.points.begin(), ch.points.end());
+    tube = std::max(tube, ch.radius);
+  }
+  settings.padding = tube;
+  return fit_camera(c, points, aspect, settings);
 }
 
 void AutoCamera::reset() {
@@ -75,50 +130,45 @@ void AutoCamera::reset() {
 
 void AutoCamera::update(const std::vector<glm::vec3>& points, float dt_s, float aspect, Camera& camera) {
   if (points.empty()) return;
-  glm::dvec3 sum(0.0);
-  for (const glm::vec3& p : points) sum += glm::dvec3(p);
-  const glm::vec3 mean(sum / static_cast<double>(points.size()));
+  const glm::vec3 aim = projected_box_centre(points, camera);
   const glm::vec3 centre =
-      have_state_ ? centre_ + (mean - centre_) * smoothing_weight(dt_s, settings_.centre_time_constant_s)
-                  : mean;
-  // The radius is measured from the point the camera really aims at, so nothing leaves the view even
-  // while the aim point lags behind the mean.
-  float far2 = 0.0f;
-  for (const glm::vec3& p : points) {
-    const glm::vec3 d = p - centre;
-    far2 = std::max(far2, glm::dot(d, d));
-  }
+      have_state_ ? centre_ + (aim - centre_) * smoothing_weight(dt_s, settings_.centre_time_constant_s) : aim;
+  // The extent is measured about the point the camera really aims at (smoothed, panned), so nothing
+  // leaves the view even while the aim point lags behind.
+  Camera probe = camera;
+  probe.target = centre + pan_;
   const float needed =
-      std::max(settings_.margin * (std::sqrt(far2) + settings_.padding), settings_.min_radius);
-  const bool had_state = have_state_;
-  centre_ = centre;
-  have_state_ = true;
-  if (!had_state || needed >= radius_) {
-    radius_ = needed;
-  } else {
-    radius_ = needed + (radius_ - needed) * (1.0f - smoothing_weight(dt_s, settings_.shrink_time_constant_s));
-  }
+      std::max(fit_distance_projected(points, probe, aspect, settings_.margin, settings_.padding),
+               fit_distance(settings_.min_radius, camera.fov_y_deg, aspect));
+  follow(centre, needed, dt_s);
   if (!enabled_) return;
   camera.target = centre_ + pan_;
-  // A panned view still has to hold the whole sphere: frame the sphere grown by the offset.
-  camera.distance = fit_distance(radius_ + glm::length(pan_), camera.fov_y_deg, aspect) / zoom_;
+  camera.distance = distance_ / zoom_;
   camera.auto_camera = true;
 }
 
-void AutoCamera::update_sphere(glm::vec3 centre, float radius, float dt_s, float aspect, Camera& camera) {
-  centre_ = have_state_
-                ? centre_ + (centre - centre_) * smoothing_weight(dt_s, settings_.centre_time_constant_s)
-                : centre;
-  const float needed = std::max(radius + glm::length(centre - centre_), settings_.min_radius);
-  if (!have_state_ || needed >= radius_) {
-    radius_ = needed;
-  } else {
-    radius_ = needed + (radius_ - needed) * (1.0f - smoothing_weight(dt_s, settings_.shrink_time_constant_s));
-  }
+void AutoCamera::follow(glm::vec3 centre, float needed_distance, float dt_s) {
+  const bool had_state = have_state_;
+  centre_ = centre;
   have_state_ = true;
+  if (!had_state || needed_distance >= distance_) {
+    distance_ = needed_distance;
+  } else {
+    distance_ = needed_distance + (distance_ - needed_distance) *
+                                      (1.0f - smoothing_weight(dt_s, settings_.shrink_time_constant_s));
+  }
+}
+
+void AutoCamera::update_sphere(glm::vec3 centre, float radius, float dt_s, float aspect, Camera& camera) {
+  const glm::vec3 smoothed =
+      have_state_ ? centre_ + (centre - centre_) * smoothing_weight(dt_s, settings_.centre_time_constant_s)
+                  : centre;
+  // A panned view still has to hold the whole sphere: frame the sphere grown by the offset.
+  const float r = std::max(radius + glm::length(centre - smoothed), settings_.min_radius) + glm::length(pan_);
+  follow(smoothed, fit_distance(r, camera.fov_y_deg, aspect), dt_s);
   if (!enabled_) return;
   camera.target = centre_ + pan_;
-  camera.distance = fit_distance(radius_ + glm::length(pan_), camera.fov_y_deg, aspect) / zoom_;
+  camera.distance = distance_ / zoom_;
   camera.auto_camera = true;
 }
 

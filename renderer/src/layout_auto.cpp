@@ -1,6 +1,5 @@
 // Automatic schematic layouts for datasets without layout files (SPEC §2, beyond the paper).
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -45,26 +44,6 @@ void douglas_peucker(const std::vector<glm::vec3>& p, int first, int last, float
   douglas_peucker(p, first, at, tol, keep);
   keep.push_back(at);
   douglas_peucker(p, at, last, tol, keep);
-}
-
-/// Eigenvectors of a symmetric 3x3 matrix by Jacobi rotations, sorted by decreasing eigenvalue.
-std::array<glm::dvec3, 3> principal_axes(glm::dmat3 a) {
-  glm::dmat3 v(1.0);
-  for (int sweep = 0; sweep < 50; ++sweep) {
-    for (int p = 0; p < 3; ++p)
-      for (int q = p + 1; q < 3; ++q) {
-        if (std::abs(a[q][p]) < 1e-15) continue;
-        const double theta = 0.5 * std::atan2(2.0 * a[q][p], a[q][q] - a[p][p]);
-        const double c = std::cos(theta), s = std::sin(theta);
-        glm::dmat3 r(1.0);
-        r[p][p] = c, r[q][q] = c, r[q][p] = s, r[p][q] = -s;
-        a = glm::transpose(r) * a * r;
-        v = v * r;
-      }
-  }
-  std::array<int, 3> order{0, 1, 2};
-  std::sort(order.begin(), order.end(), [&](int i, int j) { return a[i][i] > a[j][j]; });
-  return {v[order[0]], v[order[1]], v[order[2]]};
 }
 
 std::int64_t cell_key(std::int64_t x, std::int64_t y) {
@@ -152,25 +131,18 @@ Layout auto_layout3d(const std::vector<std::vector<std::int32_t>>& strand_nucleo
 }
 
 Layout auto_layout2d(const Layout& layout3d) {
-  glm::dvec3 mean(0.0);
+  glm::dvec2 mean(0.0);
   std::size_t count = 0;
   for (const auto& s : layout3d.strands)
-    for (const auto& p : s.points) mean += glm::dvec3(p.p), ++count;
+    for (const auto& p : s.points) mean += glm::dvec2(p.p), ++count;
   Layout out = layout3d;
   if (count == 0) return out;
-  mean /= double(count);
-  glm::dmat3 cov(0.0);
-  for (const auto& s : layout3d.strands)
-    for (const auto& p : s.points) {
-      const glm::dvec3 d = glm::dvec3(p.p) - mean;
-      cov += glm::outerProduct(d, d);
-    }
-  const auto axes = principal_axes(cov);
+  const glm::vec2 centre(mean / double(count));
+  // The front camera's view of the 3D layout: in the principal frame its x, y are the best-fit plane.
   float extent = 0.0f;
   for (auto& s : out.strands)
     for (auto& p : s.points) {
-      const glm::dvec3 d = glm::dvec3(p.p) - mean;
-      p.p = glm::vec3(float(glm::dot(d, axes[0])), float(glm::dot(d, axes[1])), 0.0f);
+      p.p = glm::vec3(glm::vec2(p.p) - centre, 0.0f);
       extent = std::max({extent, std::abs(p.p.x), std::abs(p.p.y)});
     }
   if (extent <= 0.0f) return out;

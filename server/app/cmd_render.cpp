@@ -19,6 +19,7 @@
 #include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"
+#include "synopset/renderer/orientation.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 #include "synopset/trajectory/topology.hpp"
@@ -68,29 +69,21 @@ bool is_configuration(const std::string& path) {
   return false;
 }
 
-/// Positions of the design configuration (automatic layouts and the structure radius): the --design
-/// configuration itself, the inferred design frame, or the rendered frame.
+/// Positions of the design configuration (world frame, automatic layouts and the structure radius):
+/// the --design configuration itself, else frame 0 (as the server takes them), display-wrapped.
 std::vector<glm::vec3> design_positions(const RenderArgs& args, const tr::Topology& top,
-                                        const an::Design& design, const tr::TrajectoryStore& store,
-                                        const tr::Frame& current) {
+                                        const tr::TrajectoryStore& store) {
   tr::Frame f;
   if (!args.design.empty() && is_configuration(args.design)) {
     tr::StoreOptions o;
     o.use_cache = false;
     tr::TrajectoryStore::open(args.design, top.size(), o)->read_frame(0, f);
-  } else if (design.source.rfind("inferred:frame ", 0) == 0) {
-    store.read_frame(std::stoul(design.source.substr(15)), f);
   } else {
-    f = current;
+    store.read_frame(0, f);
   }
   an::make_strands_whole(top, f);
   an::wrap_for_display(f.r, f.box, an::PbcMode::center);
-  glm::dvec3 mean(0.0);
-  for (const auto& r : f.r) mean += r;
-  mean /= double(std::max<std::size_t>(f.size(), 1));
-  std::vector<glm::vec3> out;
-  for (const auto& r : f.r) out.push_back(glm::vec3(r - mean));
-  return out;
+  return std::vector<glm::vec3>(f.r.begin(), f.r.end());
 }
 
 /// Display coordinates of levels 5-7 (SPEC §3): unwrapped, smoothed for Snakes, wrapped by --pbc,
@@ -179,17 +172,24 @@ rd::Scene build_scene(const RenderArgs& args, Size size) {
     const int b = top.base_type[i];
     scene.base.push_back(b >= 0 && b < 4 ? rd::Base(b) : rd::Base::other);
   }
-  const auto design_pos = design_positions(args, top, design, *store, frame);
+  // One world frame per dataset (issue 18): the design's principal axes; layouts are fitted to it.
+  auto design_pos = design_positions(args, top, *store);
+  const rd::WorldFrame world = rd::principal_world_frame(design_pos);
+  rd::rotate_points(world.rotation, world.centre, design_pos);
   scene.structure_radius = std::max(rd::bounding_radius(design_pos), 1.0f);
   scene.layout3d = args.layout3d.empty()
                        ? rd::auto_layout3d(strand_nts, design_pos)
-                       : rd::layout3d_to_world(load_layout(args.layout3d, shapes), scene.structure_radius);
-  scene.layout2d =
-      args.layout2d.empty() ? rd::auto_layout2d(scene.layout3d) : load_layout(args.layout2d, shapes);
+                       : rd::align_layout3d(
+                             rd::layout3d_to_world(load_layout(args.layout3d, shapes), scene.structure_radius),
+                             strand_nts, design_pos);
+  scene.layout2d = args.layout2d.empty()
+                       ? rd::auto_layout2d(scene.layout3d)
+                       : rd::align_layout2d(load_layout(args.layout2d, shapes), strand_nts, design_pos);
   if (args.level > 4.0f) {
     auto pbc = an::parse_pbc_mode(args.pbc);
     if (!pbc) throw std::invalid_argument("--pbc must be center, box or none, got '" + args.pbc + "'");
     fill_positions(args, top, settings.model, *store, std::size_t(args.frame), *pbc, scene);
+    rd::orient_scene(world.rotation, glm::vec3(0.0f), scene);  // positions are already centred
   } else {
     scene.positions = design_pos;
   }

@@ -13,10 +13,12 @@ add_executable(test_renderer
   # engineer L's pure tests
   atom_templates_test.cpp
   camera_auto_test.cpp
+  orientation_test.cpp
+  layout_fit_test.cpp
   transition_animator_test.cpp
   transition_math_test.cpp
 )
-target_link_libraries(test_renderer PRIVATE synopset_renderer_test_scenes synopset::analysis synopset_test_main)
+target_link_libraries(test_renderer PRIVATE synopset_renderer_test_scenes synopset::analysis synopset::demo synopset_test_main)
 catch_discover_tests(test_renderer PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 add_executable(test_renderer_gl

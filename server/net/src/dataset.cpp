@@ -7,6 +7,7 @@
 #include "synopset/analysis/display.hpp"
 #include "synopset/analysis/unwrap.hpp"
 #include "synopset/renderer/layout.hpp"
+#include "synopset/renderer/orientation.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 
 namespace synopset::net {
@@ -158,19 +159,25 @@ void Dataset::build_scene_template() {
   } else {
     store_->read_frame(0, design_frame);
   }
-  const auto positions = display_positions(top, design_frame);
+  // One world frame per dataset (issue 18): the design's principal axes; layouts are fitted to it.
+  auto positions = display_positions(top, design_frame);
+  world_frame_ = renderer::principal_world_frame(positions);
+  renderer::rotate_points(world_frame_.rotation, world_frame_.centre, positions);
   scene->structure_radius = renderer::bounding_radius(positions);
   try {
     if (!files_.layout3d.empty())
-      scene->layout3d = renderer::layout3d_to_world(
-          renderer::resolve_layout(renderer::read_layout(files_.layout3d), shapes), scene->structure_radius);
+      scene->layout3d = renderer::align_layout3d(
+          renderer::layout3d_to_world(renderer::resolve_layout(renderer::read_layout(files_.layout3d), shapes),
+                                      scene->structure_radius),
+          strand_nts, positions);
   } catch (const std::exception& e) {
     spdlog::warn("{} (generating a 3D layout instead)", e.what());
   }
   if (scene->layout3d.empty()) scene->layout3d = renderer::auto_layout3d(strand_nts, positions);
   try {
     if (!files_.layout2d.empty())
-      scene->layout2d = renderer::resolve_layout(renderer::read_layout(files_.layout2d), shapes);
+      scene->layout2d = renderer::align_layout2d(
+          renderer::resolve_layout(renderer::read_layout(files_.layout2d), shapes), strand_nts, positions);
   } catch (const std::exception& e) {
     spdlog::warn("{} (generating a 2D layout instead)", e.what());
   }

@@ -9,6 +9,7 @@
 #include "synopset/analysis/display.hpp"
 #include "synopset/analysis/status.hpp"
 #include "synopset/analysis/unwrap.hpp"
+#include "synopset/renderer/orientation.hpp"
 
 namespace synopset::net {
 namespace {
@@ -84,6 +85,7 @@ void SceneBuilder::build(const playback::ViewState& view, renderer::Quality qual
   to_float(frame_.a1, scene.a1);
   to_float(frame_.a3, scene.a3);
   backbone_sites(dataset_->settings().model, frame_, scene.backbone);
+  renderer::orient_scene(dataset_->world_frame().rotation, dataset_->world_frame().centre, scene);
   scene.strand_order.clear();
   for (int id : view.strand_order)
     for (std::size_t s = 0; s < scene.strands.size(); ++s)

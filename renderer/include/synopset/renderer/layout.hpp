@@ -87,6 +87,28 @@ Layout layout3d_to_world(const Layout& normalised, float structure_radius);
 /// Largest distance of a point from the centroid of `positions` (0 for none).
 float bounding_radius(const std::vector<glm::vec3>& positions);
 
+/// Per-nucleotide points of a layout (index = position in `strand_nucleotides`; a strand the layout
+/// leaves out gets none): the control points with the nucleotides between them spaced evenly (SPEC §2).
+std::vector<std::vector<glm::vec3>> layout_nucleotide_points(
+    const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides);
+
+/// Rigid fit of a 3D layout (world units) to the structure (issue 18): the proper rotation (Kabsch, no
+/// scale) that best maps the layout's nucleotides onto `structure` (per-nucleotide positions, e.g. the
+/// rotated design configuration), applied about the layout's nucleotide centroid, which lands on the
+/// origin. 3 -> 4 and 4 -> 5 then move strands into place instead of turning the whole layout.
+Layout align_layout3d(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
+                      const std::vector<glm::vec3>& structure);
+
+/// Rigid fit of a normalised 2D layout to the structure seen by the front camera (its x, y): the
+/// rotation about z that best matches the layout's nucleotides (no reflection), applied about their
+/// centroid; the result is normalised again to [-1, 1].
+Layout align_layout2d(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
+                      const std::vector<glm::vec3>& structure);
+
+/// Number of proper crossings between segments of a layout seen in 2D (its x, y): pairs of segments
+/// of different strands, or non-adjacent segments of one strand, whose interiors cross.
+int count_crossings(const Layout& layout);
+
 /// Automatic 3D layout (world units, centred on the origin): each strand's path in the design
 /// configuration, smoothed over about one helical turn to follow the duplex axis, simplified by
 /// Douglas-Peucker with tolerance `tolerance` (world units). `strand_nucleotides[s]` lists strand s's
@@ -94,9 +116,10 @@ float bounding_radius(const std::vector<glm::vec3>& positions);
 Layout auto_layout3d(const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
                      const std::vector<glm::vec3>& design_positions, float tolerance = 1.5f);
 
-/// Automatic 2D layout (normalised to [-1, 1]): the 3D layout projected onto its best-fit plane
-/// (largest two principal axes), then control points of different strands closer than a minimum
-/// spacing are pushed apart.
+/// Automatic 2D layout (normalised to [-1, 1]): the 3D layout as the front camera sees it (its x, y:
+/// in the dataset's principal frame that is its best-fit plane, and the 2D and 3D layouts share one
+/// orientation), then control points of different strands closer than a minimum spacing are pushed
+/// apart.
 Layout auto_layout2d(const Layout& layout3d);
 
 }  // namespace synopset::renderer

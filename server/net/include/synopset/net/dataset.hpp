@@ -16,6 +16,7 @@
 #include "synopset/analysis/status.hpp"
 #include "synopset/analysis/synopbond_table.hpp"
 #include "synopset/net/dataset_files.hpp"
+#include "synopset/renderer/orientation.hpp"
 #include "synopset/renderer/scene.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
@@ -87,6 +88,9 @@ class Dataset {
   std::int64_t step(std::size_t frame) const;
   /// Static scene parts: strands with colours, base types, layouts (world units), structure radius.
   std::shared_ptr<const renderer::Scene> scene_template() const { return scene_template_; }
+  /// The world frame every scene of this dataset is drawn in (principal axes of the design; issue 18).
+  /// Set with the scene template, before ready().
+  const renderer::WorldFrame& world_frame() const { return world_frame_; }
   /// Pairs, statuses and strand counts of one frame (reads and analyses it). Throws ParseError.
   analysis::FrameBonds frame_bonds(std::size_t frame) const;
   /// Events of the computed prefix of the table (recomputed when the table has grown).
@@ -115,6 +119,7 @@ class Dataset {
   std::shared_ptr<trajectory::TrajectoryStore> store_;
   std::shared_ptr<analysis::SynopBondTable> table_;
   std::shared_ptr<const renderer::Scene> scene_template_;
+  renderer::WorldFrame world_frame_;
   mutable std::vector<analysis::Event> events_;
   mutable std::size_t events_frames_ = static_cast<std::size_t>(-1);
   std::string refresh_error_;  // the last refresh error logged (refresh() runs on one thread)

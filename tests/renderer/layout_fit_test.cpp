@@ -1,0 +1,215 @@
+// Pure tests of the rigid layout fits and the generated layouts (issue 18): fitted layouts sit closer
+// to the structure, generated 2D layouts of the demo structures have no crossing strands, and the 4 -> 5
+// morph of the plane does not collapse half-way.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "synopset/analysis/display.hpp"
+#include "synopset/analysis/unwrap.hpp"
+#include "synopset/demo/demo_writer.hpp"
+#include "synopset/demo/tile.hpp"
+#include "synopset/renderer/layout.hpp"
+#include "synopset/renderer/orientation.hpp"
+#include "synopset/renderer/transition_math.hpp"
+#include "synopset/trajectory/topology.hpp"
+#include "synopset/trajectory/trajectory_store.hpp"
+#include "test_data.hpp"
+
+using namespace synopset;
+using namespace synopset::renderer;
+
+namespace {
+
+/// A structure as the scene builders see it: strands 5' -> 3', design positions in the world frame,
+/// the given layouts (if any) as read.
+struct Structure {
+  std::vector<std::vector<std::int32_t>> strands;
+  std::vector<glm::vec3> design;  ///< rotated into principal_world_frame
+  Layout layout2d, layout3d;      ///< given layouts, unfitted (3D in world units)
+};
+
+void orient(Structure& s) {
+  const WorldFrame f = principal_world_frame(s.design);
+  rotate_points(f.rotation, f.centre, s.design);
+}
+
+Structure load(const std::filesystem::path& top_path, const std::filesystem::path& conf,
+               const std::filesystem::path& l2, const std::filesystem::path& l3) {
+  const auto top = trajectory::read_topology(top_path);
+  trajectory::StoreOptions opts;
+  opts.use_cache = false;
+  trajectory::Frame f;
+  trajectory::TrajectoryStore::open(conf, top.size(), opts)->read_frame(0, f);
+  analysis::make_strands_whole(top, f);
+  analysis::wrap_for_display(f.r, f.box, analysis::PbcMode::center);
+  Structure s;
+  s.design.assign(f.r.begin(), f.r.end());
+  orient(s);
+  std::vector<StrandShape> shapes;
+  for (const auto& st : top.strands) {
+    s.strands.push_back(st.five_to_three);
+    shapes.push_back({st.id, int(st.nucleotides.size()), !top.new_format});
+  }
+  s.layout2d = resolve_layout(read_layout(l2), shapes);
+  s.layout3d = layout3d_to_world(resolve_layout(read_layout(l3), shapes), bounding_radius(s.design));
+  return s;
+}
+
+Structure snodin() {
+  const auto dir = test::shared_data("snodin-plane-37C");
+  return load(dir / "generated.top", dir / "trajectory_sim_10Frame.dat", dir / "plane.finalShape",
+              dir / "plane.finalShape3D");
+}
+
+/// The demo dataset as `synopset demo` writes it (2 frames; its layouts are the demo's own files).
+Structure demo_files() {
+  const auto dir = std::filesystem::temp_directory_path() / "synopset-layout-fit-demo";
+  demo::DemoOptions o;
+  o.frames = 2;
+  o.threads = 1;
+  demo::write_demo(dir, o);
+  Structure s = load(dir / demo::kTopologyFile, dir / demo::kTrajectoryFile, dir / demo::kLayout2dFile,
+                     dir / demo::kLayout3dFile);
+  std::filesystem::remove_all(dir);
+  return s;
+}
+
+/// The demo tile made in-process (any size; no files).
+Structure demo_tile(std::size_t nucleotides) {
+  const demo::Tile tile(nucleotides);
+  Structure s;
+  for (const auto& nt : tile.design()) s.design.push_back(glm::vec3(nt.r));
+  orient(s);
+  for (const auto& [first, length] : tile.strands()) {
+    std::vector<std::int32_t> nts;  // rows run 3' -> 5': the 5' end is the last row
+    for (std::int32_t k = length - 1; k >= 0; --k) nts.push_back(first + k);
+    s.strands.push_back(nts);
+  }
+  return s;
+}
+
+/// RMSD between a layout's nucleotides (centred) and the structure's (centred).
+float layout_rmsd(const Layout& layout, const Structure& s) {
+  const auto pts = layout_nucleotide_points(layout, s.strands);
+  std::vector<glm::vec3> a, b;
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    for (std::size_t i = 0; i < pts[k].size(); ++i) {
+      a.push_back(pts[k][i]);
+      b.push_back(s.design[std::size_t(s.strands[k][i])]);
+    }
+  const glm::vec3 ca = centroid(a), cb = centroid(b);
+  for (auto& p : a) p -= ca;
+  for (auto& p : b) p -= cb;
+  return rmsd(a, b);
+}
+
+Layout rotated(Layout l, const glm::mat3& q) {
+  for (auto& s : l.strands)
+    for (auto& p : s.points) p.p = q * p.p;
+  return l;
+}
+
+/// Area of the xy bounding box of all chain points (the front camera's view of the schematic).
+float projected_area(const std::vector<StrandChain>& chains) {
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  for (const auto& c : chains)
+    for (const auto& p : c.points) {
+      lo = glm::min(lo, glm::vec2(p));
+      hi = glm::max(hi, glm::vec2(p));
+    }
+  return (hi.x - lo.x) * (hi.y - lo.y);
+}
+
+/// The 4 -> 5 geometry at progress t, through the transition math: schematic (the 3D layout's
+/// nucleotides) translated and morphed into the structure's nucleotides.
+std::vector<StrandChain> morph(const Layout& layout3d, const Structure& s, float t) {
+  const auto pts = layout_nucleotide_points(layout3d, s.strands);
+  std::vector<StrandChain> schematic(pts.size()), snake(pts.size()), out(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    schematic[k].points = pts[k];
+    for (auto nt : s.strands[k]) snake[k].points.push_back(s.design[std::size_t(nt)]);
+  }
+  const glm::vec3 offset = schematic_offset(chains_centroid(schematic), chains_centroid(snake), t);
+  for (std::size_t k = 0; k < pts.size(); ++k)
+    if (schematic[k].points.size() == snake[k].points.size())
+      schematic_to_snake_into(schematic[k], offset, snake[k], t, out[k]);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("a fitted 3D layout is no farther from the structure than the unfitted one", "[layout_fit]") {
+  for (const Structure& s : {snodin(), demo_files()}) {
+    const Layout fitted = align_layout3d(s.layout3d, s.strands, s.design);
+    const float before = layout_rmsd(s.layout3d, s), after = layout_rmsd(fitted, s);
+    INFO("RMSD unfitted " << before << ", fitted " << after);
+    CHECK(after <= before + 1e-4f);
+    // Fitting is rigid and finds the same pose from any starting rotation.
+    const glm::mat3 q = glm::mat3(glm::rotate(glm::mat4(1.0f), 2.0f, glm::normalize(glm::vec3(1, 2, 3))));
+    CHECK(layout_rmsd(align_layout3d(rotated(s.layout3d, q), s.strands, s.design), s) ==
+          Approx(after).margin(1e-3f));
+    // Centred on the origin (levels 3 and 4 look at it).
+    const auto pts = layout_nucleotide_points(fitted, s.strands);
+    std::vector<glm::vec3> all;
+    for (const auto& p : pts) all.insert(all.end(), p.begin(), p.end());
+    CHECK(glm::length(centroid(all)) < 1e-3f);
+  }
+}
+
+TEST_CASE("a fitted 2D layout turns towards the structure seen from the front", "[layout_fit]") {
+  const Structure s = snodin();
+  // The authors' 2D layout turned by 90 degrees comes back to the pose of the layout as given.
+  Layout turned = s.layout2d;
+  for (auto& st : turned.strands)
+    for (auto& p : st.points) p.p = glm::vec3(-p.p.y, p.p.x, p.p.z);
+  const Layout a = align_layout2d(s.layout2d, s.strands, s.design);
+  const Layout b = align_layout2d(turned, s.strands, s.design);
+  REQUIRE(a.strands.size() == b.strands.size());
+  float worst = 0.0f;
+  for (std::size_t k = 0; k < a.strands.size(); ++k)
+    for (std::size_t i = 0; i < a.strands[k].points.size(); ++i)
+      worst = std::max(worst, glm::distance(a.strands[k].points[i].p, b.strands[k].points[i].p));
+  CHECK(worst < 1e-4f);
+}
+
+TEST_CASE("mid-way through 4 -> 5 the plane keeps its projected area", "[layout_fit]") {
+  const Structure s = snodin();
+  const Layout fitted = align_layout3d(s.layout3d, s.strands, s.design);
+  const float a0 = projected_area(morph(fitted, s, 0.0f)), a1 = projected_area(morph(fitted, s, 1.0f));
+  const float mid = projected_area(morph(fitted, s, 0.65f));  // morph weight 0.5
+  INFO("area at t = 0: " << a0 << ", t = 1: " << a1 << ", half-way: " << mid);
+  CHECK(mid >= 0.7f * std::min(a0, a1));
+  // The defect it fixes: the layout as given (not fitted) collapses half-way.
+  const float mid_unfitted = projected_area(morph(s.layout3d, s, 0.65f));
+  INFO("unfitted half-way: " << mid_unfitted);
+  CHECK(mid_unfitted < mid);
+}
+
+TEST_CASE("generated 2D layouts of the demo structures have no crossing strands", "[layout_fit]") {
+  for (std::size_t n : {std::size_t(768), std::size_t(20000)}) {
+    const Structure s = demo_tile(n);
+    const Layout l3 = auto_layout3d(s.strands, s.design);
+    const Layout l2 = auto_layout2d(l3);
+    INFO(n << " nucleotides, " << s.strands.size() << " strands");
+    CHECK(count_crossings(l2) == 0);
+  }
+}
+
+TEST_CASE("generated 2D and 3D layouts share one orientation", "[layout_fit]") {
+  const Structure s = demo_tile(768);
+  const Layout l3 = auto_layout3d(s.strands, s.design);
+  const Layout l2 = auto_layout2d(l3);
+  // The 2D layout is the 3D one seen from the front, up to scale: fitting it to the structure turns
+  // it by (almost) nothing.
+  const Layout fitted = align_layout2d(l2, s.strands, s.design);
+  float worst = 0.0f;
+  for (std::size_t k = 0; k < l2.strands.size(); ++k)
+    for (std::size_t i = 0; i < l2.strands[k].points.size(); ++i)
+      worst = std::max(worst, glm::distance(l2.strands[k].points[i].p, fitted.strands[k].points[i].p));
+  CHECK(worst < 0.05f);
+}
