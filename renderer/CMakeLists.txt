@@ -3,6 +3,7 @@ add_library(synopset_renderer STATIC
   src/layout.cpp
   src/layout_auto.cpp
   src/layout_fit.cpp
+  src/layout_lanes.cpp
   src/orientation.cpp
   src/view.cpp
   src/colours.cpp

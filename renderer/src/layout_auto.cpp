@@ -2,10 +2,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 
 #include <glm/glm.hpp>
 
+#include "layout_lanes.hpp"
 #include "synopset/renderer/layout.hpp"
 
 namespace synopset::renderer {
@@ -46,66 +46,9 @@ void douglas_peucker(const std::vector<glm::vec3>& p, int first, int last, float
   douglas_peucker(p, at, last, tol, keep);
 }
 
-std::int64_t cell_key(std::int64_t x, std::int64_t y) {
-  return (x << 32) ^ (y + (std::int64_t(1) << 30));
-}
-
-struct Sample {
-  glm::vec2 p;
-  int strand;
-};
-
-/// Samples every strand's polyline at `step` into a hash grid of cell size `cell`.
-std::unordered_map<std::int64_t, std::vector<Sample>> sample_grid(const Layout& l, float step, float cell) {
-  std::unordered_map<std::int64_t, std::vector<Sample>> grid;
-  for (int s = 0; s < int(l.strands.size()); ++s) {
-    const auto& pts = l.strands[s].points;
-    for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
-      const glm::vec2 a(pts[i].p), b(pts[i + 1].p);
-      const int n = std::max(1, int(glm::length(b - a) / step));
-      for (int j = 0; j <= n; ++j) {
-        const glm::vec2 p = glm::mix(a, b, float(j) / float(n));
-        const std::int64_t key =
-            cell_key(std::int64_t(std::floor(p.x / cell)), std::int64_t(std::floor(p.y / cell)));
-        grid[key].push_back({p, s});
-      }
-    }
-  }
-  return grid;
-}
-
-/// One relaxation step: each control point moves away from other strands' samples closer than `d`.
-void push_apart_once(Layout& l, float d) {
-  const auto grid = sample_grid(l, d * 0.5f, d);
-  for (int s = 0; s < int(l.strands.size()); ++s) {
-    auto& pts = l.strands[s].points;
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const glm::vec2 p(pts[i].p);
-      // Perpendicular of the strand's local direction: the way out when samples coincide.
-      const glm::vec2 dir = glm::vec2(pts[std::min(i + 1, pts.size() - 1)].p - pts[i > 0 ? i - 1 : 0].p);
-      const glm::vec2 perp =
-          glm::length(dir) > 0.0f ? glm::normalize(glm::vec2(-dir.y, dir.x)) : glm::vec2(0, 1);
-      glm::vec2 push(0.0f);
-      const std::int64_t cx = std::int64_t(std::floor(p.x / d)), cy = std::int64_t(std::floor(p.y / d));
-      for (std::int64_t gx = cx - 1; gx <= cx + 1; ++gx)
-        for (std::int64_t gy = cy - 1; gy <= cy + 1; ++gy) {
-          auto it = grid.find(cell_key(gx, gy));
-          if (it == grid.end()) continue;
-          for (const auto& q : it->second) {
-            if (q.strand == s) continue;
-            const glm::vec2 delta = p - q.p;
-            const float dist = glm::length(delta);
-            if (dist >= d) continue;
-            const glm::vec2 away = dist > 1e-6f ? delta / dist : (s > q.strand ? perp : -perp);
-            push += away * (d - dist) * 0.5f;
-          }
-        }
-      const float len = glm::length(push);
-      if (len > d * 0.5f) push *= d * 0.5f / len;  // bounded steps keep the relaxation stable
-      pts[i].p += glm::vec3(push, 0.0f);
-    }
-  }
-}
+/// Sideways distance between the lanes of strands that share a helix in generated 2D layouts (world
+/// units, before normalisation; a duplex is about 2 wide, helices about 2.5 apart).
+constexpr float kLaneWidth = 0.45f;
 
 }  // namespace
 
@@ -139,19 +82,16 @@ Layout auto_layout2d(const Layout& layout3d) {
   if (count == 0) return out;
   const glm::vec2 centre(mean / double(count));
   // The front camera's view of the 3D layout: in the principal frame its x, y are the best-fit plane.
-  float extent = 0.0f;
   for (auto& s : out.strands)
-    for (auto& p : s.points) {
-      p.p = glm::vec3(glm::vec2(p.p) - centre, 0.0f);
-      extent = std::max({extent, std::abs(p.p.x), std::abs(p.p.y)});
-    }
+    for (auto& p : s.points) p.p = glm::vec3(glm::vec2(p.p) - centre, 0.0f);
+  detail::assign_lanes(out, kLaneWidth);
+  detail::retract_crossing_ends(out);
+  float extent = 0.0f;
+  for (const auto& s : out.strands)
+    for (const auto& p : s.points) extent = std::max({extent, std::abs(p.p.x), std::abs(p.p.y)});
   if (extent <= 0.0f) return out;
   for (auto& s : out.strands)
     for (auto& p : s.points) p.p /= extent;
-  // Minimum spacing between strands: a fraction of the layout, smaller for many strands.
-  const float d =
-      std::clamp(0.6f / std::sqrt(float(std::max<std::size_t>(out.strands.size(), 1))), 0.005f, 0.05f);
-  for (int iter = 0; iter < 30; ++iter) push_apart_once(out, d);
   return out;
 }
 

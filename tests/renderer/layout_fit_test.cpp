@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include <glm/glm.hpp>
@@ -204,12 +205,29 @@ TEST_CASE("generated 2D and 3D layouts share one orientation", "[layout_fit]") {
   const Structure s = demo_tile(768);
   const Layout l3 = auto_layout3d(s.strands, s.design);
   const Layout l2 = auto_layout2d(l3);
-  // The 2D layout is the 3D one seen from the front, up to scale: fitting it to the structure turns
-  // it by (almost) nothing.
-  const Layout fitted = align_layout2d(l2, s.strands, s.design);
-  float worst = 0.0f;
+  // The 2D layout is the 3D one seen from the front (lanes apart): the rotation between the two
+  // control polygons is (almost) none.
+  glm::dvec2 c2(0.0), c3(0.0);
+  std::size_t n = 0;
   for (std::size_t k = 0; k < l2.strands.size(); ++k)
-    for (std::size_t i = 0; i < l2.strands[k].points.size(); ++i)
-      worst = std::max(worst, glm::distance(l2.strands[k].points[i].p, fitted.strands[k].points[i].p));
-  CHECK(worst < 0.05f);
+    for (std::size_t i = 0; i < l2.strands[k].points.size(); ++i, ++n) {
+      c2 += glm::dvec2(l2.strands[k].points[i].p);
+      c3 += glm::dvec2(l3.strands[k].points[i].p);
+    }
+  c2 /= double(n), c3 /= double(n);
+  double cross = 0.0, dot = 0.0;
+  for (std::size_t k = 0; k < l2.strands.size(); ++k)
+    for (std::size_t i = 0; i < l2.strands[k].points.size(); ++i) {
+      const glm::dvec2 a = glm::dvec2(l3.strands[k].points[i].p) - c3, b = glm::dvec2(l2.strands[k].points[i].p) - c2;
+      cross += a.x * b.y - a.y * b.x;
+      dot += a.x * b.x + a.y * b.y;
+    }
+  CHECK(std::abs(std::atan2(cross, dot)) < 0.02);  // about 1 degree
+  CHECK(dot > 0.0);
+}
+
+TEST_CASE("generated 2D layout of Snodin's plane from its configuration", "[layout_fit]") {
+  const Structure s = snodin();
+  const Layout l2 = auto_layout2d(auto_layout3d(s.strands, s.design));
+  CHECK(count_crossings(l2) == 0);
 }
