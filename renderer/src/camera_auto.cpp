@@ -132,7 +132,8 @@ void AutoCamera::update(const std::vector<glm::vec3>& points, float dt_s, float 
   if (points.empty()) return;
   const glm::vec3 aim = projected_box_centre(points, camera);
   const glm::vec3 centre =
-      have_state_ ? centre_ + (aim - centre_) * smoothing_weight(dt_s, settings_.centre_time_constant_s) : aim;
+      have_state_ ? centre_ + (aim - centre_) * smoothing_weight(dt_s, settings_.centre_time_constant_s)
+                  : aim;
   // The extent is measured about the point the camera really aims at (smoothed, panned), so nothing
   // leaves the view even while the aim point lags behind.
   Camera probe = camera;

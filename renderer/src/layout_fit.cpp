@@ -13,7 +13,8 @@ namespace {
 
 /// Corresponding per-nucleotide points of the layout and of the structure.
 void pairs_of(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
-              const std::vector<glm::vec3>& structure, std::vector<glm::vec3>& from, std::vector<glm::vec3>& to) {
+              const std::vector<glm::vec3>& structure, std::vector<glm::vec3>& from,
+              std::vector<glm::vec3>& to) {
   const auto points = layout_nucleotide_points(layout, strand_nucleotides);
   for (std::size_t s = 0; s < points.size(); ++s)
     for (std::size_t k = 0; k < points[s].size(); ++k) {
@@ -95,7 +96,8 @@ double orient2d(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c) {
 bool segments_cross(glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 d) {
   const double eps = 1e-12;
   const double o1 = orient2d(a, b, c), o2 = orient2d(a, b, d), o3 = orient2d(c, d, a), o4 = orient2d(c, d, b);
-  return ((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) && ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps));
+  return ((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) &&
+         ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps));
 }
 
 }  // namespace
@@ -112,8 +114,9 @@ int count_crossings(const Layout& layout) {
       segs.push_back({glm::dvec2(glm::vec2(pts[i].p)), glm::dvec2(glm::vec2(pts[i + 1].p)), s, i});
   }
   // Sweep over x: only segments whose x ranges overlap are tested.
-  std::sort(segs.begin(), segs.end(),
-            [](const Segment& l, const Segment& r) { return std::min(l.a.x, l.b.x) < std::min(r.a.x, r.b.x); });
+  std::sort(segs.begin(), segs.end(), [](const Segment& l, const Segment& r) {
+    return std::min(l.a.x, l.b.x) < std::min(r.a.x, r.b.x);
+  });
   int crossings = 0;
   for (std::size_t i = 0; i < segs.size(); ++i) {
     const double hi = std::max(segs[i].a.x, segs[i].b.x);

@@ -108,7 +108,8 @@ glm::mat3 kabsch_rotation(const std::vector<glm::vec3>& from, const std::vector<
   if (glm::length(b[1] - glm::dot(b[1], b[0]) * b[0]) < 1e-12) b[1] = perpendicular(b[0]);
   b[2] = glm::cross(b[0], b[1]);  // a proper B, and with a2 = a0 x a1 a proper A: det(A B^T) = +1
   const glm::dvec3 a2 = glm::cross(a0, a1);
-  const glm::dmat3 q = glm::outerProduct(a0, b[0]) + glm::outerProduct(a1, b[1]) + glm::outerProduct(a2, b[2]);
+  const glm::dmat3 q =
+      glm::outerProduct(a0, b[0]) + glm::outerProduct(a1, b[1]) + glm::outerProduct(a2, b[2]);
   return glm::mat3(q);
 }
 

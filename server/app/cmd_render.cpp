@@ -70,16 +70,18 @@ bool is_configuration(const std::string& path) {
 }
 
 /// Positions of the design configuration (world frame, automatic layouts and the structure radius):
-/// the --design configuration itself, else frame 0 (as the server takes them), display-wrapped.
+/// the --design configuration itself, else the design's structure frame (as the server takes them),
+/// display-wrapped.
 std::vector<glm::vec3> design_positions(const RenderArgs& args, const tr::Topology& top,
-                                        const tr::TrajectoryStore& store) {
+                                        const an::Design& design, const tr::TrajectoryStore& store,
+                                        const an::PairingSettings& settings) {
   tr::Frame f;
   if (!args.design.empty() && is_configuration(args.design)) {
     tr::StoreOptions o;
     o.use_cache = false;
     tr::TrajectoryStore::open(args.design, top.size(), o)->read_frame(0, f);
   } else {
-    store.read_frame(0, f);
+    store.read_frame(an::structure_frame(design, store, top, settings), f);
   }
   an::make_strands_whole(top, f);
   an::wrap_for_display(f.r, f.box, an::PbcMode::center);
@@ -173,15 +175,15 @@ rd::Scene build_scene(const RenderArgs& args, Size size) {
     scene.base.push_back(b >= 0 && b < 4 ? rd::Base(b) : rd::Base::other);
   }
   // One world frame per dataset (issue 18): the design's principal axes; layouts are fitted to it.
-  auto design_pos = design_positions(args, top, *store);
+  auto design_pos = design_positions(args, top, design, *store, settings);
   const rd::WorldFrame world = rd::principal_world_frame(design_pos);
   rd::rotate_points(world.rotation, world.centre, design_pos);
   scene.structure_radius = std::max(rd::bounding_radius(design_pos), 1.0f);
   scene.layout3d = args.layout3d.empty()
                        ? rd::auto_layout3d(strand_nts, design_pos)
-                       : rd::align_layout3d(
-                             rd::layout3d_to_world(load_layout(args.layout3d, shapes), scene.structure_radius),
-                             strand_nts, design_pos);
+                       : rd::align_layout3d(rd::layout3d_to_world(load_layout(args.layout3d, shapes),
+                                                                  scene.structure_radius),
+                                            strand_nts, design_pos);
   scene.layout2d = args.layout2d.empty()
                        ? rd::auto_layout2d(scene.layout3d)
                        : rd::align_layout2d(load_layout(args.layout2d, shapes), strand_nts, design_pos);

@@ -23,6 +23,7 @@ catch_discover_tests(test_renderer PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 add_executable(test_renderer_gl
   gl_render_test.cpp
+  camera_coverage_gl_test.cpp
 )
 target_link_libraries(test_renderer_gl PRIVATE synopset_renderer_test_scenes synopset_test_main)
 catch_discover_tests(test_renderer_gl PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})

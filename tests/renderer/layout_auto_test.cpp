@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "synopset/renderer/layout.hpp"
+#include "synopset/renderer/orientation.hpp"
 
 using namespace synopset::renderer;
 
@@ -53,13 +54,20 @@ TEST_CASE("auto_layout3d simplifies a bent helix into straight segments with a c
   CHECK(glm::length(pts.front().p - (pos[0] - mean)) < 2.0f);
 }
 
-TEST_CASE("auto_layout2d flattens onto the best-fit plane and pushes overlapping strands apart") {
-  // Two strands on the same straight line in a tilted plane: they must end up separated in 2D.
+TEST_CASE("auto_layout2d flattens onto the best-fit plane and gives overlapping strands their lanes") {
+  // Two strands on the same straight line in a tilted plane, seen in the structure's principal frame
+  // (as the scene builders rotate the world): they must end up separated in 2D.
   Layout l3;
   const glm::vec3 dir = glm::normalize(glm::vec3(1, 1, 1)), side = glm::normalize(glm::vec3(1, -1, 0));
   l3.strands.push_back({{{0, -10.0f * dir}, {30, 10.0f * dir}}});
   l3.strands.push_back({{{0, -10.0f * dir}, {30, 10.0f * dir}}});
   l3.strands.push_back({{{0, -10.0f * dir + 6.0f * side}, {30, 10.0f * dir + 6.0f * side}}});
+  std::vector<glm::vec3> all;
+  for (const auto& s : l3.strands)
+    for (const auto& p : s.points) all.push_back(p.p);
+  const WorldFrame frame = principal_world_frame(all);
+  for (auto& s : l3.strands)
+    for (auto& p : s.points) p.p = frame.apply(p.p);
   const Layout l2 = auto_layout2d(l3);
   REQUIRE(l2.strands.size() == 3);
   float extent = 0.0f;

@@ -218,7 +218,8 @@ TEST_CASE("generated 2D and 3D layouts share one orientation", "[layout_fit]") {
   double cross = 0.0, dot = 0.0;
   for (std::size_t k = 0; k < l2.strands.size(); ++k)
     for (std::size_t i = 0; i < l2.strands[k].points.size(); ++i) {
-      const glm::dvec2 a = glm::dvec2(l3.strands[k].points[i].p) - c3, b = glm::dvec2(l2.strands[k].points[i].p) - c2;
+      const glm::dvec2 a = glm::dvec2(l3.strands[k].points[i].p) - c3,
+                       b = glm::dvec2(l2.strands[k].points[i].p) - c2;
       cross += a.x * b.y - a.y * b.x;
       dot += a.x * b.x + a.y * b.y;
     }

@@ -139,7 +139,8 @@ TEST_CASE("kabsch_rotation recovers a known rotation, also of coplanar and colli
   CHECK(glm::determinant(kabsch_rotation(cloud, mirrored)) == Approx(1.0f).margin(1e-5f));
 }
 
-TEST_CASE("the automatic camera fills 80 % of the limiting side with a plane and a rod", "[orientation][camera]") {
+TEST_CASE("the automatic camera fills 80 % of the limiting side with a plane and a rod",
+          "[orientation][camera]") {
   std::mt19937 rng(5);
   const int w = 1280, h = 720;
   const auto sheet = transformed(plane_points(80, 30, rng), random_rotation(rng), {20.0f, 10.0f, -30.0f});

@@ -180,14 +180,38 @@ Design load_design(const std::filesystem::path& path, const trajectory::Topology
   return load_pairs_file(lines, topology, file);
 }
 
-Design infer_design(const trajectory::TrajectoryStore& store, const trajectory::Topology& topology,
-                    const PairingSettings& settings) {
-  const std::size_t frames = store.frame_count();
+std::vector<std::size_t> design_candidate_frames(std::size_t frames) {
   const std::size_t k = std::clamp<std::size_t>((frames + 99) / 100, 1, 10);
   std::vector<std::size_t> candidates;
   for (std::size_t f = 0; f < std::min(k, frames); ++f) candidates.push_back(f);
   for (std::size_t f = frames > k ? frames - k : 0; f < frames; ++f)
     if (candidates.empty() || f > candidates.back()) candidates.push_back(f);
+  return candidates;
+}
+
+std::size_t structure_frame(const Design& design, const trajectory::TrajectoryStore& store,
+                            const trajectory::Topology& topology, const PairingSettings& settings) {
+  const std::string inferred = "inferred:frame ";
+  if (design.source.rfind(inferred, 0) == 0) return std::stoul(design.source.substr(inferred.size()));
+  PairFinder finder(topology, settings);
+  trajectory::Frame frame;
+  std::vector<Pair> pairs;
+  std::size_t best = 0, best_count = 0;
+  bool have = false;
+  for (std::size_t f : design_candidate_frames(store.frame_count())) {
+    store.read_frame(f, frame);
+    finder.find_into(frame, pairs);
+    std::size_t count = 0;
+    for (const Pair& p : pairs)
+      count += std::size_t(p.i) < design.partner.size() && design.partner[std::size_t(p.i)] == p.j;
+    if (!have || count > best_count) best = f, best_count = count, have = true;
+  }
+  return best;
+}
+
+Design infer_design(const trajectory::TrajectoryStore& store, const trajectory::Topology& topology,
+                    const PairingSettings& settings) {
+  const std::vector<std::size_t> candidates = design_candidate_frames(store.frame_count());
   PairFinder finder(topology, settings);
   trajectory::Frame frame;
   std::vector<Pair> pairs, best_pairs;

@@ -157,7 +157,7 @@ void Dataset::build_scene_template() {
         trajectory::TrajectoryStore::open(files_.design, top.size(), {options_.cache_dir, false, 1, {}});
     one->read_frame(0, design_frame);
   } else {
-    store_->read_frame(0, design_frame);
+    store_->read_frame(analysis::structure_frame(*design_, *store_, top, settings_), design_frame);
   }
   // One world frame per dataset (issue 18): the design's principal axes; layouts are fitted to it.
   auto positions = display_positions(top, design_frame);
@@ -167,8 +167,9 @@ void Dataset::build_scene_template() {
   try {
     if (!files_.layout3d.empty())
       scene->layout3d = renderer::align_layout3d(
-          renderer::layout3d_to_world(renderer::resolve_layout(renderer::read_layout(files_.layout3d), shapes),
-                                      scene->structure_radius),
+          renderer::layout3d_to_world(
+              renderer::resolve_layout(renderer::read_layout(files_.layout3d), shapes),
+              scene->structure_radius),
           strand_nts, positions);
   } catch (const std::exception& e) {
     spdlog::warn("{} (generating a 3D layout instead)", e.what());

@@ -49,4 +49,14 @@ Design load_design(const std::filesystem::path& path, const trajectory::Topology
 Design infer_design(const trajectory::TrajectoryStore& store, const trajectory::Topology& topology,
                     const PairingSettings& settings = {});
 
+/// The frames infer_design compares: the first and the last 1 % of `frames` (at most 10 each), ascending.
+std::vector<std::size_t> design_candidate_frames(std::size_t frames);
+
+/// The trajectory frame that stands for the design's structure when no design configuration is given
+/// (the dataset's world frame and generated layouts, issue 18): the inferred design's own frame, else
+/// the candidate of design_candidate_frames with the most designed pairs formed (an assembly run's
+/// last frames, a disassembly run's first).
+std::size_t structure_frame(const Design& design, const trajectory::TrajectoryStore& store,
+                            const trajectory::Topology& topology, const PairingSettings& settings = {});
+
 }  // namespace synopset::analysis
