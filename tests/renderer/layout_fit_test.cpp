@@ -182,13 +182,16 @@ TEST_CASE("mid-way through 4 -> 5 the plane keeps its projected area", "[layout_
   const Structure s = snodin();
   const Layout fitted = align_layout3d(s.layout3d, s.strands, s.design);
   const float a0 = projected_area(morph(fitted, s, 0.0f)), a1 = projected_area(morph(fitted, s, 1.0f));
-  const float mid = projected_area(morph(fitted, s, 0.65f));  // morph weight 0.5
-  INFO("area at t = 0: " << a0 << ", t = 1: " << a1 << ", half-way: " << mid);
-  CHECK(mid >= 0.7f * std::min(a0, a1));
-  // The defect it fixes: the layout as given (not fitted) collapses half-way.
-  const float mid_unfitted = projected_area(morph(s.layout3d, s, 0.65f));
-  INFO("unfitted half-way: " << mid_unfitted);
-  CHECK(mid_unfitted < mid);
+  // t = 0.5 as the issue asks, and t = 0.65 where the morph weight is 0.5 (the geometry half-way).
+  for (const float t : {0.5f, 0.65f}) {
+    const float mid = projected_area(morph(fitted, s, t));
+    INFO("t = " << t << ": area at t = 0: " << a0 << ", t = 1: " << a1 << ", mid-way: " << mid);
+    CHECK(mid >= 0.7f * std::min(a0, a1));
+    // The defect it fixes: the layout as given (not fitted) shrinks more on the way.
+    const float mid_unfitted = projected_area(morph(s.layout3d, s, t));
+    INFO("unfitted mid-way: " << mid_unfitted);
+    CHECK(mid_unfitted < mid);
+  }
 }
 
 TEST_CASE("generated 2D layouts of the demo structures have no crossing strands", "[layout_fit]") {

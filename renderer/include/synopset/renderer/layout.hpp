@@ -114,7 +114,7 @@ int count_crossings(const Layout& layout);
 /// Douglas-Peucker with tolerance `tolerance` (world units). `strand_nucleotides[s]` lists strand s's
 /// global indices 5'->3'; `design_positions` are per-nucleotide positions of the design configuration.
 Layout auto_layout3d(const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
-                     const std::vector<glm::vec3>& design_positions, float tolerance = 1.5f);
+                     const std::vector<glm::vec3>& design_positions, float tolerance = 0.8f);
 
 /// Automatic 2D layout (normalised to [-1, 1]): the 3D layout as the front camera sees it (its x, y:
 /// in the dataset's principal frame that is its best-fit plane, and the 2D and 3D layouts share one
