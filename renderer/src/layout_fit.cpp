@@ -25,15 +25,6 @@ void pairs_of(const Layout& layout, const std::vector<std::vector<std::int32_t>>
     }
 }
 
-void normalise2d(Layout& layout) {
-  float extent = 0.0f;
-  for (const auto& s : layout.strands)
-    for (const auto& p : s.points) extent = std::max({extent, std::abs(p.p.x), std::abs(p.p.y)});
-  if (extent > 0.0f)
-    for (auto& s : layout.strands)
-      for (auto& p : s.points) p.p = glm::vec3(glm::vec2(p.p) / extent, p.p.z);
-}
-
 }  // namespace
 
 std::vector<std::vector<glm::vec3>> layout_nucleotide_points(
@@ -55,31 +46,6 @@ Layout align_layout3d(const Layout& layout, const std::vector<std::vector<std::i
   Layout out = layout;
   for (auto& s : out.strands)
     for (auto& p : s.points) p.p = q * (p.p - c);
-  return out;
-}
-
-Layout align_layout2d(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
-                      const std::vector<glm::vec3>& structure) {
-  std::vector<glm::vec3> from, to;
-  pairs_of(layout, strand_nucleotides, structure, from, to);
-  if (from.empty()) return layout;
-  const glm::vec2 cf(centroid(from)), ct(centroid(to));
-  // The angle minimising sum |rot(f) - t|^2 over 2D rotations: atan2(sum f x t, sum f . t).
-  double cross = 0.0, dot = 0.0;
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    const glm::dvec2 f(glm::vec2(from[i]) - cf), t(glm::vec2(to[i]) - ct);
-    cross += f.x * t.y - f.y * t.x;
-    dot += f.x * t.x + f.y * t.y;
-  }
-  const float angle = float(std::atan2(cross, dot));
-  const float c = std::cos(angle), s = std::sin(angle);
-  Layout out = layout;
-  for (auto& st : out.strands)
-    for (auto& p : st.points) {
-      const glm::vec2 d = glm::vec2(p.p) - cf;
-      p.p = glm::vec3(c * d.x - s * d.y, s * d.x + c * d.y, p.p.z);
-    }
-  normalise2d(out);
   return out;
 }
 

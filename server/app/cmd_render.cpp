@@ -184,9 +184,8 @@ rd::Scene build_scene(const RenderArgs& args, Size size) {
                        : rd::align_layout3d(rd::layout3d_to_world(load_layout(args.layout3d, shapes),
                                                                   scene.structure_radius),
                                             strand_nts, design_pos);
-  scene.layout2d = args.layout2d.empty()
-                       ? rd::auto_layout2d(scene.layout3d)
-                       : rd::align_layout2d(load_layout(args.layout2d, shapes), strand_nts, design_pos);
+  scene.layout2d =
+      args.layout2d.empty() ? rd::auto_layout2d(scene.layout3d) : load_layout(args.layout2d, shapes);
   if (args.level > 4.0f) {
     auto pbc = an::parse_pbc_mode(args.pbc);
     if (!pbc) throw std::invalid_argument("--pbc must be center, box or none, got '" + args.pbc + "'");

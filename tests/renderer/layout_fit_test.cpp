@@ -1,4 +1,4 @@
-// Pure tests of the rigid layout fits and the generated layouts (issue 18): fitted layouts sit closer
+// Pure tests of the rigid 3D layout fit and the generated layouts (issue 18): fitted layouts sit closer
 // to the structure, generated 2D layouts of the demo structures have no crossing strands, and the 4 -> 5
 // morph of the plane does not collapse half-way.
 #include <catch2/catch.hpp>
@@ -160,22 +160,6 @@ TEST_CASE("a fitted 3D layout is no farther from the structure than the unfitted
     for (const auto& p : pts) all.insert(all.end(), p.begin(), p.end());
     CHECK(glm::length(centroid(all)) < 1e-3f);
   }
-}
-
-TEST_CASE("a fitted 2D layout turns towards the structure seen from the front", "[layout_fit]") {
-  const Structure s = snodin();
-  // The authors' 2D layout turned by 90 degrees comes back to the pose of the layout as given.
-  Layout turned = s.layout2d;
-  for (auto& st : turned.strands)
-    for (auto& p : st.points) p.p = glm::vec3(-p.p.y, p.p.x, p.p.z);
-  const Layout a = align_layout2d(s.layout2d, s.strands, s.design);
-  const Layout b = align_layout2d(turned, s.strands, s.design);
-  REQUIRE(a.strands.size() == b.strands.size());
-  float worst = 0.0f;
-  for (std::size_t k = 0; k < a.strands.size(); ++k)
-    for (std::size_t i = 0; i < a.strands[k].points.size(); ++i)
-      worst = std::max(worst, glm::distance(a.strands[k].points[i].p, b.strands[k].points[i].p));
-  CHECK(worst < 1e-4f);
 }
 
 TEST_CASE("mid-way through 4 -> 5 the plane keeps its projected area", "[layout_fit]") {

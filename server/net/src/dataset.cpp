@@ -177,8 +177,7 @@ void Dataset::build_scene_template() {
   if (scene->layout3d.empty()) scene->layout3d = renderer::auto_layout3d(strand_nts, positions);
   try {
     if (!files_.layout2d.empty())
-      scene->layout2d = renderer::align_layout2d(
-          renderer::resolve_layout(renderer::read_layout(files_.layout2d), shapes), strand_nts, positions);
+      scene->layout2d = renderer::resolve_layout(renderer::read_layout(files_.layout2d), shapes);
   } catch (const std::exception& e) {
     spdlog::warn("{} (generating a 2D layout instead)", e.what());
   }

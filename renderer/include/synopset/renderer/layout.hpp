@@ -99,12 +99,6 @@ std::vector<std::vector<glm::vec3>> layout_nucleotide_points(
 Layout align_layout3d(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
                       const std::vector<glm::vec3>& structure);
 
-/// Rigid fit of a normalised 2D layout to the structure seen by the front camera (its x, y): the
-/// rotation about z that best matches the layout's nucleotides (no reflection), applied about their
-/// centroid; the result is normalised again to [-1, 1].
-Layout align_layout2d(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
-                      const std::vector<glm::vec3>& structure);
-
 /// Number of proper crossings between segments of a layout seen in 2D (its x, y): pairs of segments
 /// of different strands, or non-adjacent segments of one strand, whose interiors cross.
 int count_crossings(const Layout& layout);
@@ -114,7 +108,7 @@ int count_crossings(const Layout& layout);
 /// Douglas-Peucker with tolerance `tolerance` (world units). `strand_nucleotides[s]` lists strand s's
 /// global indices 5'->3'; `design_positions` are per-nucleotide positions of the design configuration.
 Layout auto_layout3d(const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
-                     const std::vector<glm::vec3>& design_positions, float tolerance = 0.8f);
+                     const std::vector<glm::vec3>& design_positions, float tolerance = 1.5f);
 
 /// Automatic 2D layout (normalised to [-1, 1]): the 3D layout as the front camera sees it (its x, y:
 /// in the dataset's principal frame that is its best-fit plane, and the 2D and 3D layouts share one
