@@ -65,6 +65,10 @@ Scene rod_scene(int width, int height) {
 /// automatic camera at level 5 from the front.
 float coverage_at_level5(Scene scene, const std::string& name) {
   const WorldFrame frame = principal_world_frame(scene.positions);
+  const glm::mat3& r = frame.rotation;
+  INFO(name << ": R rows (" << r[0][0] << ", " << r[1][0] << ", " << r[2][0] << ") (" << r[0][1] << ", "
+            << r[1][1] << ", " << r[2][1] << ") (" << r[0][2] << ", " << r[1][2] << ", " << r[2][2] << ")");
+  CHECK(glm::determinant(r) == Approx(1.0f).margin(1e-5f));
   orient_scene(frame.rotation, frame.centre, scene);
   scene.structure_radius = bounding_radius(scene.positions);
   scene.level = 5.0f;
