@@ -81,6 +81,30 @@ TEST_CASE("inferred design: the frame with most pairs among the first and last 1
   for (auto [i, j] : d.pairs()) CHECK(j == 39 - i);
 }
 
+TEST_CASE("structure_frame: the inferred design's frame, else the candidate with most designed pairs",
+          "[design]") {
+  // The hairpin's stem closes at frame 204 of 300 (an assembly): frame 0 is open, the last frames
+  // closed. A design given as pairs must take its structure from a closed frame, not from frame 0.
+  TempDir tmp;
+  const fs::path dir = shared_data("oxdna-runs/hairpin-vmmc");
+  const tr::Topology top = tr::read_topology(dir / "initial.top");
+  auto store = open_store(dir / "trajectory.dat", top.size(), tmp.path());
+  PairingSettings settings;
+  settings.model = Model::oxdna1;
+  const Design inferred = infer_design(*store, top, settings);
+  const std::size_t n = std::stoul(inferred.source.substr(15));
+  CHECK(structure_frame(inferred, *store, top, settings) == n);
+  Design given = inferred;
+  given.source = "pairs-file";
+  const std::size_t f = structure_frame(given, *store, top, settings);
+  CHECK(f >= 297);
+  const auto truth = read_hb_truth(dir / "hb_truth.txt");
+  CHECK(!truth[f].empty());
+  CHECK(truth[0].size() < truth[f].size());
+  CHECK(design_candidate_frames(300) == std::vector<std::size_t>{0, 1, 2, 297, 298, 299});
+  CHECK(design_candidate_frames(1) == std::vector<std::size_t>{0});
+}
+
 TEST_CASE("design files with errors name file and line", "[design]") {
   TempDir tmp;
   const tr::Topology top = tr::read_topology(tetra_dir() / "tetra.top");
