@@ -10,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "synopset/renderer/camera_auto.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/orientation.hpp"
 #include "synopset/renderer/renderer.hpp"
@@ -47,7 +48,7 @@ Scene rod_scene(int width, int height) {
   for (int s = 0; s < 2; ++s) {
     SceneStrand strand;
     strand.id = s + 1;
-    strand.colour = identity_colour(s);
+    strand.colour = strand_colour(static_cast<std::size_t>(s));
     for (int i = 0; i < 600; ++i) {
       const int k = s == 0 ? i : 599 - i;
       const float a = float(k) * 6.2831853f / 10.5f + (s == 0 ? 0.0f : 2.4f);
