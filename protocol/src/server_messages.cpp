@@ -54,9 +54,16 @@ struct ServerJson {
     return {{"events", list}};
   }
   json operator()(const Error& m) const { return {{"code", m.code}, {"message", m.message}}; }
+  json operator()(const Counts& m) const {
+    return {{"frame", m.frame},
+            {"correct", m.correct},
+            {"single", m.single},
+            {"unbonded", m.unbonded},
+            {"incorrect", m.incorrect}};
+  }
 };
 
-constexpr const char* kServerTypes[] = {"state", "synopbond", "progress", "events", "error"};
+constexpr const char* kServerTypes[] = {"state", "synopbond", "progress", "events", "error", "counts"};
 static_assert(std::size(kServerTypes) == std::variant_size_v<ServerMessage>);
 
 State read_state(FieldReader& r) {
@@ -131,12 +138,23 @@ Events read_events(FieldReader& r) {
   return m;
 }
 
+Counts read_counts(FieldReader& r) {
+  Counts m;
+  m.frame = r.integer64("frame", 0, kMaxFrame);
+  m.correct = r.integer64("correct", 0, kMaxFrame);
+  m.single = r.integer64("single", 0, kMaxFrame);
+  m.unbonded = r.integer64("unbonded", 0, kMaxFrame);
+  m.incorrect = r.integer64("incorrect", 0, kMaxFrame);
+  return m;
+}
+
 ServerMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "state") return read_state(r);
   if (type == "synopbond") return read_synopbond(r);
   if (type == "progress") return read_progress(r);
   if (type == "events") return read_events(r);
   if (type == "error") return Error{r.string("code", 64), r.string("message", 1 << 16, "")};
+  if (type == "counts") return read_counts(r);
   throw UnknownType("unknown message type '" + type.substr(0, 64) + "'");
 }
 

@@ -20,5 +20,6 @@ catch_discover_tests(test_net_policy PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 # Sessions over loopback with the real renderer (llvmpipe).
 add_executable(test_net_sessions session_test.cpp hostile_client_test.cpp)
-target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boost::headers synopset_test_main)
+target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
+                                                synopset_test_main)
 catch_discover_tests(test_net_sessions PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})

@@ -29,3 +29,20 @@ TEST_CASE("a render job without a renderer or over the size bound fails with its
   CHECK(std::string(to_code(RenderError::renderer_unavailable)) == "renderer_unavailable");
   CHECK(std::string(to_code(RenderError::render_failed)) == "render_failed");
 }
+
+TEST_CASE("status counts count each status once, single_bonded as incorrect, none on error",
+          "[net][render]") {
+  using S = renderer::Status;
+  const std::vector<S> status{S::correct,  S::correct,   S::single,        S::unbonded,
+                              S::unbonded, S::incorrect, S::single_bonded, S::correct};
+  const auto c = status_counts(7, status);
+  CHECK(c == protocol::Counts{7, 3, 1, 2, 2});
+  CHECK(c.correct + c.single + c.unbonded + c.incorrect == static_cast<std::int64_t>(status.size()));
+  CHECK(status_counts(0, {}) == protocol::Counts{});
+  Metrics metrics;
+  RenderContext ctx;
+  RenderJob job;
+  job.view.width = 320;
+  job.view.height = 200;
+  CHECK_FALSE(run_render_job(job, ctx, metrics).counts);
+}

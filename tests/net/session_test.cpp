@@ -5,6 +5,7 @@
 #include <thread>
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include "server_fixture.hpp"
 #include "synopset/renderer/image.hpp"
@@ -19,6 +20,38 @@ constexpr auto kDeadline = 60s;
 
 bool is_jpeg(const std::vector<std::uint8_t>& b) {
   return b.size() > 4 && b[0] == 0xFF && b[1] == 0xD8;
+}
+
+/// The status counts of `frame` from the statuses REST's frames/{n}/bonds lists.
+p::Counts rest_counts(const ServerFixture& f, std::int64_t frame) {
+  const auto r =
+      http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/frames/" + std::to_string(frame) + "/bonds");
+  REQUIRE(r.status == 200);
+  p::Counts c;
+  c.frame = frame;
+  for (const auto& s : nlohmann::json::parse(r.body).at("status")) {
+    const std::string name = s.get<std::string>();
+    if (name == "correct") ++c.correct;
+    if (name == "single") ++c.single;
+    if (name == "unbonded") ++c.unbonded;
+    if (name == "incorrect" || name == "single_bonded") ++c.incorrect;
+  }
+  return c;
+}
+
+/// The next `counts` message, and that the very next message is the stream frame of the same frame
+/// (acknowledged). Returns the counts and the frame's header.
+std::pair<p::Counts, p::FrameHeader> counts_then_frame(WsClient& c) {
+  auto counts = c.next<p::Counts>(kDeadline);
+  REQUIRE(counts);
+  auto next = c.read(kDeadline);
+  REQUIRE(next);
+  const auto h = next->header();
+  REQUIRE(h);
+  CHECK(h->kind == p::FrameKind::stream_jpeg);
+  CHECK(static_cast<std::int64_t>(h->frame) == counts->frame);
+  c.send(p::Ack{h->sequence});
+  return {*counts, *h};
 }
 }  // namespace
 
@@ -39,6 +72,23 @@ TEST_CASE("hello gives a state and a first JPEG frame with a valid header", "[ne
   CHECK(is_jpeg(c->last_payload));
   // Nothing changed: no second frame arrives.
   CHECK_FALSE(c->next_frame(2s));
+}
+
+TEST_CASE("each stream frame comes right after the counts of its frame, which agree with REST's statuses",
+          "[net][session][gl]") {
+  ServerFixture f;
+  const auto nucleotides = static_cast<std::int64_t>(f.dataset->topology().size());
+  auto c = f.connect();
+  for (std::int64_t frame : {0, 150, 399}) {
+    INFO("frame " << frame);
+    if (frame > 0) c->send(p::Seek{frame});
+    p::Counts counts;
+    p::FrameHeader h;
+    do std::tie(counts, h) = counts_then_frame(*c);
+    while (static_cast<std::int64_t>(h.frame) != frame);
+    CHECK(counts.correct + counts.single + counts.unbonded + counts.incorrect == nucleotides);
+    CHECK(counts == rest_counts(f, frame));
+  }
 }
 
 TEST_CASE("play advances the frame index, speed changes the rate, seek and level change the image",

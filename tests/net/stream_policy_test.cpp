@@ -215,6 +215,61 @@ TEST_CASE("a slow member skips frames while a fast one gets every frame", "[net]
   CHECK(all<action::SendFrame>(d)[0].frame == all<action::SendFrame>(d)[1].frame);
 }
 
+namespace {
+/// The member each action is for, in order: "counts:a" for a `counts` Send, "frame:a", "skip:a".
+std::vector<std::string> counts_and_frames(const Actions& actions) {
+  std::vector<std::string> out;
+  for (const auto& a : actions) {
+    if (const auto* s = std::get_if<action::Send>(&a); s && std::holds_alternative<p::Counts>(s->message))
+      out.push_back("counts:" + s->to);
+    if (const auto* x = std::get_if<action::SendFrame>(&a)) out.push_back("frame:" + x->to);
+    if (const auto* x = std::get_if<action::SkipFrame>(&a)) out.push_back("skip:" + x->to);
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE(
+    "the counts of a rendered frame go right before it to each member that gets it, not to one that skips",
+    "[net][policy]") {
+  Fixture f;
+  f.greet("fast");
+  f.join("slow");
+  f.msg("slow", p::Hello{320, 200, 80});
+  const p::Counts first{0, 600, 20, 140, 8};
+  auto d1 = f.at(0.5, [&](auto& s, double t) { return s.rendered(frame_bytes(), "", t, first); });
+  CHECK(counts_and_frames(d1) ==
+        std::vector<std::string>{"counts:fast", "frame:fast", "counts:slow", "frame:slow"});
+  for (const auto& [who, c] : sent<p::Counts>(d1)) CHECK(c == first);
+  for (const auto& s : all<action::Send>(d1))
+    if (std::holds_alternative<p::Counts>(s.message)) CHECK(s.coalesce == Coalesce::none);
+  f.msg("fast", p::Ack{1});
+  // slow gets its second unacknowledged frame; then it is behind and skips frame 3 and its counts.
+  f.at(1.0, [](auto& s, double t) { return s.message("fast", p::Seek{10}, t); });
+  const p::Counts second{10, 500, 20, 200, 48};
+  auto d2 = f.at(1.1, [&](auto& s, double t) { return s.rendered(frame_bytes(), "", t, second); });
+  CHECK(counts_and_frames(d2) ==
+        std::vector<std::string>{"counts:fast", "frame:fast", "counts:slow", "frame:slow"});
+  f.msg("fast", p::Ack{2});
+  f.at(2.0, [](auto& s, double t) { return s.message("fast", p::Seek{20}, t); });
+  const p::Counts third{20, 700, 20, 40, 8};
+  auto d3 = f.at(2.1, [&](auto& s, double t) { return s.rendered(frame_bytes(), "", t, third); });
+  CHECK(counts_and_frames(d3) == std::vector<std::string>{"counts:fast", "frame:fast", "skip:slow"});
+  REQUIRE(sent<p::Counts>(d3).size() == 1);
+  CHECK(sent<p::Counts>(d3)[0].second == third);
+  // When slow catches up it gets the newest frame with that frame's counts, right before it.
+  auto caught_up = f.at(3.0, [](auto& s, double t) { return s.message("slow", p::Ack{2}, t); });
+  CHECK(counts_and_frames(caught_up) == std::vector<std::string>{"counts:slow", "frame:slow"});
+  REQUIRE(sent<p::Counts>(caught_up).size() == 1);
+  CHECK(sent<p::Counts>(caught_up)[0].second == third);
+  // A frame without counts (none were made) sends no stale counts.
+  f.msg("fast", p::Ack{3});
+  f.at(4.0, [](auto& s, double t) { return s.message("fast", p::Seek{30}, t); });
+  auto d4 = f.at(4.1, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  CHECK(to<action::SendFrame>(d4, "fast").size() == 1);
+  CHECK(sent<p::Counts>(d4).empty());
+}
+
 TEST_CASE("the first image is drawn at full quality, then nothing while the view is unchanged",
           "[net][policy]") {
   Fixture f;

@@ -11,7 +11,7 @@ using namespace synopset::protocol;
 using nlohmann::json;
 
 namespace {
-const std::set<std::string> kServerTypes = {"state", "synopbond", "progress", "events", "error"};
+const std::set<std::string> kServerTypes = {"state", "synopbond", "progress", "events", "error", "counts"};
 }  // namespace
 
 TEST_CASE("every fixture parses and serialises back to itself", "[protocol]") {
@@ -61,6 +61,26 @@ TEST_CASE("fixtures carry the values of their files", "[protocol]") {
   CHECK(s.frame_ranges.size() == 2);
   CHECK(s.frame_ranges[1] == std::pair<std::int64_t, std::int64_t>{5, 10});
   CHECK(s.bonded[1][1] == Approx(0.25));
+}
+
+TEST_CASE("the counts fixture carries its frame and four status counts, bad counts are refused",
+          "[protocol]") {
+  const json fixture = json::parse(read_fixture("counts.json"));
+  auto r = parse_server_message(fixture.dump());
+  REQUIRE(r);
+  const auto& c = std::get<Counts>(*r.message);
+  auto at = [&](const char* key) { return fixture.at(key).get<std::int64_t>(); };
+  CHECK(c == Counts{at("frame"), at("correct"), at("single"), at("unbonded"), at("incorrect")});
+  for (const char* field : {"frame", "correct", "single", "unbonded", "incorrect"}) {
+    INFO(field);
+    json bad = fixture;
+    bad[field] = -1;
+    CHECK(parse_server_message(bad.dump()).error.code == "bad_message");
+    bad[field] = 1.5;
+    CHECK_FALSE(parse_server_message(bad.dump()));
+    bad.erase(field);
+    CHECK_FALSE(parse_server_message(bad.dump()));
+  }
 }
 
 TEST_CASE("malformed client messages give the listed error code", "[protocol]") {

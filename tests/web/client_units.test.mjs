@@ -6,6 +6,8 @@ import { wsUrl } from '../../web-client/js/connection.js';
 import { PLOT_BACKGROUND, aggregateEvents, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
 import { moveItem } from '../../web-client/js/strands.js';
 import { formatSpeed } from '../../web-client/js/controls.js';
+import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
+import { STATUS_KEYS } from '../../web-client/js/protocol.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -60,4 +62,23 @@ test('aggregateEvents bins marks by plot pixels and keeps every event', () => {
   // A wide plot separates them all.
   assert.equal(aggregateEvents(events, 100, 10000, 8).length, 4);
   assert.deepEqual(aggregateEvents([], 100, 100), []);
+});
+
+test('CountsByFrame keeps the newest counts of each frame until its image is drawn, the newest frames only', () => {
+  const k = new CountsByFrame(3);
+  const c = (frame, correct) => ({ type: 'counts', frame, correct, single: 0, unbonded: 1, incorrect: 0 });
+  // Two frames in flight: the first image drawn still finds its own counts.
+  k.add(c(4, 10));
+  k.add(c(5, 11));
+  assert.equal(k.get(4).correct, 10);
+  assert.equal(k.get(5).correct, 11);
+  assert.equal(k.get(6), null);
+  k.add(c(4, 12)); // frame 4 drawn again: its newest counts
+  assert.equal(k.get(4).correct, 12);
+  k.add(c(6, 13));
+  k.add(c(7, 14)); // frame 5 is now the oldest of four: forgotten
+  assert.equal(k.get(5), null);
+  assert.deepEqual([4, 6, 7].map((f) => k.get(f).correct), [12, 13, 14]);
+  // The key lists the four statuses of a `counts` message, in its order.
+  assert.deepEqual(STATUSES.map((s) => s.key), STATUS_KEYS.slice(1));
 });

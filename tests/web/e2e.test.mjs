@@ -201,6 +201,44 @@ test('a click on the SynopBond figure seeks there', async () => {
   await page.screenshot({ path: join(shots, '3-after-seek.png') });
 });
 
+/** The status key as shown: its frame and the number of each status row. */
+const statusKey = (p) => p.$eval('#status-key', (el) => ({
+  frame: el.dataset.frame,
+  view: document.getElementById('view').dataset.frame,
+  counts: Object.fromEntries([...el.querySelectorAll('.status-row')].map((r) =>
+    [r.dataset.status, Number(r.querySelector('.status-count').textContent.replace(/,/g, ''))])),
+  swatches: [...el.querySelectorAll('.status-swatch')].map((s) => getComputedStyle(s).backgroundColor),
+}));
+
+/** Status counts of a frame from REST (frames/{n}/bonds lists one status per nucleotide). */
+async function restCounts(frame) {
+  const body = await (await fetch(`${base}api/datasets/${encodeURIComponent(datasetId)}/frames/${frame}/bonds`)).json();
+  const c = { correct: 0, single: 0, unbonded: 0, incorrect: 0 };
+  for (const s of body.status) c[s === 'single_bonded' ? 'incorrect' : s] += 1;
+  return c;
+}
+
+test('the status key shows the counts of the frame on screen: they sum to the nucleotides and match REST', async () => {
+  const strands = await (await fetch(`${base}api/datasets/${encodeURIComponent(datasetId)}/strands`)).json();
+  const nucleotides = strands.strands.reduce((n, s) => n + s.length, 0);
+  assert.ok(nucleotides > 0);
+  for (const move of [null, '#btn-step-fwd', '#btn-step-fwd']) {
+    const before = await page.evaluate(() => window.synopset.lastFrame.frame);
+    if (move) await page.click(move);
+    const key = await until('the key to show the counts of the image on screen', async () => {
+      const k = await statusKey(page);
+      const sum = Object.values(k.counts).reduce((a, b) => a + b, 0);
+      if (k.frame === '' || k.frame !== k.view || (move && Number(k.frame) === before)) return false;
+      return sum === nucleotides ? k : false;
+    });
+    assert.deepEqual(Object.keys(key.counts), ['correct', 'single', 'unbonded', 'incorrect']);
+    assert.deepEqual(key.counts, await restCounts(Number(key.frame)), `frame ${key.frame}`);
+    assert.equal(new Set(key.swatches).size, 4, `four distinct status colours: ${key.swatches}`);
+  }
+  assert.ok(await page.$eval('#status-key', (el) => el.getBoundingClientRect().height > 0), 'the key is visible');
+  await page.screenshot({ path: join(shots, '3b-status-key.png') });
+});
+
 test('a level click changes the image', async () => {
   const before = await signature(page);
   const level = await page.evaluate(() => window.synopset.state.level);

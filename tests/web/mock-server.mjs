@@ -91,12 +91,26 @@ function broadcast(s) {
     sendImage(s, c);
   }
 }
+/** The status counts of a frame (they add up to the nucleotides of STRANDS), as the server sends them. */
+function countsOf(frame) {
+  const total = STRANDS.reduce((a, b) => a + b, 0);
+  const single = 4;
+  const unbonded = Math.round((20 * frame) / Math.max(1, FRAMES - 1));
+  const incorrect = frame % 5;
+  return { type: 'counts', frame, correct: total - single - unbonded - incorrect, single, unbonded, incorrect };
+}
+/** frames/{n}/bonds: one status per nucleotide, in the numbers of countsOf. */
+function statusesOf(frame) {
+  const c = countsOf(frame);
+  return ['correct', 'single', 'unbonded', 'incorrect'].flatMap((key) => Array(c[key]).fill(key));
+}
 function sendImage(s, c) {
   if (c.unacked >= 2) { c.dirty = true; return; }
   c.dirty = false;
   c.unacked += 1;
   const w = s.width;
   const h = s.height;
+  c.ws.send(JSON.stringify(countsOf(s.frame))); // right before the image of its frame
   c.ws.send(encodeFrame({ seq: c.seq++, frame: s.frame, step: (s.frame + 1) * 1000, level: s.level, width: w, height: h,
     kind: 0, payload: renderImage(s, w, h) }));
 }
@@ -179,6 +193,8 @@ const server = createServer(async (req, res) => {
   if (url.pathname === '/api/datasets') return json(200, { datasets: [{ id: 'mock', name: 'Mock dataset' }] });
   if (url.pathname === '/api/datasets/mock') return json(200, { id: 'mock', name: 'Mock dataset', frames: FRAMES });
   if (url.pathname === '/api/datasets/mock/strands') return json(200, { strands: STRANDS.map((n, i) => ({ id: i + 1, name: `mock-${i + 1}`, length: n })) });
+  const bonds = url.pathname.match(/^\/api\/datasets\/mock\/frames\/(\d+)\/bonds$/);
+  if (bonds && Number(bonds[1]) < FRAMES) return json(200, { frame: Number(bonds[1]), status: statusesOf(Number(bonds[1])) });
   if (url.pathname.startsWith('/api/')) return json(404, { error: { code: 'not_found', message: `no dataset or endpoint ${url.pathname}` } });
   const rel = normalize(url.pathname === '/' ? '/index.html' : url.pathname).replace(/^(\.\.[/\\])+/, '');
   try {

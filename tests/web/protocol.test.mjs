@@ -113,6 +113,18 @@ test('bad server messages are refused', () => {
   assert.throws(() => P.validateServerMessage({ ...sb, frame_ranges: [[0, 5], [5, 11]] }), P.ProtocolError);
 });
 
+test('counts: the fixture decodes, and every field must be an integer >= 0', () => {
+  const fx = JSON.parse(readFileSync(join(fixtureDir, 'counts.json'), 'utf8'));
+  const m = P.decodeServerText(JSON.stringify(fx));
+  assert.deepEqual(Object.keys(m).filter((k) => k !== 'type'), [...P.STATUS_KEYS]);
+  for (const key of P.STATUS_KEYS) {
+    for (const bad of [-1, 1.5, '3', undefined]) {
+      assert.throws(() => P.validateServerMessage({ ...fx, [key]: bad }),
+        (e) => e instanceof P.ProtocolError && e.field === key, `${key} = ${bad}`);
+    }
+  }
+});
+
 test('the shared frame_header fixture decodes to its fields', () => {
   const fx = JSON.parse(readFileSync(join(fixtureDir, 'other', 'frame_header.json'), 'utf8'));
   const header = Uint8Array.from(fx.hex.match(/../g).map((h) => parseInt(h, 16)));

@@ -8,6 +8,7 @@ import { View } from './view.js';
 import { SynopBondFigure, rampGradientCss } from './synopbond.js';
 import { StrandPanel } from './strands.js';
 import { Controls } from './controls.js';
+import { StatusKey } from './status_key.js';
 
 const $ = (id) => document.getElementById(id);
 const TOAST_MS = 7000;
@@ -68,6 +69,7 @@ class App {
       canSteer: () => this.canSteer(),
     });
     $('legend-ramp').style.background = rampGradientCss();
+    this.statusKey = new StatusKey($('status-key'));
     $('events-all').addEventListener('change', (e) => this.figure.setShowAllEvents(e.target.checked));
     this.figure = new SynopBondFigure($('figure-body'), $('figure-canvas'), {
       onSeek: (f) => this.send(msg.seek(f)),
@@ -176,6 +178,7 @@ class App {
         return undefined;
       case 'progress': return this.onProgress(m);
       case 'events': return this.figure.setEvents(m.events);
+      case 'counts': return this.statusKey.remember(m);
       case 'error':
         // An error before any state on this connection means the server refused it: stop retrying.
         if (!this.stateOnThisConnection) {
@@ -278,6 +281,7 @@ class App {
     this.controls.showFrame(f.frame, f.step);
     this.controls.showLevel(f.level);
     this.figure.setFrame(f.frame);
+    this.statusKey.show(f.frame);
     // Test hooks: what the image on screen shows (its header's level and frame).
     $('view').dataset.level = String(f.level);
     $('view').dataset.frame = String(f.frame);

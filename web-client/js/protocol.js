@@ -189,6 +189,9 @@ export const msg = Object.freeze({
 // ---------------------------------------------------------------------------------------------
 // Server → client JSON
 
+/** The fields of a `counts` message: its frame, then the four statuses in legend order. */
+export const STATUS_KEYS = Object.freeze(['frame', 'correct', 'single', 'unbonded', 'incorrect']);
+
 const SERVER_CHECKS = {
   state: (m, w) => {
     needBool(m, 'playing', w);
@@ -250,6 +253,10 @@ const SERVER_CHECKS = {
   error: (m, w) => {
     needStr(m, 'code', w);
     needStr(m, 'message', w);
+  },
+  // The status counts of a frame, sent right before its image (incorrect includes single_bonded).
+  counts: (m, w) => {
+    for (const key of STATUS_KEYS) needNum(m, key, w, { int: true, min: 0 });
   },
 };
 

@@ -64,6 +64,7 @@ RenderResult draw(const RenderJob& job, RenderContext& ctx, Metrics& metrics) {
   r.bytes = package(job, *ctx.image, encoded);
   r.width = ctx.image->width;
   r.height = ctx.image->height;
+  r.counts = status_counts(job.view.frame, scene.status);
   metrics.render_us_total += micros(t1 - t0);
   metrics.encode_us_total += micros(Clock::now() - t1);
   metrics.frames_rendered_total++;
@@ -71,6 +72,29 @@ RenderResult draw(const RenderJob& job, RenderContext& ctx, Metrics& metrics) {
 }
 
 }  // namespace
+
+protocol::Counts status_counts(std::int64_t frame, const std::vector<renderer::Status>& status) {
+  protocol::Counts c;
+  c.frame = frame;
+  for (const auto s : status) {
+    switch (s) {
+      case renderer::Status::correct:
+        ++c.correct;
+        break;
+      case renderer::Status::single:
+        ++c.single;
+        break;
+      case renderer::Status::unbonded:
+        ++c.unbonded;
+        break;
+      case renderer::Status::incorrect:
+      case renderer::Status::single_bonded:
+        ++c.incorrect;
+        break;
+    }
+  }
+  return c;
+}
 
 const char* to_code(RenderError error) {
   switch (error) {

@@ -13,6 +13,7 @@
 #include "synopset/net/render_service.hpp"
 #include "synopset/playback/view_state.hpp"
 #include "synopset/protocol/frame_header.hpp"
+#include "synopset/protocol/messages.hpp"
 #include "synopset/renderer/scene.hpp"
 
 namespace synopset::net {
@@ -47,7 +48,12 @@ struct RenderResult {
   int height = 0;
   RenderError error = RenderError::none;
   std::string message;
+  /// The status counts of the scene drawn (view.frame), so a legend matches the picture; unset on error.
+  std::optional<protocol::Counts> counts;
 };
+
+/// How many nucleotides of `status` have each status (single_bonded counts as incorrect, as drawn).
+protocol::Counts status_counts(std::int64_t frame, const std::vector<renderer::Status>& status);
 
 /// Receives a job's result: on the render thread, or at once on the submitting thread for `busy`.
 /// Post to your own strand from here; must not block.

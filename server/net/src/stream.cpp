@@ -116,7 +116,7 @@ void Stream::run(const action::Render& a) {
   job.frame_kind = protocol::FrameKind::stream_jpeg;
   submit_frame(render_, metrics_, std::move(job), [self = shared_from_this()](RenderResult r) {
     asio::post(self->strand_, [self, r = std::move(r)] {
-      self->execute(self->policy_.rendered(r.bytes, r.message, self->now_s()));
+      self->execute(self->policy_.rendered(r.bytes, r.message, self->now_s(), r.counts));
     });
   });
 }

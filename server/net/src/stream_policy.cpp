@@ -194,7 +194,7 @@ void StreamPolicy::maybe_render(double now) {
 }
 
 Actions StreamPolicy::rendered(std::shared_ptr<std::vector<std::uint8_t>> frame, const std::string& error,
-                               double now_s) {
+                               double now_s, std::optional<p::Counts> counts) {
   render_in_flight_ = false;
   if (!frame) {
     if (!render_error_sent_) send("", p::Error{"render_failed", error});
@@ -205,6 +205,7 @@ Actions StreamPolicy::rendered(std::shared_ptr<std::vector<std::uint8_t>> frame,
   // Numbered before anyone sees the buffer.
   p::write_sequence(*frame, ++seq_);
   last_frame_ = std::move(frame);
+  last_counts_ = std::move(counts);
   for (auto& m : members_) deliver(m);
   maybe_render(now_s);
   return take();
@@ -218,6 +219,8 @@ void StreamPolicy::deliver(Member& m) {
   }
   m.unacked.push_back(seq_);
   m.last_sent = seq_;
+  // Not coalesced: each goes with its frame, and the ack window already bounds both.
+  if (last_counts_) send(m.id, *last_counts_);
   out_.push_back(action::SendFrame{m.id, last_frame_});
 }
 

@@ -82,7 +82,8 @@ using Actions = std::vector<Action>;
 /// ack window (at most kMaxUnacked frames unacknowledged per member: a member that is behind skips
 /// frames), when to render and at which quality (nothing while the view equals the last one rendered;
 /// interactive while it changes, refined once at full quality when still), and when `state`,
-/// `progress`, `synopbond`, `events` and errors go out. Not thread-safe: the caller serialises calls.
+/// `progress`, `synopbond`, `events`, `counts` and errors go out. Not thread-safe: the caller serialises
+/// calls.
 class StreamPolicy {
  public:
   static constexpr std::size_t kMaxUnacked = 2;
@@ -112,8 +113,10 @@ class StreamPolicy {
   /// Periodic: the dataset's state now.
   Actions tick(const DatasetFacts& facts, double now_s);
   /// The Render in flight finished: `frame` is a frame message with sequence 0 (numbered here), or
-  /// null with `error` saying why.
-  Actions rendered(std::shared_ptr<std::vector<std::uint8_t>> frame, const std::string& error, double now_s);
+  /// null with `error` saying why. `counts` are the status counts of the scene drawn: each member that
+  /// gets this frame gets them right before it (a member that skips the frame gets neither).
+  Actions rendered(std::shared_ptr<std::vector<std::uint8_t>> frame, const std::string& error, double now_s,
+                   std::optional<protocol::Counts> counts = std::nullopt);
   /// The timer armed by ArmTimer fired.
   Actions timer(double now_s);
 
@@ -162,6 +165,7 @@ class StreamPolicy {
   double last_render_start_s_ = -1.0;
   std::uint32_t seq_ = 0;
   std::shared_ptr<const std::vector<std::uint8_t>> last_frame_;
+  std::optional<protocol::Counts> last_counts_;  ///< of last_frame_
   std::optional<protocol::State> last_state_key_;
   double last_state_s_ = 0.0;
   std::size_t events_frames_sent_ = static_cast<std::size_t>(-1);

@@ -161,7 +161,20 @@ struct Error {
   std::string message;
 };
 
-using ServerMessage = std::variant<State, SynopBond, Progress, Events, Error>;
+/// `counts` {frame, correct, single, unbonded, incorrect}: how many nucleotides have each status in
+/// `frame` (0-based), sent right before the stream image of that frame so that a legend shows the
+/// numbers of the picture on screen. `incorrect` includes single_bonded (drawn as incorrect); the four
+/// add up to the nucleotide count.
+struct Counts {
+  std::int64_t frame = 0;
+  std::int64_t correct = 0;
+  std::int64_t single = 0;
+  std::int64_t unbonded = 0;
+  std::int64_t incorrect = 0;
+  bool operator==(const Counts&) const = default;
+};
+
+using ServerMessage = std::variant<State, SynopBond, Progress, Events, Error, Counts>;
 
 /// The outcome of parsing a message: the message, or an error code (`bad_json`, `bad_message`,
 /// `unknown_type`) with a human-readable message.
