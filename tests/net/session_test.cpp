@@ -29,7 +29,8 @@ p::Counts rest_counts(const ServerFixture& f, std::int64_t frame) {
   REQUIRE(r.status == 200);
   p::Counts c;
   c.frame = frame;
-  for (const auto& s : nlohmann::json::parse(r.body).at("status")) {
+  const auto body = nlohmann::json::parse(r.body);
+  for (const auto& s : body.at("status")) {
     const std::string name = s.get<std::string>();
     if (name == "correct") ++c.correct;
     if (name == "single") ++c.single;
@@ -87,7 +88,10 @@ TEST_CASE("each stream frame comes right after the counts of its frame, which ag
     do std::tie(counts, h) = counts_then_frame(*c);
     while (static_cast<std::int64_t>(h.frame) != frame);
     CHECK(counts.correct + counts.single + counts.unbonded + counts.incorrect == nucleotides);
-    CHECK(counts == rest_counts(f, frame));
+    const auto rest = rest_counts(f, frame);
+    INFO("stream " << p::to_json(p::ServerMessage{counts}) << ", REST "
+                   << p::to_json(p::ServerMessage{rest}));
+    CHECK(counts == rest);
   }
 }
 
