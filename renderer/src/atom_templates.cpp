@@ -1,4 +1,4 @@
-#include "synopset/renderer/atom_templates.hpp"
+#include "atom_templates.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -95,23 +95,6 @@ AtomTemplates parse_atom_templates(std::string_view text, const std::string& fil
 const AtomTemplates& atom_templates() {
   static const AtomTemplates table = parse_atom_templates(data::atom_templates_tsv, "atom_templates.tsv");
   return table;
-}
-
-glm::vec3 element_colour(char element) {
-  switch (element) {
-    case 'C':
-      return {0.56f, 0.56f, 0.56f};
-    case 'N':
-      return {0.19f, 0.31f, 0.97f};
-    case 'O':
-      return {1.0f, 0.05f, 0.05f};
-    case 'P':
-      return {1.0f, 0.5f, 0.0f};
-    case 'H':
-      return {1.0f, 1.0f, 1.0f};
-    default:
-      return {1.0f, 0.6f, 0.8f};
-  }
 }
 
 }  // namespace synopset::renderer

@@ -1,7 +1,7 @@
 // Level 6, All-NT (SPEC §4): per nucleotide a backbone sphere (strand colour), sticks along the
 // backbone, a base ellipsoid oriented by a1/a3 and a stick to it (status colour; the base type colour
 // close to the camera). Instanced unit meshes.
-#include "synopset/renderer/level6_all_nt.hpp"
+#include "level6_all_nt.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "synopset/renderer/level5_precise_snakes.hpp"
+#include "level5_precise_snakes.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "transition_levels.hpp"
 
@@ -109,7 +110,7 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
       const glm::vec3 full = scene.positions[i] + style.base_offset * a1;
       const glm::vec3 centre = b + g * (full - b);
       const Status st = i < scene.status.size() ? scene.status[i] : Status::unbonded;
-      const Rgba8 status = pack_rgba(status_colour(st));
+      const Rgba8 status = pack_rgba(status_colour(st, scene.palette));
       const glm::vec3 to_eye = centre - view.eye;
       const bool near = glm::dot(to_eye, to_eye) < near2;
       const Base base = i < scene.base.size() ? scene.base[i] : Base::other;

@@ -5,12 +5,12 @@
 
 #include <glm/geometric.hpp>
 
+#include "level6_all_nt.hpp"
+#include "level7_atomistic.hpp"
 #include "level_common.hpp"
 #include "synopset/renderer/camera_auto.hpp"
-#include "synopset/renderer/level6_all_nt.hpp"
-#include "synopset/renderer/level7_atomistic.hpp"
-#include "synopset/renderer/transition_math.hpp"
 #include "transition_levels.hpp"
+#include "transition_math.hpp"
 
 namespace synopset::renderer::detail {
 namespace {
@@ -42,6 +42,7 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
   const BarToHeatbars blend = bar_to_heatbars(t);
   DrawLayer layer;
   layer.sequential_edges = sequential_edges(scene);
+  layer.sequential_colours = sequential_colours(scene.palette);
   layer.halo_width_px = blend.shade3d * heatbar_halo_px(view, targets);
   StrandChain chain;
   for (std::size_t s = 0; s < targets.size(); ++s) {

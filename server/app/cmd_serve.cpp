@@ -11,6 +11,7 @@
 #include "synopset/demo/demo_writer.hpp"
 #include "synopset/net/dataset_files.hpp"
 #include "synopset/net/server.hpp"
+#include "synopset/renderer/colours.hpp"
 
 namespace synopset::app {
 namespace {
@@ -21,18 +22,13 @@ struct ServeArgs {
   std::string config_file;
   std::string log_level = "info";
   std::string model;
+  std::string palette = "default";
   net::ServerConfig server;
   std::string web_root;
   bool allow_outside_paths = false;
   CommonOptions common;
   CLI::App* cmd = nullptr;
 };
-
-fs::path default_cache_dir() {
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "synopset";
-  if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "synopset";
-  return fs::temp_directory_path() / "synopset-cache";
-}
 
 /// Applies `--config FILE` keys (named like the long flags, '-' or '_') that were not given as flags.
 void apply_config(ServeArgs& a) {
@@ -76,12 +72,15 @@ int run_serve(ServeArgs& a) {
   try {
     if (!a.config_file.empty()) apply_config(a);
     spdlog::set_level(spdlog::level::from_str(a.log_level));
-    const fs::path cache_dir =
-        a.common.cache_dir.empty() ? default_cache_dir() : fs::path(a.common.cache_dir);
+    const fs::path cache_dir = a.common.cache_dir.empty() ? trajectory::TrajectoryStore::user_cache_dir()
+                                                          : fs::path(a.common.cache_dir);
     net::DatasetOptions dopt;
     dopt.cache_dir = a.common.cache_dir;
     dopt.threads = a.common.threads;
     dopt.model = a.model;
+    const auto palette = renderer::parse_palette(a.palette);
+    if (!palette) throw std::runtime_error("--palette must be default or cvd, got '" + a.palette + "'");
+    dopt.palette = *palette;
     dopt.allow_outside_paths = a.allow_outside_paths;
     std::vector<fs::path> dirs(a.datasets.begin(), a.datasets.end());
     if (dirs.empty()) dirs.push_back(bundled_demo(cache_dir));
@@ -131,6 +130,10 @@ void add_serve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-fps", a->server.max_frames_per_second, "Frames per second per stream at most")
       ->capture_default_str();
   cmd->add_option("--io-threads", a->server.io_threads, "Network threads")->capture_default_str();
+  cmd->add_option("--palette", a->palette,
+                  "Status colours of sessions whose hello names none: default or cvd")
+      ->check(CLI::IsMember({"default", "cvd"}))
+      ->capture_default_str();
   cmd->add_option("--model", a->model, "oxdna2 or oxdna1 (default: dataset.json, input* files, else oxdna2)");
   cmd->add_flag("--allow-outside-paths", a->allow_outside_paths,
                 "Let dataset.json paths point outside the dataset directory");

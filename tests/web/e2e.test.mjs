@@ -234,6 +234,12 @@ test('the status key shows the counts of the frame on screen: they sum to the nu
     assert.deepEqual(Object.keys(key.counts), ['correct', 'single', 'unbonded', 'incorrect']);
     assert.deepEqual(key.counts, await restCounts(Number(key.frame)), `frame ${key.frame}`);
     assert.equal(new Set(key.swatches).size, 4, `four distinct status colours: ${key.swatches}`);
+    // The swatches are the palette's status colours (when the server sent a palette).
+    const colours = await page.evaluate(() => window.synopset.colours?.status ?? null);
+    if (colours) {
+      const rgb = (hex) => `rgb(${[1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)).join(', ')})`;
+      assert.deepEqual(key.swatches, ['correct', 'single', 'unbonded', 'incorrect'].map((k) => rgb(colours[k])));
+    }
   }
   assert.ok(await page.$eval('#status-key', (el) => el.getBoundingClientRect().height > 0), 'the key is visible');
   await page.screenshot({ path: join(shots, '3b-status-key.png') });

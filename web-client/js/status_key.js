@@ -56,6 +56,11 @@ export class StatusKey {
     }
   }
 
+  /** The `status` colours of a `palette` message: the swatches show the colours the view draws. */
+  setColours(status) {
+    for (const s of STATUSES) if (status[s.key]) this.el.style.setProperty(`--status-${s.key}`, status[s.key]);
+  }
+
   /** A `counts` message arrived (its image follows). */
   remember(counts) {
     this.counts.add(counts);

@@ -9,9 +9,17 @@
 #include "synopset/analysis/display.hpp"
 #include "synopset/analysis/status.hpp"
 #include "synopset/analysis/unwrap.hpp"
+#include "synopset/net/palette_message.hpp"
 
 namespace synopset::net {
 namespace {
+
+// renderer::Status mirrors analysis::Status value for value (the renderer may not see analysis types).
+static_assert(int(analysis::Status::correct) == int(renderer::Status::correct) &&
+              int(analysis::Status::incorrect) == int(renderer::Status::incorrect) &&
+              int(analysis::Status::unbonded) == int(renderer::Status::unbonded) &&
+              int(analysis::Status::single) == int(renderer::Status::single) &&
+              int(analysis::Status::single_bonded) == int(renderer::Status::single_bonded));
 
 /// Smoothing radius by level: full up to Precise Snakes, shrinking to 0 over the 5 -> 6 transition.
 int smoothing_radius(double level) {
@@ -91,6 +99,7 @@ void SceneBuilder::build(const playback::ViewState& view, renderer::Quality qual
   if (scene.strand_order.size() != scene.strands.size()) scene.strand_order.clear();
   scene.level = static_cast<float>(view.level);
   scene.quality = quality;
+  scene.palette = session_palette(view, *dataset_);
   scene.width = view.width;
   scene.height = view.height;
   apply_camera(view, scene);

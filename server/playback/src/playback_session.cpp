@@ -73,8 +73,7 @@ Applied PlaybackSession::apply(const protocol::ClientMessage& message, double no
           [&](const p::Follow& m) { return clock_.set_follow(m.enabled, now_s), both; },
           [&](const p::Level& m) {
             auto_level_ = false;  // an explicit level choice ends auto level
-            level_.retarget(m.target, m.duration_ms,
-                            m.easing == p::Easing::linear ? LevelEasing::linear : LevelEasing::smooth, now_s);
+            level_.retarget(m.target, m.duration_ms, m.easing, now_s);
             return both;
           },
           [&](const p::Camera& m) { return apply_camera(m); },
@@ -88,6 +87,7 @@ Applied PlaybackSession::apply(const protocol::ClientMessage& message, double no
             width_ = m.width;
             height_ = m.height;
             jpeg_quality_ = m.quality;
+            if (m.palette) palette_ = m.palette;
             return Applied{false, true, {}, {}};
           },
           [&](const p::Resize& m) {
@@ -126,6 +126,7 @@ ViewState PlaybackSession::view(double now_s) const {
   v.height = height_;
   v.jpeg_quality = jpeg_quality_;
   v.strand_order = strand_order_;
+  v.palette = palette_;
   return v;
 }
 
