@@ -11,7 +11,8 @@ using namespace synopset::protocol;
 using nlohmann::json;
 
 namespace {
-const std::set<std::string> kServerTypes = {"state", "synopbond", "progress", "events", "palette", "error"};
+const std::set<std::string> kServerTypes = {"state",   "synopbond", "progress", "events",
+                                            "palette", "error",     "counts"};
 }  // namespace
 
 TEST_CASE("every fixture parses and serialises back to itself", "[protocol]") {
@@ -92,6 +93,26 @@ TEST_CASE("hello.palette is optional, palette messages carry every colour as #rr
   bad = json::parse(read_fixture("palette.json"));
   bad["element"]["X"] = "#000000";
   CHECK_FALSE(parse_server_message(bad.dump()));
+}
+
+TEST_CASE("the counts fixture carries its frame and four status counts, bad counts are refused",
+          "[protocol]") {
+  const json fixture = json::parse(read_fixture("counts.json"));
+  auto r = parse_server_message(fixture.dump());
+  REQUIRE(r);
+  const auto& c = std::get<Counts>(*r.message);
+  auto at = [&](const char* key) { return fixture.at(key).get<std::int64_t>(); };
+  CHECK(c == Counts{at("frame"), at("correct"), at("single"), at("unbonded"), at("incorrect")});
+  for (const char* field : {"frame", "correct", "single", "unbonded", "incorrect"}) {
+    INFO(field);
+    json bad = fixture;
+    bad[field] = -1;
+    CHECK(parse_server_message(bad.dump()).error.code == "bad_message");
+    bad[field] = 1.5;
+    CHECK_FALSE(parse_server_message(bad.dump()));
+    bad.erase(field);
+    CHECK_FALSE(parse_server_message(bad.dump()));
+  }
 }
 
 TEST_CASE("malformed client messages give the listed error code", "[protocol]") {

@@ -8,6 +8,7 @@ import { View } from './view.js';
 import { SynopBondFigure, rampGradientCss } from './synopbond.js';
 import { StrandPanel } from './strands.js';
 import { Controls } from './controls.js';
+import { StatusKey } from './status_key.js';
 
 const $ = (id) => document.getElementById(id);
 const TOAST_MS = 7000;
@@ -71,6 +72,7 @@ class App {
       canSteer: () => this.canSteer(),
     });
     $('legend-ramp').style.background = rampGradientCss();
+    this.statusKey = new StatusKey($('status-key'));
     $('events-all').addEventListener('change', (e) => this.figure.setShowAllEvents(e.target.checked));
     this.figure = new SynopBondFigure($('figure-body'), $('figure-canvas'), {
       onSeek: (f) => this.send(msg.seek(f)),
@@ -180,8 +182,10 @@ class App {
         return undefined;
       case 'progress': return this.onProgress(m);
       case 'events': return this.figure.setEvents(m.events);
+      case 'counts': return this.statusKey.remember(m);
       case 'palette':
         this.colours = m;
+        this.statusKey.setColours(m.status);
         return undefined;
       case 'error':
         // An error before any state on this connection means the server refused it: stop retrying.
@@ -285,6 +289,7 @@ class App {
     this.controls.showFrame(f.frame, f.step);
     this.controls.showLevel(f.level);
     this.figure.setFrame(f.frame);
+    this.statusKey.show(f.frame);
     // Test hooks: what the image on screen shows (its header's level and frame).
     $('view').dataset.level = String(f.level);
     $('view').dataset.frame = String(f.frame);
@@ -434,6 +439,7 @@ async function start() {
     get lastFrame() { return app.lastFrame; },
     get drawn() { return app.drawn; },
     get lastScreenshot() { return app.lastScreenshot; },
+    get colours() { return app.colours; },
     pixelStats: () => app.view.pixelStats(),
     shareUrl: () => app.shareUrl(),
     drop: () => app.conn.drop(),

@@ -201,6 +201,8 @@ export const PALETTE_KEYS = Object.freeze({
   base: ['A', 'C', 'G', 'T', 'other'],
   element: ['C', 'N', 'O', 'P', 'H', 'other'],
 });
+/** The fields of a `counts` message: its frame, then the four statuses in legend order. */
+export const STATUS_KEYS = Object.freeze(['frame', 'correct', 'single', 'unbonded', 'incorrect']);
 
 const SERVER_CHECKS = {
   state: (m, w) => {
@@ -276,6 +278,10 @@ const SERVER_CHECKS = {
   error: (m, w) => {
     needStr(m, 'code', w);
     needStr(m, 'message', w);
+  },
+  // The status counts of a frame, sent right before its image (incorrect includes single_bonded).
+  counts: (m, w) => {
+    for (const key of STATUS_KEYS) needNum(m, key, w, { int: true, min: 0 });
   },
 };
 
