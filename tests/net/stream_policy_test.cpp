@@ -235,7 +235,7 @@ TEST_CASE(
   Fixture f;
   f.greet("fast");
   f.join("slow");
-  f.msg("slow", p::Hello{320, 200, 80});
+  f.msg("slow", p::Hello{320, 200, 80, std::nullopt});
   const p::Counts first{0, 600, 20, 140, 8};
   auto d1 = f.at(0.5, [&](auto& s, double t) { return s.rendered(frame_bytes(), "", t, first); });
   CHECK(counts_and_frames(d1) ==
@@ -500,4 +500,31 @@ TEST_CASE("a screenshot is the current view at the asked size, for the asking me
   const auto same = all<action::Screenshot>(f.msg("a", p::Screenshot{p::ImageFormat::png, 0, 0}))[0];
   CHECK(same.view.width == 320);
   CHECK(same.view.height == 200);
+}
+
+TEST_CASE("the palette message follows hello: to the member, to everyone when the controller changes it",
+          "[policy][palette]") {
+  StreamPolicy policy{{"lab", "demo", 30.0, synopset::renderer::Palette::cvd},
+                      [](std::size_t f) { return static_cast<std::int64_t>(f); }};
+  const auto palettes = [](const Actions& actions) {
+    std::vector<std::pair<std::string, p::ColourPalette>> out;
+    for (const auto& a : actions)
+      if (const auto* s = std::get_if<action::Send>(&a))
+        if (const auto* m = std::get_if<p::Palette>(&s->message)) out.emplace_back(s->to, m->name);
+    return out;
+  };
+  policy.join("a", 0.0);
+  policy.join("b", 0.0);
+  // No palette in the hello: the server's default (cvd here), to that member only.
+  auto got = palettes(policy.message("b", p::Hello{320, 200, 80, std::nullopt}, 0.1));
+  REQUIRE(got.size() == 1);
+  CHECK(got[0] == std::make_pair(std::string("b"), p::ColourPalette::cvd));
+  // The controller asks for the default palette: everyone learns the change.
+  got = palettes(policy.message("a", p::Hello{320, 200, 80, p::ColourPalette::standard}, 0.2));
+  REQUIRE(got.size() == 1);
+  CHECK(got[0] == std::make_pair(std::string(), p::ColourPalette::standard));
+  // A watcher's hello does not change the session's palette; it learns the current one.
+  got = palettes(policy.message("b", p::Hello{320, 200, 80, p::ColourPalette::cvd}, 0.3));
+  REQUIRE(got.size() == 1);
+  CHECK(got[0] == std::make_pair(std::string("b"), p::ColourPalette::standard));
 }

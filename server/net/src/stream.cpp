@@ -16,7 +16,7 @@ Stream::Stream(asio::any_io_executor executor, std::shared_ptr<Dataset> dataset,
       metrics_(metrics),
       name_(std::move(name)),
       shared_(shared),
-      policy_({name_, dataset_->id(), config.max_frames_per_second},
+      policy_({name_, dataset_->id(), config.max_frames_per_second, dataset_->options().palette},
               [d = dataset_.get()](std::size_t frame) { return d->step(frame); }) {}
 
 double Stream::now_s() const {

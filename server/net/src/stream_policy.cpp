@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "synopset/net/palette_message.hpp"
 #include "synopset/protocol/frame_header.hpp"
 
 namespace synopset::net {
@@ -94,14 +95,23 @@ Actions StreamPolicy::message(const std::string& id, const p::ClientMessage& mes
 void StreamPolicy::hello(Member& m, const p::ClientMessage& message, double now) {
   m.greeted = true;
   m.columns = std::clamp(std::get<p::Hello>(message).width, 1, kMaxColumns);
+  const renderer::Palette before = palette(now);
   if (m.id == controller_) playback_.apply(message, now);
   broadcast_state(now);
+  // The colours the pictures use: to this member now, to everyone when the controller changed them.
+  const renderer::Palette after = palette(now);
+  send(after != before ? std::string() : m.id, palette_message(after));
   if (ready_) {
     send_synopbond(m);
     send_events(m.id, now);
   }
   deliver(m);
   maybe_render(now);
+}
+
+renderer::Palette StreamPolicy::palette(double now) const {
+  const auto chosen = playback_.view(now).palette;
+  return chosen ? to_renderer(*chosen) : settings_.default_palette;
 }
 
 void StreamPolicy::control_message(Member& m, const p::ClientMessage& message, double now) {

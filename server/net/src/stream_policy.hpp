@@ -98,6 +98,8 @@ class StreamPolicy {
     std::string name;        ///< session name (`state.session`)
     std::string dataset_id;  ///< `state.dataset`
     double max_frames_per_second = 30.0;
+    /// The palette of a session whose controller's hello names none (`serve --palette`).
+    renderer::Palette default_palette = renderer::Palette::standard;
   };
   /// The trajectory step of a frame (only asked while the dataset is ready).
   using StepOf = std::function<std::int64_t(std::size_t frame)>;
@@ -135,6 +137,8 @@ class StreamPolicy {
   Member* find(const std::string& id);
   Actions take();
   void hello(Member& m, const protocol::ClientMessage& message, double now);
+  /// The session's palette: the controller's hello choice, else Settings::default_palette.
+  renderer::Palette palette(double now) const;
   void control_message(Member& m, const protocol::ClientMessage& message, double now);
   void send(const std::string& to, protocol::ServerMessage message);
   protocol::State state_for(const Member& m, double now) const;
