@@ -18,7 +18,7 @@ constexpr std::size_t kMaxStrands = 1 << 20;
 void check_area(int width, int height) {
   if (std::int64_t{width} * height > kMaxImagePixels)
     throw ImageTooLarge(std::to_string(width) + "x" + std::to_string(height) + " is over " +
-                        std::to_string(kMaxImagePixels) + " pixels (3840x2160)");
+                        std::to_string(kMaxImagePixels) + " pixels");
 }
 
 ClientMessage read_hello(FieldReader& r) {

@@ -3,6 +3,7 @@
 # Beast lives in few translation units (beast.hpp is precompiled: each Beast TU costs ~50 s otherwise).
 add_library(synopset_net
   src/http_types.cpp
+  src/server_config.cpp
   src/dataset_files.cpp
   src/dataset.cpp
   src/dataset_registry.cpp

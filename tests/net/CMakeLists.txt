@@ -6,6 +6,7 @@ add_executable(test_net
 )
 target_link_libraries(test_net PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                        spdlog::spdlog synopset_test_main)
+target_compile_definitions(test_net PRIVATE SYNOPSET_PROTOCOL_FIXTURES="${SYNOPSET_PROTOCOL_FIXTURES}")
 catch_discover_tests(test_net PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 # Pure (no sockets, no GL): the stream's decisions, the events mapping and the render path's checks,

@@ -193,3 +193,23 @@ TEST_CASE("a compressed trajectory is discovered as the trajectory, whatever its
   fs::copy_file(run / "trajectory.zst.dat", d / "run.oxdna");
   CHECK(discover_dataset(d).trajectory.filename() == "run.oxdna");
 }
+
+TEST_CASE("/api/limits serves limits.json for a default server and the effective bounds otherwise", "[net]") {
+  std::ifstream in(fs::path(SYNOPSET_PROTOCOL_FIXTURES) / "other" / "limits.json");
+  REQUIRE(in);
+  const auto file = nlohmann::json::parse(in);
+  Fixture f;
+  auto r = f.get("/api/limits");
+  CHECK(r.status == 200);
+  CHECK(r.content_type == "application/json");
+  CHECK(nlohmann::json::parse(r.body) == file);
+  // A server configured tighter says so: the page must not believe the shipped defaults.
+  ServerConfig tight;
+  tight.max_message_bytes = 4096;
+  tight.max_connections = 3;
+  const auto served = nlohmann::json::parse(limits_json(tight));
+  CHECK(served.at("max_message_bytes") == 4096);
+  CHECK(served.at("max_connections") == 3);
+  CHECK(served.at("max_image_side") == file.at("max_image_side"));
+  CHECK(served.size() == file.size());
+}

@@ -163,6 +163,23 @@ TEST_CASE("limits.json holds the bounds the C++ validators use", "[protocol]") {
   const json limits = json::parse(read_fixture("other/limits.json"));
   CHECK(limits.at("max_image_side") == kMaxImageSide);
   CHECK(limits.at("max_image_pixels") == kMaxImagePixels);
+  // Every bound of the file reaches the generated header (a key CMake does not read fails here).
+  namespace l = synopset::protocol::limits;
+  CHECK(limits.at("render_queue").at("max_waiting_images") == l::kMaxWaitingImages);
+  CHECK(limits.at("render_queue").at("max_images_per_connection") == l::kMaxImagesPerConnection);
+  CHECK(limits.at("render_queue").size() == 2);
+  const std::map<std::string, std::size_t> defaults = {
+      {"max_connections", l::kMaxConnections},
+      {"max_sessions", l::kMaxSessions},
+      {"max_message_bytes", l::kMaxMessageBytes},
+      {"max_queued_messages", l::kMaxQueuedMessages},
+      {"max_request_body_bytes", l::kMaxRequestBodyBytes},
+      {"max_request_header_bytes", l::kMaxRequestHeaderBytes}};
+  for (const auto& [key, value] : defaults) {
+    INFO(key);
+    CHECK(limits.at(key) == value);
+  }
+  CHECK(limits.size() == defaults.size() + 3);
   const int side = kMaxImageSide;
   CHECK(image_size_allowed(3840, 2160));
   CHECK_FALSE(image_size_allowed(3841, 2160));

@@ -4,14 +4,19 @@
 // Usage: node mock-server.mjs [--port N] [--frames N]   (prints "listening on PORT")
 import { createServer } from 'node:http';
 import { readFile } from 'node:fs/promises';
+import { readFileSync } from 'node:fs';
 import { extname, join, normalize, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { deflateSync } from 'node:zlib';
 import { WebSocketServer } from 'ws';
 
-import { decodeClientText, encodeFrame, ProtocolError } from '../../web-client/js/protocol.js';
+import { applyLimits, decodeClientText, encodeFrame, ProtocolError } from '../../web-client/js/protocol.js';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..', 'web-client');
+// The bounds a real server enforces by default; it checks client messages against them, as the server does.
+const LIMITS = JSON.parse(readFileSync(join(root, '..', 'protocol', 'fixtures', 'other', 'limits.json'), 'utf8'));
+applyLimits(LIMITS);
+
 const args = process.argv.slice(2);
 const opt = (name, def) => (args.includes(name) ? Number(args[args.indexOf(name) + 1]) : def);
 const PORT = opt('--port', 0);
@@ -190,6 +195,7 @@ const server = createServer(async (req, res) => {
   const url = new URL(req.url, 'http://x');
   const json = (code, body) => { res.writeHead(code, { 'content-type': 'application/json' }); res.end(JSON.stringify(body)); };
   if (url.pathname === '/api/health') return json(200, { status: 'ok' });
+  if (url.pathname === '/api/limits') return json(200, LIMITS);
   if (url.pathname === '/api/datasets') return json(200, { datasets: [{ id: 'mock', name: 'Mock dataset' }] });
   if (url.pathname === '/api/datasets/mock') return json(200, { id: 'mock', name: 'Mock dataset', frames: FRAMES });
   if (url.pathname === '/api/datasets/mock/strands') return json(200, { strands: STRANDS.map((n, i) => ({ id: i + 1, name: `mock-${i + 1}`, length: n })) });

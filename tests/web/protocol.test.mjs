@@ -10,6 +10,8 @@ import * as P from '../../web-client/js/protocol.js';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
 const fixtureDir = join(root, 'protocol', 'fixtures');
+// As the page does at start with GET /api/limits (the server serves this file's values).
+P.applyLimits(JSON.parse(readFileSync(join(fixtureDir, 'other', 'limits.json'), 'utf8')));
 
 function loadFixtures() {
   return readdirSync(fixtureDir)
@@ -244,13 +246,24 @@ test('level labels name the seven SynoPoints and transitions', () => {
   assert.equal(P.levelLabel(3.4), 'Schematic-2D → Schematic-3D 40 %');
 });
 
-test('the client refuses images over the bounds of limits.json, as the server does', () => {
+test('the client refuses images over the bounds the server gives it (limits.json), as the server does', () => {
   const limits = JSON.parse(readFileSync(join(fixtureDir, 'other', 'limits.json'), 'utf8'));
+  P.applyLimits(limits);
   assert.equal(P.MAX_IMAGE_SIDE, limits.max_image_side);
   assert.equal(P.MAX_IMAGE_PIXELS, limits.max_image_pixels);
   assert.doesNotThrow(() => P.msg.hello(3840, 2160, 80));
   assert.throws(() => P.msg.hello(3841, 2160, 80), P.ProtocolError);
+  assert.throws(() => P.msg.hello(limits.max_image_side + 1, 1, 80), P.ProtocolError);
   assert.throws(() => P.msg.resize(limits.max_image_side + 1, 1), P.ProtocolError);
+  // A tighter server is obeyed; malformed limits are refused and change nothing.
+  P.applyLimits({ ...limits, max_image_side: 1000, max_image_pixels: 500000 });
+  assert.throws(() => P.msg.resize(1001, 10), P.ProtocolError);
+  assert.throws(() => P.msg.resize(1000, 501), P.ProtocolError);
+  assert.doesNotThrow(() => P.msg.resize(1000, 500));
+  assert.throws(() => P.applyLimits({ max_image_side: '8192', max_image_pixels: 1 }), P.ProtocolError);
+  assert.throws(() => P.applyLimits(null), P.ProtocolError);
+  assert.equal(P.MAX_IMAGE_SIDE, 1000);
+  P.applyLimits(limits);
 });
 
 test('palette messages carry every status, base and element colour as #rrggbb', () => {

@@ -2,7 +2,7 @@
 // The page URL names the dataset (?dataset=ID) and the session (&session=NAME); without a session a
 // fresh name is made and written into the URL so a reload resumes it. A shared link opens the same
 // session; the server makes later joiners watchers.
-import { FrameKind, PALETTES, frameMime, msg } from './protocol.js';
+import { FrameKind, PALETTES, applyLimits, frameMime, msg } from './protocol.js';
 import { Connection, wsUrl } from './connection.js';
 import { View } from './view.js';
 import { SynopBondFigure, rampGradientCss } from './synopbond.js';
@@ -432,6 +432,13 @@ async function start() {
   u.searchParams.set('session', session);
   history.replaceState(null, '', u);
   const palette = PALETTES.includes(params.get('palette')) ? params.get('palette') : undefined;
+  // The server's bounds (image size, …) before the first message: the page never asks for more.
+  try {
+    applyLimits(await fetchJson('/api/limits'));
+  } catch (e) {
+    pageStatus('failed', `cannot read the server's limits: ${e.message}`);
+    return;
+  }
   const app = new App(dataset, session, palette);
   // A small read-only hook for tests and debugging.
   window.synopset = {

@@ -13,9 +13,23 @@ export const SPEED_MIN = 0.1;
 export const SPEED_MAX = 1e4;
 export const LEVEL_MIN = 1;
 export const LEVEL_MAX = 7;
-/** Image bounds of streams and screenshots (protocol/fixtures/other/limits.json; the server's too). */
-export const MAX_IMAGE_SIDE = 8192;
-export const MAX_IMAGE_PIXELS = 3840 * 2160;
+/**
+ * Image bounds of streams and screenshots: the server's, from `GET /api/limits` (the values of
+ * protocol/fixtures/other/limits.json), set by applyLimits before the first message. Until then every
+ * image size is refused.
+ */
+export let MAX_IMAGE_SIDE = 0;
+export let MAX_IMAGE_PIXELS = 0;
+
+/** Takes the bounds the server enforces (the body of /api/limits); throws ProtocolError if malformed. */
+export function applyLimits(limits) {
+  const where = '/api/limits';
+  need(limits !== null && typeof limits === 'object', `${where}: not an object`, '');
+  const side = needNum(limits, 'max_image_side', where, { int: true, min: 1 });
+  const pixels = needNum(limits, 'max_image_pixels', where, { int: true, min: 1 });
+  MAX_IMAGE_SIDE = side;
+  MAX_IMAGE_PIXELS = pixels;
+}
 
 /** The seven SynoPoints by level (SPEC §4). */
 export const LEVEL_NAMES = Object.freeze([
@@ -47,7 +61,7 @@ function needNum(obj, key, where, { int = false, min = -Infinity, max = Infinity
 function needImageSize(obj, where, min) {
   const w = needNum(obj, 'width', where, { int: true, min, max: MAX_IMAGE_SIDE });
   const h = needNum(obj, 'height', where, { int: true, min, max: MAX_IMAGE_SIDE });
-  need(w * h <= MAX_IMAGE_PIXELS, `${where}: ${w}x${h} is over ${MAX_IMAGE_PIXELS} pixels (3840x2160)`, 'width');
+  need(w * h <= MAX_IMAGE_PIXELS, `${where}: ${w}x${h} is over ${MAX_IMAGE_PIXELS} pixels`, 'width');
 }
 function needBool(obj, key, where) {
   need(typeof obj[key] === 'boolean', `${where}: '${key}' must be true or false`, key);

@@ -50,7 +50,7 @@ std::variant<HttpResponse, ImageRequest> image_request(const std::shared_ptr<Dat
   if (!protocol::image_size_allowed(std::int64_t(w), std::int64_t(h)))
     return error_response(400, "image_too_large",
                           std::to_string(w) + "x" + std::to_string(h) + " is over " +
-                              std::to_string(kMaxImagePixels) + " pixels (3840x2160)");
+                              std::to_string(kMaxImagePixels) + " pixels");
   r.width = static_cast<int>(w);
   r.height = static_cast<int>(h);
   if (auto it = q.find("level"); it != q.end()) {
@@ -162,6 +162,11 @@ std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& req, 
     }
     if (seg.empty() || seg[0] != "api") return serve_static(ctx.web_root, seg);
     if (seg.size() == 2 && seg[1] == "health") return health(ctx);
+    if (seg.size() == 2 && seg[1] == "limits") {
+      HttpResponse r;
+      r.body = ctx.limits;
+      return r;
+    }
     if (seg.size() == 2 && seg[1] == "datasets") return dataset_list(ctx);
     if (seg.size() >= 3 && seg[1] == "datasets") {
       if (!valid_dataset_id(seg[2]))

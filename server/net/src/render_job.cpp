@@ -115,9 +115,9 @@ const char* to_code(RenderError error) {
 RenderResult run_render_job(const RenderJob& job, RenderContext& ctx, Metrics& metrics) {
   RenderResult r;
   if (!protocol::image_size_allowed(job.view.width, job.view.height)) {
-    r = failure(RenderError::image_too_large, "images are at most " +
-                                                  std::to_string(protocol::kMaxImageSide) +
-                                                  " pixels a side and 3840x2160 in area");
+    r = failure(RenderError::image_too_large,
+                "images are at most " + std::to_string(protocol::kMaxImageSide) + " pixels a side and " +
+                    std::to_string(protocol::kMaxImagePixels) + " in area");
   } else if (!ctx.renderer || !ctx.jpeg) {
     r = failure(RenderError::renderer_unavailable, ctx.error);
   } else {

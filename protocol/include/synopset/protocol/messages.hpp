@@ -7,12 +7,13 @@
 #include <variant>
 #include <vector>
 
+#include "synopset/protocol/limits.hpp"
+
 namespace synopset::protocol {
 
-/// Longest side of any image a client may ask for (streams, screenshots, REST images).
-constexpr int kMaxImageSide = 8192;
-/// Largest area of any image (3840 x 2160 = 8.3 Mpx): a larger one is refused with `image_too_large`.
-constexpr std::int64_t kMaxImagePixels = std::int64_t{3840} * 2160;
+/// Image bounds (fixtures/other/limits.json, 8192 per side and 3840 x 2160 = 8.3 Mpx as shipped).
+using limits::kMaxImagePixels;
+using limits::kMaxImageSide;
 /// True when a width x height image is within both bounds (sides >= 1).
 constexpr bool image_size_allowed(std::int64_t width, std::int64_t height) {
   return width >= 1 && height >= 1 && width <= kMaxImageSide && height <= kMaxImageSide &&

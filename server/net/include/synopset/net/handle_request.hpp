@@ -8,6 +8,7 @@
 #include "synopset/net/dataset_registry.hpp"
 #include "synopset/net/http_types.hpp"
 #include "synopset/net/metrics.hpp"
+#include "synopset/net/server_config.hpp"
 
 namespace synopset::net {
 
@@ -17,6 +18,7 @@ struct ApiContext {
   const Metrics& metrics;
   std::filesystem::path web_root;  ///< static files come only from here (web-client/)
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  std::string limits = limits_json(ServerConfig{});  ///< the body of /api/limits: the effective bounds
 };
 
 /// A request for `/api/datasets/{id}/frames/{n}/image`: the HTTP layer renders it on the render thread.

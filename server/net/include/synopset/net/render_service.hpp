@@ -8,6 +8,7 @@
 #include <string>
 #include <thread>
 
+#include "synopset/protocol/limits.hpp"
 #include "synopset/renderer/image.hpp"
 #include "synopset/renderer/renderer.hpp"
 
@@ -30,9 +31,9 @@ class RenderService {
  public:
   using Job = std::function<void(RenderContext&)>;
   /// One-off images waiting server-wide; more are refused (REST 503 `busy`, WebSocket `busy`).
-  static constexpr std::size_t kMaxWaitingImages = 8;
+  static constexpr std::size_t kMaxWaitingImages = protocol::limits::kMaxWaitingImages;
   /// One-off images per owner (a connection) waiting or rendering.
-  static constexpr std::size_t kMaxImagesPerOwner = 1;
+  static constexpr std::size_t kMaxImagesPerOwner = protocol::limits::kMaxImagesPerConnection;
   /// After a one-off image larger than this (1920 x 1080), the renderer is made anew once no job
   /// waits, so that one big request does not keep hundreds of MB (llvmpipe: ~280 MB at 3840 x 2160).
   static constexpr std::int64_t kReleaseAbovePixels = std::int64_t{1920} * 1080;

@@ -5,9 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "synopset/protocol/limits.hpp"
+
 namespace synopset::net {
 
-/// Server settings. The limits are named here so tests and `--config` files can change them.
+/// Server settings. The limits are named here so tests and `--config` files can change them; their
+/// defaults come from protocol/fixtures/other/limits.json (served with the effective values at /api/limits).
 struct ServerConfig {
   std::string host = "127.0.0.1";
   unsigned short port = 8080;      ///< 0: any free port (see Server::port())
@@ -17,18 +20,25 @@ struct ServerConfig {
   /// Host names (Host header, Origin) accepted besides 127.0.0.1, localhost, [::1] and a non-wildcard
   /// `host`; any port. Others get 403 `bad_host` (DNS rebinding). Needed with `host` 0.0.0.0.
   std::vector<std::string> allowed_hosts;
-  std::size_t max_connections = 512;  ///< open TCP connections (HTTP and WebSocket); more are closed
+  std::size_t max_connections =
+      protocol::limits::kMaxConnections;  ///< open TCP connections (HTTP and WebSocket); more are closed
   int io_threads = 2;
-  std::size_t max_sessions = 64;            ///< WebSocket sessions at a time
-  std::size_t max_message_bytes = 1 << 20;  ///< a larger client message closes the session (1009)
-  std::size_t max_body_bytes = 64 << 10;    ///< HTTP request body
-  std::size_t max_header_bytes = 16 << 10;  ///< HTTP request header
-  std::size_t max_queued_messages = 64;     ///< per client; a client that stops reading is closed
-  std::chrono::seconds http_timeout{30};    ///< per HTTP request
-  std::chrono::seconds idle_timeout{300};   ///< a WebSocket without any traffic (pings answered) is closed
-  double max_frames_per_second = 60.0;      ///< per stream
+  std::size_t max_sessions = protocol::limits::kMaxSessions;  ///< WebSocket sessions at a time
+  std::size_t max_message_bytes =
+      protocol::limits::kMaxMessageBytes;  ///< a larger client message closes the session (1009)
+  std::size_t max_body_bytes = protocol::limits::kMaxRequestBodyBytes;      ///< HTTP request body
+  std::size_t max_header_bytes = protocol::limits::kMaxRequestHeaderBytes;  ///< HTTP request header
+  std::size_t max_queued_messages =
+      protocol::limits::kMaxQueuedMessages;  ///< per client; a client that stops reading is closed
+  std::chrono::seconds http_timeout{30};     ///< per HTTP request
+  std::chrono::seconds idle_timeout{300};    ///< a WebSocket without any traffic (pings answered) is closed
+  double max_frames_per_second = 60.0;       ///< per stream
   std::chrono::milliseconds refresh_interval{1000};  ///< growing trajectories are re-indexed this often
   std::chrono::milliseconds progress_interval{250};  ///< progress / synopbond updates to clients
 };
+
+/// The bounds `config` enforces as JSON with the keys of protocol/fixtures/other/limits.json (equal to
+/// that file for a default config): the body of `GET /api/limits`, which the page applies at start.
+std::string limits_json(const ServerConfig& config);
 
 }  // namespace synopset::net

@@ -1,0 +1,27 @@
+#include "synopset/net/server_config.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "synopset/protocol/limits.hpp"
+
+namespace synopset::net {
+
+std::string limits_json(const ServerConfig& c) {
+  namespace l = protocol::limits;
+  const nlohmann::json j = {
+      {"max_image_side", l::kMaxImageSide},
+      {"max_image_pixels", l::kMaxImagePixels},
+      {"render_queue",
+       {{"max_waiting_images", l::kMaxWaitingImages},
+        {"max_images_per_connection", l::kMaxImagesPerConnection}}},
+      {"max_connections", c.max_connections},
+      {"max_sessions", c.max_sessions},
+      {"max_message_bytes", c.max_message_bytes},
+      {"max_queued_messages", c.max_queued_messages},
+      {"max_request_body_bytes", c.max_body_bytes},
+      {"max_request_header_bytes", c.max_header_bytes},
+  };
+  return j.dump();
+}
+
+}  // namespace synopset::net
