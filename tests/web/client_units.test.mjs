@@ -1,13 +1,15 @@
 // Pure helpers of the browser client, tested without a browser: node --test client_units.test.mjs
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 
 import { wsUrl } from '../../web-client/js/connection.js';
-import { PLOT_BACKGROUND, aggregateEvents, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
+import { RAMPS, aggregateEvents, laneHoverText, plotBackground, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
 import { moveItem } from '../../web-client/js/strands.js';
-import { formatSpeed } from '../../web-client/js/controls.js';
+import { INTERACTIVE_RESOLUTION, formatSpeed, renderNote } from '../../web-client/js/controls.js';
+import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
-import { STATUS_KEYS } from '../../web-client/js/protocol.js';
+import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -25,19 +27,57 @@ function lightness(css) {
   return y > 216 / 24389 ? 116 * Math.cbrt(y) - 16 : (24389 / 27) * y;
 }
 
-test('rampColor: L* falls monotonically from the plot background (0) to a deep green (1), and clamps', () => {
-  assert.equal(rampColor(0), PLOT_BACKGROUND);
-  assert.equal(rampColor(-1), rampColor(0));
-  assert.equal(rampColor(2), rampColor(1));
-  for (let i = 0; i < 100; ++i) {
-    const f = i / 100;
-    assert.ok(lightness(rampColor(f + 0.01)) < lightness(rampColor(f)), `L* falls at ${f}`);
+test('rampColor: in both palettes L* falls monotonically from the plot background (0) to a deep green (1), and clamps', () => {
+  assert.deepEqual(Object.keys(RAMPS).sort(), [...PALETTES].sort());
+  for (const palette of PALETTES) {
+    const at = (f) => rampColor(f, palette);
+    assert.equal(at(0), plotBackground(palette));
+    assert.equal(at(-1), at(0));
+    assert.equal(at(2), at(1));
+    for (let i = 0; i < 100; ++i) {
+      const f = i / 100;
+      assert.ok(lightness(at(f + 0.01)) < lightness(at(f)), `${palette}: L* falls at ${f}`);
+    }
+    assert.ok(lightness(at(0)) > 95, `${palette}: starts near white`);
+    assert.ok(lightness(at(1)) < 30, `${palette}: ends deep`);
+    const [r, g, b] = at(1).match(/\d+/g).map(Number);
+    assert.ok(g > r && g > b, `${palette}: ends green: ${at(1)}`);
   }
-  assert.ok(lightness(rampColor(0)) > 95, 'starts near white');
-  assert.ok(lightness(rampColor(1)) < 30, 'ends deep');
-  const [r, g, b] = rampColor(1).match(/\d+/g).map(Number);
-  assert.ok(g > r && g > b, `ends green: ${rampColor(1)}`);
+  // The default palette is the default ramp; the two differ (the cvd one leans to its bluish green).
+  assert.equal(rampColor(0.5), rampColor(0.5, 'default'));
+  assert.notEqual(rampColor(0.3, 'cvd'), rampColor(0.3, 'default'));
   assert.match(rampGradientCss(), /^linear-gradient\(90deg, rgb\(247,252,245\) 0\.0%, .* rgb\(0,68,27\) 100\.0%\)$/);
+  assert.match(rampGradientCss('cvd'), /^linear-gradient\(90deg, rgb\(247,252,253\) 0\.0%, .* rgb\(0,68,27\) 100\.0%\)$/);
+});
+
+test('laneHoverText: strand name, 1-based frame of the run, bonded / correct / length', () => {
+  const lane = { name: 'strand 4', frame: 9, total: 10, length: 20, fraction: 0.9 };
+  assert.equal(laneHoverText({ ...lane, counts: { bonded: 18, correct: 17 } }),
+    'strand 4 · frame 10 of 10 · bonded 18 / correct 17 / length 20 nt');
+  // Before the frame's exact counts arrive: the lane's bonded fraction as drawn.
+  assert.equal(laneHoverText({ ...lane, counts: null }), 'strand 4 · frame 10 of 10 · bonded ≈ 18 / correct … / length 20 nt');
+  assert.equal(laneHoverText({ ...lane, counts: null, fraction: undefined }),
+    'strand 4 · frame 10 of 10 · not analysed yet · length 20 nt');
+});
+
+test('typeKeysAt: the base key while level 6 is drawn, the element key while level 7 is', () => {
+  const at = (l) => { const k = typeKeysAt(l); return `${k.base ? 'B' : '-'}${k.element ? 'E' : '-'}`; };
+  assert.deepEqual([1, 4, 5, 5.001, 5.5, 6, 6.4, 6.999, 7].map(at), ['--', '--', '--', 'B-', 'B-', 'B-', 'BE', 'BE', '-E']);
+  // The keys list exactly the colours of a palette message.
+  assert.deepEqual(BASE_KEY.map((e) => e.key), PALETTE_KEYS.base);
+  assert.deepEqual(ELEMENT_KEY.map((e) => e.key), PALETTE_KEYS.element);
+});
+
+test('renderNote says what the server renders: the interactive preset while playing, the full preset when paused', () => {
+  assert.equal(renderNote(1, true).text, 'playing: interactive preset, rendered at 50 % of the view');
+  assert.equal(renderNote(1, false).text, 'paused: full preset, rendered at 100 % of the view');
+  assert.equal(renderNote(0.75, true).text, 'playing: interactive preset, rendered at 38 % of the view');
+  assert.match(renderNote(0.5, false).title, /Screenshots always use the full preset at 50 %/);
+  // The page's number is the renderer's: renderer/src/quality.cpp sets the interactive preset's scale.
+  const cpp = readFileSync(new URL('../../renderer/src/quality.cpp', import.meta.url), 'utf8');
+  const m = cpp.match(/Quality::interactive\)\s*\{[^}]*resolution_scale\s*=\s*([\d.]+)f/);
+  assert.ok(m, 'quality.cpp sets the interactive resolution_scale');
+  assert.equal(Number(m[1]), INTERACTIVE_RESOLUTION);
 });
 
 test('moveItem reorders without mutating its input', () => {

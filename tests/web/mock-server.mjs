@@ -3,6 +3,7 @@
 // PNGs coloured by level and frame (the browser sniffs the format). Not used by the real e2e test.
 // Usage: node mock-server.mjs [--port N] [--frames N]   (prints "listening on PORT")
 import { createServer } from 'node:http';
+import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { extname, join, normalize, dirname } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -17,6 +18,15 @@ const opt = (name, def) => (args.includes(name) ? Number(args[args.indexOf(name)
 const PORT = opt('--port', 0);
 const FRAMES = opt('--frames', 200);
 const STRANDS = [20, 20, 12];
+const STRAND_COLOURS = ['#8e6bd1', '#d16ba5', '#3d8fd1']; // identity colours, far from every status colour
+// The two palettes: cvd as in the protocol fixture, default with the renderer's standard status colours.
+const CVD = JSON.parse(readFileSync(join(dirname(fileURLToPath(import.meta.url)), '..', '..', 'protocol', 'fixtures',
+  'palette.json'), 'utf8'));
+const PALETTES = {
+  cvd: CVD,
+  default: { ...CVD, name: 'default', status: { correct: '#29a13d', single: '#a8e38c', unbonded: '#9e9e9e', incorrect: '#db2121' } },
+};
+const rgbOf = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
 
 // ---- PNG ----
 const crcTable = Array.from({ length: 256 }, (_, n) => {
@@ -55,14 +65,15 @@ function png(w, h, pixel) {
     chunk('IDAT', deflateSync(raw, { level: 1 })), chunk('IEND', Buffer.alloc(0))]);
 }
 function renderImage(s, w, h) {
-  const bar = (0.3 + (0.7 * s.frame) / Math.max(1, FRAMES - 1)) * w;
+  const filled = (0.3 + (0.7 * s.frame) / Math.max(1, FRAMES - 1)) * w;
   const hue = (s.level - 1) / 6;
   const first = s.order ? s.order[0] * 40 : 0; // strand order shows as a tint
   const cam = s.cam ?? { x: 0, zoom: 1 };
   const barY = h * 0.5 + ((cam.x % 200) / 200) * h * 0.3; // orbit and pan move the bar
   const half = h * 0.05 * cam.zoom;
-  const len = Math.min(w, bar * Math.sqrt(cam.zoom));
-  return png(w, h, (x, y) => (x < len && y > barY - half && y < barY + half ? [61, 220, 132]
+  const len = Math.min(w, filled * Math.sqrt(cam.zoom));
+  const bar = rgbOf(PALETTES[s.palette].status.correct); // the bonded part, in the session's palette
+  return png(w, h, (x, y) => (x < len && y > barY - half && y < barY + half ? bar
     : [20 + hue * 150 + Math.min(60, cam.zoom * 12), 30 + first + (((cam.x % 100) + 100) % 100), 60 + (y / h) * 60]));
 }
 
@@ -73,7 +84,7 @@ function session(name) {
   if (!sessions.has(name)) {
     sessions.set(name, {
       name, clients: new Set(), controller: null, playing: false, frame: 0, speed: 10, level: 1,
-      auto_camera: true, auto_level: false, follow: false, timer: null, width: 320, height: 200,
+      auto_camera: true, auto_level: false, follow: false, timer: null, width: 320, height: 200, palette: 'default',
     });
   }
   return sessions.get(name);
@@ -125,6 +136,8 @@ function setPlaying(s, on) {
     }, Math.max(30, 1000 / s.speed));
   }
 }
+/** Bonded fraction of each strand in column `c` of `columns` (the figure's and REST's numbers). */
+const fractionOf = (c, columns, i) => Math.max(0, Math.min(1, 1 - c / columns + i * 0.1));
 function synopbond() {
   const columns = 50;
   const ranges = [];
@@ -132,7 +145,7 @@ function synopbond() {
   for (let c = 0; c < columns; ++c) {
     const from = Math.floor((c * FRAMES) / columns);
     ranges.push([from, Math.floor(((c + 1) * FRAMES) / columns)]);
-    bonded.push(STRANDS.map((_, i) => Math.max(0, Math.min(1, 1 - c / columns + i * 0.1))));
+    bonded.push(STRANDS.map((_, i) => fractionOf(c, columns, i)));
   }
   return { type: 'synopbond', frames_total: FRAMES, columns, col_from: 0, col_to: columns, frame_ranges: ranges,
     strand_lengths: STRANDS, bonded };
@@ -144,8 +157,16 @@ function handle(s, c, m) {
     return;
   }
   if (m.type === 'hello') {
-    if (s.controller === c) { s.width = m.width; s.height = m.height; }
+    const before = s.palette;
+    if (s.controller === c) {
+      s.width = m.width;
+      s.height = m.height;
+      if (m.palette) s.palette = m.palette;
+    }
     c.ws.send(JSON.stringify(stateOf(s, c)));
+    // As the server: the palette to this client, to everyone when the controller changed it.
+    for (const to of s.palette !== before ? s.clients : [c]) to.ws.send(JSON.stringify(PALETTES[s.palette]));
+    if (s.palette !== before) for (const to of s.clients) if (to !== c) sendImage(s, to);
     c.ws.send(JSON.stringify(synopbond()));
     c.ws.send(JSON.stringify({ type: 'events', events: [{ frame: Math.floor(FRAMES / 2), kind: 'detached', strand: 3, text: 'strand 3 detached completely' }] }));
     c.ws.send(JSON.stringify({ type: 'progress', stage: 'bonds', done: FRAMES, total: FRAMES, per_second: 5000, eta_s: 0 }));
@@ -192,7 +213,21 @@ const server = createServer(async (req, res) => {
   if (url.pathname === '/api/health') return json(200, { status: 'ok' });
   if (url.pathname === '/api/datasets') return json(200, { datasets: [{ id: 'mock', name: 'Mock dataset' }] });
   if (url.pathname === '/api/datasets/mock') return json(200, { id: 'mock', name: 'Mock dataset', frames: FRAMES });
-  if (url.pathname === '/api/datasets/mock/strands') return json(200, { strands: STRANDS.map((n, i) => ({ id: i + 1, name: `mock-${i + 1}`, length: n })) });
+  if (url.pathname === '/api/datasets/mock/strands') {
+    return json(200, { strands: STRANDS.map((n, i) => ({ id: i + 1, name: `mock-${i + 1}`, length: n, colour: STRAND_COLOURS[i] })) });
+  }
+  if (url.pathname === '/api/datasets/mock/synopbond') {
+    // Stride-1 rows: per frame, bonded and correct nucleotides per strand (correct: all but one bonded).
+    const from = Number(url.searchParams.get('from') ?? 0);
+    const to = Math.min(FRAMES, Number(url.searchParams.get('to') ?? FRAMES));
+    const frames = [];
+    for (let f = from; f < to; ++f) {
+      const col = Math.floor((f * 50) / FRAMES);
+      const bonded = STRANDS.map((n, i) => Math.round(fractionOf(col, 50, i) * n));
+      frames.push({ frame: f, step: (f + 1) * 1000, bonded, correct: bonded.map((b) => Math.max(0, b - 1)) });
+    }
+    return json(200, { strands: STRANDS.length, strand_lengths: STRANDS, from, to, stride: 1, complete: true, frames });
+  }
   const bonds = url.pathname.match(/^\/api\/datasets\/mock\/frames\/(\d+)\/bonds$/);
   if (bonds && Number(bonds[1]) < FRAMES) return json(200, { frame: Number(bonds[1]), status: statusesOf(Number(bonds[1])) });
   if (url.pathname.startsWith('/api/')) return json(404, { error: { code: 'not_found', message: `no dataset or endpoint ${url.pathname}` } });

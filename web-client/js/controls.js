@@ -7,6 +7,28 @@ const LEVEL_TRANSITION_MS = 1200;
 const ZOOM_STEP = 1.25;
 const LEVEL_SHORT = ['Bar', 'Heatbars', '2D', '3D', 'Snakes', 'NT', 'Atoms'];
 
+/**
+ * The internal resolution of the server's interactive preset, relative to the image
+ * (renderer/src/quality.cpp quality_settings; client_units checks the two agree).
+ */
+export const INTERACTIVE_RESOLUTION = 0.5;
+
+/**
+ * What the server renders at image scale `scale` (the resolution control: image size / the view's
+ * device pixels): while the view changes (playing) its interactive preset at INTERACTIVE_RESOLUTION of
+ * the image, upscaled; a still view (paused) with the full preset at the image's size. Pure.
+ */
+export function renderNote(scale, playing) {
+  const pct = (f) => `${Math.round(f * 100)} %`;
+  const text = playing ? `playing: interactive preset, rendered at ${pct(scale * INTERACTIVE_RESOLUTION)} of the view`
+    : `paused: full preset, rendered at ${pct(scale)} of the view`;
+  const title = `Images are ${pct(scale)} of the view's device pixels. While the view changes (playback, level ` +
+    'transitions, camera moves) the server uses its interactive preset: it renders at ' +
+    `${pct(INTERACTIVE_RESOLUTION)} of that size with less ambient occlusion and scales up. A still view is drawn ` +
+    `again with the full preset at ${pct(scale)}. Screenshots always use the full preset at ${pct(scale)}.`;
+  return { text, title };
+}
+
 export function formatSpeed(fps) {
   if (fps >= 100) return `${Math.round(fps).toLocaleString('en-US')} fps`;
   if (fps >= 10) return `${fps.toFixed(0)} fps`;
@@ -29,7 +51,7 @@ export class Controls {
       names: $('level-names'), autoCam: $('auto-camera'), autoLevel: $('auto-level'), follow: $('follow'),
       quality: $('quality'), resolution: $('resolution'), shot: $('btn-screenshot'), shotFmt: $('shot-format'),
       reset: $('btn-reset-camera'), strands: $('btn-strands'), note: $('controls-note'), help: $('help'),
-      viewLevel: $('view-level'),
+      viewLevel: $('view-level'), palette: $('palette'), renderNote: $('render-note'),
     };
     this.buildLevelNames_();
     this.bind_();
@@ -86,7 +108,11 @@ export class Controls {
     e.autoLevel.addEventListener('change', () => this.a.autoLevel(e.autoLevel.checked));
     e.follow.addEventListener('change', () => this.a.follow(e.follow.checked));
     e.quality.addEventListener('change', () => this.a.quality(Number(e.quality.value)));
-    e.resolution.addEventListener('change', () => this.a.resolution(Number(e.resolution.value)));
+    e.resolution.addEventListener('change', () => {
+      this.a.resolution(Number(e.resolution.value));
+      this.showRender_();
+    });
+    e.palette.addEventListener('change', () => this.a.palette(e.palette.value));
     e.shot.addEventListener('click', () => this.a.screenshot(e.shotFmt.value));
     e.reset.addEventListener('click', () => this.a.resetCamera());
     e.strands.addEventListener('click', () => this.a.toggleStrands());
@@ -134,7 +160,7 @@ export class Controls {
     this.steer = steer;
     const e = this.el;
     for (const x of [e.play, e.back, e.fwd, e.scrub, e.speed, e.level, e.autoCam, e.autoLevel, e.follow, e.reset,
-      e.quality, e.resolution, ...this.nameButtons]) {
+      e.quality, e.resolution, e.palette, ...this.nameButtons]) {
       x.disabled = !steer;
       x.title = steer ? x.title.replace(/ — .*$/, '') : `${x.title.replace(/ — .*$/, '')} — ${note}`;
     }
@@ -153,6 +179,18 @@ export class Controls {
     e.scrub.title = `frame ${frame + 1} of ${total}`;
     e.scrub.setAttribute('aria-valuetext', e.scrub.title);
     if (!this.scrubbing) e.scrub.value = String(frame);
+  }
+
+  /** The palette the view is drawn with (the server's `palette` message). */
+  showPalette(name) {
+    this.el.palette.value = name;
+  }
+
+  showRender_() {
+    const n = renderNote(Number(this.el.resolution.value), this.playing);
+    this.el.renderNote.textContent = n.text;
+    this.el.renderNote.title = n.title;
+    this.el.renderNote.dataset.preset = this.playing ? 'interactive' : 'full';
   }
 
   showLevel(level) {
@@ -185,5 +223,6 @@ export class Controls {
     e.autoCam.checked = s.auto_camera;
     e.autoLevel.checked = s.auto_level;
     e.follow.checked = s.follow;
+    this.showRender_();
   }
 }

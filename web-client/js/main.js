@@ -9,9 +9,11 @@ import { SynopBondFigure, rampGradientCss } from './synopbond.js';
 import { StrandPanel } from './strands.js';
 import { Controls } from './controls.js';
 import { StatusKey } from './status_key.js';
+import { TypeKeys } from './type_keys.js';
 
 const $ = (id) => document.getElementById(id);
 const TOAST_MS = 7000;
+const PALETTE_STORE = 'synopset.palette'; // localStorage: the palette this browser asks for
 
 function randomSession() {
   const a = new Uint8Array(4);
@@ -73,11 +75,13 @@ class App {
     });
     $('legend-ramp').style.background = rampGradientCss();
     this.statusKey = new StatusKey($('status-key'));
+    this.typeKeys = new TypeKeys($('base-key'), $('element-key'));
     $('events-all').addEventListener('change', (e) => this.figure.setShowAllEvents(e.target.checked));
     this.figure = new SynopBondFigure($('figure-body'), $('figure-canvas'), {
       onSeek: (f) => this.send(msg.seek(f)),
       canSteer: () => this.canSteer(),
       tooltip: (text, x, y) => this.tooltip(text, x, y),
+      frameCounts: (frame) => this.frameCounts(frame),
     });
     this.strands = new StrandPanel($('strand-list'), (order) => this.setStrandOrder(order));
     this.controls = new Controls({
@@ -95,6 +99,7 @@ class App {
         this.send(msg.quality(q));
       },
       resolution: (s) => this.view.setScale(s),
+      palette: (name) => this.setPalette(name),
       screenshot: (fmt) => this.screenshot(fmt),
       resetCamera: () => this.send(msg.resetCamera()),
       zoom: (f) => this.view.zoom(f),
@@ -136,13 +141,17 @@ class App {
       const body = await fetchJson(`api/datasets/${encodeURIComponent(this.dataset)}/strands`);
       const list = Array.isArray(body) ? body : body?.strands;
       if (Array.isArray(list)) {
+        const names = new Map();
+        const colours = new Map();
         list.forEach((s, i) => {
           const id = s.id ?? s.strand ?? i + 1;
-          if (s.name) this.names.set(id, s.name);
-          if (typeof s.colour === 'string') this.strandColours.set(id, s.colour);
+          if (s.name) names.set(id, s.name);
+          if (typeof s.colour === 'string') colours.set(id, s.colour);
         });
-        this.figure.setNames(this.names);
-        this.strands.set(this.figure.lengths, this.strandOrder, this.names);
+        this.names = names;
+        this.strandColours = colours;
+        this.figure.setStrands(names, colours);
+        this.strands.set(this.figure.lengths, this.strandOrder, names, colours);
       }
     } catch (e) {
       /* names are optional: lanes fall back to "strand N" */
@@ -178,15 +187,12 @@ class App {
       case 'state': return this.onState(m);
       case 'synopbond':
         this.figure.update(m);
-        this.strands.set(m.strand_lengths, this.strandOrder, this.names);
+        this.strands.set(m.strand_lengths, this.strandOrder, this.names, this.strandColours);
         return undefined;
       case 'progress': return this.onProgress(m);
       case 'events': return this.figure.setEvents(m.events);
       case 'counts': return this.statusKey.remember(m);
-      case 'palette':
-        this.colours = m;
-        this.statusKey.setColours(m.status);
-        return undefined;
+      case 'palette': return this.onPalette(m);
       case 'error':
         // An error before any state on this connection means the server refused it: stop retrying.
         if (!this.stateOnThisConnection) {
@@ -196,6 +202,41 @@ class App {
         }
         return this.toast(m.code, m.message);
       default: return undefined;
+    }
+  }
+
+  /** The colours the view is drawn with: the keys, the toggle and the figure's ramp follow them. */
+  onPalette(m) {
+    this.colours = m;
+    this.statusKey.setColours(m.status);
+    this.typeKeys.setColours(m);
+    this.controls.showPalette(m.name);
+    this.figure.setPalette(m.name);
+    $('legend-ramp').style.background = rampGradientCss(m.name);
+  }
+
+  /**
+   * The page's palette toggle: remembered in this browser; the controller asks the server for it with
+   * a fresh `hello` (the session's palette is its controller's hello choice); the server then sends
+   * everyone the new `palette` and the view, keys and figure follow that message.
+   */
+  setPalette(name) {
+    if (!PALETTES.includes(name)) return;
+    this.palette = name;
+    localStorage.setItem(PALETTE_STORE, name);
+    if (!this.canSteer()) return;
+    const { width, height } = this.view.targetSize();
+    this.send(msg.hello(width, height, this.quality, name));
+  }
+
+  /** A frame's bonded and correct nucleotides per strand (REST, stride 1), or null when not analysed. */
+  async frameCounts(frame) {
+    try {
+      const body = await fetchJson(`api/datasets/${encodeURIComponent(this.dataset)}/synopbond?from=${frame}&to=${frame + 1}`);
+      const row = body?.frames?.find((r) => r.frame === frame);
+      return row && Array.isArray(row.bonded) && Array.isArray(row.correct) ? row : null;
+    } catch (e) {
+      return null;
     }
   }
 
@@ -290,6 +331,7 @@ class App {
     this.controls.showLevel(f.level);
     this.figure.setFrame(f.frame);
     this.statusKey.show(f.frame);
+    this.typeKeys.show(f.level);
     // Test hooks: what the image on screen shows (its header's level and frame).
     $('view').dataset.level = String(f.level);
     $('view').dataset.frame = String(f.frame);
@@ -431,7 +473,9 @@ async function start() {
   u.searchParams.set('dataset', dataset);
   u.searchParams.set('session', session);
   history.replaceState(null, '', u);
-  const palette = PALETTES.includes(params.get('palette')) ? params.get('palette') : undefined;
+  // ?palette= in the URL, else this browser's last choice, else the server's default.
+  const asked = params.get('palette') ?? localStorage.getItem(PALETTE_STORE);
+  const palette = PALETTES.includes(asked) ? asked : undefined;
   const app = new App(dataset, session, palette);
   // A small read-only hook for tests and debugging.
   window.synopset = {

@@ -1,5 +1,6 @@
 // Strand order panel: a drag-to-reorder list of strands (HTML5 drag and drop, plus Alt+↑/↓ on a
-// focused row); each change reports the new order of 1-based strand ids.
+// focused row), each with a swatch of its identity colour; each change reports the new order of 1-based
+// strand ids.
 
 /** Moves the item at index `from` to index `to` (returns a new array). */
 export function moveItem(list, from, to) {
@@ -17,18 +18,24 @@ export class StrandPanel {
     this.order = [];
     this.lengths = [];
     this.names = new Map();
+    this.colours = new Map();
     this.enabled = true;
     this.dragFrom = -1;
   }
 
-  /** Sets strands (lengths by 1-based id - 1) and the current order; re-renders when they changed. */
-  set(lengths, order, names) {
+  /**
+   * Sets strands (lengths by 1-based id - 1) and the current order, with names and identity colours
+   * ("#rrggbb") by strand id when known; re-renders when something changed.
+   */
+  set(lengths, order, names, colours) {
     const ids = order && order.length === lengths.length ? order : lengths.map((_, i) => i + 1);
-    const same = ids.join() === this.order.join() && lengths.join() === this.lengths.join();
+    const same = ids.join() === this.order.join() && lengths.join() === this.lengths.join() &&
+      (!names || names === this.names) && (!colours || colours === this.colours);
     this.lengths = lengths.slice();
     this.order = ids.slice();
     if (names) this.names = names;
-    if (!same) this.render_();
+    if (colours) this.colours = colours;
+    if (!same || this.list.children.length !== ids.length) this.render_();
   }
 
   setEnabled(enabled) {
@@ -52,12 +59,20 @@ export class StrandPanel {
       const grip = document.createElement('span');
       grip.className = 'grip';
       grip.textContent = '⋮⋮';
+      const swatch = document.createElement('span');
+      swatch.className = 'strand-swatch';
+      const colour = this.colours.get(id);
+      if (colour) {
+        swatch.style.background = colour;
+        swatch.title = `identity colour ${colour}`;
+      }
+      swatch.dataset.colour = colour ?? '';
       const name = document.createElement('span');
       name.textContent = this.names.get(id) || `strand ${id}`;
       const len = document.createElement('span');
       len.className = 'len';
       len.textContent = `${this.lengths[id - 1]} nt`;
-      li.append(grip, name, len);
+      li.append(grip, swatch, name, len);
       li.title = this.enabled ? 'Drag to reorder (or Alt+↑/↓)' : 'Only the controlling client can reorder';
       li.addEventListener('dragstart', (e) => {
         this.dragFrom = index;

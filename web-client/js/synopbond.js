@@ -3,24 +3,35 @@
 // click/drag to seek. Drawn from `synopbond` and `events` messages; columns not analysed yet are drawn
 // hatched so the figure fills in while analysis runs.
 
-const GUTTER_CSS = 36; // lane labels
+/** Width of the lane labels (a strand's colour chip and name) left of the plot, CSS pixels. */
+export const GUTTER_CSS = 52;
 const EVENT_STRIP_CSS = 8; // marks of events that concern the whole structure
+const CHIP_CSS = 6; // a lane's strand colour chip
 /**
- * ColorBrewer's sequential Greens (9 classes): CIE L* falls monotonically from the plot's background
- * (bonded fraction 0) to a deep green (1).
+ * The ramps of bonded fraction, by palette: ColorBrewer's sequential Greens (default) and BuGn (cvd,
+ * whose deep end is the hue of that palette's "correct" #009e73), 9 classes each. In both, CIE L* falls
+ * monotonically from the plot's background (bonded fraction 0) to a deep green (1).
  */
-export const RAMP = [[247, 252, 245], [229, 245, 224], [199, 233, 192], [161, 217, 155], [116, 196, 118],
-  [65, 171, 93], [35, 139, 69], [0, 109, 44], [0, 68, 27]];
+export const RAMPS = Object.freeze({
+  default: [[247, 252, 245], [229, 245, 224], [199, 233, 192], [161, 217, 155], [116, 196, 118],
+    [65, 171, 93], [35, 139, 69], [0, 109, 44], [0, 68, 27]],
+  cvd: [[247, 252, 253], [229, 245, 249], [204, 236, 230], [153, 216, 201], [102, 194, 164],
+    [65, 174, 118], [35, 139, 69], [0, 109, 44], [0, 68, 27]],
+});
+const rampOf = (palette) => RAMPS[palette] ?? RAMPS.default;
 /** The plot's background: the ramp at 0, so an unbonded lane reads as empty. */
-export const PLOT_BACKGROUND = `rgb(${RAMP[0].join(',')})`;
+export function plotBackground(palette = 'default') {
+  return `rgb(${rampOf(palette)[0].join(',')})`;
+}
 const CURSOR = '#2446d8'; // the current frame: blue, a colour no status and no ramp step has
 
-/** Bonded fraction in [0, 1] → CSS colour on the figure's ramp. */
-export function rampColor(f) {
-  const t = Math.min(1, Math.max(0, f)) * (RAMP.length - 1);
-  const i = Math.min(RAMP.length - 2, Math.floor(t));
+/** Bonded fraction in [0, 1] → CSS colour on the figure's ramp of `palette`. */
+export function rampColor(f, palette = 'default') {
+  const ramp = rampOf(palette);
+  const t = Math.min(1, Math.max(0, f)) * (ramp.length - 1);
+  const i = Math.min(ramp.length - 2, Math.floor(t));
   const u = t - i;
-  const c = RAMP[i].map((v, k) => Math.round(v + (RAMP[i + 1][k] - v) * u));
+  const c = ramp[i].map((v, k) => Math.round(v + (ramp[i + 1][k] - v) * u));
   return `rgb(${c[0]},${c[1]},${c[2]})`;
 }
 
@@ -45,13 +56,38 @@ export function aggregateEvents(events, total, plotW, binPx = BIN_CSS) {
   return [...bins.entries()].sort((a, b) => a[0] - b[0]).map(([, bin]) => bin);
 }
 
-/** The ramp as a CSS gradient (the colour bar beside the figure's title). */
-export function rampGradientCss() {
-  return `linear-gradient(90deg, ${RAMP.map((c, i) => `rgb(${c.join(',')}) ${((100 * i) / (RAMP.length - 1)).toFixed(1)}%`).join(', ')})`;
+/** `text`, shortened with "…" to fit `width` CSS pixels in the context's font. */
+function fitText(ctx, text, width) {
+  if (ctx.measureText(text).width <= width) return text;
+  let n = text.length;
+  while (n > 1 && ctx.measureText(`${text.slice(0, n - 1)}…`).width > width) n -= 1;
+  return `${text.slice(0, n - 1)}…`;
+}
+
+/** The ramp of `palette` as a CSS gradient (the colour bar beside the figure's title). */
+export function rampGradientCss(palette = 'default') {
+  const ramp = rampOf(palette);
+  return `linear-gradient(90deg, ${ramp.map((c, i) => `rgb(${c.join(',')}) ${((100 * i) / (ramp.length - 1)).toFixed(1)}%`).join(', ')})`;
+}
+
+/**
+ * The hover text of a lane at one frame. `counts` is that frame's {bonded, correct} nucleotides of the
+ * strand, or null while they are fetched; `fraction` is the lane's bonded fraction as drawn (its column).
+ * Frames are shown 1-based.
+ */
+export function laneHoverText({ name, frame, total, length, counts, fraction }) {
+  const head = `${name} · frame ${frame + 1} of ${total}`;
+  if (counts) return `${head} · bonded ${counts.bonded} / correct ${counts.correct} / length ${length} nt`;
+  if (fraction === undefined) return `${head} · not analysed yet · length ${length} nt`;
+  return `${head} · bonded ≈ ${Math.round(fraction * length)} / correct … / length ${length} nt`;
 }
 
 export class SynopBondFigure {
-  /** @param {HTMLElement} body @param {HTMLCanvasElement} canvas @param {object} h onSeek(frame), canSteer(), tooltip */
+  /**
+   * @param {HTMLElement} body @param {HTMLCanvasElement} canvas
+   * @param {object} h onSeek(frame), canSteer(), tooltip(text, x, y), frameCounts(frame) → Promise of
+   *   that frame's {bonded: [...], correct: [...]} per strand (null when unknown)
+   */
   constructor(body, canvas, h) {
     this.body = body;
     this.canvas = canvas;
@@ -65,6 +101,8 @@ export class SynopBondFigure {
     this.events = [];
     this.order = null; // strand ids (1-based) top to bottom
     this.names = new Map();
+    this.colours = new Map(); // strand id -> identity colour "#rrggbb" (/strands)
+    this.palette = 'default';
     this.frame = 0;
     this.dragging = false;
     this.raf = false;
@@ -126,8 +164,18 @@ export class SynopBondFigure {
     this.redraw();
   }
 
-  setNames(names) {
+  /** Strand names and identity colours by strand id (from /strands). */
+  setStrands(names, colours) {
     this.names = names;
+    this.colours = colours;
+    this.redraw();
+  }
+
+  /** The palette of the view ('default' | 'cvd'): the lanes' ramp follows it. */
+  setPalette(palette) {
+    if (palette === this.palette) return;
+    this.palette = palette;
+    this.redraw();
   }
 
   strandIds() {
@@ -137,6 +185,11 @@ export class SynopBondFigure {
 
   strandLabel(id) {
     return this.names.get(id) || `strand ${id}`;
+  }
+
+  /** The short lane label: the strand's name, else "sN". */
+  laneLabel(id) {
+    return this.names.get(id) || `s${id}`;
   }
 
   fitHeight_() {
@@ -185,7 +238,7 @@ export class SynopBondFigure {
     const ctx = this.ctx;
     ctx.setTransform(g.dpr, 0, 0, g.dpr, 0, 0);
     ctx.clearRect(0, 0, g.cssW, g.cssH);
-    ctx.fillStyle = PLOT_BACKGROUND;
+    ctx.fillStyle = plotBackground(this.palette);
     ctx.fillRect(g.plotX, g.laneY, g.plotW, g.cssH - g.laneY);
     if (this.total === 0 || this.lengths.length === 0) {
       ctx.fillStyle = '#5b6472';
@@ -224,16 +277,27 @@ export class SynopBondFigure {
       }
       for (let lane = 0; lane < ids.length; ++lane) {
         const y0 = laneTop(lane);
-        ctx.fillStyle = rampColor(col.bonded[ids[lane] - 1] ?? 0);
+        ctx.fillStyle = rampColor(col.bonded[ids[lane] - 1] ?? 0, this.palette);
         ctx.fillRect(x0, y0, x1 - x0, Math.max(1, laneTop(lane + 1) - y0 - gap));
       }
     }
+    // Lane labels: each strand's identity colour (a chip, a thin strip when lanes are thin), and its
+    // name where the lane is tall enough for text.
+    for (let lane = 0; lane < ids.length; ++lane) {
+      const colour = this.colours.get(ids[lane]);
+      if (!colour) continue;
+      const y0 = laneTop(lane);
+      ctx.fillStyle = colour;
+      ctx.fillRect(Math.round(2 * d), y0, Math.round(CHIP_CSS * d), Math.max(1, laneTop(lane + 1) - y0 - gap));
+    }
     ctx.restore();
     if (g.laneH >= 8) {
-      ctx.fillStyle = '#8a96a8';
+      ctx.fillStyle = '#5b6472';
       ctx.font = `${Math.min(11, g.laneH - 1)}px ui-monospace, monospace`;
       ctx.textBaseline = 'middle';
-      ids.forEach((id, lane) => ctx.fillText(`s${id}`, 4, g.laneY + (lane + 0.5) * g.laneH));
+      const x = CHIP_CSS + 5;
+      const room = g.plotX - x - 2;
+      ids.forEach((id, lane) => ctx.fillText(fitText(ctx, this.laneLabel(id), room), x, g.laneY + (lane + 0.5) * g.laneH));
     }
   }
 
@@ -300,18 +364,30 @@ export class SynopBondFigure {
         if (Math.abs(this.frameToX_(g, e.frame) - x) <= 5 && Math.abs(this.eventY_(g, e) - y) <= 6) return describe(e);
       }
     }
-    if (y < g.laneY || this.lengths.length === 0) return '';
+    if (x < g.plotX && y >= g.laneY && this.lengths.length > 0) {
+      const id = this.strandIds()[Math.min(this.lengths.length - 1, Math.floor((y - g.laneY) / g.laneH))];
+      return `${this.strandLabel(id)} · length ${this.lengths[id - 1]} nt${this.colours.has(id) ? ` · colour ${this.colours.get(id)}` : ''}`;
+    }
+    const lane = this.laneAt(g, x, y);
+    return lane ? laneHoverText(lane) : '';
+  }
+
+  /**
+   * The lane under CSS point (x, y): {id, name, frame, total, length, fraction, counts} (`counts`: the
+   * frame's exact numbers when already fetched), or null outside the lanes.
+   */
+  laneAt(g, x, y) {
+    if (y < g.laneY || x < g.plotX || this.lengths.length === 0 || this.total === 0) return null;
     const lane = Math.min(this.lengths.length - 1, Math.floor((y - g.laneY) / g.laneH));
     const id = this.strandIds()[lane];
-    let text = `${this.strandLabel(id)} · ${this.lengths[id - 1]} nt`;
-    if (x >= g.plotX) {
-      const frame = this.frameAt(x);
-      const c = Math.min(this.columns - 1, Math.floor((frame / this.total) * this.columns));
-      const col = this.cols[c];
-      text += col ? ` — bonded ${Math.round(col.bonded[id - 1] * 100)} % (${col.to - col.from > 1 ? `frames ${col.from + 1}–${col.to}` : `frame ${col.to}`})`
-        : ` — frame ${frame + 1}: not analysed yet`;
-    }
-    return text;
+    const frame = this.frameAt(x);
+    const col = this.cols.find((c) => c && frame >= c.from && frame < Math.max(c.to, c.from + 1));
+    const row = this.rows?.get(frame);
+    return {
+      id, name: this.strandLabel(id), frame, total: this.total, length: this.lengths[id - 1],
+      fraction: col ? col.bonded[id - 1] : undefined,
+      counts: row ? { bonded: row.bonded[id - 1], correct: row.correct[id - 1] } : null,
+    };
   }
 
   installPointer_() {
@@ -333,14 +409,35 @@ export class SynopBondFigure {
     el.addEventListener('pointermove', (e) => {
       const r = el.getBoundingClientRect();
       if (this.dragging) seekTo(e);
-      const text = this.describeAt(e.clientX - r.left, e.clientY - r.top);
-      this.h.tooltip(text, e.clientX, e.clientY);
+      const [x, y] = [e.clientX - r.left, e.clientY - r.top];
+      this.hover = { x, y, cx: e.clientX, cy: e.clientY };
+      this.h.tooltip(this.describeAt(x, y), e.clientX, e.clientY);
+      this.fetchHovered_();
     });
     const end = () => {
       this.dragging = false;
     };
     el.addEventListener('pointerup', end);
     el.addEventListener('pointercancel', end);
-    el.addEventListener('pointerleave', () => this.h.tooltip('', 0, 0));
+    el.addEventListener('pointerleave', () => {
+      this.hover = null;
+      this.h.tooltip('', 0, 0);
+    });
+  }
+
+  /** Fetches the exact counts of the hovered frame once, then refreshes the tooltip if still there. */
+  fetchHovered_() {
+    const lane = this.hover && this.laneAt(this.geometry_(), this.hover.x, this.hover.y);
+    if (!lane || lane.counts || lane.fraction === undefined || !this.h.frameCounts) return;
+    this.rows = this.rows ?? new Map();
+    if (this.rows.has(lane.frame) || this.asking === lane.frame) return;
+    this.asking = lane.frame;
+    this.h.frameCounts(lane.frame).then((row) => {
+      if (this.asking === lane.frame) this.asking = undefined;
+      if (!row) return;
+      this.rows.set(lane.frame, row);
+      while (this.rows.size > 256) this.rows.delete(this.rows.keys().next().value);
+      if (this.hover) this.h.tooltip(this.describeAt(this.hover.x, this.hover.y), this.hover.cx, this.hover.cy);
+    });
   }
 }
