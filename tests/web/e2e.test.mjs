@@ -13,6 +13,8 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
+import { GUTTER_CSS, rampColor } from '../../web-client/js/synopbond.js';
+
 const here = dirname(fileURLToPath(import.meta.url));
 const DEADLINE_MS = 60_000; // the machine sometimes runs at half speed: generous deadlines
 const CHROMIUM = process.env.SYNOPSET_CHROMIUM || '/usr/bin/chromium';
@@ -188,9 +190,10 @@ test('a click on the SynopBond figure seeks there', async () => {
     const r = el.getBoundingClientRect();
     return { x: r.left, y: r.top, w: r.width, h: r.height };
   });
-  const gutter = 36; // lane labels (synopbond.js GUTTER_CSS)
-  const cssX = gutter + 0.3 * (box.w - gutter);
-  const expected = Math.floor(((cssX - gutter) / (box.w - gutter)) * frames);
+  const gutter = GUTTER_CSS; // lane labels
+  // The middle of a frame's slice of the plot: no rounding of pointer coordinates crosses into the next.
+  const expected = Math.floor(0.3 * frames);
+  const cssX = gutter + ((expected + 0.5) / frames) * (box.w - gutter);
   await page.mouse.click(box.x + cssX, box.y + box.h / 2);
   await until(`state.frame == ${expected}`, () => page.evaluate((f) => window.synopset.state.frame === f, expected));
   await until(`a drawn image of frame ${expected}`, () =>
@@ -500,14 +503,14 @@ test('the SynopBond figure reads the paper way: deeper green where more is bonde
     return c.width > 100 && c.height > 20;
   }));
   // Sample lane 0 of the figure at 10 %, 50 % and 90 % of the plot width, in device pixels.
-  const samples = await page.evaluate(() => {
+  const samples = await page.evaluate((gutterCss) => {
     const c = document.getElementById('figure-canvas');
     const ctx = c.getContext('2d');
     const dpr = devicePixelRatio || 1;
-    const gutter = 36 * dpr; // GUTTER_CSS
+    const gutter = gutterCss * dpr;
     const y = Math.round(10 * dpr); // just under the event strip (8 CSS px): lane 0
     return [0.1, 0.5, 0.9].map((f) => Array.from(ctx.getImageData(Math.round(gutter + f * (c.width - gutter)), y, 1, 1).data));
-  });
+  }, GUTTER_CSS);
   const lstar = ([r, g, b]) => {
     const lin = (v) => { const x = v / 255; return x <= 0.04045 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4; };
     const yy = 0.2126729 * lin(r) + 0.7151522 * lin(g) + 0.072175 * lin(b);
@@ -522,4 +525,332 @@ test('the SynopBond figure reads the paper way: deeper green where more is bonde
     const [l0, , l2] = samples.map(lstar);
     assert.ok(l0 + 20 < l2, `L* left ${l0.toFixed(1)} should be well below L* right ${l2.toFixed(1)}`);
   }
+});
+
+// ---- issue 21: keys, swatches, the palette toggle, hover, the truth of the controls ----------------
+
+/** The colour the page shows at CSS point (x, y), read from a real screenshot of the page: [r, g, b]. */
+async function pagePixel(p, x, y) {
+  const png = await p.screenshot({ clip: { x: Math.floor(x), y: Math.floor(y), width: 1, height: 1 } });
+  return p.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    return Array.from(ctx.getImageData(0, 0, 1, 1).data.slice(0, 3));
+  }, png.toString('base64'));
+}
+/** The page's colour at the centre of each element matching `selector`. */
+async function pixelsOf(p, selector) {
+  const centres = await p.$$eval(selector, (els) => els.map((el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left + r.width / 2, y: r.top + r.height / 2, w: r.width, h: r.height };
+  }));
+  const out = [];
+  for (const c of centres) {
+    assert.ok(c.w > 0 && c.h > 0, `${selector} is visible`);
+    out.push(await pagePixel(p, c.x, c.y));
+  }
+  return out;
+}
+const hexRgb = (hex) => [1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16));
+/** Asserts two lists of [r, g, b] agree within 2 per channel (PNG screenshots are exact; allow rounding). */
+function sameColours(got, want, what) {
+  assert.equal(got.length, want.length, `${what}: ${got.length} colours, expected ${want.length}`);
+  got.forEach((c, i) => assert.ok(c.every((v, k) => Math.abs(v - want[i][k]) <= 2),
+    `${what}[${i}]: page shows rgb(${c}), expected rgb(${want[i]})`));
+}
+const imageLevel = (p) => p.evaluate(() => window.synopset.lastFrame?.level ?? 0);
+const pressLevel = async (p, level) => {
+  await p.focus('#view');
+  await p.keyboard.press(String(level));
+  await until(`an image at level ${level}`, async () => Math.abs((await imageLevel(p)) - level) < 1e-3);
+};
+
+test('the status key shows the palette message\'s colours, sampled from the page', async () => {
+  const colours = await until('a palette message', () => page.evaluate(() => window.synopset.colours));
+  await page.screenshot({ path: join(shots, '9-status-key-palette.png') });
+  sameColours(await pixelsOf(page, '#status-key .status-swatch'),
+    ['correct', 'single', 'unbonded', 'incorrect'].map((k) => hexRgb(colours.status[k])), 'status key');
+});
+
+test('base-type and element keys show while levels 6 and 7 are drawn, in the palette message\'s colours', async () => {
+  const keys = () => page.evaluate(() => ({
+    level: Number(document.getElementById('view').dataset.level),
+    base: !document.getElementById('base-key').hidden,
+    element: !document.getElementById('element-key').hidden,
+  }));
+  await pressLevel(page, 4);
+  assert.deepEqual(await keys(), { level: 4, base: false, element: false });
+  await pressLevel(page, 6);
+  assert.deepEqual(await keys(), { level: 6, base: true, element: false });
+  const colours = await page.evaluate(() => window.synopset.colours);
+  sameColours(await pixelsOf(page, '#base-key .key-swatch'), ['A', 'C', 'G', 'T', 'other'].map((k) => hexRgb(colours.base[k])),
+    'base key');
+  await page.screenshot({ path: join(shots, '10-base-key.png') });
+  // Through the 6 -> 7 transition, each image's keys follow its header's level.
+  await page.keyboard.press('7');
+  let between = 0;
+  const deadline = Date.now() + 8000;
+  while (Date.now() < deadline) {
+    const k = await keys();
+    assert.equal(k.base, k.level < 7 - 1e-6, `base key at level ${k.level}`);
+    assert.equal(k.element, k.level > 6 + 1e-6, `element key at level ${k.level}`);
+    if (k.level > 6 && k.level < 7) between += 1;
+    if (Math.abs(k.level - 7) < 1e-3) break;
+    await new Promise((r) => setTimeout(r, 40));
+  }
+  assert.deepEqual(await keys(), { level: 7, base: false, element: true });
+  sameColours(await pixelsOf(page, '#element-key .key-swatch'),
+    ['C', 'N', 'O', 'P', 'H', 'other'].map((k) => hexRgb(colours.element[k])), 'element key');
+  await page.screenshot({ path: join(shots, '11-element-key.png') });
+  if (!process.env.SYNOPSET_E2E_MOCK) assert.ok(between > 0, 'no image between levels 6 and 7 was seen');
+  await pressLevel(page, 2);
+  assert.deepEqual(await keys(), { level: 2, base: false, element: false });
+});
+
+test('strand swatches: the strand list and the SynopBond lane labels show each strand\'s /strands colour', async () => {
+  const body = await (await fetch(`${base}api/datasets/${encodeURIComponent(datasetId)}/strands`)).json();
+  const colourOf = new Map(body.strands.map((s) => [s.id, s.colour]));
+  assert.ok([...colourOf.values()].every((c) => /^#[0-9a-f]{6}$/i.test(c)), 'every strand has a colour');
+  // Identity colours never reuse a status colour.
+  const status = Object.values((await page.evaluate(() => window.synopset.colours)).status).map((c) => c.toLowerCase());
+  assert.ok([...colourOf.values()].every((c) => !status.includes(c.toLowerCase())), 'a strand has a status colour');
+  await page.click('#btn-strands');
+  try {
+    const ids = await page.$$eval('#strand-list li', (li) => li.map((x) => Number(x.dataset.strand)));
+    assert.equal(ids.length, colourOf.size);
+    sameColours(await pixelsOf(page, '#strand-list .strand-swatch'), ids.map((id) => hexRgb(colourOf.get(id))), 'strand list');
+    await page.screenshot({ path: join(shots, '12-strand-swatches.png') });
+  } finally {
+    await page.click('#btn-strands-close');
+  }
+  // The lane labels: a chip of each lane's strand colour in the figure's gutter, lanes in the list's order.
+  const order = await page.$$eval('#strand-list li', (li) => li.map((x) => Number(x.dataset.strand)));
+  const lanes = await page.$eval('#figure-body', (el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left, y: r.top, h: r.height };
+  });
+  const laneH = (lanes.h - 8) / order.length; // under the event strip (8 CSS px)
+  const chips = [];
+  for (let i = 0; i < order.length; ++i) chips.push(await pagePixel(page, lanes.x + 4, lanes.y + 8 + (i + 0.5) * laneH));
+  sameColours(chips, order.map((id) => hexRgb(colourOf.get(id))), 'lane chips');
+});
+
+test('hovering a SynopBond lane shows the strand, the 1-based frame and bonded / correct / length of that frame', async () => {
+  const frames = await page.evaluate(() => window.synopset.state.frames);
+  const strands = (await (await fetch(`${base}api/datasets/${encodeURIComponent(datasetId)}/strands`)).json()).strands;
+  const order = await page.$$eval('#strand-list li', (li) => li.map((x) => Number(x.dataset.strand)));
+  const box = await page.$eval('#figure-body', (el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left, y: r.top, w: r.width, h: r.height };
+  });
+  const frame = Math.floor(0.3 * frames);
+  const cssX = GUTTER_CSS + ((frame + 0.5) / frames) * (box.w - GUTTER_CSS); // the middle of the frame's slice
+  const laneH = (box.h - 8) / order.length;
+  const id = order[0];
+  const row = (await (await fetch(`${base}api/datasets/${encodeURIComponent(datasetId)}/synopbond?from=${frame}&to=${frame + 1}`)).json()).frames[0];
+  const length = strands.find((s) => s.id === id).length;
+  const name = strands.find((s) => s.id === id).name ?? `strand ${id}`;
+  await page.mouse.move(box.x + cssX, box.y + 8 + 0.5 * laneH);
+  const want = `${name} · frame ${frame + 1} of ${frames} · bonded ${row.bonded[id - 1]} / correct ${row.correct[id - 1]} / length ${length} nt`;
+  const tip = () => page.$eval('#tooltip', (el) => (el.hidden ? '' : el.textContent));
+  await until(`the tooltip "${want}"`, async () => {
+    const text = await tip();
+    if (text === want) return true;
+    throw new Error(`tooltip "${text}"`);
+  });
+  await page.screenshot({ path: join(shots, '13-figure-hover.png') });
+  // Over the lane label: the strand and its colour.
+  await page.mouse.move(box.x + 20, box.y + 8 + 0.5 * laneH);
+  const label = await page.$eval('#tooltip', (el) => el.textContent);
+  assert.equal(label, `${name} · length ${length} nt · colour ${strands.find((s) => s.id === id).colour}`);
+  await page.mouse.move(box.x + box.w / 2, box.y - 40); // off the figure
+  await until('the tooltip hidden', () => page.$eval('#tooltip', (el) => el.hidden));
+});
+
+test('the SynopBond ramp runs the paper\'s way on the figure\'s pixels: more bonded frames are darker', async () => {
+  const frames = await page.evaluate(() => window.synopset.state.frames);
+  const order = await page.$$eval('#strand-list li', (li) => li.map((x) => Number(x.dataset.strand)));
+  const rows = (await (await fetch(`${base}api/datasets/${encodeURIComponent(datasetId)}/synopbond?from=0&to=${frames}`)).json());
+  const id = order[0];
+  const fraction = new Map(rows.frames.map((r) => [r.frame, r.bonded[id - 1] / rows.strand_lengths[id - 1]]));
+  // Lane 0 across the plot, one sample per 2 % of its width, in device pixels of the figure's canvas.
+  const samples = await page.evaluate(({ gutterCss, total }) => {
+    const c = document.getElementById('figure-canvas');
+    const dpr = devicePixelRatio || 1;
+    const gutter = gutterCss * dpr;
+    const y = Math.round(10 * dpr);
+    const plotW = c.width - gutter;
+    const out = [];
+    for (let i = 1; i < 50; ++i) {
+      const x = Math.round(gutter + (i / 50) * plotW);
+      const frame = Math.floor(((x + 0.5 - gutter) / plotW) * total);
+      out.push({ frame, rgb: Array.from(c.getContext('2d').getImageData(x, y, 1, 1).data.slice(0, 3)) });
+    }
+    return out;
+  }, { gutterCss: GUTTER_CSS, total: frames });
+  const lstar = ([r, g, b]) => {
+    const lin = (v) => { const x = v / 255; return x <= 0.04045 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4; };
+    const yy = 0.2126729 * lin(r) + 0.7151522 * lin(g) + 0.072175 * lin(b);
+    return yy > 216 / 24389 ? 116 * Math.cbrt(yy) - 16 : (24389 / 27) * yy;
+  };
+  // Pixels on the lane's ramp only: not the current-frame line, not an event mark.
+  const palette = await page.evaluate(() => window.synopset.colours.name);
+  const ramp = Array.from({ length: 101 }, (_, i) => rampColor(i / 100, palette).match(/\d+/g).map(Number));
+  const onRamp = (rgb) => ramp.some((c) => c.every((v, k) => Math.abs(v - rgb[k]) <= 4));
+  const known = samples.filter((s) => fraction.has(s.frame) && onRamp(s.rgb));
+  assert.ok(known.length > 25, `only ${known.length} of ${samples.length} samples are on the ramp`);
+  let pairs = 0;
+  for (const a of known) {
+    for (const b of known) {
+      if (fraction.get(a.frame) < fraction.get(b.frame) + 0.3) continue;
+      pairs += 1;
+      assert.ok(lstar(a.rgb) + 5 < lstar(b.rgb), `frame ${a.frame} (bonded ${fraction.get(a.frame).toFixed(2)}, ` +
+        `rgb(${a.rgb})) should be darker than frame ${b.frame} (bonded ${fraction.get(b.frame).toFixed(2)}, rgb(${b.rgb}))`);
+    }
+  }
+  assert.ok(pairs > 0, 'the lane never changed its bonded fraction by 0.3: no direction to see');
+  // The colour bar runs the same way: light at 0, dark at 1.
+  const bar = await page.$eval('#legend-ramp', (el) => {
+    const r = el.getBoundingClientRect();
+    return { x0: r.left + 3, x1: r.right - 3, y: r.top + r.height / 2 };
+  });
+  assert.ok(lstar(await pagePixel(page, bar.x0, bar.y)) > lstar(await pagePixel(page, bar.x1, bar.y)) + 40, 'colour bar');
+});
+
+test('the frame readout on the last frame says "frame N of N"', async () => {
+  const frames = await page.evaluate(() => window.synopset.state.frames);
+  await page.$eval('#scrubber', (el) => {
+    el.value = el.max;
+    el.dispatchEvent(new Event('input'));
+    el.dispatchEvent(new Event('change'));
+  });
+  await until(`an image of the last frame (${frames - 1})`, () =>
+    page.evaluate((f) => window.synopset.lastFrame?.frame === f, frames - 1));
+  assert.match(await page.$eval('#frame-readout', (el) => el.textContent), new RegExp(`^frame ${frames} of ${frames} · step `));
+  assert.equal(await page.$eval('#scrubber', (el) => el.title), `frame ${frames} of ${frames}`);
+  await page.screenshot({ path: join(shots, '14-last-frame.png') });
+});
+
+test('auto level holds the level on screen while paused, and resumes its speed bands on play', async () => {
+  await pressLevel(page, 2);
+  await page.$eval('#scrubber', (el) => {
+    el.value = '0';
+    el.dispatchEvent(new Event('input'));
+    el.dispatchEvent(new Event('change'));
+  });
+  await until('frame 0', () => page.evaluate(() => window.synopset.lastFrame?.frame === 0));
+  if (!(await page.$eval('#auto-level', (el) => el.checked))) await page.click('#auto-level');
+  await until('auto level on', () => page.evaluate(() => window.synopset.state.auto_level === true));
+  // Paused: well past the auto level's transition time, the picture and the state keep level 2.
+  await new Promise((r) => setTimeout(r, 1500));
+  assert.equal(await imageLevel(page), 2, 'the image on screen kept its level');
+  assert.equal(await page.evaluate(() => window.synopset.state.level), 2, 'the state kept its level');
+  assert.equal(await page.$eval('#view-level', (el) => Number(el.dataset.level)), 2, 'the label kept its level');
+  if (!process.env.SYNOPSET_E2E_MOCK) {
+    // Playing at 30 frames/s: the speed band of level 5 (server/playback auto_level_for_speed).
+    await page.$eval('#speed', (el, v) => {
+      el.value = String(v);
+      el.dispatchEvent(new Event('input'));
+      el.dispatchEvent(new Event('change'));
+    }, Math.round(1000 * (Math.log10(30) - Math.log10(0.1)) / (Math.log10(10000) - Math.log10(0.1))));
+    await until('speed ~30', () => page.evaluate(() => Math.abs(window.synopset.state.speed - 30) < 1));
+    await page.click('#btn-play');
+    await until('the state level at the speed band (5)', () => page.evaluate(() => window.synopset.state.level === 5));
+    await until('an image past level 2', async () => (await imageLevel(page)) > 2.01);
+    await until('the end of playback', () => page.evaluate(() => !window.synopset.state.playing), 30_000);
+    const held = await page.evaluate(() => window.synopset.state.level);
+    await new Promise((r) => setTimeout(r, 1000));
+    assert.equal(await page.evaluate(() => window.synopset.state.level), held, 'at the end the level holds');
+  }
+  await page.click('#auto-level');
+  await until('auto level off', () => page.evaluate(() => window.synopset.state.auto_level === false));
+});
+
+test('the resolution control says what playback and stills use', async () => {
+  const note = () => page.$eval('#render-note', (el) => ({ text: el.textContent, preset: el.dataset.preset }));
+  await until('paused', () => page.evaluate(() => !window.synopset.state.playing));
+  assert.deepEqual(await note(), { preset: 'full', text: 'paused: full preset, rendered at 100 % of the view' });
+  await page.selectOption('#resolution', '0.5');
+  assert.deepEqual(await note(), { preset: 'full', text: 'paused: full preset, rendered at 50 % of the view' });
+  await page.$eval('#scrubber', (el) => {
+    el.value = '0';
+    el.dispatchEvent(new Event('input'));
+  });
+  await page.click('#btn-play');
+  await until('playing', () => page.evaluate(() => window.synopset.state.playing));
+  assert.deepEqual(await note(), { preset: 'interactive', text: 'playing: interactive preset, rendered at 25 % of the view' });
+  await page.click('#btn-play');
+  await until('paused', () => page.evaluate(() => !window.synopset.state.playing));
+  await page.selectOption('#resolution', '1');
+});
+
+test('the palette toggle recolours the view, the keys and the figure, for watchers too, and is remembered', async () => {
+  const start = await page.evaluate(() => window.synopset.colours.name);
+  const other = start === 'cvd' ? 'default' : 'cvd';
+  await pressLevel(page, 1); // the Progress Bar: status colours fill the picture
+  await page.$eval('#scrubber', (el) => {
+    el.value = '0'; // early: much of it bonded as designed
+    el.dispatchEvent(new Event('input'));
+    el.dispatchEvent(new Event('change'));
+  });
+  await until('frame 0', () => page.evaluate(() => window.synopset.lastFrame?.frame === 0));
+  await new Promise((r) => setTimeout(r, 600));
+  const oldCorrect = hexRgb((await page.evaluate(() => window.synopset.colours)).status.correct);
+  // View pixels (every 4th in each direction) within 12 per channel of a colour.
+  const near = (rgb) => page.evaluate((want) => {
+    const c = document.getElementById('view-canvas');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let y = 0; y < c.height; y += 4) {
+      for (let x = 0; x < c.width; x += 4) {
+        const i = 4 * (y * c.width + x);
+        if (Math.abs(d[i] - want[0]) <= 12 && Math.abs(d[i + 1] - want[1]) <= 12 && Math.abs(d[i + 2] - want[2]) <= 12) n += 1;
+      }
+    }
+    return n;
+  }, rgb);
+  const oldBefore = await near(oldCorrect);
+  assert.ok(oldBefore > 20, `the Progress Bar shows "correct" (${oldCorrect}) in ${oldBefore} samples only`);
+  const barBefore = await page.$eval('#legend-ramp', (el) => getComputedStyle(el).backgroundImage);
+  const mark = page.sent.length;
+  await page.selectOption('#palette', other);
+  const hello = page.sent.slice(mark).find((m) => m.type === 'hello');
+  assert.ok(hello, 'the toggle sends hello');
+  assert.equal(hello.palette, other);
+  await until(`a palette message '${other}'`, () => page.evaluate((n) => window.synopset.colours.name === n, other));
+  assert.equal(await page.evaluate(() => localStorage.getItem('synopset.palette')), other, 'remembered');
+  const colours = await page.evaluate(() => window.synopset.colours);
+  // The view: a new picture, its bonded part in the new "correct" colour instead of the old one.
+  const newCorrect = hexRgb(colours.status.correct);
+  await until('the view in the new palette', async () => {
+    const [o, n] = [await near(oldCorrect), await near(newCorrect)];
+    if (o < oldBefore / 10 && n > oldBefore / 2) return true;
+    throw new Error(`old "correct" in ${o} samples (was ${oldBefore}), new in ${n}`);
+  });
+  // The keys and the figure's colour bar follow.
+  sameColours(await pixelsOf(page, '#status-key .status-swatch'),
+    ['correct', 'single', 'unbonded', 'incorrect'].map((k) => hexRgb(colours.status[k])), 'status key');
+  assert.notEqual(await page.$eval('#legend-ramp', (el) => getComputedStyle(el).backgroundImage), barBefore, 'colour bar');
+  assert.equal(await page.$eval('#palette', (el) => el.value), other);
+  await page.screenshot({ path: join(shots, `15-palette-${other}.png`) });
+  // A watcher of the session sees the controller's palette, and cannot change it; its hello asked for
+  // this browser's remembered choice.
+  const viewer = await openPage(page.url());
+  try {
+    await until('viewer palette', () => viewer.evaluate((n) => window.synopset?.colours?.name === n, other));
+    assert.equal(viewer.sent.find((m) => m.type === 'hello').palette, other, 'the remembered palette is asked for');
+    assert.equal(await viewer.$eval('#palette', (el) => el.disabled), true, 'a watcher cannot change it');
+    assert.equal(await viewer.$eval('#palette', (el) => el.value), other);
+  } finally {
+    await viewer.close();
+  }
+  await page.selectOption('#palette', start);
+  await until(`the palette back at '${start}'`, () => page.evaluate((n) => window.synopset.colours.name === n, start));
+  assert.deepEqual(page.errors, []);
 });

@@ -4,7 +4,7 @@
 // hatched so the figure fills in while analysis runs.
 
 /** Width of the lane labels (a strand's colour chip and name) left of the plot, CSS pixels. */
-export const GUTTER_CSS = 52;
+export const GUTTER_CSS = 60;
 const EVENT_STRIP_CSS = 8; // marks of events that concern the whole structure
 const CHIP_CSS = 6; // a lane's strand colour chip
 /**
