@@ -528,3 +528,38 @@ TEST_CASE("the palette message follows hello: to the member, to everyone when th
   REQUIRE(got.size() == 1);
   CHECK(got[0] == std::make_pair(std::string("b"), p::ColourPalette::standard));
 }
+
+TEST_CASE(
+    "the controller's later hello changes the palette mid-session: everyone hears it, the view is redrawn in "
+    "it",
+    "[policy][palette]") {
+  Fixture f;
+  f.greet("a");
+  f.join("b");
+  f.msg("b", p::Hello{320, 200, 80, std::nullopt});
+  f.at(1.0, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  f.at(1.1, [](auto& s, double t) { return s.message("a", p::Ack{1}, t); });
+  f.at(1.1, [](auto& s, double t) { return s.message("b", p::Ack{1}, t); });
+  // The page's palette toggle: the controller says hello again, with the same viewport.
+  auto changed = f.at(2.0, [](auto& s, double t) {
+    return s.message("a", p::Hello{320, 200, 80, p::ColourPalette::cvd}, t);
+  });
+  const auto palettes = sent<p::Palette>(changed);
+  REQUIRE(palettes.size() == 1);
+  CHECK(palettes[0].first.empty());  // to everyone
+  CHECK(palettes[0].second.name == p::ColourPalette::cvd);
+  REQUIRE(all<action::Render>(changed).size() == 1);
+  REQUIRE(all<action::Render>(changed)[0].view.palette.has_value());
+  CHECK(*all<action::Render>(changed)[0].view.palette == p::ColourPalette::cvd);
+  CHECK(all<action::Render>(changed)[0].view.width == 320);
+  f.at(2.5, [](auto& s, double t) { return s.rendered(frame_bytes(), "", t); });
+  // A watcher's toggle changes nothing shared: the palette stays cvd (told to it alone).
+  auto watcher = f.at(3.0, [](auto& s, double t) {
+    return s.message("b", p::Hello{320, 200, 80, p::ColourPalette::standard}, t);
+  });
+  for (const auto& r : all<action::Render>(watcher))  // at most the still view's refinement, still in cvd
+    CHECK(r.view.palette == std::optional<p::ColourPalette>(p::ColourPalette::cvd));
+  REQUIRE(sent<p::Palette>(watcher).size() == 1);
+  CHECK(sent<p::Palette>(watcher)[0].first == "b");
+  CHECK(sent<p::Palette>(watcher)[0].second.name == p::ColourPalette::cvd);
+}

@@ -223,7 +223,11 @@ class App {
   setPalette(name) {
     if (!PALETTES.includes(name)) return;
     this.palette = name;
-    localStorage.setItem(PALETTE_STORE, name);
+    try {
+      localStorage.setItem(PALETTE_STORE, name);
+    } catch (e) {
+      /* storage refused (private mode): the choice lasts this page */
+    }
     if (!this.canSteer()) return;
     const { width, height } = this.view.targetSize();
     this.send(msg.hello(width, height, this.quality, name));
@@ -474,7 +478,12 @@ async function start() {
   u.searchParams.set('session', session);
   history.replaceState(null, '', u);
   // ?palette= in the URL, else this browser's last choice, else the server's default.
-  const asked = params.get('palette') ?? localStorage.getItem(PALETTE_STORE);
+  let asked = params.get('palette');
+  try {
+    asked = asked ?? localStorage.getItem(PALETTE_STORE);
+  } catch (e) {
+    /* storage refused: the server's default */
+  }
   const palette = PALETTES.includes(asked) ? asked : undefined;
   const app = new App(dataset, session, palette);
   // A small read-only hook for tests and debugging.

@@ -292,7 +292,7 @@ export class SynopBondFigure {
     }
     ctx.restore();
     if (g.laneH >= 8) {
-      ctx.fillStyle = '#5b6472';
+      ctx.fillStyle = '#8a96a8';
       ctx.font = `${Math.min(11, g.laneH - 1)}px ui-monospace, monospace`;
       ctx.textBaseline = 'middle';
       const x = CHIP_CSS + 5;
