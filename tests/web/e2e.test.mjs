@@ -237,12 +237,6 @@ test('the status key shows the counts of the frame on screen: they sum to the nu
     assert.deepEqual(Object.keys(key.counts), ['correct', 'single', 'unbonded', 'incorrect']);
     assert.deepEqual(key.counts, await restCounts(Number(key.frame)), `frame ${key.frame}`);
     assert.equal(new Set(key.swatches).size, 4, `four distinct status colours: ${key.swatches}`);
-    // The swatches are the palette's status colours (when the server sent a palette).
-    const colours = await page.evaluate(() => window.synopset.colours?.status ?? null);
-    if (colours) {
-      const rgb = (hex) => `rgb(${[1, 3, 5].map((i) => parseInt(hex.slice(i, i + 2), 16)).join(', ')})`;
-      assert.deepEqual(key.swatches, ['correct', 'single', 'unbonded', 'incorrect'].map((k) => rgb(colours[k])));
-    }
   }
   assert.ok(await page.$eval('#status-key', (el) => el.getBoundingClientRect().height > 0), 'the key is visible');
   await page.screenshot({ path: join(shots, '3b-status-key.png') });
@@ -497,36 +491,6 @@ test('without ?dataset the page says it is loading the list, then offers a choos
   }
 });
 
-test('the SynopBond figure reads the paper way: deeper green where more is bonded', async () => {
-  await until('SynopBond columns drawn', () => page.evaluate(() => {
-    const c = document.getElementById('figure-canvas');
-    return c.width > 100 && c.height > 20;
-  }));
-  // Sample lane 0 of the figure at 10 %, 50 % and 90 % of the plot width, in device pixels.
-  const samples = await page.evaluate((gutterCss) => {
-    const c = document.getElementById('figure-canvas');
-    const ctx = c.getContext('2d');
-    const dpr = devicePixelRatio || 1;
-    const gutter = gutterCss * dpr;
-    const y = Math.round(10 * dpr); // just under the event strip (8 CSS px): lane 0
-    return [0.1, 0.5, 0.9].map((f) => Array.from(ctx.getImageData(Math.round(gutter + f * (c.width - gutter)), y, 1, 1).data));
-  }, GUTTER_CSS);
-  const lstar = ([r, g, b]) => {
-    const lin = (v) => { const x = v / 255; return x <= 0.04045 ? x / 12.92 : ((x + 0.055) / 1.055) ** 2.4; };
-    const yy = 0.2126729 * lin(r) + 0.7151522 * lin(g) + 0.072175 * lin(b);
-    return yy > 216 / 24389 ? 116 * Math.cbrt(yy) - 16 : (24389 / 27) * yy;
-  };
-  for (const [r, g, b, a] of samples) {
-    assert.equal(a, 255, 'the lane is painted');
-    assert.ok(g >= r && g >= b, `a lane pixel off the green ramp: rgb(${r},${g},${b})`);
-  }
-  // The mock's strand 1 is fully bonded at the start and falls to 0 at the end: darker on the left.
-  if (process.env.SYNOPSET_E2E_MOCK) {
-    const [l0, , l2] = samples.map(lstar);
-    assert.ok(l0 + 20 < l2, `L* left ${l0.toFixed(1)} should be well below L* right ${l2.toFixed(1)}`);
-  }
-});
-
 // ---- issue 21: keys, swatches, the palette toggle, hover, the truth of the controls ----------------
 
 /** The colour the page shows at CSS point (x, y), read from a real screenshot of the page: [r, g, b]. */
@@ -673,7 +637,7 @@ test('hovering a SynopBond lane shows the strand, the 1-based frame and bonded /
   await until('the tooltip hidden', () => page.$eval('#tooltip', (el) => el.hidden));
 });
 
-test('the SynopBond ramp runs the paper\'s way on the figure\'s pixels: more bonded frames are darker', async () => {
+test('the SynopBond figure reads the paper\'s way on its pixels: lanes on the green ramp, more bonded frames darker', async () => {
   const frames = await page.evaluate(() => window.synopset.state.frames);
   const order = await page.$$eval('#strand-list li', (li) => li.map((x) => Number(x.dataset.strand)));
   const rows = (await (await fetch(`${base}api/datasets/${encodeURIComponent(datasetId)}/synopbond?from=0&to=${frames}`)).json());

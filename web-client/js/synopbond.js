@@ -425,19 +425,25 @@ export class SynopBondFigure {
     });
   }
 
-  /** Fetches the exact counts of the hovered frame once, then refreshes the tooltip if still there. */
+  /**
+   * Fetches the exact counts of the hovered frame (one request at a time; each frame once), then
+   * refreshes the tooltip while the pointer is still over the figure.
+   */
   fetchHovered_() {
     const lane = this.hover && this.laneAt(this.geometry_(), this.hover.x, this.hover.y);
     if (!lane || lane.counts || lane.fraction === undefined || !this.h.frameCounts) return;
+    if (this.asking !== undefined) return; // the answer fetches again for wherever the pointer is then
     this.rows = this.rows ?? new Map();
-    if (this.rows.has(lane.frame) || this.asking === lane.frame) return;
     this.asking = lane.frame;
     this.h.frameCounts(lane.frame).then((row) => {
-      if (this.asking === lane.frame) this.asking = undefined;
-      if (!row) return;
-      this.rows.set(lane.frame, row);
-      while (this.rows.size > 256) this.rows.delete(this.rows.keys().next().value);
-      if (this.hover) this.h.tooltip(this.describeAt(this.hover.x, this.hover.y), this.hover.cx, this.hover.cy);
+      this.asking = undefined;
+      if (row) {
+        this.rows.set(lane.frame, row);
+        while (this.rows.size > 256) this.rows.delete(this.rows.keys().next().value);
+      }
+      if (!this.hover) return;
+      this.h.tooltip(this.describeAt(this.hover.x, this.hover.y), this.hover.cx, this.hover.cy);
+      if (row) this.fetchHovered_();
     });
   }
 }
