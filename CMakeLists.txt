@@ -28,6 +28,7 @@ include(cmake/embed_text.cmake)
 
 add_subdirectory(protocol)
 add_subdirectory(renderer)
+add_subdirectory(server/parallel)
 add_subdirectory(server/trajectory)
 add_subdirectory(server/demo)
 add_subdirectory(server/analysis)

@@ -16,6 +16,7 @@ set(SYNOPSET_SKIP_PROPERTIES SKIP_RETURN_CODE 77)
 # Trimmed copies of the oxDNA runs, committed (tests/data/oxdna-runs/README.md): always present.
 set(SYNOPSET_TRIMMED_RUNS "${CMAKE_CURRENT_SOURCE_DIR}/data/oxdna-runs")
 
+add_subdirectory(parallel)
 add_subdirectory(trajectory)
 add_subdirectory(demo)
 add_subdirectory(bench)

@@ -1,0 +1,3 @@
+add_executable(test_parallel thread_budget_test.cpp)
+target_link_libraries(test_parallel PRIVATE synopset::parallel synopset_test_main)
+catch_discover_tests(test_parallel PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
