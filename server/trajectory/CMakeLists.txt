@@ -11,5 +11,5 @@ add_library(synopset_trajectory
 )
 add_library(synopset::trajectory ALIAS synopset_trajectory)
 target_include_directories(synopset_trajectory PUBLIC include PRIVATE src)
-target_link_libraries(synopset_trajectory PUBLIC glm::glm Threads::Threads)
+target_link_libraries(synopset_trajectory PUBLIC synopset::parallel glm::glm Threads::Threads)
 target_link_libraries(synopset_trajectory PRIVATE PkgConfig::ZSTD)

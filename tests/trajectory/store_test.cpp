@@ -281,8 +281,8 @@ TEST_CASE("multi-threaded scan over chunk borders finds the same frames as one t
   }
   StoreOptions one = options_in(dir), two = options_in(dir);
   one.use_cache = two.use_cache = false;
-  one.threads = 1;
-  two.threads = 2;
+  one.budget = std::make_shared<synopset::parallel::ThreadBudget>(1);
+  two.budget = std::make_shared<synopset::parallel::ThreadBudget>(2);
   auto a = TrajectoryStore::open(path, 1000, one);
   auto b = TrajectoryStore::open(path, 1000, two);
   REQUIRE(a->frame_count() == 380);
@@ -300,7 +300,7 @@ TEST_CASE("multi-threaded scan over chunk borders finds the same frames as one t
     CHECK(b->frame_span(k).line == line);
     line += 1003 + (k % 7 == 3 ? 2 : 0);
   }
-  CHECK_NOTHROW(b->validate(2));
+  CHECK_NOTHROW(b->validate());
   Frame f;
   b->read_frame(379, f);
   CHECK(f.r[999].x == 379.5);

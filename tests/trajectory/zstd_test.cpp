@@ -96,7 +96,7 @@ TEST_CASE("oxDNA's compressed format and bare zstd frames read like the same tex
       CHECK(s->tail_warning().empty());
       CHECK(s->columns() == 15);
       CHECK(s->indexed_bytes() == std::filesystem::file_size(dir / name));
-      CHECK_NOTHROW(s->validate(2));
+      CHECK_NOTHROW(s->validate());
       // Spans are the compressed zstd frames; no line numbers are known without decompressing.
       const auto span0 = s->frame_span(0);
       CHECK(span0.begin == (std::string(name) == "bare.bin" ? 0u : 8u));
@@ -209,7 +209,7 @@ TEST_CASE("a corrupt zstd frame in the middle fails alone with 'file: frame K:'"
   // Its step line could not be decoded: it keeps its place and the warning names it.
   CHECK(s->step(4) == 400);
   CHECK(s->tail_warning().find("(4)") != std::string::npos);
-  CHECK_THROWS_AS(s->validate(2), ParseError);
+  CHECK_THROWS_AS(s->validate(), ParseError);
 }
 
 TEST_CASE("bytes that are not a zstd frame end the index there with a warning", "[store][zstd][corrupt]") {
@@ -299,7 +299,7 @@ TEST_CASE("steps of many zstd frames are decoded on several threads, progress co
   for (int threads : {1, 4}) {
     StoreOptions o;
     o.use_cache = false;
-    o.threads = threads;
+    o.budget = std::make_shared<synopset::parallel::ThreadBudget>(threads);
     std::vector<double> seen;
     o.progress = [&](double p) { seen.push_back(p); };
     auto s = TrajectoryStore::open(dir / "t.dat", kN, o);

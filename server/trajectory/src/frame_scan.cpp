@@ -8,8 +8,8 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <system_error>
-#include <thread>
 
 #include "synopset/trajectory/frame_parser.hpp"
 
@@ -38,8 +38,20 @@ inline bool header_at(const char* p, const char* end, FrameMark& m) {
   return true;
 }
 
-void scan_part(int fd, std::uint64_t file_end, bool first_is_line_start, Part& part,
-               std::atomic<std::uint64_t>& done, const std::function<void(std::uint64_t)>* progress) {
+// Sums the bytes scanned by all parts and reports the total from one thread at a time, never less than
+// before (a busy reporter is skipped: the next one reports a larger total).
+struct Progress {
+  std::atomic<std::uint64_t> done{0};
+  std::mutex mutex;
+  const std::function<void(std::uint64_t)>& report;
+  void add(std::uint64_t bytes) {
+    done += bytes;
+    std::unique_lock lock(mutex, std::try_to_lock);
+    if (lock.owns_lock() && report) report(done.load());
+  }
+};
+
+void scan_part(int fd, std::uint64_t file_end, bool first_is_line_start, Part& part, Progress& progress) {
   std::unique_ptr<char[]> buf(new char[kChunk + kLook + 1]);
   for (std::uint64_t cs = part.begin; cs < part.end; cs += kChunk) {
     const std::uint64_t ce = std::min<std::uint64_t>(cs + kChunk, part.end);
@@ -68,8 +80,7 @@ void scan_part(int fd, std::uint64_t file_end, bool first_is_line_start, Part& p
         part.marks.push_back(m);
       }
     }
-    const std::uint64_t total = done.fetch_add(ce - cs) + (ce - cs);
-    if (progress != nullptr && *progress) (*progress)(total);
+    progress.add(ce - cs);
   }
 }
 
@@ -89,35 +100,19 @@ bool read_exact(int fd, std::uint64_t offset, char* buf, std::size_t n) {
   return true;
 }
 
-ScanResult scan_frames(int fd, std::uint64_t begin, std::uint64_t end, std::uint64_t begin_line, int threads,
-                       const std::function<void(std::uint64_t)>& progress) {
+ScanResult scan_frames(int fd, std::uint64_t begin, std::uint64_t end, std::uint64_t begin_line,
+                       parallel::ThreadBudget& budget, const std::function<void(std::uint64_t)>& progress) {
   const std::uint64_t len = end > begin ? end - begin : 0;
-  // Parts of at least 16 MiB: below that a second thread costs more than it saves.
-  const auto t = static_cast<std::uint64_t>(std::clamp<std::uint64_t>(len >> 24, 1, std::max(1, threads)));
+  const std::uint64_t t = std::max<std::uint64_t>(1, len / kScanPartBytes);
   std::vector<Part> parts(t);
   for (std::uint64_t i = 0; i < t; ++i) {
     parts[i].begin = begin + len * i / t;
     parts[i].end = begin + len * (i + 1) / t;
   }
-  std::atomic<std::uint64_t> done{0};
-  std::vector<std::exception_ptr> errors(t);
-  std::vector<std::thread> workers;
-  for (std::uint64_t i = 1; i < t; ++i)
-    workers.emplace_back([&, i] {
-      try {
-        scan_part(fd, end, false, parts[i], done, nullptr);
-      } catch (...) {
-        errors[i] = std::current_exception();
-      }
-    });
-  try {
-    scan_part(fd, end, true, parts[0], done, &progress);
-  } catch (...) {
-    errors[0] = std::current_exception();
-  }
-  for (auto& w : workers) w.join();
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  Progress done{{}, {}, progress};
+  parallel::parallel_for(budget, t, 1, [&](std::size_t i, std::size_t) {
+    scan_part(fd, end, i == 0, parts[i], done);
+  });
   ScanResult out;
   std::uint64_t line = begin_line;
   for (auto& part : parts) {

@@ -98,16 +98,17 @@ void check_first_frame(int fd, const std::string& file, const FrameMark& a, cons
 }  // namespace
 
 TailIndex index_tail(int fd, const std::string& file, const FrameIndex& index, std::uint64_t size,
-                     std::size_t nucleotides, int threads, const std::function<void(double)>& progress) {
+                     std::size_t nucleotides, parallel::ThreadBudget& budget,
+                     const std::function<void(double)>& progress) {
   const FileEncoding enc = detect_encoding(fd, size, file);
   if (enc.encoding == Encoding::kZstd)
-    return index_zstd_tail(fd, file, index, enc.data_begin, size, nucleotides, threads, progress);
+    return index_zstd_tail(fd, file, index, enc.data_begin, size, nucleotides, budget, progress);
   TailIndex out;
   const std::uint64_t begin = index.end();
   if (size <= begin) return out;
   out.scanned = size - begin;
   const double total = static_cast<double>(size - begin);
-  ScanResult scan = scan_frames(fd, begin, size, index.end_line(), threads, [&](std::uint64_t done) {
+  ScanResult scan = scan_frames(fd, begin, size, index.end_line(), budget, [&](std::uint64_t done) {
     if (progress) progress(std::min(1.0, static_cast<double>(done) / total));
   });
   const auto& marks = scan.marks;

@@ -10,7 +10,6 @@
 #include <exception>
 #include <mutex>
 #include <system_error>
-#include <thread>
 
 #include "frame_index.hpp"
 #include "frame_scan.hpp"
@@ -42,10 +41,7 @@ double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-int thread_count(int requested) {
-  if (requested > 0) return requested;
-  return std::max(1u, std::thread::hardware_concurrency());
-}
+constexpr std::size_t kValidateFrames = 64;  // frames parsed by one parallel_for chunk of validate()
 
 std::uint64_t file_size(int fd) {
   struct stat st {};
@@ -167,7 +163,7 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
     }
   }
   TailIndex tail =
-      index_tail(f->fd, name, base, size, nucleotides_, thread_count(options_.threads), options_.progress);
+      index_tail(f->fd, name, base, size, nucleotides_, *options_.budget, options_.progress);
   stats.bytes_scanned = tail.scanned;
   const std::size_t before = base.frames();
   if (!tail.added.offsets.empty()) {
@@ -273,37 +269,17 @@ void TrajectoryStore::read_frame(std::size_t frame, Frame& out) const {
               out);
 }
 
-void TrajectoryStore::validate(int threads, const std::function<void(double)>& progress) const {
+void TrajectoryStore::validate(const std::function<void(double)>& progress) const {
   const std::size_t n = frame_count();
-  const int t = static_cast<int>(
-      std::min<std::size_t>(static_cast<std::size_t>(thread_count(threads)), std::max<std::size_t>(n, 1)));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(t));
-  std::vector<std::size_t> failed_at(static_cast<std::size_t>(t), n);
-  auto work = [&](int k) {
+  std::atomic<std::size_t> done{0};
+  std::mutex report;  // one progress call at a time, never less than before; a busy reporter is skipped
+  parallel::parallel_for(*options_.budget, n, kValidateFrames, [&](std::size_t begin, std::size_t end) {
     Frame f;
-    for (std::size_t i = static_cast<std::size_t>(k); i < n; i += static_cast<std::size_t>(t)) {
-      try {
-        read_frame(i, f);
-      } catch (...) {
-        errors[static_cast<std::size_t>(k)] = std::current_exception();
-        failed_at[static_cast<std::size_t>(k)] = i;
-        return;
-      }
-      if (k == 0 && progress && i % 256 == 0) progress(static_cast<double>(i) / static_cast<double>(n));
-    }
-  };
-  std::vector<std::thread> workers;
-  for (int k = 1; k < t; ++k) workers.emplace_back(work, k);
-  work(0);
-  for (auto& w : workers) w.join();
-  std::size_t first = n;
-  std::exception_ptr err;
-  for (std::size_t k = 0; k < errors.size(); ++k)
-    if (errors[k] && failed_at[k] < first) {
-      first = failed_at[k];
-      err = errors[k];
-    }
-  if (err) std::rethrow_exception(err);
+    for (std::size_t i = begin; i < end; ++i) read_frame(i, f);
+    done += end - begin;
+    std::unique_lock lock(report, std::try_to_lock);
+    if (progress && lock.owns_lock()) progress(static_cast<double>(done.load()) / static_cast<double>(n));
+  });
   if (progress) progress(1.0);
 }
 

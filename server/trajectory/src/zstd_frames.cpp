@@ -9,7 +9,6 @@
 #include <exception>
 #include <memory>
 #include <system_error>
-#include <thread>
 #include <vector>
 
 #include "frame_scan.hpp"
@@ -23,7 +22,7 @@ constexpr unsigned char kOxdMagic[4] = {'O', 'X', 'D', 0x01};
 constexpr std::uint64_t kOxdHeaderBytes = 8;
 constexpr std::size_t kChunk = std::size_t{8} << 20;  // bytes per pread of the boundary walk
 constexpr std::size_t kStepOutput = 4096;             // decompressed bytes looked at for `t = STEP`
-constexpr std::size_t kFramesPerThread = 64;          // below this, step decoding stays on one thread
+constexpr std::size_t kFramesPerTask = 64;            // steps decoded by one parallel_for chunk
 
 std::uint32_t le32(const char* p) {
   const auto* u = reinterpret_cast<const unsigned char*>(p);
@@ -120,19 +119,12 @@ struct Found {
   bool step_ok = false;
 };
 
-// Decodes the steps of `found` (all inside buf) on up to `threads` threads.
-void decode_steps(const char* buf, std::vector<Found>& found, int threads) {
-  const std::size_t n = found.size();
-  const std::size_t t =
-      std::clamp<std::size_t>(n / kFramesPerThread, 1, static_cast<std::size_t>(std::max(1, threads)));
-  auto work = [&](std::size_t k) {
-    for (std::size_t i = n * k / t; i < n * (k + 1) / t; ++i)
+// Decodes the steps of `found` (all inside buf) on `budget`.
+void decode_steps(const char* buf, std::vector<Found>& found, parallel::ThreadBudget& budget) {
+  parallel::parallel_for(budget, found.size(), kFramesPerTask, [&](std::size_t b, std::size_t e) {
+    for (std::size_t i = b; i < e; ++i)
       found[i].step_ok = decode_step(buf + found[i].at, found[i].size, found[i].step);
-  };
-  std::vector<std::thread> workers;
-  for (std::size_t k = 1; k < t; ++k) workers.emplace_back(work, k);
-  work(0);
-  for (auto& w : workers) w.join();
+  });
 }
 
 }  // namespace
@@ -154,7 +146,7 @@ FileEncoding detect_encoding(int fd, std::uint64_t size, const std::string& file
 }
 
 TailIndex index_zstd_tail(int fd, const std::string& file, const FrameIndex& index, std::uint64_t data_begin,
-                          std::uint64_t size, std::size_t nucleotides, int threads,
+                          std::uint64_t size, std::size_t nucleotides, parallel::ThreadBudget& budget,
                           const std::function<void(double)>& progress) {
   TailIndex out;
   out.encoding = Encoding::kZstd;
@@ -174,7 +166,7 @@ TailIndex index_zstd_tail(int fd, const std::string& file, const FrameIndex& ind
   std::vector<Found> found;
   std::uint64_t data_end = begin;  // end of the last zstd frame of a configuration (skippable frames apart)
   auto take = [&] {                // decodes the steps of what `found` holds and adds it to the index
-    decode_steps(buf.data(), found, threads);
+    decode_steps(buf.data(), found, budget);
     for (const Found& f : found) {
       const std::size_t k = out.added.steps.size();
       if (!f.step_ok) unknown_steps.push_back(static_cast<std::size_t>(frame_no(k)));

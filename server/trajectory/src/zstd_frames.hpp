@@ -23,13 +23,13 @@ FileEncoding detect_encoding(int fd, std::uint64_t size, const std::string& file
 
 /// Indexes the zstd frames of [max(index.end(), data_begin), size): walks frame boundaries with
 /// ZSTD_findFrameCompressedSize over large preads and decompresses each new frame only up to its `t =
-/// STEP` line (on `threads` threads). A zstd frame cut by the end of the file is an incomplete last frame
+/// STEP` line (on `budget`). A zstd frame cut by the end of the file is an incomplete last frame
 /// (`warning`); bytes that are not a zstd frame end the index there (`warning`: frames from there on are
 /// not served). A frame whose first line cannot be decoded keeps its place with the previous frame's step
 /// (named in `warning`); reading it throws. Throws ParseError when frame 0 holds more than one
 /// configuration.
 TailIndex index_zstd_tail(int fd, const std::string& file, const FrameIndex& index, std::uint64_t data_begin,
-                          std::uint64_t size, std::size_t nucleotides, int threads,
+                          std::uint64_t size, std::size_t nucleotides, parallel::ThreadBudget& budget,
                           const std::function<void(double)>& progress);
 
 /// Reads the compressed bytes [begin, end) of configuration `frame`, decompresses and parses them. Throws

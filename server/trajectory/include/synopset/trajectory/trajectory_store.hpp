@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "synopset/parallel/thread_budget.hpp"
 #include "synopset/trajectory/frame.hpp"
 
 namespace synopset::trajectory {
@@ -18,7 +19,8 @@ struct StoreOptions {
   /// $XDG_CACHE_HOME/synopset (default ~/.cache/synopset).
   std::filesystem::path cache_dir;
   bool use_cache = true;
-  int threads = 0;  ///< indexing threads; 0 = all cores
+  /// Where indexing and validate() run; shared with whoever else holds it (default: one worker per core).
+  std::shared_ptr<parallel::ThreadBudget> budget = parallel::default_budget();
   /// Called from an indexing thread (never two calls at once) with the fraction of the bytes to index
   /// that are done (0..1); the last call of an indexing pass is 1.
   std::function<void(double fraction)> progress;
@@ -91,9 +93,9 @@ class TrajectoryStore {
   std::uint64_t indexed_bytes() const;
   /// How the last open() or refresh() went.
   IndexStats last_stats() const;
-  /// Parses every frame (on `threads` threads, 0 = all cores) and throws the ParseError of the first bad
-  /// one. `progress` gets the fraction done.
-  void validate(int threads = 0, const std::function<void(double)>& progress = {}) const;
+  /// Parses every frame (on the store's budget) and throws the ParseError of the first bad one. `progress`
+  /// gets the fraction done, from one thread at a time.
+  void validate(const std::function<void(double)>& progress = {}) const;
   /// True when the file holds more than one frame, text or compressed (reads only until the second
   /// frame starts); false when it cannot be read.
   static bool has_several_frames(const std::filesystem::path& file);
