@@ -8,5 +8,5 @@ add_library(synopset_demo
 )
 add_library(synopset::demo ALIAS synopset_demo)
 target_include_directories(synopset_demo PUBLIC include PRIVATE src)
-target_link_libraries(synopset_demo PUBLIC glm::glm Threads::Threads)
+target_link_libraries(synopset_demo PUBLIC synopset::parallel glm::glm Threads::Threads)
 target_link_libraries(synopset_demo PRIVATE PkgConfig::ZSTD)

@@ -28,7 +28,7 @@ struct Snodin {
   BondTableOptions options(const fs::path& cache_dir) const {
     BondTableOptions o;
     o.cache_dir = cache_dir;
-    o.threads = 2;
+    o.budget = std::make_shared<synopset::parallel::ThreadBudget>(2);
     return o;
   }
   /// The same frames in reverse order: as many frames, other content.

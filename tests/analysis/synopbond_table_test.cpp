@@ -23,7 +23,7 @@ const Dataset& snodin() {
 BondTableOptions options_in(const TempDir& tmp, int threads = 2) {
   BondTableOptions o;
   o.cache_dir = tmp.path();
-  o.threads = threads;
+  o.budget = std::make_shared<synopset::parallel::ThreadBudget>(threads);
   return o;
 }
 

@@ -90,7 +90,7 @@ TEST_CASE("the SynopBond rows writer: CSV and JSON rows of the same frames, step
   auto store = open_store(dir / "trajectory.dat", top.size(), tmp.path());
   BondTableOptions o;
   o.cache_dir = tmp.path();
-  o.threads = 1;
+  o.budget = std::make_shared<synopset::parallel::ThreadBudget>(1);
   SynopBondTable table(*store, top, infer_design(*store, top, o.settings), o);
   table.run();
   std::ostringstream csv, rows;

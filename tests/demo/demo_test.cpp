@@ -151,7 +151,7 @@ TEST_CASE("write_demo: files the readers accept, deterministic per seed", "[demo
   o.frames = 40;
   o.kind = demo::Kind::kDisassembly;
   o.seed = 3;
-  o.threads = 2;
+  o.budget = std::make_shared<parallel::ThreadBudget>(2);
   const demo::DemoResult r = demo::write_demo(a.path(), o);
   CHECK(r.frames == 40);
   CHECK(r.nucleotides % 64 == 0);
@@ -186,10 +186,12 @@ TEST_CASE("write_demo: files the readers accept, deterministic per seed", "[demo
     CHECK(lines == r.strands);
   }
   CHECK(std::filesystem::exists(a / demo::kManifestFile));
-  // Same options, one thread: the same bytes. Another seed: other bytes.
-  o.threads = 1;
-  demo::write_demo(b.path(), o);
-  CHECK(read_file(a / demo::kTrajectoryFile) == read_file(b / demo::kTrajectoryFile));
+  // Same options, one thread or seven: the same bytes. Another seed: other bytes.
+  for (int threads : {1, 7}) {
+    o.budget = std::make_shared<parallel::ThreadBudget>(threads);
+    demo::write_demo(b.path(), o);
+    CHECK(read_file(a / demo::kTrajectoryFile) == read_file(b / demo::kTrajectoryFile));
+  }
   o.seed = 4;
   demo::write_demo(c.path(), o);
   CHECK(read_file(a / demo::kTrajectoryFile) != read_file(c / demo::kTrajectoryFile));

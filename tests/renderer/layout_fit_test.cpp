@@ -72,7 +72,7 @@ Structure demo_files() {
   const auto dir = std::filesystem::temp_directory_path() / "synopset-layout-fit-demo";
   demo::DemoOptions o;
   o.frames = 2;
-  o.threads = 1;
+  o.budget = std::make_shared<synopset::parallel::ThreadBudget>(1);
   demo::write_demo(dir, o);
   Structure s = load(dir / demo::kTopologyFile, dir / demo::kTrajectoryFile, dir / demo::kLayout2dFile,
                      dir / demo::kLayout3dFile);

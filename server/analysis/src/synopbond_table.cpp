@@ -5,7 +5,6 @@
 #include <condition_variable>
 #include <limits>
 #include <mutex>
-#include <thread>
 
 #include "bond_cache.hpp"
 #include "count_store.hpp"
@@ -38,15 +37,30 @@ std::uint64_t cache_key(const trajectory::Topology& top, const Design& design, c
 
 }  // namespace
 
+// What one task needs to compute frames; kept between batches.
+struct SynopBondTable::Scratch {
+  explicit Scratch(const trajectory::Topology& top, const PairingSettings& s) : finder(top, s) {}
+  PairFinder finder;
+  trajectory::Frame frame;
+  std::vector<Pair> pairs;
+  std::vector<Status> status;
+  std::vector<std::int32_t> scratch;
+  StrandCounts counts;
+};
+
 struct SynopBondTable::State {
   State(std::size_t strands, bool narrow) : counts(strands, narrow) {}
   detail::CountStore counts;
   std::uint64_t key = 0;
 
   std::mutex mutex;  // scheduling, lifecycle, error
-  std::condition_variable work_cv, done_cv;
-  std::vector<std::thread> workers;
-  bool stopping = false;
+  std::condition_variable done_cv;
+  bool running = false;   // between start() and stop()
+  bool stopping = false;  // stop() or an error: no batch starts
+  std::uint64_t epoch = 0;  // tasks posted under another epoch end at once (a stop() came between)
+  int tasks = 0;            // tasks of this epoch queued or running
+  int computing = 0;        // tasks inside a batch (they use the table)
+  std::vector<std::unique_ptr<Scratch>> scratch;  // free per-task working storage
   bool preview_planned = false;
   std::vector<std::size_t> preview;
   std::size_t preview_next = 0;
@@ -93,7 +107,7 @@ SynopBondTable::SynopBondTable(const trajectory::TrajectoryStore& store, const t
   }
   designed_ = design_.designed_per_strand(topology);
   state_ =
-      std::make_unique<State>(strand_lengths_.size(), longest <= std::numeric_limits<std::uint16_t>::max());
+      std::make_shared<State>(strand_lengths_.size(), longest <= std::numeric_limits<std::uint16_t>::max());
   state_->key = cache_key(topology, design_, options_.settings);
   const std::size_t frames = store.frame_count();
   if (!state_->counts.grow(frames))
@@ -136,9 +150,12 @@ SynopBondTable::~SynopBondTable() {
 
 void SynopBondTable::start() {
   std::lock_guard lock(state_->mutex);
-  if (!state_->workers.empty()) return;
+  if (state_->running) return;
+  state_->running = true;
   state_->stopping = false;
   state_->error.clear();
+  ++state_->epoch;
+  state_->tasks = 0;
   const std::size_t total = state_->total.load();
   // A coarse, evenly spaced pass first, so the whole run can be drawn early (SPEC §5 `synopbond`).
   if (!state_->preview_planned && total - state_->seq_next > kPreviewMinFrames) {
@@ -149,20 +166,26 @@ void SynopBondTable::start() {
   state_->preview_planned = true;
   state_->started = Clock::now();
   state_->computed_at_start = state_->computed.load();
-  const int n = options_.threads > 0 ? options_.threads
-                                     : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  for (int i = 0; i < n; ++i) state_->workers.emplace_back([this] { worker_loop(); });
+  post_tasks();
+}
+
+// With state_->mutex held: one task per batch that can start, up to the budget's size.
+void SynopBondTable::post_tasks() {
+  State& st = *state_;
+  while (!st.stopping && st.has_work() && st.tasks < options_.budget->threads()) {
+    ++st.tasks;
+    // The task holds the state, not the table: a task still queued after stop() only looks at the state.
+    options_.budget->post([this, keep = state_, epoch = st.epoch] { run_task(this, *keep, epoch); });
+  }
 }
 
 void SynopBondTable::stop() {
-  std::vector<std::thread> workers;
-  {
-    std::lock_guard lock(state_->mutex);
-    state_->stopping = true;
-    workers.swap(state_->workers);
-  }
-  state_->work_cv.notify_all();
-  for (auto& t : workers) t.join();
+  std::unique_lock lock(state_->mutex);
+  state_->stopping = true;
+  state_->done_cv.wait(lock, [&] { return state_->computing == 0; });
+  state_->running = false;
+  ++state_->epoch;
+  state_->tasks = 0;
   state_->done_cv.notify_all();
 }
 
@@ -173,22 +196,20 @@ void SynopBondTable::abandon() {
 
 void SynopBondTable::update() {
   const std::size_t frames = store_.frame_count();
-  {
-    std::lock_guard lock(state_->mutex);
-    if (frames <= state_->total.load()) return;
-    if (!state_->counts.grow(frames)) {
-      state_->error = "trajectory has too many frames for the SynopBond table";
-      return;
-    }
-    state_->total = frames;
+  std::lock_guard lock(state_->mutex);
+  if (frames <= state_->total.load()) return;
+  if (!state_->counts.grow(frames)) {
+    state_->error = "trajectory has too many frames for the SynopBond table";
+    return;
   }
-  state_->work_cv.notify_all();
+  state_->total = frames;
+  if (state_->running) post_tasks();
 }
 
 bool SynopBondTable::wait(std::chrono::milliseconds timeout) {
   std::unique_lock lock(state_->mutex);
   const auto ready = [&] {
-    return state_->done.load() >= state_->total.load() || !state_->error.empty() || state_->workers.empty();
+    return state_->done.load() >= state_->total.load() || !state_->error.empty() || !state_->running;
   };
   if (timeout == std::chrono::milliseconds::max())
     state_->done_cv.wait(lock, ready);
@@ -208,85 +229,99 @@ void SynopBondTable::run() {
   if (!error.empty()) throw AnalysisError(error);
 }
 
-void SynopBondTable::worker_loop() {
-  State& st = *state_;
-  PairFinder finder(topology_, options_.settings);
-  trajectory::Frame frame;
-  std::vector<Pair> pairs;
-  std::vector<Status> status;
-  std::vector<std::int32_t> scratch;
-  StrandCounts sc;
+// One batch of frames, then the task queues itself again behind everyone else's tasks while there is work.
+// Touches the table only while counted in `computing` (stop() waits for that to reach 0): a task posted
+// before a stop() may run after the table is gone.
+void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t epoch) {
   std::vector<std::size_t> batch;
-  const auto report = [&](bool force) {
-    std::unique_lock lock(st.report_mutex, std::try_to_lock);
-    if (!lock.owns_lock() && !force) return;
-    if (!lock.owns_lock()) lock.lock();
-    const auto now = Clock::now();
-    if (!force && now - st.last_report < kReportInterval) return;
-    if (force && st.done.load() >= st.total.load()) {
-      if (st.completion_reported == st.total.load()) return;
-      st.completion_reported = st.total.load();
+  std::unique_ptr<Scratch> scratch;
+  {
+    std::lock_guard lock(st.mutex);
+    if (st.epoch != epoch) return;  // posted before a stop()
+    if (st.stopping || !st.has_work()) {
+      --st.tasks;
+      return;
     }
-    st.last_report = now;
-    std::size_t prefix;
-    {
-      std::lock_guard l(st.mutex);
-      prefix = st.advance_prefix();
+    if (st.preview_next < st.preview.size()) {
+      while (batch.size() < kPreviewBatch && st.preview_next < st.preview.size())
+        batch.push_back(st.preview[st.preview_next++]);
+    } else {
+      const std::size_t end = std::min(st.total.load(), st.seq_next + kBatchFrames);
+      for (; st.seq_next < end; ++st.seq_next) batch.push_back(st.seq_next);
     }
-    const bool save_now = options_.use_cache && prefix > st.saved_frames &&
-                          (prefix == st.total.load() || now - st.last_save > kSaveInterval);
-    if (save_now && detail::save_bond_cache(cache_path_, st.key, store_, generation_, st.counts, prefix)) {
-      st.saved_frames = prefix;
-      st.last_save = now;
-    }
-    if (options_.progress) options_.progress(progress());
-  };
-  while (true) {
-    batch.clear();
-    {
-      std::unique_lock lock(st.mutex);
-      st.work_cv.wait(lock, [&] { return st.stopping || st.has_work(); });
-      if (st.stopping) return;
-      if (st.preview_next < st.preview.size()) {
-        while (batch.size() < kPreviewBatch && st.preview_next < st.preview.size())
-          batch.push_back(st.preview[st.preview_next++]);
-      } else {
-        const std::size_t end = std::min(st.total.load(), st.seq_next + kBatchFrames);
-        for (; st.seq_next < end; ++st.seq_next) batch.push_back(st.seq_next);
-      }
-    }
-    for (std::size_t f : batch) {
-      if (st.counts.done(f)) continue;
-      try {
-        store_.read_frame(f, frame);
-        finder.find_into(frame, pairs);
-        compute_status_into(topology_, design_, pairs, status, scratch);
-        count_strands_into(topology_, status, pairs, sc);
-        if (store_.generation() != generation_)  // frame f may have been read from other content
-          throw AnalysisError("the trajectory was re-indexed while its SynopBond table was computed");
-      } catch (const std::exception& e) {
-        {
-          std::lock_guard lock(st.mutex);
-          if (st.error.empty()) st.error = e.what();
-          st.stopping = true;
-        }
-        st.work_cv.notify_all();
-        st.done_cv.notify_all();
-        report(true);
-        return;
-      }
-      if (st.counts.write(f, frame.step, sc.bonded.data(), sc.correct.data(), sc.inter.data())) {
-        ++st.done;
-        ++st.computed;
-      }
-    }
-    const bool finished = st.done.load() >= st.total.load();
-    report(finished);
-    if (finished) {
-      std::lock_guard lock(st.mutex);
-      st.done_cv.notify_all();
+    ++st.computing;
+    if (!st.scratch.empty()) {
+      scratch = std::move(st.scratch.back());
+      st.scratch.pop_back();
     }
   }
+  if (!scratch) scratch = std::make_unique<Scratch>(table->topology_, table->options_.settings);
+  const bool ok = table->compute(batch, *scratch);
+  const bool finished = st.done.load() >= st.total.load();
+  table->report(finished || !ok);
+  std::lock_guard lock(st.mutex);
+  st.scratch.push_back(std::move(scratch));
+  --st.computing;
+  if (!st.stopping && st.has_work())
+    table->options_.budget->post(
+        [table, keep = table->state_, epoch] { run_task(table, *keep, epoch); });
+  else
+    --st.tasks;
+  st.done_cv.notify_all();
+}
+
+// Computes the frames of `batch` not done yet; false when one failed (the error is recorded, work stops).
+bool SynopBondTable::compute(const std::vector<std::size_t>& batch, Scratch& s) {
+  State& st = *state_;
+  for (std::size_t f : batch) {
+    if (st.counts.done(f)) continue;
+    try {
+      store_.read_frame(f, s.frame);
+      s.finder.find_into(s.frame, s.pairs);
+      compute_status_into(topology_, design_, s.pairs, s.status, s.scratch);
+      count_strands_into(topology_, s.status, s.pairs, s.counts);
+      if (store_.generation() != generation_)  // frame f may have been read from other content
+        throw AnalysisError("the trajectory was re-indexed while its SynopBond table was computed");
+    } catch (const std::exception& e) {
+      std::lock_guard lock(st.mutex);
+      if (st.error.empty()) st.error = e.what();
+      st.stopping = true;
+      return false;
+    }
+    if (st.counts.write(f, s.frame.step, s.counts.bonded.data(), s.counts.correct.data(),
+                        s.counts.inter.data())) {
+      ++st.done;
+      ++st.computed;
+    }
+  }
+  return true;
+}
+
+// Progress callback and periodic cache save, one task at a time (others skip unless `force`).
+void SynopBondTable::report(bool force) {
+  State& st = *state_;
+  std::unique_lock lock(st.report_mutex, std::try_to_lock);
+  if (!lock.owns_lock() && !force) return;
+  if (!lock.owns_lock()) lock.lock();
+  const auto now = Clock::now();
+  if (!force && now - st.last_report < kReportInterval) return;
+  if (force && st.done.load() >= st.total.load()) {
+    if (st.completion_reported == st.total.load()) return;
+    st.completion_reported = st.total.load();
+  }
+  st.last_report = now;
+  std::size_t prefix;
+  {
+    std::lock_guard l(st.mutex);
+    prefix = st.advance_prefix();
+  }
+  const bool save_now = options_.use_cache && prefix > st.saved_frames &&
+                        (prefix == st.total.load() || now - st.last_save > kSaveInterval);
+  if (save_now && detail::save_bond_cache(cache_path_, st.key, store_, generation_, st.counts, prefix)) {
+    st.saved_frames = prefix;
+    st.last_save = now;
+  }
+  if (options_.progress) options_.progress(progress());
 }
 
 BondProgress SynopBondTable::progress() const {

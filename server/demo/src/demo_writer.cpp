@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "layout_files.hpp"
@@ -172,20 +171,15 @@ DemoResult write_demo(const std::filesystem::path& out_dir, const DemoOptions& o
       out_dir / (o.compress ? kCompressedTrajectoryFile : kTrajectoryFile);
   OutFile traj(traj_path);
   if (o.compress) traj.write(std::string(kOxdHeader, sizeof kOxdHeader));
-  const int threads =
-      o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const std::size_t per_batch = std::max<std::size_t>(1, kBatchBytes / (tile.size() * 140 + 200));
-  std::vector<std::string> bufs(static_cast<std::size_t>(threads));
+  // One batch per worker at a time, written in frame order.
+  std::vector<std::string> bufs(static_cast<std::size_t>(o.budget->threads()));
   for (std::size_t base = 0; base < o.frames; base += per_batch * bufs.size()) {
-    auto make = [&](std::size_t t) {
+    parallel::parallel_for(*o.budget, bufs.size(), 1, [&](std::size_t t, std::size_t) {
       bufs[t].clear();
       const std::size_t from = base + t * per_batch, to = std::min(o.frames, from + per_batch);
       for (std::size_t f = from; f < to; ++f) append_frame(script, f, o, bufs[t]);
-    };
-    std::vector<std::thread> workers;
-    for (std::size_t t = 1; t < bufs.size(); ++t) workers.emplace_back(make, t);
-    make(0);
-    for (auto& w : workers) w.join();
+    });
     for (const auto& b : bufs) traj.write(b);
     if (o.progress) o.progress(std::min(1.0, static_cast<double>(base + per_batch * bufs.size()) / o.frames));
   }

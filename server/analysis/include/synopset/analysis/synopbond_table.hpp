@@ -12,6 +12,7 @@
 #include "synopset/analysis/design.hpp"
 #include "synopset/analysis/model.hpp"
 #include "synopset/analysis/status.hpp"
+#include "synopset/parallel/thread_budget.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
 
@@ -31,7 +32,9 @@ struct BondProgress {
 /// How a table is computed.
 struct BondTableOptions {
   PairingSettings settings;
-  int threads = 0;  ///< worker threads; 0 = all cores
+  /// Where the frames are computed (default: one worker per core): batches of frames as tasks, at most
+  /// budget->threads() of this table's at once, taking turns with everyone else's tasks on the budget.
+  std::shared_ptr<parallel::ThreadBudget> budget = parallel::default_budget();
   /// Cache directory; empty: beside the trajectory when writable, else $XDG_CACHE_HOME/synopset
   /// (default ~/.cache/synopset).
   std::filesystem::path cache_dir;
@@ -64,7 +67,7 @@ struct StrandStats {
 };
 
 /// The SynopBond table (SPEC §3): for every frame, per strand, bonded, correct and inter-strand-bonded
-/// nucleotide counts. Computed in the background on `threads` threads (a coarse evenly spaced preview
+/// nucleotide counts. Computed in the background on the options' budget (a coarse evenly spaced preview
 /// pass first, then the rest in order), cached in a file keyed by a hash of topology, design and
 /// settings, validated against the trajectory (head checksum, steps, last cached frame), and extended
 /// when the trajectory grows (update()). All const queries are thread-safe and may run while computing;
@@ -88,7 +91,8 @@ class SynopBondTable {
   /// Blocks until every known frame is computed, an error stopped the work, or the timeout passes.
   /// Returns true when complete.
   bool wait(std::chrono::milliseconds timeout = std::chrono::milliseconds::max());
-  /// Stops the background workers (computed frames stay; start() resumes).
+  /// Stops the background work: returns once no batch of this table runs any more (computed frames stay;
+  /// start() resumes). Tasks still queued on the budget then end at once.
   void stop();
   /// stop(), and the cache is no longer written (for a table whose frames may no longer match the file).
   void abandon();
@@ -130,7 +134,11 @@ class SynopBondTable {
  private:
   struct State;
   void load_cache();
-  void worker_loop();
+  struct Scratch;
+  void post_tasks();
+  static void run_task(SynopBondTable* table, State& state, std::uint64_t epoch);
+  bool compute(const std::vector<std::size_t>& batch, Scratch& scratch);
+  void report(bool force);
   const trajectory::TrajectoryStore& store_;
   const trajectory::Topology& topology_;
   Design design_;
@@ -142,7 +150,7 @@ class SynopBondTable {
   std::string cache_warning_;
   std::uint64_t generation_ = 0;  // the store's generation() when the table was made
   bool abandoned_ = false;
-  std::unique_ptr<State> state_;
+  std::shared_ptr<State> state_;  // shared with the tasks still queued on the budget
 };
 
 }  // namespace synopset::analysis

@@ -2,9 +2,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "synopset/demo/script.hpp"
+#include "synopset/parallel/thread_budget.hpp"
 
 namespace synopset::demo {
 
@@ -14,7 +16,8 @@ struct DemoOptions {
   std::size_t frames = 2000;
   Kind kind = Kind::kAssembly;
   std::uint64_t seed = 1;
-  int threads = 0;  ///< 0 = all cores
+  /// Where the frames' text is made (default: one worker per core); the bytes do not depend on it.
+  std::shared_ptr<parallel::ThreadBudget> budget = parallel::default_budget();
   std::uint64_t first_step = 1000, step_interval = 1000;
   /// Write the trajectory as oxDNA's compressed format (`trajectory_compression = true`): an 8-byte
   /// header, then one zstd frame (level 3) per configuration, to kCompressedTrajectoryFile.
