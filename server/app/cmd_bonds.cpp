@@ -9,7 +9,6 @@
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -33,10 +32,6 @@ struct BondsArgs {
   std::string topology, trajectory, design, model, format = "csv", pairs_out;
   CommonOptions common;
 };
-
-int thread_count(int requested) {
-  return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 an::PairingSettings settings_for(const BondsArgs& args) {
   an::PairingSettings s;
@@ -80,33 +75,23 @@ void write_json(const an::SynopBondTable& table, std::ostream& out) {
 
 // Every frame's pairs, computed in parallel blocks and written in frame order.
 void write_pairs(const tr::TrajectoryStore& store, const tr::Topology& top,
-                 const an::PairingSettings& settings, int threads, std::ostream& out) {
+                 const an::PairingSettings& settings, parallel::ThreadBudget& budget, std::ostream& out) {
+  constexpr std::size_t kChunk = 16;  // frames per parallel_for chunk (one PairFinder each)
   const std::size_t frames = store.frame_count();
-  const std::size_t block = 64 * static_cast<std::size_t>(threads);
+  const std::size_t block = 4 * kChunk * static_cast<std::size_t>(budget.threads());
   std::vector<std::vector<an::Pair>> pairs(block);
   std::vector<std::int64_t> steps(block);
-  std::vector<an::PairFinder> finders;
-  for (int t = 0; t < threads; ++t) finders.emplace_back(top, settings);
-  std::vector<std::string> errors(static_cast<std::size_t>(threads));
   for (std::size_t first = 0; first < frames; first += block) {
     const std::size_t n = std::min(block, frames - first);
-    std::vector<std::thread> pool;
-    for (int t = 0; t < threads; ++t)
-      pool.emplace_back([&, t] {
-        tr::Frame frame;
-        try {
-          for (std::size_t k = static_cast<std::size_t>(t); k < n; k += static_cast<std::size_t>(threads)) {
-            store.read_frame(first + k, frame);
-            finders[static_cast<std::size_t>(t)].find_into(frame, pairs[k]);
-            steps[k] = frame.step;
-          }
-        } catch (const std::exception& e) {
-          errors[static_cast<std::size_t>(t)] = e.what();
-        }
-      });
-    for (auto& th : pool) th.join();
-    for (const auto& e : errors)
-      if (!e.empty()) throw an::AnalysisError(e);
+    parallel::parallel_for(budget, n, kChunk, [&](std::size_t b, std::size_t e) {
+      an::PairFinder finder(top, settings);
+      tr::Frame frame;
+      for (std::size_t k = b; k < e; ++k) {
+        store.read_frame(first + k, frame);
+        finder.find_into(frame, pairs[k]);
+        steps[k] = frame.step;
+      }
+    });
     for (std::size_t k = 0; k < n; ++k) {
       out << "# step " << steps[k] << "\n";
       for (const auto& p : pairs[k]) out << p.i << " " << p.j << "\n";
@@ -126,7 +111,7 @@ int run_bonds(const BondsArgs& args) {
     ProgressPrinter printer;
     an::BondTableOptions options;
     options.settings = settings;
-    options.threads = args.common.threads;
+    options.budget = args.common.budget();
     options.cache_dir = args.common.cache_dir;
     options.progress = [&printer](const an::BondProgress& p) { printer(p); };
     an::SynopBondTable table(*store, top, std::move(design), options);
@@ -141,7 +126,7 @@ int run_bonds(const BondsArgs& args) {
     if (!args.pairs_out.empty()) {
       std::ofstream out(args.pairs_out, std::ios::binary | std::ios::trunc);
       if (!out) throw an::AnalysisError(args.pairs_out + ":0: cannot write pairs file");
-      write_pairs(*store, top, settings, thread_count(args.common.threads), out);
+      write_pairs(*store, top, settings, *args.common.budget(), out);
       if (!out.flush()) throw an::AnalysisError(args.pairs_out + ":0: write failed");
     }
     return std::cout ? 0 : 1;

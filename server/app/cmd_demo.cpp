@@ -16,7 +16,7 @@ struct DemoArgs {
 
 int run_demo(DemoArgs& args) {
   args.options.kind = args.kind == "disassembly" ? demo::Kind::kDisassembly : demo::Kind::kAssembly;
-  args.options.threads = args.common.threads;
+  args.options.budget = args.common.budget();
   try {
     const demo::DemoResult r = demo::write_demo(args.out_dir, args.options);
     if (r.nucleotides != args.options.nucleotides)

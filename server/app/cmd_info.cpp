@@ -31,7 +31,7 @@ int run_info(const InfoArgs& args) {
       tr::Frame last;
       store->read_frame(store->frame_count() - 1, last);
     } else {
-      store->validate(args.common.threads);  // every frame parses: rows == N, constant columns, finite
+      store->validate();  // every frame parses: rows == N, constant columns, finite
     }
     nlohmann::ordered_json lengths = nlohmann::ordered_json::array();
     for (const auto& s : top.strands) lengths.push_back(s.nucleotides.size());

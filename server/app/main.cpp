@@ -6,13 +6,19 @@ namespace synopset::app {
 void add_common_options(CLI::App& cmd, CommonOptions& common) {
   cmd.add_option("--cache-dir", common.cache_dir, "Directory for index and analysis caches (default: beside the "
                                                   "trajectory when writable, else $XDG_CACHE_HOME/synopset)");
-  cmd.add_option("--threads", common.threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  cmd.add_option("--threads", common.threads, "Worker threads for all of the command's parallel work (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+std::shared_ptr<parallel::ThreadBudget> CommonOptions::budget() const {
+  if (!budget_) budget_ = std::make_shared<parallel::ThreadBudget>(threads);
+  return budget_;
 }
 
 trajectory::StoreOptions store_options(const CommonOptions& common) {
   trajectory::StoreOptions opts;
   opts.cache_dir = common.cache_dir;
-  opts.threads = common.threads;
+  opts.budget = common.budget();
   return opts;
 }
 }  // namespace synopset::app

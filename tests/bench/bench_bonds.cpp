@@ -113,7 +113,7 @@ double pairing_rate(const tr::Topology& top, const an::Design& design, const std
 double table_rate(const tr::TrajectoryStore& store, const tr::Topology& top, const an::Design& design,
                   int threads) {
   an::BondTableOptions o;
-  o.threads = threads;
+  o.budget = std::make_shared<synopset::parallel::ThreadBudget>(threads);
   o.use_cache = false;
   an::SynopBondTable table(store, top, design, o);
   const double t0 = now_s();

@@ -76,7 +76,7 @@ double time_cat(const fs::path& file) {
 double time_index(const fs::path& file, std::size_t n, int threads) {
   trajectory::StoreOptions o;
   o.use_cache = false;
-  o.threads = threads;
+  o.budget = std::make_shared<synopset::parallel::ThreadBudget>(threads);
   const double t0 = now_s();
   auto s = trajectory::TrajectoryStore::open(file, n, o);
   return now_s() - t0;

@@ -3,6 +3,7 @@ add_executable(test_net
   rest_test.cpp
   dataset_faults_test.cpp
   colours_test.cpp
+  background_budget_test.cpp
 )
 target_link_libraries(test_net PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                        spdlog::spdlog synopset_test_main)

@@ -57,7 +57,7 @@ struct SnodinCopy {
     text = read_text(traj);
     DatasetOptions o;
     o.cache_dir = tmp.path() / "cache";
-    o.threads = 2;
+    o.budget = std::make_shared<synopset::parallel::ThreadBudget>(2);
     dataset = std::make_shared<Dataset>(discover_dataset(dir), o);
     registry.add(dataset);
     registry.start_all();

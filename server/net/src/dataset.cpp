@@ -55,7 +55,9 @@ Dataset::Dataset(DatasetFiles files, DatasetOptions options)
     : files_(std::move(files)), options_(std::move(options)) {}
 
 std::shared_ptr<Dataset> Dataset::failed(DatasetFiles files, const std::string& error) {
-  auto d = std::make_shared<Dataset>(std::move(files), DatasetOptions{});
+  DatasetOptions none;
+  none.budget = nullptr;  // it runs nothing
+  auto d = std::make_shared<Dataset>(std::move(files), none);
   d->started_ = true;  // nothing to load
   d->progress_.phase = DatasetProgress::Phase::failed;
   d->progress_.error = public_error(error);
@@ -65,7 +67,7 @@ std::shared_ptr<Dataset> Dataset::failed(DatasetFiles files, const std::string& 
 
 Dataset::~Dataset() {
   stopping_ = true;
-  if (loader_.joinable()) loader_.join();
+  if (loader_.valid()) loader_.wait();
   std::shared_ptr<analysis::SynopBondTable> table;
   {
     std::lock_guard lock(mutex_);
@@ -76,16 +78,19 @@ Dataset::~Dataset() {
 
 void Dataset::start() {
   if (started_.exchange(true)) return;
-  loader_ = std::thread([this] { load(); });
+  auto task = std::make_shared<std::packaged_task<void()>>([this] { load(); });
+  loader_ = task->get_future();
+  options_.budget->post([task] { (*task)(); });
 }
 
 void Dataset::load() {
+  if (stopping_) return;  // destroyed before its turn came
   try {
     topology_ = std::make_unique<trajectory::Topology>(trajectory::read_topology(files_.topology));
     settings_ = settings_for(files_, options_);
     trajectory::StoreOptions so;
     so.cache_dir = options_.cache_dir;
-    so.threads = options_.threads;
+    so.budget = options_.budget;
     index_start_ = std::chrono::steady_clock::now();
     const double size = static_cast<double>(fs::file_size(files_.trajectory));
     so.progress = [this, size](double fraction) {
@@ -108,7 +113,7 @@ void Dataset::load() {
     build_scene_template();
     analysis::BondTableOptions bo;
     bo.settings = settings_;
-    bo.threads = options_.threads;
+    bo.budget = options_.budget;
     bo.cache_dir = options_.cache_dir;
     auto table = std::make_shared<analysis::SynopBondTable>(*store, *topology_, *design_, bo);
     if (!table->cache_warning().empty()) spdlog::warn("dataset {}: {}", id(), table->cache_warning());
@@ -158,7 +163,7 @@ void Dataset::build_scene_template() {
   trajectory::Frame design_frame;
   if (!files_.design.empty() && is_configuration(files_.design)) {
     auto one =
-        trajectory::TrajectoryStore::open(files_.design, top.size(), {options_.cache_dir, false, 1, {}});
+        trajectory::TrajectoryStore::open(files_.design, top.size(), {options_.cache_dir, false, options_.budget, {}});
     one->read_frame(0, design_frame);
   } else {
     store_->read_frame(analysis::structure_frame(*design_, *store_, top, settings_), design_frame);
@@ -232,7 +237,7 @@ std::size_t Dataset::take_in_changes() {
 void Dataset::replace_table() {
   analysis::BondTableOptions bo;
   bo.settings = settings_;
-  bo.threads = options_.threads;
+  bo.budget = options_.budget;
   bo.cache_dir = options_.cache_dir;
   auto st = store();
   if (auto old = table()) old->abandon();

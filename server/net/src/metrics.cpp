@@ -1,5 +1,6 @@
 #include "synopset/net/metrics.hpp"
 
+#include <set>
 #include <sstream>
 
 #include "synopset/net/dataset_registry.hpp"
@@ -53,6 +54,19 @@ std::string Metrics::prometheus_text(const DatasetRegistry& datasets) const {
          double(encode_us_total.load()) / 1000.0);
   metric(out, "synopset_render_errors_total", "counter", "failed renders",
          double(render_errors_total.load()));
+  std::set<const parallel::ThreadBudget*> budgets;  // the datasets' (`serve` gives them all one)
+  for (const auto& d : datasets.all())
+    if (d->options().budget) budgets.insert(d->options().budget.get());
+  double limit = 0, busy = 0, peak = 0;
+  for (const auto* b : budgets) {
+    limit += b->threads();
+    busy += b->busy();
+    peak += b->peak();
+  }
+  metric(out, "synopset_background_workers", "gauge", "--threads: background tasks (loading, indexing, "
+         "SynopBond) that may run at once", limit);
+  metric(out, "synopset_background_workers_busy", "gauge", "background tasks running now", busy);
+  metric(out, "synopset_background_workers_peak", "gauge", "most background tasks that ran at once", peak);
   per_dataset(out, datasets, "synopset_dataset_frames", "complete frames indexed",
               [](const Dataset& d) { return double(d.frame_count()); });
   per_dataset(out, datasets, "synopset_dataset_index_fraction", "fraction of the trajectory indexed",

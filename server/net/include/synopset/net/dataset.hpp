@@ -3,6 +3,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -32,7 +33,9 @@ std::vector<glm::vec3> strand_colours(const trajectory::Topology& topology, cons
 /// How datasets are opened.
 struct DatasetOptions {
   std::filesystem::path cache_dir;  ///< empty: the default cache location (SPEC §3)
-  int threads = 0;                  ///< indexing / analysis threads, 0 = all cores
+  /// Where loading, indexing and the SynopBond table run: `serve` gives all its datasets one budget of
+  /// `--threads` workers (default: one worker per core).
+  std::shared_ptr<parallel::ThreadBudget> budget = parallel::default_budget();
   std::string model;                ///< overrides the manifest and input* files when set
   bool allow_outside_paths =
       false;  ///< manifest paths may leave the dataset directory (`serve --allow-outside-paths`)
@@ -55,7 +58,7 @@ struct DatasetProgress {
 
 /// One served dataset: files, topology, trajectory store, design, the SynopBond table computed in the
 /// background, layouts and the static part of its scenes. start() returns at once; indexing, the
-/// design and the table run on a background thread, and the dataset plays as soon as its index exists
+/// design and the table run as tasks on the options' budget, and the dataset plays as soon as its index exists
 /// (ready()). refresh() takes in frames appended to a growing trajectory. All public members are
 /// thread-safe; the objects returned by store()/table() stay valid while the Dataset lives (a
 /// re-indexed file replaces them only under refresh(), which keeps the old ones alive through the
@@ -117,7 +120,7 @@ class Dataset {
   void set_phase(DatasetProgress::Phase phase, const std::string& warning);
   DatasetFiles files_;
   DatasetOptions options_;
-  std::thread loader_;
+  std::future<void> loader_;  // the load() task on the budget
   std::atomic<bool> started_{false}, ready_{false}, stopping_{false};
   mutable std::mutex mutex_;  // guards progress_, store_, table_, events cache
   DatasetProgress progress_;
