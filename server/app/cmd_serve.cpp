@@ -17,8 +17,6 @@ namespace synopset::app {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr int kBackgroundNice = 10;  // loading, indexing and SynopBond yield the cores to seeks and renders
-
 struct ServeArgs {
   std::vector<std::string> datasets;
   std::string config_file;
@@ -79,7 +77,7 @@ int run_serve(ServeArgs& a) {
     net::DatasetOptions dopt;
     dopt.cache_dir = a.common.cache_dir;
     // One budget for all datasets' background work; below the render and network threads in priority.
-    dopt.budget = std::make_shared<parallel::ThreadBudget>(a.common.threads, kBackgroundNice);
+    dopt.budget = std::make_shared<parallel::ThreadBudget>(a.common.threads, parallel::kBackgroundNice);
     dopt.model = a.model;
     const auto palette = renderer::parse_palette(a.palette);
     if (!palette) throw std::runtime_error("--palette must be default or cvd, got '" + a.palette + "'");

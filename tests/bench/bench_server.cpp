@@ -73,10 +73,11 @@ double delivered_fps(std::vector<std::unique_ptr<testing::WsClient>>& clients, d
   return static_cast<double>(total) / seconds;
 }
 
-/// Command -> first frame showing its result, on client 0 while the others idle; milliseconds.
-std::vector<double> latencies(testing::WsClient& c, int n, std::uint32_t frames) {
+/// Command -> first frame showing its result, on client 0 while the others idle; milliseconds. Seek k
+/// (counted from `first`) goes to frame (37 k + 11) mod frames.
+std::vector<double> latencies(testing::WsClient& c, int n, std::uint32_t frames, int first = 0) {
   std::vector<double> out;
-  for (int k = 0; k < n; ++k) {
+  for (int k = first; k < first + n; ++k) {
     const std::uint32_t target = (37u * static_cast<std::uint32_t>(k) + 11u) % frames;
     const double t0 = bench::now_s();
     c.send(p::Seek{target});
@@ -122,6 +123,51 @@ struct Served {
   }
 };
 
+/// Seek -> changed frame at level 1, one client, first with the analysis done, then while a cold SynopBond
+/// pass over the same trajectory keeps the background budget busy (a fresh, uncached table on the
+/// dataset's budget, made again whenever one completes, so every seek meets one computing).
+void seek_during_bonds(const Args& a, Served& s, const net::DatasetOptions& dopt) {
+  const auto& d = s.dataset;
+  const auto frames = static_cast<std::uint32_t>(d->frame_count());
+  const int seeks = a.quick ? 5 : 20;
+  testing::WsClient c(s.server->port(), "/ws?dataset=" + d->id());
+  c.send(p::Hello{a.width, a.height, 80, std::nullopt});
+  c.next_frame(60s);
+  const auto idle = bench::stats_of(latencies(c, seeks, frames));
+  analysis::BondTableOptions bo;
+  bo.settings = d->settings();
+  bo.use_cache = false;
+  bo.budget = dopt.budget;
+  std::unique_ptr<analysis::SynopBondTable> table;
+  std::vector<double> busy;
+  std::size_t passes = 0;
+  while (static_cast<int>(busy.size()) < seeks) {
+    if (!table || table->complete()) {
+      table = std::make_unique<analysis::SynopBondTable>(*d->store(), d->topology(), d->design(), bo);
+      table->start();
+      ++passes;
+    }
+    const auto one = latencies(c, 1, frames, seeks + static_cast<int>(busy.size()) + static_cast<int>(passes));
+    if (one.empty()) throw std::runtime_error("no frame after a seek during the SynopBond pass");
+    if (!table->complete()) busy.push_back(one.front());  // only seeks answered while it computed count
+  }
+  table.reset();
+  const auto during = bench::stats_of(busy);
+  bench::Figure f;
+  f.figure = "net_seek_during_bonds_L1";
+  f.value = during.median;
+  f.unit = "ms";
+  f.goal = "<= 2 x idle (" + bench::json_number(2 * idle.median) + " ms)";
+  f.stats = during;
+  f.note = "seek -> changed frame while a cold SynopBond pass runs on the background budget (" +
+           std::to_string(dopt.budget->threads()) + " workers, nice " + std::to_string(parallel::kBackgroundNice) +
+           ", " + std::to_string(passes) + " passes of " + std::to_string(frames) + " frames); idle median " +
+           bench::json_number(idle.median) + " ms, ratio " + bench::json_number(during.median / idle.median);
+  bench::print_figure(f);
+  std::fprintf(stderr, "seek during a cold SynopBond pass: median %.1f ms (idle %.1f ms, %zu passes)\n",
+               during.median, idle.median, passes);
+}
+
 /// Serves the largest generated dataset (10^5 nt) and plays it through at level 1 with one client:
 /// the process's resident memory while serving, against the trajectory's size on disk.
 void serving_rss(const Args& a, const net::DatasetOptions& dopt, net::RenderService& render) {
@@ -163,6 +209,7 @@ int main(int argc, char** argv) {
     const double calib0 = bench::calibration_ms();
     net::DatasetOptions dopt;
     dopt.cache_dir = cache.path();
+    dopt.budget = std::make_shared<parallel::ThreadBudget>(0, parallel::kBackgroundNice);  // as `serve`
     net::RenderService render;
     std::fprintf(stderr, "renderer: %s\n", render.wait_started().c_str());
     net::ServerConfig cfg;
@@ -211,6 +258,7 @@ int main(int argc, char** argv) {
                      "level %d, %2d clients: %.1f frames/s delivered, latency median %.1f ms (p99 %.1f)\n",
                      level, n, fps, lat.median, lat.p99);
       }
+    seek_during_bonds(a, served, dopt);
     server.stop("benchmark done");
     if (!a.data_dir.empty() && fs::is_regular_file(a.data_dir / "demo-100k" / "dataset.json"))
       serving_rss(a, dopt, render);

@@ -26,6 +26,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # the trajectory reader's zstd frames
 add_subdirectory(${repo}/protocol protocol)
+add_subdirectory(${repo}/server/parallel parallel)
 add_subdirectory(${repo}/server/trajectory trajectory)
 add_subdirectory(${repo}/server/analysis analysis)
 

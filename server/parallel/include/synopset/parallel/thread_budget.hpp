@@ -49,6 +49,10 @@ class ThreadBudget {
   bool stopping_ = false;
 };
 
+/// The `nice` of a server's background budget (`serve`, bench_server): loading, indexing and the
+/// SynopBond table yield the cores to seeks and renders.
+inline constexpr int kBackgroundNice = 10;
+
 /// The budget used where a caller names none: one per process, one worker per core.
 std::shared_ptr<ThreadBudget> default_budget();
 
