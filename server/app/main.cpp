@@ -4,9 +4,11 @@
 
 namespace synopset::app {
 void add_common_options(CLI::App& cmd, CommonOptions& common) {
-  cmd.add_option("--cache-dir", common.cache_dir, "Directory for index and analysis caches (default: beside the "
-                                                  "trajectory when writable, else $XDG_CACHE_HOME/synopset)");
-  cmd.add_option("--threads", common.threads, "Worker threads for all of the command's parallel work (0 = all cores)")
+  cmd.add_option("--cache-dir", common.cache_dir,
+                 "Directory for index and analysis caches (default: beside the "
+                 "trajectory when writable, else $XDG_CACHE_HOME/synopset)");
+  cmd.add_option("--threads", common.threads,
+                 "Worker threads for all of the command's parallel work (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
 }
 
@@ -24,7 +26,8 @@ trajectory::StoreOptions store_options(const CommonOptions& common) {
 }  // namespace synopset::app
 
 int main(int argc, char** argv) {
-  CLI::App app{"SynopSet: explanatory analysis of oxDNA trajectories (render, bond statistics, streaming server)"};
+  CLI::App app{
+      "SynopSet: explanatory analysis of oxDNA trajectories (render, bond statistics, streaming server)"};
   app.require_subcommand(1);
   int exit_code = 0;
   synopset::app::add_info_command(app, exit_code);

@@ -147,7 +147,8 @@ void seek_during_bonds(const Args& a, Served& s, const net::DatasetOptions& dopt
       table->start();
       ++passes;
     }
-    const auto one = latencies(c, 1, frames, seeks + static_cast<int>(busy.size()) + static_cast<int>(passes));
+    const auto one =
+        latencies(c, 1, frames, seeks + static_cast<int>(busy.size()) + static_cast<int>(passes));
     if (one.empty()) throw std::runtime_error("no frame after a seek during the SynopBond pass");
     if (!table->complete()) busy.push_back(one.front());  // only seeks answered while it computed count
   }
@@ -160,9 +161,10 @@ void seek_during_bonds(const Args& a, Served& s, const net::DatasetOptions& dopt
   f.goal = "<= 2 x idle (" + bench::json_number(2 * idle.median) + " ms)";
   f.stats = during;
   f.note = "seek -> changed frame while a cold SynopBond pass runs on the background budget (" +
-           std::to_string(dopt.budget->threads()) + " workers, nice " + std::to_string(parallel::kBackgroundNice) +
-           ", " + std::to_string(passes) + " passes of " + std::to_string(frames) + " frames); idle median " +
-           bench::json_number(idle.median) + " ms, ratio " + bench::json_number(during.median / idle.median);
+           std::to_string(dopt.budget->threads()) + " workers, nice " +
+           std::to_string(parallel::kBackgroundNice) + ", " + std::to_string(passes) + " passes of " +
+           std::to_string(frames) + " frames); idle median " + bench::json_number(idle.median) +
+           " ms, ratio " + bench::json_number(during.median / idle.median);
   bench::print_figure(f);
   std::fprintf(stderr, "seek during a cold SynopBond pass: median %.1f ms (idle %.1f ms, %zu passes)\n",
                during.median, idle.median, passes);
@@ -191,8 +193,8 @@ void serving_rss(const Args& a, const net::DatasetOptions& dopt, net::RenderServ
   f.value = bench::proc_status_mb("RssAnon");
   f.unit = "MB";
   f.goal = "bounded: not growing with trajectory size";
-  f.note = "whole bench process (renderer included) after playing " + std::to_string(last + 1) + " frames of " +
-           std::to_string(dataset->frame_count()) + " (10^5 nt, dataset " +
+  f.note = "whole bench process (renderer included) after playing " + std::to_string(last + 1) +
+           " frames of " + std::to_string(dataset->frame_count()) + " (10^5 nt, dataset " +
            bench::json_number(static_cast<double>(bytes) / 1e6) + " MB on disk), peak VmHWM " +
            bench::json_number(bench::proc_status_mb("VmHWM")) + " MB";
   bench::print_figure(f);

@@ -55,8 +55,8 @@ struct SynopBondTable::State {
 
   std::mutex mutex;  // scheduling, lifecycle, error
   std::condition_variable done_cv;
-  bool running = false;   // between start() and stop()
-  bool stopping = false;  // stop() or an error: no batch starts
+  bool running = false;     // between start() and stop()
+  bool stopping = false;    // stop() or an error: no batch starts
   std::uint64_t epoch = 0;  // tasks posted under another epoch end at once (a stop() came between)
   int tasks = 0;            // tasks of this epoch queued or running
   int computing = 0;        // tasks inside a batch (they use the table)
@@ -263,8 +263,7 @@ void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t ep
   st.scratch.push_back(std::move(scratch));
   --st.computing;
   if (!st.stopping && st.has_work())
-    table->options_.budget->post(
-        [table, keep = table->state_, epoch] { run_task(table, *keep, epoch); });
+    table->options_.budget->post([table, keep = table->state_, epoch] { run_task(table, *keep, epoch); });
   else
     --st.tasks;
   st.done_cv.notify_all();

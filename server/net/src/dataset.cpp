@@ -162,8 +162,8 @@ void Dataset::build_scene_template() {
                          : renderer::Base::other;
   trajectory::Frame design_frame;
   if (!files_.design.empty() && is_configuration(files_.design)) {
-    auto one =
-        trajectory::TrajectoryStore::open(files_.design, top.size(), {options_.cache_dir, false, options_.budget, {}});
+    auto one = trajectory::TrajectoryStore::open(files_.design, top.size(),
+                                                 {options_.cache_dir, false, options_.budget, {}});
     one->read_frame(0, design_frame);
   } else {
     store_->read_frame(analysis::structure_frame(*design_, *store_, top, settings_), design_frame);

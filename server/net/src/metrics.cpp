@@ -63,8 +63,10 @@ std::string Metrics::prometheus_text(const DatasetRegistry& datasets) const {
     busy += b->busy();
     peak += b->peak();
   }
-  metric(out, "synopset_background_workers", "gauge", "--threads: background tasks (loading, indexing, "
-         "SynopBond) that may run at once", limit);
+  metric(out, "synopset_background_workers", "gauge",
+         "--threads: background tasks (loading, indexing, "
+         "SynopBond) that may run at once",
+         limit);
   metric(out, "synopset_background_workers_busy", "gauge", "background tasks running now", busy);
   metric(out, "synopset_background_workers_peak", "gauge", "most background tasks that ran at once", peak);
   per_dataset(out, datasets, "synopset_dataset_frames", "complete frames indexed",

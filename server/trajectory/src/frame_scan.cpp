@@ -110,9 +110,8 @@ ScanResult scan_frames(int fd, std::uint64_t begin, std::uint64_t end, std::uint
     parts[i].end = begin + len * (i + 1) / t;
   }
   Progress done{{}, {}, progress};
-  parallel::parallel_for(budget, t, 1, [&](std::size_t i, std::size_t) {
-    scan_part(fd, end, i == 0, parts[i], done);
-  });
+  parallel::parallel_for(budget, t, 1,
+                         [&](std::size_t i, std::size_t) { scan_part(fd, end, i == 0, parts[i], done); });
   ScanResult out;
   std::uint64_t line = begin_line;
   for (auto& part : parts) {

@@ -19,8 +19,8 @@ struct TailIndex {
 /// Indexes [index.end(), size) of the open file; a zstd file (told by its first bytes) goes to
 /// index_zstd_tail (zstd_frames.hpp). Text: finds frame headers, checks every new frame has enough
 /// lines for `nucleotides` rows, and parses the last one to tell whether it is complete (an incomplete
-/// last frame is left out and reported in `warning`). Scans and decodes on `budget`. Throws ParseError (file:line: frame K: ...) for
-/// malformed input.
+/// last frame is left out and reported in `warning`). Scans and decodes on `budget`. Throws ParseError
+/// (file:line: frame K: ...) for malformed input.
 TailIndex index_tail(int fd, const std::string& file, const FrameIndex& index, std::uint64_t size,
                      std::size_t nucleotides, parallel::ThreadBudget& budget,
                      const std::function<void(double)>& progress);

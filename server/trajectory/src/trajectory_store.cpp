@@ -162,8 +162,7 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
       stats.cache_loaded = true;
     }
   }
-  TailIndex tail =
-      index_tail(f->fd, name, base, size, nucleotides_, *options_.budget, options_.progress);
+  TailIndex tail = index_tail(f->fd, name, base, size, nucleotides_, *options_.budget, options_.progress);
   stats.bytes_scanned = tail.scanned;
   const std::size_t before = base.frames();
   if (!tail.added.offsets.empty()) {

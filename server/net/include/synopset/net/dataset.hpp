@@ -36,7 +36,7 @@ struct DatasetOptions {
   /// Where loading, indexing and the SynopBond table run: `serve` gives all its datasets one budget of
   /// `--threads` workers (default: one worker per core).
   std::shared_ptr<parallel::ThreadBudget> budget = parallel::default_budget();
-  std::string model;                ///< overrides the manifest and input* files when set
+  std::string model;  ///< overrides the manifest and input* files when set
   bool allow_outside_paths =
       false;  ///< manifest paths may leave the dataset directory (`serve --allow-outside-paths`)
   /// Status colours of streams whose `hello` names no palette (`serve --palette`).
@@ -58,8 +58,8 @@ struct DatasetProgress {
 
 /// One served dataset: files, topology, trajectory store, design, the SynopBond table computed in the
 /// background, layouts and the static part of its scenes. start() returns at once; indexing, the
-/// design and the table run as tasks on the options' budget, and the dataset plays as soon as its index exists
-/// (ready()). refresh() takes in frames appended to a growing trajectory. All public members are
+/// design and the table run as tasks on the options' budget, and the dataset plays as soon as its index
+/// exists (ready()). refresh() takes in frames appended to a growing trajectory. All public members are
 /// thread-safe; the objects returned by store()/table() stay valid while the Dataset lives (a
 /// re-indexed file replaces them only under refresh(), which keeps the old ones alive through the
 /// shared pointers handed out).
