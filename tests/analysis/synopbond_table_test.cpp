@@ -252,3 +252,31 @@ TEST_CASE("an unreadable frame stops the table with the parse error", "[table]")
   CHECK(!table.complete());
   CHECK(!table.progress().error.empty());
 }
+
+TEST_CASE("a table stopped and destroyed while its batches wait on a busy budget", "[table]") {
+  TempDir tmp;
+  const tr::Topology top = tr::read_topology(snodin().topology);
+  auto store = open_store(snodin().trajectory, top.size(), tmp.path());
+  const Design design = load_design(snodin().dir / "sim_10Frame.dance", top);
+  const auto truth = read_synopbond(snodin().dir / "sim_10Frame.SynopBond");
+  BondTableOptions o = options_in(tmp, 1);
+  o.use_cache = false;
+  std::mutex gate;
+  std::unique_lock closed(gate);
+  o.budget->post([&gate] { std::lock_guard wait_for_open(gate); });  // holds the only worker
+  {
+    SynopBondTable early(*store, top, design, o);
+    early.start();  // its batch is queued behind the gate
+    early.stop();   // returns at once: nothing of it runs
+    CHECK(early.frames_done() == 0);
+    early.start();
+  }  // destroyed with a batch still queued: it must find the table gone and do nothing
+  closed.unlock();
+  SynopBondTable table(*store, top, design, o);
+  table.run();  // the same budget serves the next table
+  StrandCounts c;
+  for (std::size_t f = 0; f < 10; ++f) {
+    REQUIRE(table.counts(f, c));
+    CHECK(c.bonded == truth[f]);
+  }
+}
