@@ -76,7 +76,8 @@ int run_serve(ServeArgs& a) {
                                                           : fs::path(a.common.cache_dir);
     net::DatasetOptions dopt;
     dopt.cache_dir = a.common.cache_dir;
-    dopt.threads = a.common.threads;
+    // One budget for all datasets' background work; below the render and network threads in priority.
+    dopt.budget = std::make_shared<parallel::ThreadBudget>(a.common.threads, parallel::kBackgroundNice);
     dopt.model = a.model;
     const auto palette = renderer::parse_palette(a.palette);
     if (!palette) throw std::runtime_error("--palette must be default or cvd, got '" + a.palette + "'");

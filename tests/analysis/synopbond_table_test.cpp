@@ -23,7 +23,7 @@ const Dataset& snodin() {
 BondTableOptions options_in(const TempDir& tmp, int threads = 2) {
   BondTableOptions o;
   o.cache_dir = tmp.path();
-  o.threads = threads;
+  o.budget = std::make_shared<synopset::parallel::ThreadBudget>(threads);
   return o;
 }
 
@@ -251,4 +251,32 @@ TEST_CASE("an unreadable frame stops the table with the parse error", "[table]")
   CHECK_THROWS_WITH(table.run(), Catch::Contains("bad.dat"));
   CHECK(!table.complete());
   CHECK(!table.progress().error.empty());
+}
+
+TEST_CASE("a table stopped and destroyed while its batches wait on a busy budget", "[table]") {
+  TempDir tmp;
+  const tr::Topology top = tr::read_topology(snodin().topology);
+  auto store = open_store(snodin().trajectory, top.size(), tmp.path());
+  const Design design = load_design(snodin().dir / "sim_10Frame.dance", top);
+  const auto truth = read_synopbond(snodin().dir / "sim_10Frame.SynopBond");
+  BondTableOptions o = options_in(tmp, 1);
+  o.use_cache = false;
+  std::mutex gate;
+  std::unique_lock closed(gate);
+  o.budget->post([&gate] { std::lock_guard wait_for_open(gate); });  // holds the only worker
+  {
+    SynopBondTable early(*store, top, design, o);
+    early.start();  // its batch is queued behind the gate
+    early.stop();   // returns at once: nothing of it runs
+    CHECK(early.frames_done() == 0);
+    early.start();
+  }  // destroyed with a batch still queued: it must find the table gone and do nothing
+  closed.unlock();
+  SynopBondTable table(*store, top, design, o);
+  table.run();  // the same budget serves the next table
+  StrandCounts c;
+  for (std::size_t f = 0; f < 10; ++f) {
+    REQUIRE(table.counts(f, c));
+    CHECK(c.bonded == truth[f]);
+  }
 }
