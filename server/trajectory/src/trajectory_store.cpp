@@ -24,6 +24,8 @@ namespace synopset::trajectory {
 
 struct TrajectoryStore::Index : FrameIndex {
   std::string tail_warning;
+  bool complete = true;  ///< indexed up to the end of the file seen (no byte limit cut the pass short)
+  std::uint64_t file_bytes = 0;
 };
 
 /// The open file; replaced as a whole when the path points to another file.
@@ -90,7 +92,7 @@ std::unique_ptr<TrajectoryStore> TrajectoryStore::open(const std::filesystem::pa
   if (nucleotides == 0) throw ParseError(path.string(), 0, "the topology has no nucleotides");
   std::unique_ptr<TrajectoryStore> s(new TrajectoryStore(path, nucleotides, std::move(options)));
   RefreshResult r;
-  s->build(s->options_.use_cache, r);
+  s->build(s->options_.use_cache, r, {}, s->options_.initial_index_bytes);
   if (s->frame_count() == 0) {
     if (s->index_->tail_warning.empty()) throw ParseError(path.string(), 1, "empty trajectory file");
     throw ParseError(path.string(), 1, "no complete frame: " + s->index_->tail_warning, 0,
@@ -110,7 +112,7 @@ std::shared_ptr<TrajectoryStore::File> TrajectoryStore::file() const {
 // Brings the index up to date with the file: reopens a replaced file, starts over when indexed content
 // changed or the file shrank, loads the cache on first use, then indexes the tail.
 void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
-                            const std::function<void()>& before_reindex) {
+                            const std::function<void()>& before_reindex, std::uint64_t max_bytes) {
   const double t0 = now_s();
   IndexStats stats;
   const std::string name = path_.string();
@@ -166,8 +168,22 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
       stats.cache_loaded = true;
     }
   }
-  TailIndex tail =
-      index_tail(f->fd, name, base, size, nucleotides_, thread_count(options_.threads), options_.progress);
+  // A limited pass stops at `limit`; it grows until it holds a whole frame (or reaches the end). What
+  // the limit cuts (a header, a line) may look malformed: only a pass to the end of the file throws.
+  std::uint64_t limit = size;
+  TailIndex tail;
+  for (std::uint64_t step = max_bytes;; step *= 2) {
+    limit = step > 0 && size - std::min(size, base.end()) > step ? base.end() + step : size;
+    try {
+      tail = index_tail(f->fd, name, base, limit, nucleotides_, thread_count(options_.threads),
+                        options_.progress);
+    } catch (const ParseError&) {
+      if (limit == size) throw;
+      continue;
+    }
+    if (limit == size || !tail.added.steps.empty()) break;
+  }
+  if (limit < size) tail.warning.clear();  // the frame the limit cut is only not indexed yet
   stats.bytes_scanned = tail.scanned;
   const std::size_t before = base.frames();
   if (!tail.added.offsets.empty()) {
@@ -183,6 +199,8 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
     content_hashes(f->fd, base, base.head_hash, base.last_hash);
   base.encoding = tail.encoding;
   base.tail_warning = tail.warning;
+  base.complete = limit == size;
+  base.file_bytes = size;
   result.new_frames = base.frames() - before;
   if (!tail.warning.empty()) result.warning += (result.warning.empty() ? "" : "; ") + tail.warning;
   const bool loaded_fresh = stats.cache_loaded && result.new_frames == 0;
@@ -206,10 +224,20 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
   stats_ = stats;
 }
 
-RefreshResult TrajectoryStore::refresh(const std::function<void()>& before_reindex) {
+RefreshResult TrajectoryStore::refresh(const std::function<void()>& before_reindex, std::uint64_t max_bytes) {
   RefreshResult r;
-  build(false, r, before_reindex);
+  build(false, r, before_reindex, max_bytes);
   return r;
+}
+
+bool TrajectoryStore::index_complete() const {
+  std::shared_lock lock(mutex_);
+  return index_->complete;
+}
+
+std::uint64_t TrajectoryStore::file_bytes() const {
+  std::shared_lock lock(mutex_);
+  return index_->file_bytes;
 }
 
 std::size_t TrajectoryStore::frame_count() const {

@@ -22,6 +22,10 @@ struct StoreOptions {
   /// Called from an indexing thread (never two calls at once) with the fraction of the bytes to index
   /// that are done (0..1); the last call of an indexing pass is 1.
   std::function<void(double fraction)> progress;
+  /// open() indexes at most this many bytes beyond what a cache gives (0: the whole file), enough for at
+  /// least one frame: a large cold file is playable at once, and refresh(max_bytes) indexes the rest in
+  /// steps while its first frames are served (index_complete() says when it is done).
+  std::uint64_t initial_index_bytes = 0;
 };
 
 /// What a refresh() found.
@@ -76,7 +80,14 @@ class TrajectoryStore {
   /// content is malformed (the old index stays in place). `before_reindex`, when set, is called on this
   /// thread just before a new index replaces the old one (after everything that can throw), so users
   /// of the old frames can stop first.
-  RefreshResult refresh(const std::function<void()>& before_reindex = {});
+  /// `max_bytes` > 0 indexes at most that many bytes beyond the indexed end (at least one frame, unless
+  /// the file ends first); the frame cut by the limit is not yet indexed, not incomplete.
+  RefreshResult refresh(const std::function<void()>& before_reindex = {}, std::uint64_t max_bytes = 0);
+  /// True when the last open() or refresh() indexed up to the end of the file (false while a limited
+  /// pass stopped short of it).
+  bool index_complete() const;
+  /// Size of the file seen by the last open() or refresh().
+  std::uint64_t file_bytes() const;
   /// Incremented each time refresh() replaces the index with a new one (not when it only appends):
   /// frame numbers taken under another generation may name other content.
   std::uint64_t generation() const { return generation_.load(); }
@@ -109,7 +120,8 @@ class TrajectoryStore {
   struct Index;
   struct File;
   std::shared_ptr<File> file() const;
-  void build(bool allow_cache, RefreshResult& result, const std::function<void()>& before_reindex = {});
+  void build(bool allow_cache, RefreshResult& result, const std::function<void()>& before_reindex = {},
+             std::uint64_t max_bytes = 0);
   std::filesystem::path path_;
   std::size_t nucleotides_;
   StoreOptions options_;
