@@ -20,6 +20,9 @@ struct ServerJson {
             {"frame", m.frame},
             {"step", m.step},
             {"frames", m.frames},
+            {"frames_estimated", m.frames_estimated},
+            {"indexing", m.indexing},
+            {"pending_seek", m.pending_seek ? json(*m.pending_seek) : json(nullptr)},
             {"speed", m.speed},
             {"level", m.level},
             {"auto_camera", m.auto_camera},
@@ -78,6 +81,9 @@ State read_state(FieldReader& r) {
   m.frame = r.integer64("frame", 0, kMaxFrame);
   m.step = r.integer64("step", std::numeric_limits<std::int64_t>::min() / 2, kMaxFrame * 1024);
   m.frames = r.integer64("frames", 0, kMaxFrame);
+  m.frames_estimated = r.integer64("frames_estimated", 0, kMaxFrame);
+  m.indexing = r.boolean("indexing");
+  if (r.find("pending_seek")) m.pending_seek = r.integer64("pending_seek", 0, kMaxFrame);
   m.speed = r.number("speed", 0.0, 1e12);
   m.level = r.number("level", 1.0, 7.0);
   m.auto_camera = r.boolean("auto_camera");

@@ -563,3 +563,47 @@ TEST_CASE(
   CHECK(sent<p::Palette>(watcher)[0].first == "b");
   CHECK(sent<p::Palette>(watcher)[0].second.name == p::ColourPalette::cvd);
 }
+
+TEST_CASE("while the index is built, state says so and a seek beyond the indexed frames waits for its frame",
+          "[net][policy][indexing]") {
+  Fixture f;
+  f.join("a");
+  DatasetFacts indexing = ready_facts(100);
+  indexing.frames_expected = 10000;
+  f.tick(indexing);
+  f.msg("a", p::Hello{320, 200, 80, std::nullopt});
+  // Each image drawn is acknowledged at once (a fast client).
+  auto draw = [&f] {
+    for (const auto& fr : all<action::SendFrame>(f.done())) f.msg(fr.to, p::Ack{sequence(fr)});
+  };
+  draw();
+  f.now = 1.0;
+  auto seek = f.msg("a", p::Seek{5000});
+  CHECK(error_codes(seek, "a").empty());
+  auto states = sent<p::State>(seek);
+  REQUIRE(states.size() == 1);
+  CHECK(states[0].second.indexing);
+  CHECK(states[0].second.frames == 100);
+  CHECK(states[0].second.frames_estimated == 10000);
+  CHECK(states[0].second.pending_seek == 5000);
+  CHECK(states[0].second.frame == 99);
+  draw();  // whatever the seek drew
+  // The index reaches frame 5000: the view goes there and the wait ends.
+  f.now = 2.0;
+  indexing.frames = 6000;
+  auto reached = f.tick(indexing);
+  states = sent<p::State>(reached);
+  REQUIRE_FALSE(states.empty());
+  CHECK(states.back().second.frame == 5000);
+  CHECK_FALSE(states.back().second.pending_seek);
+  REQUIRE(all<action::Render>(reached).size() == 1);
+  CHECK(all<action::Render>(reached)[0].view.frame == 5000);
+  // Indexing done: the estimate gives way to the count.
+  draw();
+  f.now = 3.0;
+  auto finished = f.tick(ready_facts(8000));
+  states = sent<p::State>(finished);
+  REQUIRE_FALSE(states.empty());
+  CHECK_FALSE(states.back().second.indexing);
+  CHECK(states.back().second.frames_estimated == 8000);
+}

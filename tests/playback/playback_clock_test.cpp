@@ -73,6 +73,52 @@ TEST_CASE("seek and step clamp to the trajectory, step pauses", "[playback]") {
   CHECK(c.speed() == PlaybackClock::kMinSpeed);
 }
 
+TEST_CASE("while frames are indexed, a seek beyond them waits for its frame and play waits at the end",
+          "[playback][indexing]") {
+  PlaybackClock c;
+  c.set_frame_count(100, 0.0, 10000);  // 100 indexed of about 10,000
+  c.seek(5000, 0.0);
+  CHECK(c.frame(0.0) == 99);  // the last indexed frame for now
+  CHECK(c.pending_seek() == 5000);
+  c.set_frame_count(3000, 1.0, 10000);
+  CHECK(c.frame(1.0) == 99);  // the view holds still while it waits (the page shows the progress)
+  CHECK(c.pending_seek() == 5000);
+  c.set_frame_count(6000, 2.0, 10000);
+  CHECK(c.frame(2.0) == 5000);  // taken as soon as it is indexed
+  CHECK(c.pending_seek() == -1);
+  // A seek beyond the estimate waits for the estimate's last frame; another command cancels it.
+  c.seek(1'000'000, 3.0);
+  CHECK(c.pending_seek() == 9999);
+  c.step(1, 3.0);
+  CHECK(c.pending_seek() == -1);
+  CHECK(c.frame(3.0) == 5999);
+  c.seek(9000, 4.0);
+  // The estimate was high: indexing ends at 8000 frames; the pending seek lands on the last one.
+  c.set_frame_count(8000, 5.0);
+  CHECK(c.pending_seek() == -1);
+  CHECK(c.frame(5.0) == 7999);
+  // Without indexing under way a seek clamps at once, as before.
+  c.seek(9000, 6.0);
+  CHECK(c.pending_seek() == -1);
+  CHECK(c.frame(6.0) == 7999);
+}
+
+TEST_CASE("playing into the indexed end waits there while indexing goes on, then stops at the end",
+          "[playback][indexing]") {
+  PlaybackClock c;
+  c.set_frame_count(10, 0.0, 100);
+  c.set_speed(10.0, 0.0);
+  c.play(0.0);
+  c.update(5.0);
+  CHECK(c.playing());
+  CHECK(c.frame(5.0) == 9);
+  c.set_frame_count(100, 5.0);  // indexing done
+  CHECK(c.frame(5.5) == 14);
+  c.update(20.0);
+  CHECK_FALSE(c.playing());
+  CHECK(c.frame(20.0) == 99);
+}
+
 TEST_CASE("level animation runs from the shown level to the target", "[playback]") {
   LevelAnimation a(1.0);
   a.retarget(3.0, 1000.0, LevelEasing::linear, 0.0);

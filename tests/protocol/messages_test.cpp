@@ -63,6 +63,20 @@ TEST_CASE("fixtures carry the values of their files", "[protocol]") {
   CHECK(s.frame_ranges.size() == 2);
   CHECK(s.frame_ranges[1] == std::pair<std::int64_t, std::int64_t>{5, 10});
   CHECK(s.bonded[1][1] == Approx(0.25));
+  auto st = parse_server_message(read_fixture("state.json"));
+  REQUIRE(st);
+  const auto& state = std::get<State>(*st.message);
+  CHECK(state.frames == 2000);
+  CHECK(state.frames_estimated == 370000);
+  CHECK(state.indexing);
+  CHECK(state.pending_seek == 30000);
+  // No seek waiting: null on the wire, nullopt here.
+  json none = json::parse(read_fixture("state.json"));
+  none["pending_seek"] = nullptr;
+  auto st2 = parse_server_message(none.dump());
+  REQUIRE(st2);
+  CHECK_FALSE(std::get<State>(*st2.message).pending_seek);
+  CHECK(json::parse(to_json(*st2.message)).at("pending_seek").is_null());
 }
 
 TEST_CASE("hello.palette is optional, palette messages carry every colour as #rrggbb", "[protocol]") {

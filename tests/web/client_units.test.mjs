@@ -6,7 +6,7 @@ import { readFileSync } from 'node:fs';
 import { wsUrl } from '../../web-client/js/connection.js';
 import { RAMPS, aggregateEvents, laneHoverText, plotBackground, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
 import { moveItem } from '../../web-client/js/strands.js';
-import { INTERACTIVE_RESOLUTION, formatSpeed, renderNote } from '../../web-client/js/controls.js';
+import { INTERACTIVE_RESOLUTION, formatSpeed, frameReadout, renderNote } from '../../web-client/js/controls.js';
 import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
@@ -121,4 +121,14 @@ test('CountsByFrame keeps the newest counts of each frame until its image is dra
   assert.deepEqual([4, 6, 7].map((f) => k.get(f).correct), [12, 13, 14]);
   // The key lists the four statuses of a `counts` message, in its order.
   assert.deepEqual(STATUSES.map((s) => s.key), STATUS_KEYS.slice(1));
+});
+
+test('the frame readout is 1-based, says the total is an estimate while indexing and what a seek waits for', () => {
+  const done = { frames: 10, frames_estimated: 10, indexing: false, pending_seek: null };
+  assert.equal(frameReadout(9, 900, done), 'frame 10 of 10 · step 900');
+  const cold = { frames: 2000, frames_estimated: 370000, indexing: true, pending_seek: null };
+  assert.equal(frameReadout(0, 0, cold), 'frame 1 of ~370,000 · step 0 · 2,000 indexed');
+  assert.equal(frameReadout(1999, 5, { ...cold, pending_seek: 29999 }),
+    'frame 2,000 of ~370,000 · step 5 · 2,000 indexed · waiting for frame 30,000');
+  assert.equal(frameReadout(0, undefined, null), 'frame 1 of – · step –');
 });

@@ -95,7 +95,7 @@ function session(name) {
 }
 function stateOf(s, c) {
   return {
-    type: 'state', playing: s.playing, frame: s.frame, step: (s.frame + 1) * 1000, frames: FRAMES, speed: s.speed,
+    type: 'state', playing: s.playing, frame: s.frame, step: (s.frame + 1) * 1000, frames: FRAMES, frames_estimated: FRAMES, indexing: false, pending_seek: null, speed: s.speed,
     level: s.level, auto_camera: s.auto_camera, auto_level: s.auto_level, follow: s.follow,
     role: s.controller === c ? 'control' : 'watch', session: s.name, controller: s.controller?.id ?? '',
   };

@@ -29,6 +29,21 @@ export function renderNote(scale, playing) {
   return { text, title };
 }
 
+/**
+ * The frame readout for people (1-based). While the index is built the total is an estimate ("of ~N")
+ * and a seek beyond the indexed frames says what it waits for.
+ */
+export function frameReadout(frame, step, t) {
+  const n = (x) => x.toLocaleString('en-US');
+  if (!t || t.frames <= 0) return `frame ${frame + 1} of – · step ${step ?? '–'}`;
+  const total = t.indexing ? `~${n(t.frames_estimated)}` : n(t.frames);
+  let text = `frame ${n(frame + 1)} of ${total} · step ${step ?? '–'}`;
+  if (t.indexing) text += ` · ${n(t.frames)} indexed`;
+  if (t.pending_seek !== null && t.pending_seek !== undefined)
+    text += ` · waiting for frame ${n(t.pending_seek + 1)}`;
+  return text;
+}
+
 export function formatSpeed(fps) {
   if (fps >= 100) return `${Math.round(fps).toLocaleString('en-US')} fps`;
   if (fps >= 10) return `${fps.toFixed(0)} fps`;
@@ -52,7 +67,9 @@ export class Controls {
       quality: $('quality'), resolution: $('resolution'), shot: $('btn-screenshot'), shotFmt: $('shot-format'),
       reset: $('btn-reset-camera'), strands: $('btn-strands'), note: $('controls-note'), help: $('help'),
       viewLevel: $('view-level'), palette: $('palette'), renderNote: $('render-note'),
+      indexed: $('indexed-extent'),
     };
+    this.timeline = null; // {frames, frames_estimated, indexing, pending_seek} of the last state
     this.buildLevelNames_();
     this.bind_();
   }
@@ -172,11 +189,10 @@ export class Controls {
   /** Shows the frame readout: `frame` is the API's 0-based index; people read 1-based ("frame 10 of 10"). */
   showFrame(frame, step) {
     const e = this.el;
-    const total = this.frames > 0 ? this.frames : '–';
-    e.readout.textContent = `frame ${frame + 1} of ${total} · step ${step ?? '–'}`;
+    e.readout.textContent = frameReadout(frame, step, this.timeline);
     e.readout.dataset.frame = String(frame);
     e.readout.dataset.step = String(step ?? '');
-    e.scrub.title = `frame ${frame + 1} of ${total}`;
+    e.scrub.title = e.readout.textContent.replace(/ · step [^·]*/, '');
     e.scrub.setAttribute('aria-valuetext', e.scrub.title);
     if (!this.scrubbing) e.scrub.value = String(frame);
   }
@@ -213,7 +229,14 @@ export class Controls {
     this.frames = s.frames;
     e.play.setAttribute('aria-label', s.playing ? 'Pause' : 'Play');
     e.play.dataset.playing = String(s.playing);
-    e.scrub.max = String(Math.max(0, s.frames - 1));
+    // While indexing, the timeline spans the estimate; the bar under it shows the indexed extent, and
+    // a seek beyond it waits there (the readout says so).
+    this.timeline = { frames: s.frames, frames_estimated: s.frames_estimated, indexing: s.indexing,
+      pending_seek: s.pending_seek };
+    e.scrub.max = String(Math.max(0, (s.indexing ? s.frames_estimated : s.frames) - 1));
+    e.indexed.hidden = !s.indexing;
+    e.indexed.firstElementChild.style.width = `${(100 * s.frames) / Math.max(1, s.frames_estimated)}%`;
+    e.indexed.title = `${s.frames.toLocaleString('en-US')} of about ${s.frames_estimated.toLocaleString('en-US')} frames indexed`;
     if (!imageShown) this.showFrame(s.frame, s.step);
     if (!this.speedDragging) {
       e.speed.value = String(Math.round(sliderFromSpeed(Math.max(0.1, s.speed)) * 1000));

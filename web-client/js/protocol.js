@@ -223,7 +223,11 @@ const SERVER_CHECKS = {
     needBool(m, 'playing', w);
     needNum(m, 'frame', w, { int: true, min: 0 });
     needNum(m, 'step', w, { int: true });
-    needNum(m, 'frames', w, { int: true, min: 0 });
+    const frames = needNum(m, 'frames', w, { int: true, min: 0 });
+    needNum(m, 'frames_estimated', w, { int: true, min: frames });
+    needBool(m, 'indexing', w);
+    need(m.pending_seek === null || (isInt(m.pending_seek) && m.pending_seek >= 0),
+      `${w}: 'pending_seek' must be a frame or null`, 'pending_seek');
     needNum(m, 'speed', w, { min: 0 });
     needNum(m, 'level', w, { min: LEVEL_MIN, max: LEVEL_MAX });
     needBool(m, 'auto_camera', w);

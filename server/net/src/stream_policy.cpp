@@ -252,7 +252,7 @@ Actions StreamPolicy::tick(const DatasetFacts& facts, double now) {
   }
   if (!ready_) {
     ready_ = true;
-    playback_.set_frame_count(facts.frames, now);
+    playback_.set_frame_count(facts.frames, now, facts.frames_expected);
     broadcast_state(now);
     for (auto& m : members_)
       if (m.greeted) send_synopbond(m);
@@ -260,8 +260,9 @@ Actions StreamPolicy::tick(const DatasetFacts& facts, double now) {
     maybe_render(now);
     return take();
   }
-  if (facts.frames != playback_.clock().frame_count()) {
-    playback_.set_frame_count(facts.frames, now);
+  if (facts.frames != playback_.clock().frame_count() ||
+      facts.frames_expected != playback_.clock().expected_frames()) {
+    playback_.set_frame_count(facts.frames, now, facts.frames_expected);
     broadcast_state(now);
     maybe_render(now);
   }

@@ -20,6 +20,9 @@ namespace synopset::net {
 struct DatasetFacts {
   bool ready = false;  ///< indexed: frames can be played
   std::size_t frames = 0;
+  /// While the index is still built (frames playable as it reaches them): about how many frames the
+  /// file holds; 0 once indexed.
+  std::size_t frames_expected = 0;
   bool failed = false;  ///< the dataset cannot be served; `error` says why
   std::string error;
   bool has_table = false;       ///< the SynopBond table exists (SynopBond and events can be sent)

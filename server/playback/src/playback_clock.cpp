@@ -10,18 +10,23 @@ void PlaybackClock::anchor(double now_s) {
   anchor_time_s_ = now_s;
 }
 
-void PlaybackClock::set_frame_count(std::size_t frames, double now_s) {
+void PlaybackClock::set_frame_count(std::size_t frames, double now_s, std::size_t expected) {
   anchor(now_s);
   frames_ = frames;
+  expected_ = expected;
   anchor_position_ = std::clamp(anchor_position_, 0.0, last());
+  if (pending_ >= 0 && (static_cast<double>(pending_) <= last() || expected_ <= frames_)) {
+    anchor_position_ = std::clamp(static_cast<double>(pending_), 0.0, last());
+    pending_ = -1;
+  }
 }
 
 void PlaybackClock::play(double now_s) {
   update(now_s);
   if (playing_) return;
   anchor(now_s);
-  if (!follow_ && anchor_position_ >= last()) anchor_position_ = 0.0;
-  playing_ = frames_ > 1 || follow_;
+  if (!waits_at_end() && anchor_position_ >= last()) anchor_position_ = 0.0;
+  playing_ = frames_ > 1 || waits_at_end();
 }
 
 void PlaybackClock::pause(double now_s) {
@@ -34,11 +39,15 @@ void PlaybackClock::pause(double now_s) {
 void PlaybackClock::seek(std::int64_t frame, double now_s) {
   anchor_time_s_ = now_s;
   anchor_position_ = std::clamp(static_cast<double>(frame), 0.0, last());
+  pending_ = -1;
+  if (expected_ > frames_ && static_cast<double>(frame) > last())
+    pending_ = std::min<std::int64_t>(frame, static_cast<std::int64_t>(expected_) - 1);
 }
 
 void PlaybackClock::step(std::int64_t delta, double now_s) {
   const double target = static_cast<double>(this->frame(now_s) + delta);
   playing_ = false;
+  pending_ = -1;
   anchor_time_s_ = now_s;
   anchor_position_ = std::clamp(target, 0.0, last());
 }
@@ -57,10 +66,11 @@ void PlaybackClock::update(double now_s) {
   if (!playing_) return;
   const double unclamped = anchor_position_ + speed_ * (now_s - anchor_time_s_);
   if (unclamped < last()) return;
-  // At the end: stop, or (following) wait there so new frames play from here, not from the future.
+  // At the end: stop, or (following, or while more frames are indexed) wait there so new frames play
+  // from here, not from the future.
   anchor_time_s_ = now_s;
   anchor_position_ = last();
-  if (!follow_) playing_ = false;
+  if (!waits_at_end()) playing_ = false;
 }
 
 double PlaybackClock::position(double now_s) const {

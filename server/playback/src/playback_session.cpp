@@ -24,8 +24,8 @@ PlaybackSession::PlaybackSession(std::size_t frames, double now_s) {
   clock_.set_frame_count(frames, now_s);
 }
 
-void PlaybackSession::set_frame_count(std::size_t frames, double now_s) {
-  clock_.set_frame_count(frames, now_s);
+void PlaybackSession::set_frame_count(std::size_t frames, double now_s, std::size_t expected) {
+  clock_.set_frame_count(frames, now_s, expected);
 }
 
 void PlaybackSession::update(double now_s) {
@@ -63,52 +63,52 @@ Applied PlaybackSession::apply(const protocol::ClientMessage& message, double no
   update(now_s);
   namespace p = protocol;
   const Applied both{true, true, {}, {}};
-  Applied applied = std::visit(
-      Overloaded{
-          [&](const p::Play&) { return clock_.play(now_s), both; },
-          [&](const p::Pause&) { return clock_.pause(now_s), both; },
-          [&](const p::Seek& m) { return clock_.seek(m.frame, now_s), both; },
-          [&](const p::Step& m) { return clock_.step(m.delta, now_s), both; },
-          [&](const p::Speed& m) { return clock_.set_speed(m.frames_per_second, now_s), both; },
-          [&](const p::Follow& m) { return clock_.set_follow(m.enabled, now_s), both; },
-          [&](const p::Level& m) {
-            auto_level_ = false;  // an explicit level choice ends auto level
-            level_.retarget(m.target, m.duration_ms, m.easing, now_s);
-            return both;
-          },
-          [&](const p::Camera& m) { return apply_camera(m); },
-          [&](const p::AutoCamera& m) { return auto_camera_ = m.enabled, both; },
-          [&](const p::AutoLevel& m) {
-            auto_level_ = m.enabled;
-            update(now_s);
-            return both;
-          },
-          [&](const p::Hello& m) {
-            width_ = m.width;
-            height_ = m.height;
-            jpeg_quality_ = m.quality;
-            if (m.palette) palette_ = m.palette;
-            return Applied{false, true, {}, {}};
-          },
-          [&](const p::Resize& m) {
-            width_ = m.width;
-            height_ = m.height;
-            return Applied{false, true, {}, {}};
-          },
-          [&](const p::Quality& m) {
-            return jpeg_quality_ = m.jpeg, Applied{false, true, {}, {}};
-          },
-          [&](const p::StrandOrder& m) {
-            return strand_order_ = m.order, Applied{false, true, {}, {}};
-          },
-          [&](const p::Screenshot& m) {
-            return Applied{false, false, m, {}};
-          },
-          [&](const auto&) {
-            return Applied{false, false, {}, p::Error{"not_playback", "not a playback command"}};
-          },
-      },
-      message);
+  Applied applied =
+      std::visit(Overloaded{
+                     [&](const p::Play&) { return clock_.play(now_s), both; },
+                     [&](const p::Pause&) { return clock_.pause(now_s), both; },
+                     [&](const p::Seek& m) { return clock_.seek(m.frame, now_s), both; },
+                     [&](const p::Step& m) { return clock_.step(m.delta, now_s), both; },
+                     [&](const p::Speed& m) { return clock_.set_speed(m.frames_per_second, now_s), both; },
+                     [&](const p::Follow& m) { return clock_.set_follow(m.enabled, now_s), both; },
+                     [&](const p::Level& m) {
+                       auto_level_ = false;  // an explicit level choice ends auto level
+                       level_.retarget(m.target, m.duration_ms, m.easing, now_s);
+                       return both;
+                     },
+                     [&](const p::Camera& m) { return apply_camera(m); },
+                     [&](const p::AutoCamera& m) { return auto_camera_ = m.enabled, both; },
+                     [&](const p::AutoLevel& m) {
+                       auto_level_ = m.enabled;
+                       update(now_s);
+                       return both;
+                     },
+                     [&](const p::Hello& m) {
+                       width_ = m.width;
+                       height_ = m.height;
+                       jpeg_quality_ = m.quality;
+                       if (m.palette) palette_ = m.palette;
+                       return Applied{false, true, {}, {}};
+                     },
+                     [&](const p::Resize& m) {
+                       width_ = m.width;
+                       height_ = m.height;
+                       return Applied{false, true, {}, {}};
+                     },
+                     [&](const p::Quality& m) {
+                       return jpeg_quality_ = m.jpeg, Applied{false, true, {}, {}};
+                     },
+                     [&](const p::StrandOrder& m) {
+                       return strand_order_ = m.order, Applied{false, true, {}, {}};
+                     },
+                     [&](const p::Screenshot& m) {
+                       return Applied{false, false, m, {}};
+                     },
+                     [&](const auto&) {
+                       return Applied{false, false, {}, p::Error{"not_playback", "not a playback command"}};
+                     },
+                 },
+                 message);
   update(now_s);  // auto level reacts to play/pause/speed at once
   return applied;
 }
@@ -135,6 +135,9 @@ protocol::State PlaybackSession::state(double now_s) const {
   s.playing = clock_.playing();
   s.frame = clock_.frame(now_s);
   s.frames = static_cast<std::int64_t>(clock_.frame_count());
+  s.indexing = clock_.expected_frames() > clock_.frame_count();
+  s.frames_estimated = static_cast<std::int64_t>(std::max(clock_.expected_frames(), clock_.frame_count()));
+  if (clock_.pending_seek() >= 0) s.pending_seek = clock_.pending_seek();
   s.speed = clock_.speed();
   s.level = level_.target();
   s.auto_camera = auto_camera_;

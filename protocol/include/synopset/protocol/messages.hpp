@@ -118,6 +118,12 @@ struct State {
   std::int64_t frame = 0;
   std::int64_t step = 0;
   std::int64_t frames = 0;
+  /// While the index is built (`indexing`): about how many frames the file holds (its size / frame 0's
+  /// size), at least `frames`; equal to `frames` once indexed.
+  std::int64_t frames_estimated = 0;
+  bool indexing = false;
+  /// The frame a seek beyond the indexed frames waits for (shown once indexed), if any.
+  std::optional<std::int64_t> pending_seek;
   double speed = 30.0;
   double level = 1.0;
   bool auto_camera = true;

@@ -14,13 +14,21 @@ class PlaybackClock {
   static constexpr double kMinSpeed = 0.1;  ///< frames per second
 
   /// The trajectory has `frames` complete frames (it may grow; it never shrinks below the position).
-  void set_frame_count(std::size_t frames, double now_s);
+  /// `expected` > frames says more are being indexed (about `expected` in all): a seek beyond the
+  /// indexed frames waits for its frame instead of clamping, and playback waits at the last frame as
+  /// with follow. A pending seek is taken as soon as its frame is indexed.
+  void set_frame_count(std::size_t frames, double now_s, std::size_t expected = 0);
   std::size_t frame_count() const { return frames_; }
+  /// The `expected` of the last set_frame_count (0: none; more than frame_count(): indexing).
+  std::size_t expected_frames() const { return expected_; }
+  /// The frame a seek beyond the indexed frames waits for, or -1.
+  std::int64_t pending_seek() const { return pending_; }
 
   /// Starts playing; at the last frame (without follow) playback restarts from frame 0.
   void play(double now_s);
   void pause(double now_s);
-  /// Jumps to frame (clamped) and keeps playing or pausing as before.
+  /// Jumps to frame (clamped; beyond the indexed frames while more are expected: the last one now,
+  /// `frame` once indexed, clamped to the expected count) and keeps playing or pausing as before.
   void seek(std::int64_t frame, double now_s);
   /// Moves by delta whole frames from the current frame and pauses.
   void step(std::int64_t delta, double now_s);
@@ -43,7 +51,10 @@ class PlaybackClock {
  private:
   void anchor(double now_s);
   double last() const { return frames_ == 0 ? 0.0 : static_cast<double>(frames_ - 1); }
+  bool waits_at_end() const { return follow_ || expected_ > frames_; }
   std::size_t frames_ = 0;
+  std::size_t expected_ = 0;
+  std::int64_t pending_ = -1;
   bool playing_ = false;
   bool follow_ = false;
   double speed_ = 30.0;

@@ -28,8 +28,9 @@ class PlaybackSession {
 
   /// Applies one client message.
   Applied apply(const protocol::ClientMessage& message, double now_s);
-  /// The trajectory grew (or is known to have this many frames).
-  void set_frame_count(std::size_t frames, double now_s);
+  /// The trajectory grew (or is known to have this many frames); `expected` > frames: more are being
+  /// indexed (PlaybackClock::set_frame_count).
+  void set_frame_count(std::size_t frames, double now_s, std::size_t expected = 0);
   /// Brings the clock to now (stops at the end, auto level follows speed).
   void update(double now_s);
 
