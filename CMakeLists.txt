@@ -32,6 +32,7 @@ add_subdirectory(server/trajectory)
 add_subdirectory(server/demo)
 add_subdirectory(server/analysis)
 add_subdirectory(server/playback)
+add_subdirectory(server/scene)
 add_subdirectory(server/net)
 add_subdirectory(server/app)
 

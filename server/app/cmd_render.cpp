@@ -1,37 +1,23 @@
-// `synopset render`: one image of one frame at a level, no server (SPEC §5).
-#include <cmath>
+// `synopset render`: one image of one frame at a level, no server (SPEC §5); a thin client of the scene
+// pipeline (server/scene), as REST images are.
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
 #include <string>
 
-#include <glm/glm.hpp>
-
 #include "commands.hpp"
-#include "synopset/analysis/design.hpp"
 #include "synopset/analysis/display.hpp"
-#include "synopset/analysis/model.hpp"
-#include "synopset/analysis/smoothed_trajectory.hpp"
-#include "synopset/analysis/status.hpp"
-#include "synopset/analysis/unwrap.hpp"
-#include "synopset/net/dataset.hpp"
-#include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/colours.hpp"
-#include "synopset/renderer/layout.hpp"
-#include "synopset/renderer/orientation.hpp"
+#include "synopset/renderer/image.hpp"
 #include "synopset/renderer/renderer.hpp"
-#include "synopset/trajectory/parse_error.hpp"
-#include "synopset/trajectory/topology.hpp"
-#include "synopset/trajectory/trajectory_store.hpp"
+#include "synopset/scene/scene_builder.hpp"
 
 namespace synopset::app {
 namespace {
 
 namespace an = synopset::analysis;
 namespace rd = synopset::renderer;
-namespace tr = synopset::trajectory;
 
 struct RenderArgs {
   std::string topology, trajectory, design, layout2d, layout3d, output, size = "1280x720";
@@ -55,151 +41,36 @@ Size parse_size(const std::string& s) {
   return out;
 }
 
-// renderer::Status mirrors analysis::Status value for value (the renderer may not see analysis types).
-static_assert(int(an::Status::correct) == int(rd::Status::correct) &&
-              int(an::Status::incorrect) == int(rd::Status::incorrect) &&
-              int(an::Status::unbonded) == int(rd::Status::unbonded) &&
-              int(an::Status::single) == int(rd::Status::single) &&
-              int(an::Status::single_bonded) == int(rd::Status::single_bonded));
-rd::Status to_renderer(an::Status s) {
-  return rd::Status(static_cast<std::uint8_t>(s));
-}
-
-bool is_configuration(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto p = line.find_first_not_of(" \t\r");
-    if (p == std::string::npos) continue;
-    return line.compare(p, 1, "t") == 0 && line.find('=') != std::string::npos;
-  }
-  return false;
-}
-
-/// Positions of the design configuration (world frame, automatic layouts and the structure radius):
-/// the --design configuration itself, else the design's structure frame (as the server takes them),
-/// display-wrapped.
-std::vector<glm::vec3> design_positions(const RenderArgs& args, const tr::Topology& top,
-                                        const an::Design& design, const tr::TrajectoryStore& store,
-                                        const an::PairingSettings& settings) {
-  tr::Frame f;
-  if (!args.design.empty() && is_configuration(args.design)) {
-    tr::StoreOptions o;
-    o.use_cache = false;
-    tr::TrajectoryStore::open(args.design, top.size(), o)->read_frame(0, f);
-  } else {
-    store.read_frame(an::structure_frame(design, store, top, settings), f);
-  }
-  an::make_strands_whole(top, f);
-  an::wrap_for_display(f.r, f.box, an::PbcMode::center);
-  return std::vector<glm::vec3>(f.r.begin(), f.r.end());
-}
-
-/// Display coordinates of levels 5-7 (SPEC §3): unwrapped, smoothed for Snakes, wrapped by --pbc,
-/// re-centred by one offset so they fit in float.
-void fill_positions(const RenderArgs& args, const tr::Topology& top, an::Model model,
-                    tr::TrajectoryStore& store, std::size_t frame, an::PbcMode pbc, rd::Scene& scene) {
-  an::SmoothedTrajectory smooth(top, store);
-  tr::Frame raw = smooth.unwrapped(frame);
-  tr::Frame sm = smooth.smoothed(frame);
-  (void)args;
-  an::wrap_for_display(raw.r, raw.box, pbc);
-  if (pbc != an::PbcMode::none) an::wrap_like(sm.r, raw.r, raw.box);
-  glm::dvec3 mean(0.0);
-  for (const auto& r : raw.r) mean += r;
-  mean /= double(std::max<std::size_t>(raw.size(), 1));
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    scene.positions.push_back(glm::vec3(raw.r[i] - mean));
-    scene.a1.push_back(glm::vec3(raw.a1[i]));
-    scene.a3.push_back(glm::vec3(raw.a3[i]));
-    scene.backbone.push_back(glm::vec3(an::backbone_site(model, raw.r[i], raw.a1[i], raw.a3[i]) - mean));
-    scene.smoothed_backbone.push_back(
-        glm::vec3(an::backbone_site(model, sm.r[i], sm.a1[i], sm.a3[i]) - mean));
-  }
-}
-
-rd::Layout load_layout(const std::string& path, const std::vector<rd::StrandShape>& shapes) {
-  return rd::resolve_layout(rd::read_layout(path), shapes);
-}
-
-void set_camera(const RenderArgs& args, rd::Scene& scene) {
-  scene.camera = rd::front_camera(scene.structure_radius, scene.width, scene.height);
-  scene.camera.auto_camera = args.camera == "auto";
-  if (!scene.camera.auto_camera || scene.level < 4.0f) return;
-  const float aspect = float(scene.width) / float(scene.height);
-  if (scene.level < 5.0f) {
-    scene.camera = rd::camera_for_level(scene, scene.level, scene.camera);  // the schematic's framing
-  } else {
-    // Precise Snakes draw the smoothed sites, which lag the raw positions of a fast-drifting structure.
-    const bool snakes = scene.level < 6.0f && !scene.smoothed_backbone.empty();
-    scene.camera = rd::fit_camera(scene.camera, snakes ? scene.smoothed_backbone : scene.positions, aspect);
-  }
-  scene.camera.auto_camera = true;
-}
-
+/// The pipeline's scene for the arguments: a fresh builder, so the camera is the deterministic initial
+/// one that REST images also start from.
 rd::Scene build_scene(const RenderArgs& args, Size size) {
-  const tr::Topology top = tr::read_topology(args.topology);
-  auto store = tr::TrajectoryStore::open(args.trajectory, top.size(), store_options(args.common));
-  if (args.frame < 0 || std::size_t(args.frame) >= store->frame_count())
-    throw std::invalid_argument("--frame " + std::to_string(args.frame) +
-                                " is out of range: " + args.trajectory + " has " +
-                                std::to_string(store->frame_count()) + " frames (0-based)");
-  an::PairingSettings settings;
-  settings.model = an::select_model(args.model, std::filesystem::path(args.trajectory).parent_path());
-  const an::Design design = args.design.empty() ? an::infer_design(*store, top, settings)
-                                                : an::load_design(args.design, top, settings);
-  std::cerr << "design: " << design.source << "\n";
-  tr::Frame frame;
-  store->read_frame(std::size_t(args.frame), frame);
-  const auto bonds = an::analyse_frame(top, design, frame, args.frame, settings);
-
-  rd::Scene scene;
-  scene.width = size.w;
-  scene.height = size.h;
-  scene.level = args.level;
-  scene.quality = args.quality == "interactive" ? rd::Quality::interactive : rd::Quality::full;
-  scene.palette = *rd::parse_palette(args.palette);  // CLI checks the choice
-  std::vector<rd::StrandShape> shapes;
-  std::vector<std::vector<std::int32_t>> strand_nts;
+  scene::SourceFiles files;
+  files.topology = args.topology;
+  files.trajectory = args.trajectory;
+  files.design = args.design;
+  files.layout2d = args.layout2d;
+  files.layout3d = args.layout3d;
+  files.model = args.model;
+  files.model_dir = std::filesystem::path(args.trajectory).parent_path();
   std::vector<std::string> warnings;
-  const auto colours = net::strand_colours(top, args.topology, warnings);
+  const auto source = scene::Source::load(files, store_options(args.common), warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
-  for (std::size_t s = 0; s < top.strands.size(); ++s) {
-    rd::SceneStrand st;
-    st.id = top.strands[s].id;
-    st.nucleotides = top.strands[s].five_to_three;
-    st.circular = top.strands[s].circular;
-    st.colour = colours[s];
-    strand_nts.push_back(st.nucleotides);
-    shapes.push_back({st.id, int(st.nucleotides.size()), !top.new_format});
-    scene.strands.push_back(std::move(st));
-  }
-  for (std::size_t i = 0; i < top.size(); ++i) {
-    scene.status.push_back(to_renderer(bonds.status[i]));
-    const int b = top.base_type[i];
-    scene.base.push_back(b >= 0 && b < 4 ? rd::Base(b) : rd::Base::other);
-  }
-  // One world frame per dataset (issue 18): the design's principal axes; layouts are fitted to it.
-  auto design_pos = design_positions(args, top, design, *store, settings);
-  const rd::WorldFrame world = rd::principal_world_frame(design_pos);
-  rd::rotate_points(world.rotation, world.centre, design_pos);
-  scene.structure_radius = std::max(rd::bounding_radius(design_pos), 1.0f);
-  scene.layout3d = args.layout3d.empty()
-                       ? rd::auto_layout3d(strand_nts, design_pos)
-                       : rd::align_layout3d(rd::layout3d_to_world(load_layout(args.layout3d, shapes),
-                                                                  scene.structure_radius),
-                                            strand_nts, design_pos);
-  scene.layout2d =
-      args.layout2d.empty() ? rd::auto_layout2d(scene.layout3d) : load_layout(args.layout2d, shapes);
-  if (args.level > 4.0f) {
-    auto pbc = an::parse_pbc_mode(args.pbc);
-    if (!pbc) throw std::invalid_argument("--pbc must be center, box or none, got '" + args.pbc + "'");
-    fill_positions(args, top, settings.model, *store, std::size_t(args.frame), *pbc, scene);
-    rd::orient_scene(world.rotation, glm::vec3(0.0f), scene);  // positions are already centred
-  } else {
-    scene.positions = design_pos;
-  }
-  set_camera(args, scene);
+  std::cerr << "design: " << source->design().source << "\n";
+  const std::size_t frames = source->store()->frame_count();
+  if (args.frame < 0 || std::size_t(args.frame) >= frames)
+    throw std::invalid_argument("--frame " + std::to_string(args.frame) + " is out of range: " +
+                                args.trajectory + " has " + std::to_string(frames) + " frames (0-based)");
+  scene::View view;
+  view.frame = args.frame;
+  view.level = args.level;
+  view.width = size.w;
+  view.height = size.h;
+  view.auto_camera = args.camera == "auto";
+  view.quality = args.quality == "interactive" ? rd::Quality::interactive : rd::Quality::full;
+  view.palette = *rd::parse_palette(args.palette);  // CLI checks the choices
+  view.pbc = *an::parse_pbc_mode(args.pbc);
+  rd::Scene scene;
+  scene::SceneBuilder(source).build(view, scene);
   return scene;
 }
 

@@ -1,5 +1,5 @@
 # server/net: Beast HTTP + WebSocket on one port, sessions, shared sessions, REST, metrics, datasets
-# (SPEC §5). The only module that ties trajectory, analysis, renderer, playback and protocol together.
+# (SPEC §5). The only module that ties the scene pipeline, playback and protocol together.
 # Beast lives in few translation units (beast.hpp is precompiled: each Beast TU costs ~50 s otherwise).
 add_library(synopset_net
   src/http_types.cpp
@@ -11,7 +11,6 @@ add_library(synopset_net
   src/rest_dataset.cpp
   src/handle_request.cpp
   src/render_service.cpp
-  src/scene_builder.cpp
   src/render_job.cpp
   src/stream.cpp
   src/stream_policy.cpp
@@ -25,7 +24,8 @@ add_library(synopset_net
 add_library(synopset::net ALIAS synopset_net)
 target_include_directories(synopset_net PUBLIC include PRIVATE src)
 target_link_libraries(synopset_net
-  PUBLIC synopset::trajectory synopset::analysis synopset::renderer synopset::playback synopset::protocol
+  PUBLIC synopset::trajectory synopset::analysis synopset::renderer synopset::scene synopset::playback
+         synopset::protocol
          Boost::headers Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
 target_precompile_headers(synopset_net PRIVATE src/beast.hpp <nlohmann/json.hpp> <spdlog/spdlog.h>)

@@ -95,3 +95,26 @@ TEST_CASE("bad REST queries are 400/404 with JSON errors", "[net][rest]") {
   CHECK(ir.width == 320);
   CHECK(ir.png);
 }
+
+TEST_CASE("REST images take pbc and quality as the CLI does, and refuse other values", "[net][rest]") {
+  SnodinServer s;
+  auto image = [&](const std::string& query) {
+    auto r = handle_request({"GET", kBase + "/frames/2/image?" + query}, s.ctx);
+    REQUIRE(std::holds_alternative<ImageRequest>(r));
+    return std::get<ImageRequest>(r);
+  };
+  CHECK(image("level=5").quality == synopset::renderer::Quality::full);  // the defaults
+  CHECK(image("level=5").pbc == synopset::analysis::PbcMode::center);
+  CHECK(image("quality=interactive").quality == synopset::renderer::Quality::interactive);
+  CHECK(image("quality=full").quality == synopset::renderer::Quality::full);
+  CHECK(image("pbc=box").pbc == synopset::analysis::PbcMode::box);
+  CHECK(image("pbc=none").pbc == synopset::analysis::PbcMode::none);
+  CHECK(image("pbc=centre").pbc == synopset::analysis::PbcMode::center);
+  for (const char* bad : {"pbc=sideways", "pbc=", "quality=best", "quality=FULL", "quality="}) {
+    INFO(bad);
+    const auto j = s.get_json(kBase + "/frames/2/image?" + bad, 400);
+    CHECK(j.at("error").at("code") == "bad_query");
+    CHECK(j.at("error").at("message").get<std::string>().find(std::string(bad).substr(0, 3)) !=
+          std::string::npos);
+  }
+}

@@ -4,52 +4,26 @@
 
 #include <utility>
 
-#include "synopset/analysis/display.hpp"
-#include "synopset/analysis/unwrap.hpp"
-#include "synopset/renderer/colours.hpp"
-#include "synopset/renderer/layout.hpp"
-#include "synopset/renderer/orientation.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 
 namespace synopset::net {
 namespace fs = std::filesystem;
 namespace {
 
-analysis::PairingSettings settings_for(const DatasetFiles& files, const DatasetOptions& options) {
-  analysis::PairingSettings s;
-  s.model = analysis::select_model(!options.model.empty() ? options.model : files.model, files.dir);
-  return s;
-}
-
-bool is_configuration(const fs::path& p) {
-  const auto ext = p.extension().string();
-  return ext == ".dat" || ext == ".conf" || ext == ".oxdna";
-}
-
-std::vector<glm::vec3> display_positions(const trajectory::Topology& top, trajectory::Frame frame) {
-  analysis::make_strands_whole(top, frame);
-  analysis::wrap_for_display(frame.r, frame.box, analysis::PbcMode::center);
-  std::vector<glm::vec3> out(frame.size());
-  for (std::size_t i = 0; i < frame.size(); ++i) out[i] = glm::vec3(frame.r[i]);
-  return out;
+/// The scene pipeline's view of a dataset's files (the model: `serve --model`, else the manifest's).
+scene::SourceFiles source_files(const DatasetFiles& files, const DatasetOptions& options) {
+  scene::SourceFiles f;
+  f.topology = files.topology;
+  f.trajectory = files.trajectory;
+  f.design = files.design;
+  f.layout2d = files.layout2d;
+  f.layout3d = files.layout3d;
+  f.model = !options.model.empty() ? options.model : files.model;
+  f.model_dir = files.dir;
+  return f;
 }
 
 }  // namespace
-
-std::vector<glm::vec3> strand_colours(const trajectory::Topology& topology, const std::string& topology_file,
-                                      std::vector<std::string>& warnings) {
-  std::vector<glm::vec3> out;
-  for (const auto& st : topology.strands) {
-    const auto choice = renderer::choose_strand_colour(st.colour, out.size());
-    if (choice.replaced)
-      warnings.push_back(topology_file + ":" + std::to_string(st.line) + ": strand " + std::to_string(st.id) +
-                         " color=" + renderer::to_hex(renderer::from_rgb24(*st.colour)) +
-                         " could pass for a status colour; drawn in " + renderer::to_hex(choice.colour) +
-                         " instead");
-    out.push_back(choice.colour);
-  }
-  return out;
-}
 
 Dataset::Dataset(DatasetFiles files, DatasetOptions options)
     : files_(std::move(files)), options_(std::move(options)) {}
@@ -81,8 +55,6 @@ void Dataset::start() {
 
 void Dataset::load() {
   try {
-    topology_ = std::make_unique<trajectory::Topology>(trajectory::read_topology(files_.topology));
-    settings_ = settings_for(files_, options_);
     trajectory::StoreOptions so;
     so.cache_dir = options_.cache_dir;
     so.threads = options_.threads;
@@ -95,22 +67,20 @@ void Dataset::load() {
       progress_.index_per_second = s > 0 ? fraction * size / s : 0.0;
       progress_.index_eta_s = fraction > 0 ? s * (1.0 - fraction) / fraction : 0.0;
     };
-    auto store = std::shared_ptr<trajectory::TrajectoryStore>(
-        trajectory::TrajectoryStore::open(files_.trajectory, topology_->size(), so));
-    if (store->frame_count() == 0) throw DatasetError(files_.trajectory.string() + ": no complete frame");
-    if (auto w = store->tail_warning(); !w.empty()) spdlog::warn("{}: {}", files_.trajectory.string(), w);
-    design_ = files_.design.empty() ? analysis::infer_design(*store, *topology_, settings_)
-                                    : analysis::load_design(files_.design, *topology_, settings_);
+    // Topology, store (index), model, design and scene template: the scene pipeline's one loader.
+    std::vector<std::string> warnings;
+    source_ = scene::Source::load(source_files(files_, options_), so, warnings);
+    for (const auto& w : warnings) spdlog::warn("dataset {}: {}", id(), w);
+    auto store = source_->store();
     {
       std::lock_guard lock(mutex_);
       store_ = store;
     }
-    build_scene_template();
     analysis::BondTableOptions bo;
-    bo.settings = settings_;
+    bo.settings = settings();
     bo.threads = options_.threads;
     bo.cache_dir = options_.cache_dir;
-    auto table = std::make_shared<analysis::SynopBondTable>(*store, *topology_, *design_, bo);
+    auto table = std::make_shared<analysis::SynopBondTable>(*store, topology(), design(), bo);
     if (!table->cache_warning().empty()) spdlog::warn("dataset {}: {}", id(), table->cache_warning());
     {
       std::lock_guard lock(mutex_);
@@ -120,8 +90,8 @@ void Dataset::load() {
     }
     if (!stopping_) table->start();
     ready_ = true;
-    spdlog::info("dataset {}: {} nucleotides, {} strands, {} frames, design {}", id(), topology_->size(),
-                 topology_->strand_count(), store->frame_count(), design_->source);
+    spdlog::info("dataset {}: {} nucleotides, {} strands, {} frames, design {}", id(), topology().size(),
+                 topology().strand_count(), store->frame_count(), design().source);
   } catch (const std::exception& e) {
     std::lock_guard lock(mutex_);
     progress_.phase = DatasetProgress::Phase::failed;
@@ -129,64 +99,6 @@ void Dataset::load() {
     spdlog::error("dataset {}: {}", id(), e.what());
   }
   ready_cv_.notify_all();
-}
-
-void Dataset::build_scene_template() {
-  auto scene = std::make_shared<renderer::Scene>();
-  const auto& top = *topology_;
-  std::vector<renderer::StrandShape> shapes;
-  std::vector<std::vector<std::int32_t>> strand_nts;
-  std::vector<std::string> warnings;
-  const auto colours = strand_colours(top, files_.topology.string(), warnings);
-  for (const auto& w : warnings) spdlog::warn("{}", w);
-  for (std::size_t s = 0; s < top.strand_count(); ++s) {
-    const auto& st = top.strands[s];
-    renderer::SceneStrand ss;
-    ss.id = st.id;
-    ss.nucleotides = st.five_to_three;
-    ss.circular = st.circular;
-    ss.colour = colours[s];
-    scene->strands.push_back(ss);
-    shapes.push_back({st.id, static_cast<int>(st.nucleotides.size()), !top.new_format});
-    strand_nts.push_back(st.five_to_three);
-  }
-  scene->base.resize(top.size());
-  for (std::size_t i = 0; i < top.size(); ++i)
-    scene->base[i] = top.base_type[i] >= 0 && top.base_type[i] <= 3
-                         ? static_cast<renderer::Base>(top.base_type[i])
-                         : renderer::Base::other;
-  trajectory::Frame design_frame;
-  if (!files_.design.empty() && is_configuration(files_.design)) {
-    auto one =
-        trajectory::TrajectoryStore::open(files_.design, top.size(), {options_.cache_dir, false, 1, {}});
-    one->read_frame(0, design_frame);
-  } else {
-    store_->read_frame(analysis::structure_frame(*design_, *store_, top, settings_), design_frame);
-  }
-  // One world frame per dataset (issue 18): the design's principal axes; layouts are fitted to it.
-  auto positions = display_positions(top, design_frame);
-  world_frame_ = renderer::principal_world_frame(positions);
-  renderer::rotate_points(world_frame_.rotation, world_frame_.centre, positions);
-  scene->structure_radius = renderer::bounding_radius(positions);
-  try {
-    if (!files_.layout3d.empty())
-      scene->layout3d = renderer::align_layout3d(
-          renderer::layout3d_to_world(
-              renderer::resolve_layout(renderer::read_layout(files_.layout3d), shapes),
-              scene->structure_radius),
-          strand_nts, positions);
-  } catch (const std::exception& e) {
-    spdlog::warn("{} (generating a 3D layout instead)", e.what());
-  }
-  if (scene->layout3d.empty()) scene->layout3d = renderer::auto_layout3d(strand_nts, positions);
-  try {
-    if (!files_.layout2d.empty())
-      scene->layout2d = renderer::resolve_layout(renderer::read_layout(files_.layout2d), shapes);
-  } catch (const std::exception& e) {
-    spdlog::warn("{} (generating a 2D layout instead)", e.what());
-  }
-  if (scene->layout2d.empty()) scene->layout2d = renderer::auto_layout2d(scene->layout3d);
-  scene_template_ = scene;
 }
 
 bool Dataset::wait_ready(std::chrono::milliseconds timeout) {
@@ -231,12 +143,12 @@ std::size_t Dataset::take_in_changes() {
 // A fresh table over the store's current index (the old one is stopped and dropped).
 void Dataset::replace_table() {
   analysis::BondTableOptions bo;
-  bo.settings = settings_;
+  bo.settings = settings();
   bo.threads = options_.threads;
   bo.cache_dir = options_.cache_dir;
   auto st = store();
   if (auto old = table()) old->abandon();
-  auto table = std::make_shared<analysis::SynopBondTable>(*st, *topology_, *design_, bo);
+  auto table = std::make_shared<analysis::SynopBondTable>(*st, topology(), design(), bo);
   if (!table->cache_warning().empty()) spdlog::warn("dataset {}: {}", id(), table->cache_warning());
   std::shared_ptr<analysis::SynopBondTable> old;
   {
@@ -320,7 +232,7 @@ std::int64_t Dataset::step(std::size_t frame) const {
 analysis::FrameBonds Dataset::frame_bonds(std::size_t frame) const {
   trajectory::Frame f;
   store()->read_frame(frame, f);
-  return analysis::analyse_frame(*topology_, *design_, f, static_cast<std::int64_t>(frame), settings_);
+  return analysis::analyse_frame(topology(), design(), f, static_cast<std::int64_t>(frame), settings());
 }
 
 std::vector<analysis::Event> Dataset::events() const {
@@ -340,7 +252,7 @@ std::vector<analysis::Event> Dataset::events() const {
 
 std::vector<int> Dataset::strand_lengths() const {
   std::vector<int> out;
-  for (const auto& s : topology_->strands) out.push_back(static_cast<int>(s.nucleotides.size()));
+  for (const auto& s : topology().strands) out.push_back(static_cast<int>(s.nucleotides.size()));
   return out;
 }
 

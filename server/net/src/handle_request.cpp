@@ -63,6 +63,16 @@ std::variant<HttpResponse, ImageRequest> image_request(const std::shared_ptr<Dat
   const std::string fmt = q.count("format") ? q.at("format") : "jpeg";
   if (fmt != "jpeg" && fmt != "png") return error_response(400, "bad_query", "'format' must be jpeg or png");
   r.png = fmt == "png";
+  if (auto it = q.find("quality"); it != q.end()) {
+    if (it->second != "interactive" && it->second != "full")
+      return error_response(400, "bad_query", "'quality' must be interactive or full");
+    r.quality = it->second == "full" ? renderer::Quality::full : renderer::Quality::interactive;
+  }
+  if (auto it = q.find("pbc"); it != q.end()) {
+    const auto pbc = analysis::parse_pbc_mode(it->second);
+    if (!pbc) return error_response(400, "bad_query", "'pbc' must be center, box or none");
+    r.pbc = *pbc;
+  }
   if (frame >= d->frame_count())
     return error_response(404, "no_such_frame",
                           "frame " + std::to_string(frame) + " is beyond the last frame (" +

@@ -147,6 +147,8 @@ void HttpSession::render_image(const ImageRequest& ir, bool keep_alive, unsigned
   job.view.level = ir.level;
   job.view.width = ir.width;
   job.view.height = ir.height;
+  job.quality = ir.quality;
+  job.pbc = ir.pbc;
   job.encoding = ir.png ? ImageEncoding::png : ImageEncoding::jpeg;
   job.jpeg_quality = ir.jpeg_quality;
   // Rendered on the render thread, answered on this session's strand.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "synopset/net/palette_message.hpp"
 #include "synopset/protocol/messages.hpp"
 #include "synopset/renderer/image.hpp"
 
@@ -48,11 +49,11 @@ std::shared_ptr<std::vector<std::uint8_t>> package(const RenderJob& job, const r
 
 RenderResult draw(const RenderJob& job, RenderContext& ctx, Metrics& metrics) {
   const auto t0 = Clock::now();
-  std::optional<SceneBuilder> own;
-  SceneBuilder* builder = job.builder.get();
-  if (!builder) builder = &own.emplace(job.dataset);
+  std::optional<scene::SceneBuilder> own;
+  scene::SceneBuilder* builder = job.builder.get();
+  if (!builder) builder = &own.emplace(job.dataset->source());
   renderer::Scene scene;
-  builder->build(job.view, job.quality, scene);
+  builder->build(scene_view(job), scene);
   ctx.renderer->render(scene, *ctx.image);
   const auto t1 = Clock::now();
   std::vector<std::uint8_t> encoded;
@@ -72,6 +73,23 @@ RenderResult draw(const RenderJob& job, RenderContext& ctx, Metrics& metrics) {
 }
 
 }  // namespace
+
+scene::View scene_view(const RenderJob& job) {
+  const auto& v = job.view;
+  scene::View out;
+  out.frame = v.frame;
+  out.sub_frame = v.sub_frame;
+  out.level = v.level;
+  out.camera = {v.camera.yaw, v.camera.pitch, v.camera.zoom, v.camera.pan_x, v.camera.pan_y};
+  out.auto_camera = v.auto_camera;
+  out.width = v.width;
+  out.height = v.height;
+  out.strand_order = v.strand_order;
+  out.palette = session_palette(v, *job.dataset);
+  out.quality = job.quality;
+  out.pbc = job.pbc;
+  return out;
+}
 
 protocol::Counts status_counts(std::int64_t frame, const std::vector<renderer::Status>& status) {
   protocol::Counts c;

@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include "scene_builder.hpp"
 #include "synopset/net/dataset.hpp"
 #include "synopset/net/metrics.hpp"
 #include "synopset/net/render_service.hpp"
@@ -15,6 +14,7 @@
 #include "synopset/protocol/frame_header.hpp"
 #include "synopset/protocol/messages.hpp"
 #include "synopset/renderer/scene.hpp"
+#include "synopset/scene/scene_builder.hpp"
 
 namespace synopset::net {
 
@@ -23,11 +23,13 @@ enum class ImageEncoding { jpeg, png };
 /// One image: what to draw, at which quality, encoded how, handed back how.
 struct RenderJob {
   /// A stream's builder (it keeps a smoothing window and the auto camera between frames; render
-  /// thread only). Null: a fresh builder for `dataset`, for this image alone.
-  std::shared_ptr<SceneBuilder> builder;
-  std::shared_ptr<Dataset> dataset;  ///< read only when `builder` is null
+  /// thread only). Null: a fresh builder for `dataset`, for this image alone (a one-shot image: the
+  /// pipeline's deterministic initial camera).
+  std::shared_ptr<scene::SceneBuilder> builder;
+  std::shared_ptr<Dataset> dataset;  ///< the dataset drawn (ready); its default palette is used
   playback::ViewState view;          ///< frame, step, level, camera, size (view.jpeg_quality is unused)
   renderer::Quality quality = renderer::Quality::full;
+  analysis::PbcMode pbc = analysis::PbcMode::center;  ///< display wrapping (levels above 4)
   ImageEncoding encoding = ImageEncoding::jpeg;
   int jpeg_quality = 90;  ///< 1..100
   /// Set: the bytes are a binary frame message (a header of this kind with sequence 0, then the image;
@@ -51,6 +53,10 @@ struct RenderResult {
   /// The status counts of the scene drawn (view.frame), so a legend matches the picture; unset on error.
   std::optional<protocol::Counts> counts;
 };
+
+/// The scene pipeline's view for a job: the view state's frame, time, level, camera, size and strand
+/// order, the job's quality and wrapping, the palette of session_palette.
+scene::View scene_view(const RenderJob& job);
 
 /// How many nucleotides of `status` have each status (single_bonded counts as incorrect, as drawn).
 protocol::Counts status_counts(std::int64_t frame, const std::vector<renderer::Status>& status);

@@ -100,7 +100,7 @@ HttpResponse dataset_metadata(const Dataset& d) {
 HttpResponse dataset_strands(const Dataset& d) {
   const auto& top = d.topology();
   const auto designed = d.design().designed_per_strand(top);
-  const auto scene = d.scene_template();  // identity colours, as drawn
+  const auto& strands = d.source()->scene_template().strands;  // identity colours, as drawn
   json list = json::array();
   for (std::size_t s = 0; s < top.strand_count(); ++s) {
     const auto& st = top.strands[s];
@@ -109,7 +109,7 @@ HttpResponse dataset_strands(const Dataset& d) {
                     {"circular", st.circular},
                     {"sequence", top.sequence_5to3(s)},
                     {"designed", designed[s]},
-                    {"colour", renderer::to_hex(scene->strands[s].colour)},
+                    {"colour", renderer::to_hex(strands[s].colour)},
                     {"nucleotides_5to3", st.five_to_three}});
   }
   return json_response({{"strands", list}});

@@ -102,14 +102,15 @@ void Stream::run(const action::SkipFrame&) {
   metrics_.frames_skipped_total++;
 }
 
-std::shared_ptr<SceneBuilder> Stream::builder() {
-  if (!builder_) builder_ = std::make_shared<SceneBuilder>(dataset_);
+std::shared_ptr<scene::SceneBuilder> Stream::builder() {
+  if (!builder_) builder_ = std::make_shared<scene::SceneBuilder>(dataset_->source());
   return builder_;
 }
 
 void Stream::run(const action::Render& a) {
   RenderJob job;
   job.builder = builder();
+  job.dataset = dataset_;
   job.view = a.view;
   job.quality = a.quality;
   job.jpeg_quality = a.view.jpeg_quality;
@@ -125,6 +126,7 @@ void Stream::run(const action::Screenshot& a) {
   const bool png = a.format == protocol::ImageFormat::png;
   RenderJob job;
   job.builder = builder();
+  job.dataset = dataset_;
   job.view = a.view;
   job.encoding = png ? ImageEncoding::png : ImageEncoding::jpeg;
   job.jpeg_quality = 95;

@@ -8,13 +8,13 @@
 
 #include "beast.hpp"
 #include "client_link.hpp"
-#include "scene_builder.hpp"
 #include "stream_policy.hpp"
 #include "synopset/net/dataset.hpp"
 #include "synopset/net/metrics.hpp"
 #include "synopset/net/render_service.hpp"
 #include "synopset/net/server_config.hpp"
 #include "synopset/protocol/messages.hpp"
+#include "synopset/scene/scene_builder.hpp"
 
 namespace synopset::net {
 
@@ -53,7 +53,7 @@ class Stream : public std::enable_shared_from_this<Stream> {
   /// Queues `text` for member `to` (empty: every member); counts error messages.
   void send_text(const std::string& to, std::shared_ptr<const std::string> text, Coalesce kind, bool error);
   std::shared_ptr<ClientLink> link(const std::string& id) const;
-  std::shared_ptr<SceneBuilder> builder();
+  std::shared_ptr<scene::SceneBuilder> builder();
   // Dataset -> messages (stream_updates.cpp).
   DatasetFacts facts() const;
   protocol::SynopBond synopbond_message(const analysis::SynopBondTable& table, int columns) const;
@@ -68,7 +68,7 @@ class Stream : public std::enable_shared_from_this<Stream> {
   Clock::time_point epoch_ = Clock::now();
   std::vector<std::pair<std::string, std::weak_ptr<ClientLink>>> links_;  ///< members by id
   StreamPolicy policy_;
-  std::shared_ptr<SceneBuilder> builder_;  ///< made on first use; used on the render thread only
+  std::shared_ptr<scene::SceneBuilder> builder_;  ///< made on first use; used on the render thread only
 };
 
 }  // namespace synopset::net

@@ -16,18 +16,12 @@
 #include "synopset/analysis/status.hpp"
 #include "synopset/analysis/synopbond_table.hpp"
 #include "synopset/net/dataset_files.hpp"
-#include "synopset/renderer/orientation.hpp"
 #include "synopset/renderer/scene.hpp"
+#include "synopset/scene/source.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
 
 namespace synopset::net {
-
-/// Identity colours of a topology's strands (colours.hpp: choose_strand_colour): each strand's
-/// `color=` unless it could pass for a status colour, then (and without one) the generated colour.
-/// Each replaced colour adds one warning "topology_file:line: ..." to `warnings`.
-std::vector<glm::vec3> strand_colours(const trajectory::Topology& topology, const std::string& topology_file,
-                                      std::vector<std::string>& warnings);
 
 /// How datasets are opened.
 struct DatasetOptions {
@@ -53,10 +47,10 @@ struct DatasetProgress {
   std::string warning;           ///< the last refresh's problem in the same form, empty when none
 };
 
-/// One served dataset: files, topology, trajectory store, design, the SynopBond table computed in the
-/// background, layouts and the static part of its scenes. start() returns at once; indexing, the
-/// design and the table run on a background thread, and the dataset plays as soon as its index exists
-/// (ready()). refresh() takes in frames appended to a growing trajectory. All public members are
+/// One served dataset: its scene source (topology, trajectory store, design, colours, layouts, world
+/// frame: scene::Source) and the SynopBond table computed in the background. start() returns at once;
+/// indexing, the design and the table run on a background thread, and the dataset plays as soon as its index
+/// exists (ready()). refresh() takes in frames appended to a growing trajectory. All public members are
 /// thread-safe; the objects returned by store()/table() stay valid while the Dataset lives (a
 /// re-indexed file replaces them only under refresh(), which keeps the old ones alive through the
 /// shared pointers handed out).
@@ -88,18 +82,15 @@ class Dataset {
   DatasetProgress progress() const;
 
   // Valid only when ready():
-  const trajectory::Topology& topology() const { return *topology_; }
+  /// What scenes are built from (scene::SceneBuilder): the store, design, colours, layouts, world frame.
+  std::shared_ptr<const scene::Source> source() const { return source_; }
+  const trajectory::Topology& topology() const { return source_->topology(); }
   std::shared_ptr<trajectory::TrajectoryStore> store() const;
   std::shared_ptr<analysis::SynopBondTable> table() const;
-  const analysis::Design& design() const { return *design_; }
-  analysis::PairingSettings settings() const { return settings_; }
+  const analysis::Design& design() const { return source_->design(); }
+  analysis::PairingSettings settings() const { return source_->settings(); }
   std::size_t frame_count() const;
   std::int64_t step(std::size_t frame) const;
-  /// Static scene parts: strands with colours, base types, layouts (world units), structure radius.
-  std::shared_ptr<const renderer::Scene> scene_template() const { return scene_template_; }
-  /// The world frame every scene of this dataset is drawn in (principal axes of the design; issue 18).
-  /// Set with the scene template, before ready().
-  const renderer::WorldFrame& world_frame() const { return world_frame_; }
   /// Pairs, statuses and strand counts of one frame (reads and analyses it). Throws ParseError.
   analysis::FrameBonds frame_bonds(std::size_t frame) const;
   /// Events of the computed prefix of the table (recomputed when the table has grown).
@@ -109,7 +100,6 @@ class Dataset {
 
  private:
   void load();
-  void build_scene_template();
   bool check_gone();
   std::size_t take_in_changes();
   void replace_table();
@@ -122,13 +112,9 @@ class Dataset {
   mutable std::mutex mutex_;  // guards progress_, store_, table_, events cache
   DatasetProgress progress_;
   std::chrono::steady_clock::time_point index_start_;
-  std::unique_ptr<trajectory::Topology> topology_;
-  std::optional<analysis::Design> design_;
-  analysis::PairingSettings settings_;
+  std::shared_ptr<const scene::Source> source_;  ///< set once by load(), before ready_
   std::shared_ptr<trajectory::TrajectoryStore> store_;
   std::shared_ptr<analysis::SynopBondTable> table_;
-  std::shared_ptr<const renderer::Scene> scene_template_;
-  renderer::WorldFrame world_frame_;
   mutable std::vector<analysis::Event> events_;
   mutable std::size_t events_frames_ = static_cast<std::size_t>(-1);
   std::string refresh_error_;  // the last refresh error logged (refresh() runs on one thread)

@@ -5,9 +5,11 @@
 #include <string>
 #include <variant>
 
+#include "synopset/analysis/display.hpp"
 #include "synopset/net/dataset_registry.hpp"
 #include "synopset/net/http_types.hpp"
 #include "synopset/net/metrics.hpp"
+#include "synopset/renderer/scene.hpp"
 
 namespace synopset::net {
 
@@ -28,6 +30,8 @@ struct ImageRequest {
   int height = 720;
   bool png = false;
   int jpeg_quality = 90;
+  renderer::Quality quality = renderer::Quality::full;  ///< `quality=interactive|full`
+  analysis::PbcMode pbc = analysis::PbcMode::center;    ///< `pbc=center|box|none`, as `render --pbc`
 };
 
 /// Answers one HTTP request: REST (SPEC §5), /metrics, or a static file from the web root. Pure apart

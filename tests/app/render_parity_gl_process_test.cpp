@@ -1,0 +1,130 @@
+// One scene pipeline (issue 18): `synopset render` and the REST image of the same frame, level and size
+// decode to the same pixels (quality full, camera auto, pbc center), at every level and in the middle
+// of the transitions that morph layouts into simulated positions.
+#include <signal.h>
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "../net/temp_dir.hpp"
+#include "run_synopset.hpp"
+#include "serve_process.hpp"
+#include "synopset/renderer/image.hpp"
+
+using namespace synopset;
+using namespace synopset::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kWidth = 480, kHeight = 270;
+const double kLevels[] = {1.0, 2.0, 3.0, 4.0, 4.5, 5.0, 5.5, 6.0, 7.0};
+
+/// A dataset as the server discovers it and as the CLI is given it.
+struct Case {
+  std::string id;
+  fs::path dir;
+  std::string cli_files;  ///< topology, trajectory and the design / layout options, quoted
+  std::size_t frame = 0;
+};
+
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+/// Waits until the server says the dataset is ready.
+bool wait_dataset_ready(unsigned short port, const std::string& id) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (std::chrono::steady_clock::now() < end) {
+    const auto r = http_get(port, "/api/datasets/" + id);
+    if (r.status == 200 && nlohmann::json::parse(r.body).value("ready", false)) return true;
+    std::this_thread::sleep_for(100ms);
+  }
+  return false;
+}
+
+long differing_pixels(const renderer::Image& a, const renderer::Image& b) {
+  long n = 0;
+  for (std::size_t i = 0; i + 3 < a.rgba.size(); i += 4)
+    n += a.rgba[i] != b.rgba[i] || a.rgba[i + 1] != b.rgba[i + 1] || a.rgba[i + 2] != b.rgba[i + 2];
+  return n;
+}
+
+long drawn_pixels(const renderer::Image& img) {
+  long n = 0;
+  const std::uint8_t* bg = img.pixel(0, 0);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t* p = img.pixel(x, y);
+      n += p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2];
+    }
+  return n;
+}
+
+void check_parity(const Case& c, unsigned short port, const fs::path& tmp) {
+  for (double level : kLevels) {
+    INFO(c.id << " frame " << c.frame << " level " << level);
+    const std::string target = "/api/datasets/" + c.id + "/frames/" + std::to_string(c.frame) +
+                               "/image?format=png&quality=full&pbc=center&width=" + std::to_string(kWidth) +
+                               "&height=" + std::to_string(kHeight) + "&level=" + std::to_string(level);
+    const auto rest = http_get(port, target);
+    INFO(target << " -> " << rest.status << " " << rest.body.substr(0, 200));
+    REQUIRE(rest.status == 200);
+    const fs::path png = tmp / "cli.png";
+    const auto cli = run_synopset("render " + c.cli_files + " --frame " + std::to_string(c.frame) +
+                                      " --level " + std::to_string(level) + " --size " +
+                                      std::to_string(kWidth) + "x" + std::to_string(kHeight) +
+                                      " --quality full --camera auto --pbc center -o " + quoted(png),
+                                  tmp);
+    INFO(cli.err);
+    REQUIRE(cli.status == 0);
+    const auto a = renderer::decode_png({rest.body.begin(), rest.body.end()});
+    const auto b = renderer::decode_png(std::vector<std::uint8_t>(
+        std::istreambuf_iterator<char>(*std::make_unique<std::ifstream>(png, std::ios::binary)), {}));
+    REQUIRE(a.width == b.width);
+    REQUIRE(a.height == b.height);
+    CHECK(drawn_pixels(a) > 200);
+    CHECK(differing_pixels(a, b) == 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("synopset render and REST images decode to the same pixels at levels 1-7, 4.5 and 5.5",
+          "[app][gl][scene]") {
+  TempDir tmp;
+  // A real oxDNA run (committed, trimmed): four circular strands, a pairs design, generated layouts.
+  const fs::path tetra = fs::path(SYNOPSET_TRIMMED_RUNS) / "tetrahedron-25C";
+  const Case real{"tetrahedron-25C", tetra,
+                  quoted(tetra / "tetra.top") + " " + quoted(tetra / "trajectory.dat") + " --design " +
+                      quoted(tetra / "designed_pairs.txt"),
+                  5};
+  // A demo dataset: a design pairs file and both layout files.
+  const fs::path demo_dir = tmp.path() / "tiny";
+  write_tiny_demo(demo_dir);
+  const Case demo{"tiny", demo_dir,
+                  quoted(demo_dir / demo::kTopologyFile) + " " + quoted(demo_dir / demo::kTrajectoryFile) +
+                      " --design " + quoted(demo_dir / demo::kPairsFile) + " --layout2d " +
+                      quoted(demo_dir / demo::kLayout2dFile) + " --layout3d " +
+                      quoted(demo_dir / demo::kLayout3dFile),
+                  12};
+  unsigned short port = 0;
+  {
+    ReservedPort free;
+    port = free.port();
+  }
+  const auto log = tmp.path() / "serve.log";
+  const pid_t pid = spawn_serve({"--port", std::to_string(port), "--cache-dir",
+                                 (tmp.path() / "cache").string(), real.dir.string(), demo.dir.string()},
+                                log);
+  const bool up = wait_healthy(port, std::chrono::seconds(60)) && wait_dataset_ready(port, real.id) &&
+                  wait_dataset_ready(port, demo.id);
+  INFO(slurp(log));
+  REQUIRE(up);
+  check_parity(real, port, tmp.path());
+  check_parity(demo, port, tmp.path());
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+}
