@@ -91,7 +91,7 @@ void check_parity(const Case& c, unsigned short port, const fs::path& tmp) {
 
 }  // namespace
 
-TEST_CASE("synopset render and REST images decode to the same pixels at levels 1-7, 4.5 and 5.5",
+TEST_CASE("synopset render and REST images decode to the same pixels at levels 1 to 7 and mid-transition",
           "[app][gl][scene]") {
   TempDir tmp;
   // A real oxDNA run (committed, trimmed): four circular strands, a pairs design, generated layouts.
