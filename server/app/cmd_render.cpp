@@ -113,7 +113,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--quality", args->quality, "interactive or full")
       ->check(CLI::IsMember({"interactive", "full"}));
   cmd->add_option("--camera", args->camera, "auto or fixed")->check(CLI::IsMember({"auto", "fixed"}));
-  cmd->add_option("--pbc", args->pbc, "center, box or none (levels 5-7)")
+  cmd->add_option("--pbc", args->pbc, "center, box or none (simulated positions: levels above 4)")
       ->check(CLI::IsMember({"center", "centre", "box", "none"}));
   cmd->add_option("--model", args->model,
                   "oxdna2 or oxdna1 (default: from the dataset's input file, else oxdna2)");
