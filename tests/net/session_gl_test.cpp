@@ -78,6 +78,7 @@ TEST_CASE("hello gives a state and a first JPEG frame with a valid header", "[ne
 TEST_CASE("each stream frame comes right after the counts of its frame, which agree with REST's statuses",
           "[net][session][gl]") {
   ServerFixture f;
+  REQUIRE(f.dataset->wait_ready(kDeadline));  // topology() is valid once ready
   const auto nucleotides = static_cast<std::int64_t>(f.dataset->topology().size());
   auto c = f.connect();
   for (std::int64_t frame : {0, 150, 399}) {
