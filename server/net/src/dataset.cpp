@@ -87,9 +87,10 @@ void Dataset::load() {
       table_ = table;
       progress_.phase = DatasetProgress::Phase::ready;
       progress_.index_fraction = 1.0;
+      // With the phase, under the lock: wait_ready() wakes on the phase and must then see ready_.
+      ready_ = true;
     }
     if (!stopping_) table->start();
-    ready_ = true;
     spdlog::info("dataset {}: {} nucleotides, {} strands, {} frames, design {}", id(), topology().size(),
                  topology().strand_count(), store->frame_count(), design().source);
   } catch (const std::exception& e) {
