@@ -12,6 +12,8 @@ packages=(
 if [[ "${SYNOPSET_TEST_DEPS:-0}" == 1 ]]; then
   # clang-14 and libclang-rt-14-dev: the libFuzzer harnesses (tests/fuzz, scripts/fuzz.sh).
   packages+=(chromium shellcheck systemd python3-yaml curl iproute2 clang-14 libclang-rt-14-dev)
+  # The Python client's tests (clients/python): installed offline into a venv that sees these.
+  packages+=(python3-venv python3-setuptools python3-pytest python3-pandas)
   # Node.js may come from outside Debian (with its own npm); only install Debian's when none is there.
   command -v node >/dev/null || packages+=(nodejs)
   command -v npm >/dev/null || packages+=(npm)

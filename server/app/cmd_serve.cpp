@@ -117,6 +117,10 @@ void add_serve_command(CLI::App& app, int& exit_code) {
                   "Directory of the web client (default: the source tree's web-client/)");
   cmd->add_option("--allowed-origin", a->server.allowed_origins,
                   "Extra origin allowed to open WebSockets (repeatable; same origin always allowed)");
+  cmd->add_option(
+      "--cors-origin", a->server.cors_origins,
+      "Origin whose pages may read the REST API, e.g. https://sim.oxdna.org for \"Open in oxView\" "
+      "(repeatable; * = any)");
   cmd->add_option("--allowed-host", a->server.allowed_hosts,
                   "Extra host name clients may use to reach the server (repeatable; any port; "
                   "127.0.0.1, localhost, [::1] and a non-wildcard --host are always allowed)")

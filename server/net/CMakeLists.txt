@@ -10,6 +10,7 @@ add_library(synopset_net
   src/palette_message.cpp
   src/metrics.cpp
   src/rest_dataset.cpp
+  src/rest_export.cpp
   src/handle_request.cpp
   src/render_service.cpp
   src/scene_builder.cpp

@@ -3,9 +3,10 @@ add_executable(test_net
   rest_test.cpp
   dataset_faults_test.cpp
   colours_test.cpp
+  export_test.cpp
 )
 target_link_libraries(test_net PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
-                                       spdlog::spdlog synopset_test_main)
+                                       spdlog::spdlog PkgConfig::ZSTD synopset_test_main)
 target_compile_definitions(test_net PRIVATE SYNOPSET_PROTOCOL_FIXTURES="${SYNOPSET_PROTOCOL_FIXTURES}")
 catch_discover_tests(test_net PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 

@@ -33,6 +33,15 @@ async function fetchJson(path) {
   return body;
 }
 
+const OXVIEW_ORIGIN = 'https://sim.oxdna.org';
+
+/** oxView's page loading this server's topology and frame `frame` (oxView's `topology` and `configuration` URL parameters). */
+function oxviewUrl(pageHref, dataset, frame) {
+  const api = new URL(`api/datasets/${encodeURIComponent(dataset)}/`, pageHref);
+  const q = new URLSearchParams({ topology: new URL('topology', api).href, configuration: new URL(`frames/${frame}/conf`, api).href });
+  return `${OXVIEW_ORIGIN}/?${q}`;
+}
+
 class App {
   constructor(dataset, session, palette) {
     this.dataset = dataset;
@@ -123,11 +132,23 @@ class App {
     $('share-url').dataset.url = this.shareUrl();
   }
 
+  /** "Open in oxView" when the server lets oxView's page read its files (serve --cors-origin). */
+  offerOxview(origins) {
+    if (!origins.includes(OXVIEW_ORIGIN) && !origins.includes('*')) return;
+    const link = $('btn-oxview');
+    link.hidden = false;
+    const update = () => { link.href = oxviewUrl(location.href, this.dataset, this.lastFrame?.frame ?? 0); };
+    update();
+    link.addEventListener('pointerdown', update);
+    link.addEventListener('focus', update);
+  }
+
   async loadMeta() {
     try {
       const info = await fetchJson(`api/datasets/${encodeURIComponent(this.dataset)}`);
       const name = info?.name || info?.dataset?.name;
       if (name) $('dataset-name').textContent = name === this.dataset ? name : `${name} (${this.dataset})`;
+      this.offerOxview(info?.cors_origins ?? []);
     } catch (e) {
       if (e.status === 404) {
         this.conn.refuse(`no dataset '${this.dataset}'`);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rest_dataset.hpp"
+#include "rest_export.hpp"
 #include "synopset/protocol/messages.hpp"
 
 namespace synopset::net {
@@ -74,7 +75,7 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
   const auto& seg = t.segments;  // api datasets {id} ...
   auto d = ctx.datasets.find(seg[2]);
   if (!d) return not_found("no dataset '" + seg[2] + "'");
-  if (seg.size() == 3) return dataset_metadata(*d);
+  if (seg.size() == 3) return dataset_metadata(*d, ctx.cors_origins);
   if (!d->ready()) {
     const auto p = d->progress();
     if (p.phase == DatasetProgress::Phase::failed) return error_response(500, "dataset_failed", p.error);
@@ -88,6 +89,8 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
     if (what == "synopbond") return synopbond(*d, t.query);
     if (what == "stats") return stats(*d, t.query);
     if (what == "events") return events(*d);
+    if (what == "topology") return topology_file(*d);
+    if (what == "occupancy") return occupancy(*d, t.query);
   }
   if (seg.size() == 6 && what == "frames") {
     std::size_t frame = 0;
@@ -96,6 +99,9 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
       return error_response(400, "bad_frame", "frame index must be a non-negative integer");
     if (seg[5] == "bonds") return frame_bonds(*d, frame);
     if (seg[5] == "image") return image_request(d, frame, t.query);
+    if (seg[5] == "conf") return frame_conf(*d, frame);
+    if (seg[5] == "oxview") return frame_oxview(*d, frame, t.query);
+    if (seg[5] == "status") return frame_status(*d, frame);
   }
   return not_found("no endpoint " + t.segments.back() + " for datasets");
 }
@@ -144,11 +150,35 @@ HttpResponse serve_static(const fs::path& web_root, const std::vector<std::strin
   return r;
 }
 
-std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& req, const ApiContext& ctx) {
+namespace {
+
+bool cors_allowed(const std::string& origin, const ApiContext& ctx) {
+  if (origin.empty()) return false;
+  for (const auto& o : ctx.cors_origins)
+    if (o == origin || o == "*") return true;
+  return false;
+}
+
+// A CORS preflight: only listed origins, only for reading.
+HttpResponse preflight(const HttpRequest& req, const ApiContext& ctx) {
+  if (!cors_allowed(req.origin, ctx))
+    return error_response(403, "bad_origin",
+                          "origin '" + req.origin.substr(0, 100) +
+                              "' may not read this server's REST API; start it with --cors-origin ORIGIN");
+  HttpResponse r;
+  r.status = 204;
+  r.content_type.clear();
+  r.headers.emplace_back("Access-Control-Allow-Methods", "GET, HEAD");
+  r.headers.emplace_back("Access-Control-Max-Age", "600");
+  return r;
+}
+
+std::variant<HttpResponse, ImageRequest> route(const HttpRequest& req, const ApiContext& ctx) {
   try {
+    if (req.method == "OPTIONS") return preflight(req, ctx);
     if (req.method != "GET" && req.method != "HEAD") {
       auto r = error_response(405, "method_not_allowed", "only GET is supported");
-      r.headers.emplace_back("Allow", "GET, HEAD");
+      r.headers.emplace_back("Allow", "GET, HEAD, OPTIONS");
       return r;
     }
     const Target t = parse_target(req.target);
@@ -177,6 +207,23 @@ std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& req, 
   } catch (const std::exception& e) {
     return error_response(500, "internal", e.what());
   }
+}
+
+}  // namespace
+
+std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& req, const ApiContext& ctx) {
+  auto out = route(req, ctx);
+  auto* r = std::get_if<HttpResponse>(&out);
+  if (r == nullptr || ctx.cors_origins.empty()) return out;
+  r->headers.emplace_back("Vary", "Origin");
+  if (cors_allowed(req.origin, ctx)) {
+    r->headers.emplace_back("Access-Control-Allow-Origin", req.origin);
+    r->headers.emplace_back(
+        "Access-Control-Expose-Headers",
+        "Content-Disposition, X-Synopset-Dataset, X-Synopset-Frame, X-Synopset-Step, "
+        "X-Synopset-Model, X-Synopset-Units, X-Synopset-From, X-Synopset-To, X-Synopset-Steps");
+  }
+  return out;
 }
 
 }  // namespace synopset::net

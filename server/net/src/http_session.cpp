@@ -68,7 +68,8 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
   state_->metrics().http_requests_total++;
   if (!host_ok(req)) return;
   if (websocket::is_upgrade(req)) return upgrade(std::move(req));
-  const HttpRequest hr{std::string(req.method_string()), std::string(req.target())};
+  const HttpRequest hr{std::string(req.method_string()), std::string(req.target()),
+                       std::string(req[http::field::origin])};
   auto outcome = handle_request(hr, state_->api());
   if (auto* ir = std::get_if<ImageRequest>(&outcome))
     return render_image(*ir, req.keep_alive(), req.version());

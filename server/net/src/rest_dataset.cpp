@@ -75,8 +75,9 @@ json dataset_summary(const Dataset& d) {
   return j;
 }
 
-HttpResponse dataset_metadata(const Dataset& d) {
+HttpResponse dataset_metadata(const Dataset& d, const std::vector<std::string>& cors_origins) {
   json j = dataset_summary(d);
+  j["cors_origins"] = cors_origins;
   auto name = [](const std::filesystem::path& p) {
     return p.empty() ? json(nullptr) : json(p.filename().string());
   };

@@ -3,6 +3,7 @@
 // ready.
 #include <map>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -17,7 +18,9 @@ bool parse_size(const std::map<std::string, std::string>& query, const char* key
 
 nlohmann::json dataset_summary(const Dataset& d);
 nlohmann::json events_json(const Dataset& d);
-HttpResponse dataset_metadata(const Dataset& d);
+/// The dataset's metadata; `cors_origins` tells the page which other sites may read the REST API
+/// (the page offers "Open in oxView" when oxView's is among them).
+HttpResponse dataset_metadata(const Dataset& d, const std::vector<std::string>& cors_origins);
 HttpResponse dataset_strands(const Dataset& d);
 HttpResponse frame_bonds(const Dataset& d, std::size_t frame);
 HttpResponse synopbond(const Dataset& d, const std::map<std::string, std::string>& query);

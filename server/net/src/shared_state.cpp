@@ -9,7 +9,12 @@ SharedState::SharedState(ServerConfig config, DatasetRegistry& datasets, RenderS
     : config_(std::move(config)),
       datasets_(datasets),
       render_(render),
-      api_{datasets_, metrics_, config_.web_root, std::chrono::steady_clock::now(), limits_json(config_)},
+      api_{datasets_,
+           metrics_,
+           config_.web_root,
+           std::chrono::steady_clock::now(),
+           limits_json(config_),
+           config_.cors_origins},
       executor_(std::move(executor)) {}
 
 std::string SharedState::next_client_id() {

@@ -246,7 +246,11 @@ TrajectoryStore::FrameSpan TrajectoryStore::frame_span(std::size_t frame) const 
   return {index_->offsets[frame], index_->offsets[frame + 1], index_->lines[frame]};
 }
 
-void TrajectoryStore::read_frame(std::size_t frame, Frame& out) const {
+void TrajectoryStore::read_frame_text(std::size_t frame, std::string& text) const {
+  read_text(frame, text);
+}
+
+TrajectoryStore::FrameSpan TrajectoryStore::read_text(std::size_t frame, std::string& text) const {
   FrameSpan span;
   std::shared_ptr<File> f;
   Encoding encoding = Encoding::kText;
@@ -260,17 +264,34 @@ void TrajectoryStore::read_frame(std::size_t frame, Frame& out) const {
     f = file_;
     encoding = index_->encoding;
   }
-  if (encoding == Encoding::kZstd)
-    return read_zstd_frame(f->fd, path_.string(), span.begin, span.end, nucleotides_,
-                           static_cast<std::int64_t>(frame), out);
-  thread_local std::string buf;
-  buf.resize(span.end - span.begin);
-  if (!read_exact(f->fd, span.begin, buf.data(), buf.size()))
+  if (encoding == Encoding::kZstd) {
+    read_zstd_text(f->fd, path_.string(), span.begin, span.end, nucleotides_,
+                   static_cast<std::int64_t>(frame), text);
+    span.line = 0;
+    return span;
+  }
+  text.resize(span.end - span.begin);
+  if (!read_exact(f->fd, span.begin, text.data(), text.size()))
     throw ParseError(path_.string(), span.line,
                      "the file changed while reading it (shrank?): refresh the index",
                      static_cast<std::int64_t>(frame));
-  parse_frame(buf, nucleotides_, FrameSource{path_.string(), span.line, static_cast<std::int64_t>(frame)},
-              out);
+  return span;
+}
+
+void TrajectoryStore::read_frame(std::size_t frame, Frame& out) const {
+  thread_local std::string text;
+  const auto span = read_text(frame, text);
+  const auto index = static_cast<std::int64_t>(frame);
+  if (span.line != 0)
+    return parse_frame(text, nucleotides_, FrameSource{path_.string(), span.line, index}, out);
+  // A zstd configuration: its lines are numbered from its own start, the file's line is unknown.
+  try {
+    parse_frame(text, nucleotides_, FrameSource{path_.string(), 1, index}, out);
+  } catch (const ParseError& e) {
+    throw ParseError(path_.string(), 0,
+                     "line " + std::to_string(e.line()) + " of its configuration: " + e.message(), index,
+                     e.kind());
+  }
 }
 
 void TrajectoryStore::validate(int threads, const std::function<void(double)>& progress) const {

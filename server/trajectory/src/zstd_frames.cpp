@@ -269,20 +269,14 @@ TailIndex index_zstd_tail(int fd, const std::string& file, const FrameIndex& ind
   return out;
 }
 
-void read_zstd_frame(int fd, const std::string& file, std::uint64_t begin, std::uint64_t end,
-                     std::size_t nucleotides, std::int64_t frame, Frame& out) {
-  thread_local std::string compressed, text;
+void read_zstd_text(int fd, const std::string& file, std::uint64_t begin, std::uint64_t end,
+                    std::size_t nucleotides, std::int64_t frame, std::string& text) {
+  thread_local std::string compressed;
   compressed.resize(end - begin);
   if (!read_exact(fd, begin, compressed.data(), compressed.size()))
     throw ParseError(file, 0, "the file changed while reading it (shrank?): refresh the index", frame);
   const std::string why = decompress(compressed.data(), compressed.size(), max_text_bytes(nucleotides), text);
   if (!why.empty()) throw ParseError(file, 0, why, frame);
-  try {
-    parse_frame(text, nucleotides, FrameSource{file, 1, frame}, out);
-  } catch (const ParseError& e) {
-    throw ParseError(file, 0, "line " + std::to_string(e.line()) + " of its configuration: " + e.message(),
-                     frame, e.kind());
-  }
 }
 
 }  // namespace synopset::trajectory

@@ -32,10 +32,9 @@ TailIndex index_zstd_tail(int fd, const std::string& file, const FrameIndex& ind
                           std::uint64_t size, std::size_t nucleotides, int threads,
                           const std::function<void(double)>& progress);
 
-/// Reads the compressed bytes [begin, end) of configuration `frame`, decompresses and parses them. Throws
-/// ParseError "file: frame K: ..." (errors inside the text: "file: frame K: line L of its configuration:
-/// ...").
-void read_zstd_frame(int fd, const std::string& file, std::uint64_t begin, std::uint64_t end,
-                     std::size_t nucleotides, std::int64_t frame, Frame& out);
+/// Reads the compressed bytes [begin, end) of configuration `frame` and decompresses them into `text` (the
+/// configuration as oxDNA wrote it). Throws ParseError "file: frame K: ...".
+void read_zstd_text(int fd, const std::string& file, std::uint64_t begin, std::uint64_t end,
+                    std::size_t nucleotides, std::int64_t frame, std::string& text);
 
 }  // namespace synopset::trajectory

@@ -19,6 +19,9 @@ struct ApiContext {
   std::filesystem::path web_root;  ///< static files come only from here (web-client/)
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::string limits = limits_json(ServerConfig{});  ///< the body of /api/limits: the effective bounds
+  /// Origins whose pages may read REST answers (`serve --cors-origin`; "*": any); others get no
+  /// Access-Control-Allow-Origin, and their preflight is refused.
+  std::vector<std::string> cors_origins = {};
 };
 
 /// A request for `/api/datasets/{id}/frames/{n}/image`: the HTTP layer renders it on the render thread.
@@ -32,8 +35,9 @@ struct ImageRequest {
   int jpeg_quality = 90;
 };
 
-/// Answers one HTTP request: REST (SPEC §5), /metrics, or a static file from the web root. Pure apart
-/// from reading datasets and files; never throws (errors become JSON with a status code).
+/// Answers one HTTP request: REST (SPEC §5), /metrics, or a static file from the web root, and CORS
+/// preflights (OPTIONS) for GET from `cors_origins`. Pure apart from reading datasets and files; never
+/// throws (errors become JSON with a status code).
 std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& request,
                                                         const ApiContext& context);
 

@@ -10,6 +10,7 @@ namespace synopset::net {
 struct HttpRequest {
   std::string method = "GET";
   std::string target;  ///< path and query as received, e.g. "/api/datasets/x/synopbond?from=0"
+  std::string origin;  ///< the Origin header, empty when none (REST CORS, ApiContext::cors_origins)
 };
 
 /// A handler's answer; the HTTP layer adds Server, Content-Length and keep-alive.

@@ -17,6 +17,9 @@ struct ServerConfig {
   std::filesystem::path web_root;  ///< static files (web-client/); empty: none
   /// Origins allowed to open a WebSocket besides the server's own (e.g. "https://lab.example").
   std::vector<std::string> allowed_origins;
+  /// Origins whose pages may read REST answers (CORS; e.g. "https://sim.oxdna.org"; "*": any). Separate
+  /// from `allowed_origins`; a page elsewhere still reaches the server only under an allowed host.
+  std::vector<std::string> cors_origins;
   /// Host names (Host header, Origin) accepted besides 127.0.0.1, localhost, [::1] and a non-wildcard
   /// `host`; any port. Others get 403 `bad_host` (DNS rebinding). Needed with `host` 0.0.0.0.
   std::vector<std::string> allowed_hosts;

@@ -71,6 +71,9 @@ class TrajectoryStore {
   /// Parses frame i into out (storage reused). Throws ParseError on malformed text or when the file
   /// changed under us (then call refresh()).
   void read_frame(std::size_t frame, Frame& out) const;
+  /// The text of frame i exactly as the file holds it (`t = ` line to the last row, with its newlines);
+  /// for a compressed file the decompressed configuration. Throws ParseError like read_frame.
+  void read_frame_text(std::size_t frame, std::string& text) const;
   /// Indexes frames appended since the last call; re-indexes from scratch when the file shrank, was
   /// replaced (another inode at the path) or its indexed content changed. Throws ParseError when the new
   /// content is malformed (the old index stays in place). `before_reindex`, when set, is called on this
@@ -109,6 +112,8 @@ class TrajectoryStore {
   struct Index;
   struct File;
   std::shared_ptr<File> file() const;
+  /// Reads frame i's text; returns its span (line 0 for a compressed file).
+  FrameSpan read_text(std::size_t frame, std::string& text) const;
   void build(bool allow_cache, RefreshResult& result, const std::function<void()>& before_reindex = {});
   std::filesystem::path path_;
   std::size_t nucleotides_;

@@ -1,0 +1,119 @@
+"""synopset_client against a real server on the oxDNA runs of tests/data (duplex20-melt: 40 nt, 2 strands)."""
+
+import csv
+import io
+import time
+import urllib.request
+
+import pytest
+
+from synopset_client import Client, SynopsetError
+
+DATASET = "duplex20-melt"
+
+
+@pytest.fixture(scope="session")
+def client(server):
+    c = Client(server)
+    deadline = time.time() + 60
+    # Ready and the SynopBond table complete (analysis runs in the background).
+    while time.time() < deadline:
+        meta = c._json("/api/datasets/" + DATASET)
+        if meta["ready"] and meta["progress"]["bonds"]["complete"]:
+            return c
+        time.sleep(0.1)
+    pytest.fail("the dataset did not become ready")
+
+
+def test_datasets_and_strands(client):
+    ids = [d["id"] for d in client.datasets()]
+    assert DATASET in ids
+    strands = client.strands(DATASET)
+    assert [s["length"] for s in strands] == [20, 20]
+    assert all(s["colour"].startswith("#") for s in strands)
+
+
+def test_synopbond_rows_are_the_csv(client, server):
+    with urllib.request.urlopen(f"{server}/api/datasets/{DATASET}/synopbond?format=csv&from=2&to=7") as r:
+        expected = list(csv.DictReader(io.StringIO(r.read().decode())))
+    table = client.synopbond(DATASET, start=2, stop=7)
+    try:
+        rows = table.to_dict("records")
+    except AttributeError:  # no pandas: the list of dicts itself
+        rows = table
+    assert len(rows) == 5
+    assert list(rows[0].keys()) == ["frame", "step", "s1", "s2"]
+    for got, want in zip(rows, expected):
+        assert {k: str(v) for k, v in got.items()} == want
+    assert rows[0]["frame"] == 2
+
+
+def test_synopbond_without_pandas_is_a_list_of_dicts(client, monkeypatch):
+    import builtins
+
+    real_import = builtins.__import__
+
+    def no_pandas(name, *args, **kwargs):
+        if name == "pandas":
+            raise ImportError("no pandas here")
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_pandas)
+    rows = client.synopbond(DATASET, stride=5)
+    assert isinstance(rows, list)
+    assert list(rows[0].keys()) == ["frame_from", "frame_to", "s1", "s2"]
+    assert rows[0]["frame_from"] == 0 and rows[0]["frame_to"] == 5
+
+
+def test_synopbond_is_a_dataframe_with_pandas(client):
+    pandas = pytest.importorskip("pandas")
+    table = client.synopbond(DATASET, start=0, stop=3)
+    assert isinstance(table, pandas.DataFrame)
+    assert list(table.columns) == ["frame", "step", "s1", "s2"]
+
+
+def test_bonds_and_occupancy(client):
+    b = client.bonds(DATASET, 3)
+    assert b["frame"] == 3
+    assert len(b["status"]) == 40
+    occ = client.occupancy(DATASET, 0, 4)
+    assert occ["meta"]["dataset"] == DATASET
+    assert (occ["from"], occ["to"]) == (0, 4)
+    assert len(occ["occupancy"]) == 40
+    assert all(0.0 <= x <= 1.0 for x in occ["occupancy"])
+
+
+def test_image_is_png(client):
+    png = client.image(DATASET, 0, level=4, width=64, height=48)
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_errors_carry_the_servers_code(client):
+    with pytest.raises(SynopsetError) as e:
+        client.bonds(DATASET, 10**6)
+    assert e.value.status == 404
+    assert e.value.code == "no_such_frame"
+    assert "beyond the last frame" in e.value.message
+    with pytest.raises(SynopsetError) as e:
+        client.strands("no-such-dataset")
+    assert (e.value.status, e.value.code) == (404, "not_found")
+
+
+def test_structure_calls_its_endpoint(client):
+    # /frames/{n}/structure is issue 24 item 1; until the server has it, the call fails with its 404.
+    try:
+        text = client.structure(DATASET, 0, fmt="pdb")
+    except SynopsetError as e:
+        assert e.status == 404
+        assert e.code == "not_found"
+        assert "structure" in e.message
+    else:
+        assert "ATOM" in text
+
+
+def test_view_url_and_iframe(client, server):
+    assert client.view_url(DATASET, session="lab") == f"{server}/?dataset={DATASET}&session=lab"
+    ipython = pytest.importorskip("IPython.display")
+    frame = client.view(DATASET)
+    assert isinstance(frame, ipython.IFrame)
+    assert frame.src == f"{server}/?dataset={DATASET}"

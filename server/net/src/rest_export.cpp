@@ -1,0 +1,228 @@
+// Exports for other tools (issue 24): oxView's files, `.oxview` JSON and overlays, with provenance.
+#include "rest_export.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
+
+#include "rest_dataset.hpp"
+#include "synopset/renderer/colours.hpp"
+#include "synopset/trajectory/parse_error.hpp"
+
+namespace synopset::net {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kUnits = "oxDNA simulation units (length 0.8518 nm)";
+
+json frame_meta(const Dataset& d, std::size_t frame) {
+  return {{"dataset", d.id()},
+          {"frame", frame},
+          {"step", d.step(frame)},
+          {"model", std::string(analysis::to_string(d.settings().model))},
+          {"units", kUnits}};
+}
+
+/// meta's fields as `X-Synopset-Key` headers (strings as they are, numbers and arrays as JSON).
+void add_provenance_headers(HttpResponse& r, const json& meta) {
+  for (const auto& [key, value] : meta.items()) {
+    std::string name = "X-Synopset-" + key;
+    name[11] = static_cast<char>(std::toupper(static_cast<unsigned char>(name[11])));
+    r.headers.emplace_back(name, value.is_string() ? value.get<std::string>() : value.dump());
+  }
+}
+
+HttpResponse json_export(json body, const json& meta) {
+  HttpResponse r;
+  body["meta"] = meta;
+  r.body = body.dump();
+  add_provenance_headers(r, meta);
+  return r;
+}
+
+HttpResponse attachment(std::string body, const std::string& filename, const json& meta) {
+  HttpResponse r;
+  r.content_type = "text/plain; charset=utf-8";
+  r.body = std::move(body);
+  r.headers.emplace_back("Content-Disposition", "attachment; filename=\"" + filename + "\"");
+  add_provenance_headers(r, meta);
+  return r;
+}
+
+std::optional<HttpResponse> frame_missing(const Dataset& d, std::size_t frame) {
+  if (frame < d.frame_count()) return std::nullopt;
+  return error_response(404, "no_such_frame",
+                        "frame " + std::to_string(frame) + " is beyond the last frame (" +
+                            std::to_string(d.frame_count()) + " frames)");
+}
+
+HttpResponse parse_failed(const Dataset& d, const trajectory::ParseError& e) {
+  spdlog::warn("dataset {}: {}", d.id(), e.what());
+  return error_response(500, "parse_error", public_error(e.what()));
+}
+
+int synopframe_code(analysis::Status s) {
+  switch (s) {
+    case analysis::Status::correct:
+      return 2;
+    case analysis::Status::incorrect:
+      return -2;
+    case analysis::Status::single_bonded:
+      return -1;
+    case analysis::Status::single:
+      return 1;
+    case analysis::Status::unbonded:
+      return 0;
+  }
+  return 0;
+}
+
+json vec(const glm::dvec3& v) {
+  return json::array({v.x, v.y, v.z});
+}
+
+std::string monomer_type(char letter) {
+  return letter == '?' ? std::string("X") : std::string(1, letter);
+}
+
+json oxview_strands(const Dataset& d, const trajectory::Frame& f, const analysis::FrameBonds& b,
+                    bool by_status) {
+  const auto& top = d.topology();
+  std::vector<std::int32_t> partner;
+  analysis::lowest_energy_partners_into(top.size(), b.pairs, partner);
+  const auto scene = d.scene_template();
+  const auto palette = d.options().palette;
+  json strands = json::array();
+  for (std::size_t s = 0; s < top.strand_count(); ++s) {
+    const auto& st = top.strands[s];
+    const auto strand_rgb = renderer::to_rgb24(scene->strands[s].colour);
+    bool rna = false;
+    json monomers = json::array();
+    for (const std::int32_t i : st.five_to_three) {
+      const auto u = static_cast<std::size_t>(i);
+      rna = rna || top.base_letter[u] == 'U';
+      const auto rgb = by_status ? renderer::to_rgb24(renderer::status_colour(
+                                       static_cast<renderer::Status>(b.status[u]), palette))
+                                 : strand_rgb;
+      monomers.push_back({{"id", i},
+                          {"type", monomer_type(top.base_letter[u])},
+                          {"class", "DNA"},
+                          {"p", vec(f.r[u])},
+                          {"a1", vec(f.a1[u])},
+                          {"a3", vec(f.a3[u])},
+                          {"n3", top.n3[u]},
+                          {"n5", top.n5[u]},
+                          {"bp", partner[u]},
+                          {"color", rgb}});
+    }
+    if (rna)
+      for (auto& m : monomers) m["class"] = "RNA";
+    strands.push_back({{"id", st.id},
+                       {"class", "NucleicAcidStrand"},
+                       {"end5", st.five_to_three.front()},
+                       {"end3", st.five_to_three.back()},
+                       {"monomers", monomers}});
+  }
+  return strands;
+}
+
+}  // namespace
+
+HttpResponse topology_file(const Dataset& d) {
+  std::ifstream in(d.files().topology, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) return error_response(500, "unreadable", "the topology file cannot be read");
+  json meta = {{"dataset", d.id()}, {"model", std::string(analysis::to_string(d.settings().model))}};
+  return attachment(text.str(), d.files().topology.filename().string(), meta);
+}
+
+HttpResponse frame_conf(const Dataset& d, std::size_t frame) {
+  if (auto missing = frame_missing(d, frame)) return *missing;
+  std::string text;
+  try {
+    d.store()->read_frame_text(frame, text);
+  } catch (const trajectory::ParseError& e) {
+    return parse_failed(d, e);
+  }
+  return attachment(std::move(text), d.id() + "-frame" + std::to_string(frame) + ".dat",
+                    frame_meta(d, frame));
+}
+
+HttpResponse frame_oxview(const Dataset& d, std::size_t frame,
+                          const std::map<std::string, std::string>& query) {
+  if (auto missing = frame_missing(d, frame)) return *missing;
+  const std::string colour = query.count("color") ? query.at("color") : "strand";
+  if (colour != "strand" && colour != "status")
+    return error_response(400, "bad_query", "'color' must be strand or status");
+  trajectory::Frame f;
+  analysis::FrameBonds b;
+  try {
+    d.store()->read_frame(frame, f);
+    b = analysis::analyse_frame(d.topology(), d.design(), f, static_cast<std::int64_t>(frame), d.settings());
+  } catch (const trajectory::ParseError& e) {
+    return parse_failed(d, e);
+  }
+  json system = {{"id", 0}, {"strands", oxview_strands(d, f, b, colour == "status")}};
+  auto r = json_export({{"box", vec(f.box)}, {"systems", json::array({system})}}, frame_meta(d, frame));
+  r.headers.emplace_back("Content-Disposition",
+                         "attachment; filename=\"" + d.id() + "-frame" + std::to_string(frame) + ".oxview\"");
+  return r;
+}
+
+HttpResponse frame_status(const Dataset& d, std::size_t frame) {
+  if (auto missing = frame_missing(d, frame)) return *missing;
+  analysis::FrameBonds b;
+  try {
+    b = d.frame_bonds(frame);
+  } catch (const trajectory::ParseError& e) {
+    return parse_failed(d, e);
+  }
+  json codes = json::array();
+  for (const auto s : b.status) codes.push_back(synopframe_code(s));
+  return json_export({{"status", codes}}, frame_meta(d, frame));
+}
+
+HttpResponse occupancy(const Dataset& d, const std::map<std::string, std::string>& query) {
+  std::size_t from = 0, to = d.frame_count();
+  std::string err;
+  if (!parse_size(query, "from", from, err) || !parse_size(query, "to", to, err))
+    return error_response(400, "bad_query", err);
+  to = std::min(to, d.frame_count());
+  if (from >= to) return error_response(400, "bad_query", "'from' must be below 'to' (and the frame count)");
+  if (to - from > kMaxOccupancyFrames)
+    return error_response(400, "range_too_large",
+                          "at most " + std::to_string(kMaxOccupancyFrames) + " frames per occupancy request");
+  const std::size_t n = d.topology().size();
+  std::vector<std::uint32_t> correct(n, 0), bonded(n, 0);
+  try {
+    for (std::size_t k = from; k < to; ++k) {
+      const auto b = d.frame_bonds(k);
+      for (std::size_t i = 0; i < n; ++i) {
+        correct[i] += b.status[i] == analysis::Status::correct;
+        bonded[i] += b.status[i] == analysis::Status::correct || b.status[i] == analysis::Status::incorrect ||
+                     b.status[i] == analysis::Status::single_bonded;
+      }
+    }
+  } catch (const trajectory::ParseError& e) {
+    return parse_failed(d, e);
+  }
+  const double frames = static_cast<double>(to - from);
+  json occ = json::array(), any = json::array();
+  for (std::size_t i = 0; i < n; ++i) {
+    occ.push_back(correct[i] / frames);
+    any.push_back(bonded[i] / frames);
+  }
+  json meta = {{"dataset", d.id()},
+               {"from", from},
+               {"to", to},
+               {"steps", {d.step(from), d.step(to - 1)}},
+               {"model", std::string(analysis::to_string(d.settings().model))},
+               {"units", "fraction of frames in [from, to)"}};
+  return json_export({{"from", from}, {"to", to}, {"occupancy", occ}, {"bonded", any}}, meta);
+}
+
+}  // namespace synopset::net

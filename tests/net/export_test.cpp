@@ -1,0 +1,260 @@
+// The exports for other tools (issue 24) through handle_request: oxView's files, .oxview JSON, overlays,
+// provenance headers and the REST CORS allow-list. Data: the oxDNA runs in tests/data (text and zstd).
+#include <zstd.h>
+
+#include <fstream>
+#include <sstream>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include "synopset/net/dataset_files.hpp"
+#include "synopset/net/handle_request.hpp"
+#include "synopset/trajectory/topology.hpp"
+#include "temp_dir.hpp"
+#include "test_data.hpp"
+
+using namespace synopset::net;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct RunServer {
+  synopset::testing::TempDir cache;
+  DatasetRegistry registry;
+  Metrics metrics;
+  ApiContext ctx{registry, metrics, {}};
+  std::shared_ptr<Dataset> dataset;
+  std::string base;
+  explicit RunServer(const std::string& run, std::vector<std::string> cors = {}) {
+    ctx.cors_origins = std::move(cors);
+    DatasetOptions o;
+    o.cache_dir = cache.path();
+    dataset = std::make_shared<Dataset>(discover_dataset(synopset::test::fixtures("oxdna-runs/" + run)), o);
+    registry.add(dataset);
+    registry.start_all();
+    REQUIRE(dataset->wait_ready(std::chrono::seconds(60)));
+    base = "/api/datasets/" + dataset->id();
+  }
+  HttpResponse get(const std::string& target, const std::string& method = "GET",
+                   const std::string& origin = "") {
+    auto r = handle_request({method, target, origin}, ctx);
+    REQUIRE(std::holds_alternative<HttpResponse>(r));
+    return std::get<HttpResponse>(r);
+  }
+  json get_json(const std::string& target) {
+    auto r = get(target);
+    INFO(target << " -> " << r.body.substr(0, 300));
+    REQUIRE(r.status == 200);
+    return json::parse(r.body);
+  }
+};
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string header(const HttpResponse& r, const std::string& name) {
+  for (const auto& [k, v] : r.headers)
+    if (k == name) return v;
+  return {};
+}
+
+// Frame n's text of a text trajectory, found independently: from its `t = ` line to the next one.
+std::string text_frame(const std::string& file, std::size_t n) {
+  std::vector<std::size_t> starts;
+  for (std::size_t at = 0; at < file.size(); at = file.find('\n', at) + 1) {
+    if (file.compare(at, 4, "t = ") == 0) starts.push_back(at);
+    if (file.find('\n', at) == std::string::npos) break;
+  }
+  starts.push_back(file.size());
+  REQUIRE(n + 1 < starts.size());
+  return file.substr(starts[n], starts[n + 1] - starts[n]);
+}
+
+// Frame n of oxDNA's zstd format: skip the 8-byte header, walk n zstd frames, decompress the next.
+std::string zstd_frame(const std::string& file, std::size_t n) {
+  REQUIRE(file.compare(0, 3, "OXD") == 0);
+  std::size_t at = 8;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t size = ZSTD_findFrameCompressedSize(file.data() + at, file.size() - at);
+    REQUIRE_FALSE(ZSTD_isError(size));
+    at += size;
+  }
+  const std::size_t size = ZSTD_findFrameCompressedSize(file.data() + at, file.size() - at);
+  const auto content = ZSTD_getFrameContentSize(file.data() + at, size);
+  REQUIRE(content != ZSTD_CONTENTSIZE_ERROR);
+  REQUIRE(content != ZSTD_CONTENTSIZE_UNKNOWN);
+  std::string out(content, '\0');
+  const std::size_t got = ZSTD_decompress(out.data(), out.size(), file.data() + at, size);
+  REQUIRE_FALSE(ZSTD_isError(got));
+  out.resize(got);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the topology comes back byte for byte, as an attachment", "[net][export]") {
+  RunServer s("duplex20-melt");
+  auto r = s.get(s.base + "/topology");
+  REQUIRE(r.status == 200);
+  CHECK(r.body == read_file(s.dataset->files().topology));
+  CHECK(header(r, "Content-Disposition") == "attachment; filename=\"generated.top\"");
+  CHECK(header(r, "X-Synopset-Dataset") == "duplex20-melt");
+}
+
+TEST_CASE("a frame's conf is its text in the trajectory, text and zstd", "[net][export]") {
+  for (const std::string run : {"duplex20-melt", "duplex20-zstd-85C"}) {
+    INFO(run);
+    RunServer s(run);
+    const std::string file = read_file(s.dataset->files().trajectory);
+    const bool zstd = run.find("zstd") != std::string::npos;
+    for (const std::size_t n : {std::size_t{0}, std::size_t{3}, s.dataset->frame_count() - 1}) {
+      auto r = s.get(s.base + "/frames/" + std::to_string(n) + "/conf");
+      REQUIRE(r.status == 200);
+      CHECK(r.body == (zstd ? zstd_frame(file, n) : text_frame(file, n)));
+      CHECK(r.body.rfind("t = " + std::to_string(s.dataset->step(n)), 0) == 0);
+      CHECK(header(r, "Content-Disposition") ==
+            "attachment; filename=\"" + run + "-frame" + std::to_string(n) + ".dat\"");
+      CHECK(header(r, "X-Synopset-Frame") == std::to_string(n));
+      CHECK(header(r, "X-Synopset-Step") == std::to_string(s.dataset->step(n)));
+      CHECK(header(r, "X-Synopset-Model") == "oxdna2");
+    }
+    const auto past = s.get(s.base + "/frames/" + std::to_string(s.dataset->frame_count()) + "/conf");
+    CHECK(past.status == 404);
+  }
+}
+
+TEST_CASE("oxview export: structure, neighbours from the topology, bp from the frame's bonds",
+          "[net][export]") {
+  RunServer s("duplex20-melt");
+  const std::size_t frame = 2;
+  const auto ox = s.get_json(s.base + "/frames/2/oxview");
+  const auto bonds = s.get_json(s.base + "/frames/2/bonds");
+  const auto strands_rest = s.get_json(s.base + "/strands").at("strands");
+  const auto top = synopset::trajectory::read_topology(s.dataset->files().topology);
+  CHECK(ox.at("meta").at("dataset") == "duplex20-melt");
+  CHECK(ox.at("meta").at("frame") == frame);
+  CHECK(ox.at("meta").at("step") == bonds.at("step"));
+  CHECK(ox.at("meta").at("model") == "oxdna2");
+  CHECK(ox.at("meta").at("units").get<std::string>().find("oxDNA") != std::string::npos);
+  REQUIRE(ox.at("systems").size() == 1);
+  const auto& strands = ox["systems"][0].at("strands");
+  REQUIRE(strands.size() == top.strand_count());
+  // Each nucleotide once; bonded nucleotides' bp is a partner they are paired with in /bonds, and
+  // pairing is symmetric.
+  std::vector<std::vector<int>> paired(top.size());
+  for (const auto& p : bonds.at("pairs")) {
+    paired[p[0].get<std::size_t>()].push_back(p[1]);
+    paired[p[1].get<std::size_t>()].push_back(p[0]);
+  }
+  std::map<int, int> bp;
+  std::size_t seen = 0;
+  for (std::size_t k = 0; k < strands.size(); ++k) {
+    const auto& st = strands[k];
+    CHECK(st.at("class") == "NucleicAcidStrand");
+    const std::string hex = strands_rest[k].at("colour");
+    const int colour = std::stoi(hex.substr(1), nullptr, 16);
+    for (const auto& m : st.at("monomers")) {
+      const int id = m.at("id");
+      const auto u = static_cast<std::size_t>(id);
+      ++seen;
+      CHECK(top.strand_of[u] == static_cast<int>(k));
+      CHECK(m.at("n3") == top.n3[u]);
+      CHECK(m.at("n5") == top.n5[u]);
+      CHECK(m.at("type") == std::string(1, top.base_letter[u]));
+      CHECK(m.at("class") == "DNA");
+      CHECK(m.at("p").size() == 3);
+      CHECK(m.at("a1").size() == 3);
+      CHECK(m.at("a3").size() == 3);
+      CHECK(m.at("color") == colour);
+      const int b = m.at("bp");
+      bp[id] = b;
+      if (paired[u].empty()) {
+        CHECK(b == -1);
+      } else {
+        CHECK(std::find(paired[u].begin(), paired[u].end(), b) != paired[u].end());
+      }
+    }
+  }
+  CHECK(seen == top.size());
+  std::size_t with_partner = 0;
+  for (const auto& [i, b] : bp) {
+    if (b < 0) continue;
+    ++with_partner;
+    CHECK(bp.at(b) == i);
+  }
+  CHECK(with_partner > 0);
+  // Status colours on request; anything else is refused.
+  const auto by_status = s.get_json(s.base + "/frames/2/oxview?color=status");
+  std::set<int> colours;
+  for (const auto& st : by_status["systems"][0]["strands"])
+    for (const auto& m : st["monomers"]) colours.insert(m.at("color").get<int>());
+  CHECK(colours.size() <= 4);
+  CHECK(s.get(s.base + "/frames/2/oxview?color=rainbow").status == 400);
+}
+
+TEST_CASE("status and occupancy overlays agree with the frames' bonds", "[net][export]") {
+  RunServer s("duplex20-melt");
+  const std::map<std::string, int> code = {
+      {"correct", 2}, {"incorrect", -2}, {"single_bonded", -1}, {"single", 1}, {"unbonded", 0}};
+  std::vector<double> correct(40, 0.0), bonded(40, 0.0);
+  for (int n = 1; n < 4; ++n) {
+    const auto st = s.get_json(s.base + "/frames/" + std::to_string(n) + "/status");
+    const auto b = s.get_json(s.base + "/frames/" + std::to_string(n) + "/bonds");
+    CHECK(st.at("meta").at("frame") == n);
+    REQUIRE(st.at("status").size() == 40);
+    for (std::size_t i = 0; i < 40; ++i) {
+      const std::string name = b["status"][i];
+      CHECK(st["status"][i] == code.at(name));
+      correct[i] += name == "correct";
+      bonded[i] += name == "correct" || name == "incorrect" || name == "single_bonded";
+    }
+  }
+  auto r = s.get(s.base + "/occupancy?from=1&to=4");
+  REQUIRE(r.status == 200);
+  CHECK(header(r, "X-Synopset-From") == "1");
+  CHECK(header(r, "X-Synopset-To") == "4");
+  const auto occ = json::parse(r.body);
+  CHECK(occ.at("meta").at("from") == 1);
+  CHECK(occ.at("meta").at("to") == 4);
+  REQUIRE(occ.at("occupancy").size() == 40);
+  for (std::size_t i = 0; i < 40; ++i) {
+    CHECK(occ["occupancy"][i].get<double>() == Approx(correct[i] / 3));
+    CHECK(occ["bonded"][i].get<double>() == Approx(bonded[i] / 3));
+  }
+  CHECK(s.get(s.base + "/occupancy?from=4&to=4").status == 400);
+  CHECK(s.get(s.base + "/occupancy?from=x").status == 400);
+}
+
+TEST_CASE("REST CORS: listed origins only, preflight for GET", "[net][export][cors]") {
+  const std::string oxview = "https://sim.oxdna.org";
+  RunServer s("duplex20-melt", {oxview});
+  auto ok = s.get(s.base + "/topology", "GET", oxview);
+  CHECK(ok.status == 200);
+  CHECK(header(ok, "Access-Control-Allow-Origin") == oxview);
+  CHECK(header(ok, "Access-Control-Expose-Headers").find("Content-Disposition") != std::string::npos);
+  auto other = s.get(s.base + "/topology", "GET", "https://evil.example");
+  CHECK(other.status == 200);  // the browser withholds it: no Access-Control-Allow-Origin
+  CHECK(header(other, "Access-Control-Allow-Origin").empty());
+  CHECK(header(other, "Vary") == "Origin");
+  auto pre = s.get(s.base + "/frames/0/conf", "OPTIONS", oxview);
+  CHECK(pre.status == 204);
+  CHECK(header(pre, "Access-Control-Allow-Origin") == oxview);
+  CHECK(header(pre, "Access-Control-Allow-Methods") == "GET, HEAD");
+  auto refused = s.get(s.base + "/frames/0/conf", "OPTIONS", "https://evil.example");
+  CHECK(refused.status == 403);
+  CHECK(header(refused, "Access-Control-Allow-Origin").empty());
+  CHECK(s.get(s.base, "GET", oxview).body.find("\"cors_origins\":[\"https://sim.oxdna.org\"]") !=
+        std::string::npos);
+  // Without --cors-origin nothing changes: no CORS headers, preflights refused.
+  RunServer plain("duplex20-melt");
+  auto none = plain.get(plain.base + "/topology", "GET", oxview);
+  CHECK(header(none, "Access-Control-Allow-Origin").empty());
+  CHECK(plain.get(plain.base + "/topology", "OPTIONS", oxview).status == 403);
+  CHECK(plain.get(plain.base + "/topology", "POST", oxview).status == 405);
+}
