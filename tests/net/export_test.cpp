@@ -3,6 +3,7 @@
 #include <zstd.h>
 
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include <catch2/catch.hpp>

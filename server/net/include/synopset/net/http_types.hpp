@@ -8,7 +8,9 @@ namespace synopset::net {
 
 /// A request as the handlers see it, independent of Beast (handlers are pure functions).
 struct HttpRequest {
-  std::string method = "GET";
+  HttpRequest(std::string method_ = "GET", std::string target_ = {}, std::string origin_ = {})
+      : method(std::move(method_)), target(std::move(target_)), origin(std::move(origin_)) {}
+  std::string method;
   std::string target;  ///< path and query as received, e.g. "/api/datasets/x/synopbond?from=0"
   std::string origin;  ///< the Origin header, empty when none (REST CORS, ApiContext::cors_origins)
 };
