@@ -14,7 +14,10 @@ if ! "$python" -c 'import pytest, setuptools' 2>/dev/null; then
 fi
 rm -rf "$work"
 "$python" -m venv --system-site-packages "$work/venv"
-"$work/venv/bin/pip" install --quiet --no-index --no-build-isolation "$src/clients/python"
+# From a copy: setuptools writes build/ and *.egg-info beside the sources, and tests write only to WORK_DIR.
+mkdir -p "$work/src"
+cp -r "$src/clients/python/pyproject.toml" "$src/clients/python/README.md" "$src/clients/python/synopset_client" "$work/src/"
+"$work/venv/bin/pip" install --quiet --no-index --no-build-isolation "$work/src"
 cd "$work"
 export SYNOPSET_BIN=$bin
 export SYNOPSET_DATASETS=$src/tests/data/oxdna-runs/duplex20-melt
