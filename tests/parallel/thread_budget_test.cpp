@@ -3,9 +3,11 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <future>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "synopset/parallel/thread_budget.hpp"
@@ -114,6 +116,10 @@ TEST_CASE("a budget of N never runs more than N tasks at once", "[parallel]") {
     INFO(threads << " threads");
     CHECK(hw.most.load() <= threads);
     CHECK(budget.peak() <= threads);
+    // A nested task sets its promise just before it returns: its worker counts it busy a moment more.
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (budget.busy() != 0 && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     CHECK(budget.busy() == 0);
   }
 }

@@ -93,12 +93,12 @@ json oxview_strands(const Dataset& d, const trajectory::Frame& f, const analysis
   const auto& top = d.topology();
   std::vector<std::int32_t> partner;
   analysis::lowest_energy_partners_into(top.size(), b.pairs, partner);
-  const auto scene = d.scene_template();
+  const auto& strand_list = d.source()->scene_template().strands;  // identity colours, as drawn
   const auto palette = d.options().palette;
   json strands = json::array();
   for (std::size_t s = 0; s < top.strand_count(); ++s) {
     const auto& st = top.strands[s];
-    const auto strand_rgb = renderer::to_rgb24(scene->strands[s].colour);
+    const auto strand_rgb = renderer::to_rgb24(strand_list[s].colour);
     bool rna = false;
     json monomers = json::array();
     for (const std::int32_t i : st.five_to_three) {
