@@ -25,6 +25,7 @@ add_library(synopset_renderer STATIC
   src/passes/ao_pass.cpp
   src/passes/shading_pass.cpp
   src/passes/halo_pass.cpp
+  src/passes/aa_pass.cpp
   # levels 5-7, transitions, camera
   src/atom_templates.cpp
   src/camera_auto.cpp
@@ -43,7 +44,7 @@ embed_text(synopset_renderer synopset::renderer::shaders
   shaders/impostor.vert shaders/impostor.frag
   shaders/mesh.vert shaders/mesh.frag
   shaders/fullscreen.vert
-  shaders/smooth_normals.frag shaders/ao.frag shaders/shade.frag shaders/halo.frag)
+  shaders/smooth_normals.frag shaders/ao.frag shaders/shade.frag shaders/halo.frag shaders/fxaa.frag)
 # The atom template table (renderer/data, made by tools/atom_templates.py), embedded.
 add_library(synopset_renderer_data OBJECT)
 embed_text(synopset_renderer_data synopset::renderer::data data/atom_templates.tsv)

@@ -6,7 +6,7 @@
 struct Chain {
   uint colour_offset;
   uint colour_count;
-  float c_min, c_max, cap, sequential_mix, u0, u1, shade3d, halo, depth_scale, pad0;
+  float c_min, c_max, cap, sequential_mix, u0, u1, shade3d, halo, depth_scale, square_ends;
 };
 layout(std430, binding = 1) readonly buffer Chains { Chain chains[]; };
 layout(std430, binding = 2) readonly buffer Inside { uint inside[]; };
@@ -15,6 +15,8 @@ layout(std430, binding = 3) readonly buffer Contour { uint contour[]; };
 uniform mat4 u_proj;
 uniform vec4 u_edges;           // sequential scheme edges (correct | single | unbonded | incorrect)
 uniform vec3 u_seq_colours[4];  // correct, single, unbonded, incorrect
+uniform float u_halo_band;      // contour band on each side, as a fraction of the radius (0: none)
+uniform float u_pixel_size;     // view-space size of one pixel at depth 1
 
 in vec3 v_pos_view;
 flat in vec3 v_centre_view;
@@ -57,13 +59,28 @@ void main() {
   gl_FragDepth = clip.z / clip.w * 0.5 + 0.5;
 
   float cf = v_dc_c_view.w + dot(hit - c, v_dc_c_view.xyz);
+  if (ch.square_ends > 0.5 && (cf < ch.c_min || cf > ch.c_max)) discard;
   // Inside a chain (not in its end caps) the surface is a tube: dropping the normal's component along
   // the chain hides the individual spheres.
   float dc_len = length(v_dc_c_view.xyz);
+  // Distance of the ray from the tube's axis (inside a chain) or from the sphere's centre (caps, single
+  // spheres), over the radius: 1 on the silhouette. The contour band is the outer u_halo_band of it, so
+  // it keeps its share of the tube's width at any zoom.
+  float rho = sqrt(max(dot(off, off), 0.0)) / v_radius;
   if (dc_len > 0.0 && cf > ch.c_min && cf < ch.c_max) {
     vec3 t = v_dc_c_view.xyz / dc_len;
     vec3 radial = n - dot(n, t) * t;
     if (dot(radial, radial) > 1e-6) n = normalize(radial);
+    vec3 across = cross(dir, t);
+    float across_len = length(across);
+    if (across_len > 0.05 && ch.depth_scale >= 1.0) rho = abs(dot(c, across)) / (across_len * v_radius);
+  }
+  // Band edge anti-aliased over one pixel.
+  float band = 0.0;
+  if (u_halo_band > 0.0) {
+    float edge = 1.0 - u_halo_band;
+    float pixel_rho = u_pixel_size * max(-hit.z, 1e-4) / v_radius;
+    band = clamp((rho - edge) / max(pixel_rho, 1e-4) + 0.5, 0.0, 1.0);
   }
   uint idx = ch.colour_offset + uint(clamp(floor(cf + 0.5), 0.0, float(ch.colour_count - 1u)));
   vec3 in_col = unpackUnorm4x8(inside[idx]).rgb;
@@ -76,6 +93,6 @@ void main() {
     ct_col = mix(ct_col, seq, ch.sequential_mix);
   }
   o_normal_id = vec4(n * 0.5 + 0.5, float(v_chain & 255u) / 255.0);
-  o_inside_halo = vec4(in_col, ch.halo);
+  o_inside_halo = vec4(in_col, ch.halo * band);
   o_contour_shade = vec4(ct_col, ch.shade3d);
 }

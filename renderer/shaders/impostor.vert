@@ -11,7 +11,7 @@ layout(std430, binding = 0) readonly buffer Spheres { Sphere spheres[]; };
 struct Chain {
   uint colour_offset;
   uint colour_count;
-  float c_min, c_max, cap, sequential_mix, u0, u1, shade3d, halo, depth_scale, pad0;
+  float c_min, c_max, cap, sequential_mix, u0, u1, shade3d, halo, depth_scale, square_ends;
 };
 layout(std430, binding = 1) readonly buffer Chains { Chain chains[]; };
 

@@ -90,7 +90,9 @@ void append_ballchain(const ChainSpec& chain, const View& view, DrawLayer& out,
   float length = 0.0f;
   for (std::size_t i = 0; i + 1 < chain.points.size(); ++i)
     length += glm::length(chain.points[i + 1] - chain.points[i]);
-  params.cap = length > 0.0f ? chain.radius * (params.c_max - params.c_min) / length : 0.0f;
+  params.cap =
+      length > 0.0f && !chain.square_ends ? chain.radius * (params.c_max - params.c_min) / length : 0.0f;
+  params.square_ends = chain.square_ends ? 1.0f : 0.0f;
   params.sequential_mix = chain.sequential_mix;
   params.u0 = chain.u0;
   params.u1 = chain.u1;

@@ -8,6 +8,10 @@
 
 namespace synopset::renderer {
 
+int progress_bar_length_px(const View& view) {
+  return std::max(1, int(std::lround(0.84f * float(view.width))));
+}
+
 StrandChain progress_bar_chain(const Scene& scene, const View& view) {
   std::size_t total = 0;
   for (const auto& s : scene.strands) total += s.nucleotides.size();
@@ -15,12 +19,12 @@ StrandChain progress_bar_chain(const Scene& scene, const View& view) {
   const float depth = detail::plane_depth(view);
   const float px = view.world_per_pixel(depth);
   const float diameter_px = std::clamp(0.07f * float(view.height), 6.0f, 80.0f);
-  const float length_px = 0.84f * float(view.width);
+  const int length_px = progress_bar_length_px(view);
   chain.radius = 0.5f * diameter_px * px;
   chain.smooth = false;
-  // The caps belong to the bar: its centre line runs from one cap's centre to the other's.
-  const float x0 = 0.5f * (float(view.width) - length_px) + 0.5f * diameter_px;
-  const float x1 = x0 + length_px - diameter_px;
+  // Square ends on pixel boundaries: the centre line is the whole bar, each colour part whole columns.
+  const float x0 = float((view.width - length_px) / 2);
+  const float x1 = x0 + float(length_px);
   const float y = 0.5f * float(view.height);
   const std::size_t n = std::max<std::size_t>(total, 1);
   chain.points.resize(n);
@@ -39,13 +43,13 @@ class ProgressBar final : public Representation {
   void build(const Scene& scene, const View& view, DrawList& out) const override {
     const StrandChain chain = progress_bar_chain(scene, view);
     DrawLayer layer;
-    layer.sequential_edges = sequential_edges(scene);
+    layer.sequential_edges = sequential_edges(scene, progress_bar_length_px(view));
     layer.sequential_colours = sequential_colours(scene.palette);
-    layer.halo_width_px = 0.0f;
     layer.ao_radius = chain.radius;
     ChainSpec spec = chain_spec(chain, {}, {}, /*shade3d=*/0.0f, /*sequential_mix=*/1.0f);
     spec.halo = 0.0f;
     spec.depth_scale = 0.02f;  // flat: a 2D bar whose outline and colour edges are exact in pixels
+    spec.square_ends = true;   // no round cap hides the first or last columns
     append_ballchain(spec, view, layer);
     out.layers.push_back(std::move(layer));
   }

@@ -64,10 +64,7 @@ class Schematic2d final : public Representation {
  public:
   const char* name() const override { return "schematic-2d"; }
   void build(const Scene& scene, const View& view, DrawList& out) const override {
-    const auto chains = schematic2d_chains(scene, view);
-    const float px = view.world_per_pixel(detail::plane_depth(view));
-    const float d_px = chains.empty() ? 10.0f : 2.0f * chains[0].radius / px;
-    detail::add_heatbar_layer(scene, view, chains, 1.0f, std::max(1.5f, 0.22f * d_px), out);
+    detail::add_heatbar_layer(scene, view, schematic2d_chains(scene, view), 1.0f, out);
   }
 };
 

@@ -58,10 +58,7 @@ class Schematic3d final : public Representation {
  public:
   const char* name() const override { return "schematic-3d"; }
   void build(const Scene& scene, const View& view, DrawList& out) const override {
-    const auto chains = schematic3d_chains(scene, view);
-    const float r = chains.empty() ? 1.0f : chains[0].radius;
-    const float r_px = r / view.world_per_pixel(std::max(detail::plane_depth(view), view.near_plane));
-    detail::add_heatbar_layer(scene, view, chains, 1.0f, std::clamp(0.45f * r_px, 1.0f, 8.0f), out);
+    detail::add_heatbar_layer(scene, view, schematic3d_chains(scene, view), 1.0f, out);
   }
 };
 

@@ -129,8 +129,7 @@ void add_snake_layer(const Scene& scene, const View& view, const std::vector<Str
     options.min_spacing_px = min_spacing_px;
     append_ballchain(spec, view, layer, options);
   }
-  const float r_px = radius / view.world_per_pixel(std::max(view.depth_of(view.target), view.near_plane));
-  layer.halo_width_px = std::clamp(0.45f * r_px, 1.0f, 6.0f);
+  layer.halo_band = kTubeHaloBand;
   layer.halo_depth_threshold = 0.5f * radius;
   layer.ao_radius = 2.0f * radius;
   out.layers.push_back(std::move(layer));

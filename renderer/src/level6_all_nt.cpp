@@ -143,7 +143,6 @@ class AllNt final : public Representation {
   const char* name() const override { return "all-nt"; }
   void build(const Scene& scene, const View& view, DrawList& out) const override {
     DrawLayer layer;
-    layer.halo_width_px = 0.0f;
     layer.ao_radius = 0.8f;
     layer.halo_depth_threshold = 0.3f;
     append_all_nt(scene, view, 1.0f, layer);

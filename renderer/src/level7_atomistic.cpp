@@ -73,8 +73,7 @@ class Atomistic final : public Representation {
   const char* name() const override { return "atomistic"; }
   void build(const Scene& scene, const View& view, DrawList& out) const override {
     DrawLayer layer;
-    const float r_px = 0.18f / view.world_per_pixel(std::max(view.depth_of(view.target), view.near_plane));
-    layer.halo_width_px = std::clamp(0.3f * r_px, 1.0f, 3.0f);
+    layer.halo_band = 0.3f;  // a ring on every atom
     layer.halo_depth_threshold = 0.6f;
     layer.ao_radius = 0.6f;
     append_atoms(scene, view, layer);

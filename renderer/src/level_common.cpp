@@ -48,9 +48,9 @@ std::vector<glm::vec3> polyline_points(const StrandLayout& layout, int nucleotid
 }
 
 void add_heatbar_layer(const Scene& scene, const View& view, const std::vector<StrandChain>& chains,
-                       float shade3d, float halo_width_px, DrawList& out) {
+                       float shade3d, DrawList& out) {
   DrawLayer layer;
-  layer.halo_width_px = halo_width_px;
+  layer.halo_band = kTubeHaloBand;
   float radius_sum = 0.0f;
   for (std::size_t s = 0; s < chains.size(); ++s) {
     if (chains[s].points.empty()) continue;
@@ -92,10 +92,49 @@ std::array<int, 5> status_counts(const Scene& scene) {
   return counts;
 }
 
-glm::vec4 sequential_edges(const Scene& scene) {
+std::array<int, 4> bar_columns(const std::array<int, 4>& counts, int width) {
+  std::array<int, 4> cols{};
+  const int w = std::max(width, 0);
+  long total = 0;
+  int nonzero = 0;
+  for (int k : counts) total += std::max(k, 0), nonzero += k > 0;
+  if (total == 0) {
+    cols[2] = w;  // nothing to show: the unbonded grey
+    return cols;
+  }
+  const int minimum = w >= 2 * nonzero ? 2 : 0;
+  std::array<double, 4> ideal{};
+  std::array<bool, 4> pinned{};
+  int sum = 0;
+  for (int i = 0; i < 4; ++i) {
+    ideal[i] = double(std::max(counts[i], 0)) * w / double(total);
+    cols[i] = int(std::floor(ideal[i]));
+    if (counts[i] > 0 && cols[i] < minimum) cols[i] = minimum, pinned[i] = true;
+    sum += cols[i];
+  }
+  // Largest remainder: give to the part furthest below its ideal, take from the one furthest above.
+  while (sum != w) {
+    const int step = sum < w ? 1 : -1;
+    int best = -1;
+    double best_gap = -1e300;
+    for (int i = 0; i < 4; ++i) {
+      if (counts[i] <= 0 || pinned[i] || (step < 0 && cols[i] <= minimum)) continue;
+      const double gap = step * (ideal[i] - cols[i]);
+      if (gap > best_gap) best_gap = gap, best = i;
+    }
+    if (best < 0) break;
+    cols[best] += step;
+    sum += step;
+  }
+  return cols;
+}
+
+glm::vec4 sequential_edges(const Scene& scene, int length_px) {
   const auto c = status_counts(scene);
-  const float total = float(std::max<std::size_t>(scene.status.size(), 1));
-  const float correct = float(c[0]) / total, single = float(c[3]) / total, unbonded = float(c[2]) / total;
+  // Bar order: correct, single, unbonded, incorrect (+ single_bonded).
+  const auto cols = bar_columns({c[0], c[3], c[2], c[1] + c[4]}, length_px);
+  const float len = float(std::max(length_px, 1));
+  const float correct = float(cols[0]) / len, single = float(cols[1]) / len, unbonded = float(cols[2]) / len;
   return glm::vec4(correct, correct + single, correct + single + unbonded, 1.0f);
 }
 

@@ -21,9 +21,10 @@ std::vector<int> heatbar_order(const Scene& scene);
 /// mapped by `map`. Empty when the layout has no point for the strand.
 std::vector<glm::vec3> polyline_points(const StrandLayout& layout, int nucleotides,
                                        const std::function<glm::vec3(glm::vec3)>& map);
-/// Appends one Ballchain layer with the heatbar colouring of every strand chain.
+/// Appends one Ballchain layer with the heatbar colouring of every strand chain (contour band
+/// kTubeHaloBand).
 void add_heatbar_layer(const Scene& scene, const View& view, const std::vector<StrandChain>& chains,
-                       float shade3d, float halo_width_px, DrawList& out);
+                       float shade3d, DrawList& out);
 /// Pixel diameter of heatbars for a screen of this height.
 float heatbar_diameter_px(int height);
 

@@ -7,7 +7,6 @@ QualitySettings quality_settings(Quality q) {
   if (q == Quality::interactive) {
     s.ao_samples = 6;
     s.resolution_scale = 0.5f;
-    s.halo_inner_ring = false;
     s.smoothing_radius_px = 0;  // tube normals are already smooth; the filter is the full preset's
   } else {
     s.ao_samples = 16;

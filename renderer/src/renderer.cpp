@@ -67,6 +67,7 @@ struct Renderer::Impl {
   std::unique_ptr<passes::AmbientOcclusionPass> ao;
   std::unique_ptr<passes::ShadingPass> shading;
   std::unique_ptr<passes::HaloPass> halo;
+  std::unique_ptr<passes::AntiAliasPass> anti_alias;
   passes::RenderTargets targets;
   bool post_processing = true;
   gl::VertexArray empty_vao;
@@ -75,7 +76,7 @@ struct Renderer::Impl {
     if (egl) egl->make_current();
     empty_vao = gl::VertexArray();
     targets = passes::RenderTargets();
-    halo.reset(), shading.reset(), ao.reset(), smoothing.reset(), geometry.reset();
+    anti_alias.reset(), halo.reset(), shading.reset(), ao.reset(), smoothing.reset(), geometry.reset();
   }
 };
 
@@ -100,6 +101,7 @@ std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options) {
   impl->ao = std::make_unique<passes::AmbientOcclusionPass>();
   impl->shading = std::make_unique<passes::ShadingPass>();
   impl->halo = std::make_unique<passes::HaloPass>();
+  impl->anti_alias = std::make_unique<passes::AntiAliasPass>();
   impl->empty_vao = gl::make_vertex_array();
   gl::check_errors("Renderer::create");
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
@@ -187,13 +189,15 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
     mark("ao");
     m.shading->run(frame, m.targets, m.empty_vao.get());
     mark("shading");
-    m.halo->run(layer, frame, m.targets, m.empty_vao.get());
+    m.halo->run(layer, m.targets, m.empty_vao.get());
     mark("halo");
     glDisable(GL_SCISSOR_TEST);
   }
-  GLuint read_fbo = m.targets.accum_fbo.get();
+  m.anti_alias->run(m.targets, m.empty_vao.get());
+  mark("aa");
+  GLuint read_fbo = m.targets.aa_fbo.get();
   if (m.targets.scaled()) {
-    glBlitNamedFramebuffer(m.targets.accum_fbo.get(), m.targets.output_fbo.get(), 0, 0, iw, ih, 0, 0, ow, oh,
+    glBlitNamedFramebuffer(m.targets.aa_fbo.get(), m.targets.output_fbo.get(), 0, 0, iw, ih, 0, 0, ow, oh,
                            GL_COLOR_BUFFER_BIT, GL_LINEAR);
     read_fbo = m.targets.output_fbo.get();
   }

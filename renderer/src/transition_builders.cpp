@@ -20,12 +20,6 @@ float structure_radius_of(const Scene& scene) {
   return r > 0.0f ? r : 1.0f;
 }
 
-float heatbar_halo_px(const View& view, const std::vector<StrandChain>& chains) {
-  const float px = view.world_per_pixel(plane_depth(view));
-  const float d_px = chains.empty() || chains[0].points.empty() ? 10.0f : 2.0f * chains[0].radius / px;
-  return std::max(1.5f, 0.22f * d_px);
-}
-
 void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawList& out) {
   const StrandChain bar = progress_bar_chain(scene, view);
   const auto pieces = split_progress_bar(bar, scene);
@@ -41,9 +35,9 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
   const float span = std::max(n_total - 1.0f + 2.0f * cap, 1e-6f);
   const BarToHeatbars blend = bar_to_heatbars(t);
   DrawLayer layer;
-  layer.sequential_edges = sequential_edges(scene);
+  layer.sequential_edges = sequential_edges(scene, progress_bar_length_px(view));
   layer.sequential_colours = sequential_colours(scene.palette);
-  layer.halo_width_px = blend.shade3d * heatbar_halo_px(view, targets);
+  layer.halo_band = kTubeHaloBand;
   StrandChain chain;
   for (std::size_t s = 0; s < targets.size(); ++s) {
     if (pieces[s].points.size() != targets[s].points.size() || targets[s].points.empty()) continue;
@@ -63,7 +57,7 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
   out.layers.push_back(std::move(layer));
 }
 
-void lerp_levels(const std::vector<StrandChain>& a, const std::vector<StrandChain>& b, float t, float halo_px,
+void lerp_levels(const std::vector<StrandChain>& a, const std::vector<StrandChain>& b, float t,
                  const Scene& scene, const View& view, DrawList& out) {
   std::vector<StrandChain> chains(a.size());
   for (std::size_t s = 0; s < a.size(); ++s) {
@@ -73,7 +67,7 @@ void lerp_levels(const std::vector<StrandChain>& a, const std::vector<StrandChai
       chains[s] = t < 0.5f || s >= b.size() ? a[s] : b[s];
     }
   }
-  add_heatbar_layer(scene, view, chains, 1.0f, halo_px, out);
+  add_heatbar_layer(scene, view, chains, 1.0f, out);
 }
 
 glm::vec3 mean_position(const Scene& scene) {
@@ -108,7 +102,6 @@ void snakes_to_all_nt(float t, const Scene& scene, const View& view, DrawList& o
   add_snake_layer(scene, view, snake_chains(scene), nullptr, blend.snake_opacity, out);
   DrawLayer meshes;
   meshes.opacity = blend.mesh_opacity;
-  meshes.halo_width_px = 0.0f;
   meshes.ao_radius = 0.8f;
   meshes.halo_depth_threshold = 0.3f;
   append_all_nt(scene, view, blend.mesh_growth, meshes);
@@ -151,8 +144,7 @@ void build_transition(int k, float t, const Scene& scene, const View& view, Draw
     case 2: {
       const auto a = heatbar_chains(scene, view);
       const auto b = schematic2d_chains(scene, view);
-      lerp_levels(a, b, t, lerp_exact(heatbar_halo_px(view, a), heatbar_halo_px(view, b), t), scene, view,
-                  out);
+      lerp_levels(a, b, t, scene, view, out);
       return;
     }
     case 3: {
@@ -161,7 +153,7 @@ void build_transition(int k, float t, const Scene& scene, const View& view, Draw
       const View front = make_view(front_camera(r, scene.width, scene.height), scene.width, scene.height, r);
       const auto a = schematic2d_chains(scene, front);
       const auto b = schematic3d_chains(scene, view);
-      lerp_levels(a, b, t, lerp_exact(heatbar_halo_px(front, a), 4.0f, t), scene, view, out);
+      lerp_levels(a, b, t, scene, view, out);
       return;
     }
     case 4:

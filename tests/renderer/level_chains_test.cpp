@@ -58,10 +58,52 @@ TEST_CASE("Progress Bar: one chain over all nucleotides, centred") {
 TEST_CASE("sequential edges follow the status counts") {
   // pattern per 10: 4 correct, 1 single, 3 unbonded, 1 incorrect + 1 single_bonded (drawn as incorrect)
   Scene scene = test::small_scene(100, 100);
-  const glm::vec4 e = sequential_edges(scene);
+  const glm::vec4 e = sequential_edges(scene, 1000);
   CHECK(e.x == Approx(0.4f));
   CHECK(e.y == Approx(0.5f));
   CHECK(e.z == Approx(0.8f));
+}
+
+TEST_CASE("bar columns: every non-zero count gets at least 2 columns and the columns fill the bar") {
+  // 2 misbonded of 768 on a 269-pixel bar (0.7 px by proportion) and on a 1075-pixel one (2.8 px).
+  CHECK(bar_columns({766, 0, 0, 2}, 269) == std::array<int, 4>{267, 0, 0, 2});
+  CHECK(bar_columns({766, 0, 0, 2}, 1075) == std::array<int, 4>{1072, 0, 0, 3});
+  // Exact proportions stay exact; zero counts get nothing.
+  CHECK(bar_columns({4, 1, 3, 2}, 1000) == std::array<int, 4>{400, 100, 300, 200});
+  CHECK(bar_columns({0, 0, 5, 0}, 50) == std::array<int, 4>{0, 0, 50, 0});
+  // No nucleotides: a grey bar.
+  CHECK(bar_columns({0, 0, 0, 0}, 10) == std::array<int, 4>{0, 0, 10, 0});
+  // Too narrow for the minimums: plain rounding, still the whole width.
+  CHECK(bar_columns({1, 1, 1, 100}, 5) == std::array<int, 4>{0, 0, 0, 5});
+  // Many sizes and mixes: the rule max(2, round(k / N * width)) +- 1, where only parts above the
+  // minimum pay for the minimums.
+  for (int width : {20, 64, 269, 538, 1075, 1613})
+    for (const std::array<int, 4>& counts : std::vector<std::array<int, 4>>{{766, 0, 0, 2},
+                                                                            {1, 766, 0, 1},
+                                                                            {300, 1, 466, 1},
+                                                                            {0, 1, 0, 767},
+                                                                            {192, 192, 192, 192},
+                                                                            {5, 7, 11, 745},
+                                                                            {1, 1, 1, 1}}) {
+      const auto cols = bar_columns(counts, width);
+      const int n = counts[0] + counts[1] + counts[2] + counts[3];
+      int sum = 0, boosted = 0;
+      for (int i = 0; i < 4; ++i) {
+        const double ideal = double(counts[i]) * width / n;
+        if (counts[i] > 0 && ideal < 2.0) boosted += int(std::ceil(2.0 - ideal));
+      }
+      for (int i = 0; i < 4; ++i) {
+        INFO("width " << width << " counts " << counts[0] << " " << counts[1] << " " << counts[2] << " "
+                      << counts[3] << " part " << i << ": " << cols[i]);
+        sum += cols[i];
+        const double ideal = double(counts[i]) * width / n;
+        const int target = counts[i] > 0 ? std::max(2, int(std::lround(ideal))) : 0;
+        if (counts[i] == 0) CHECK(cols[i] == 0);
+        if (counts[i] > 0) CHECK(cols[i] >= 2);
+        CHECK(std::abs(cols[i] - target) <= 1 + (ideal >= 2.0 ? boosted : 0));
+      }
+      CHECK(sum == width);
+    }
 }
 
 TEST_CASE("every level 1-4 builds, and levels outside [1, 7] are refused") {

@@ -129,14 +129,15 @@ TEST_CASE("Heatbar Array: contour stripes match the statuses nucleotide by nucle
   const View view = scene_view(scene);
   const auto chains = heatbar_chains(scene, view);
   const DrawList list = build_draw_list(scene);
-  const float halo_px = list.layers[0].halo_width_px;
+  const float band_fraction = list.layers[0].halo_band;
   int mismatches = 0, inside_wrong = 0, checked = 0;
   for (std::size_t s = 0; s < scene.strands.size(); ++s) {
     const float r_px = chains[s].radius / view.world_per_pixel(view.depth_of(chains[s].points[0]));
     for (std::size_t k = 0; k < chains[s].points.size(); ++k) {
       const glm::vec2 c = view.project(chains[s].points[k]);
       // Lower contour band (away from the highlight), and the bar's middle (identity colour).
-      const int band = nearest_status(rgb_at(img, int(c.x), int(std::lround(c.y - r_px + 0.5f * halo_px))));
+      const int band =
+          nearest_status(rgb_at(img, int(c.x), int(std::lround(c.y - r_px + 0.5f * band_fraction * r_px))));
       const Status want = scene.status[std::size_t(scene.strands[s].nucleotides[k])];
       mismatches += band != kind_of(want);
       const glm::vec3 mid = rgb_at(img, int(c.x), int(c.y)), id = scene.strands[s].colour;

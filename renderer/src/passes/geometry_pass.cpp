@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -134,6 +135,10 @@ void GeometryPass::run(const DrawLayer& layer, const FrameInfo& frame, RenderTar
     glProgramUniform4fv(p, glGetUniformLocation(p, "u_edges"), 1, glm::value_ptr(layer.sequential_edges));
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_seq_colours"), 4,
                         glm::value_ptr(layer.sequential_colours[0]));
+    glProgramUniform1f(p, glGetUniformLocation(p, "u_halo_band"),
+                       frame.post_processing ? std::clamp(layer.halo_band, 0.0f, kMaxHaloBand) : 0.0f);
+    glProgramUniform1f(p, glGetUniformLocation(p, "u_pixel_size"),
+                       2.0f * frame.tan_half_fov.y / float(t.height));
     glBindVertexArray(empty_vao_.get());
     counted(0, [&] { glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(layer.spheres.size())); });
   }

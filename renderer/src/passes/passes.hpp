@@ -1,6 +1,7 @@
 #pragma once
 // The Ballchain post-processing chain, one pass per class (and file):
-// geometry -> normal smoothing -> ambient occlusion -> shading -> halo (composited into accum).
+// geometry -> normal smoothing -> ambient occlusion -> shading -> halo (composited into accum), per
+// layer; then anti-aliasing of the whole frame (accum -> aa).
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -19,7 +20,7 @@ struct FrameInfo {
   float scale = 1.0f;  ///< internal / output pixels
   glm::vec2 near_far{0.1f, 100.0f};
   glm::vec2 tan_half_fov{0.5f, 0.5f};
-  bool post_processing = true;  ///< false: no AO (ao = 1), no normal filter, no halo band
+  bool post_processing = true;  ///< false: no AO (ao = 1), no normal filter, no contour band
 };
 
 /// Draws a layer's impostor spheres and meshes into the G-buffer (normal+id, inside+halo,
@@ -83,11 +84,21 @@ class ShadingPass {
   gl::Program program_;
 };
 
-/// Contour band + composite with the layer's opacity into targets.accum.
+/// Contour band (marked by the geometry pass) + composite with the layer's opacity into targets.accum.
 class HaloPass {
  public:
   HaloPass();
-  void run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& targets, GLuint vao);
+  void run(const DrawLayer& layer, RenderTargets& targets, GLuint vao);
+
+ private:
+  gl::Program program_;
+};
+
+/// Anti-aliasing post filter (FXAA) of the composited frame: targets.accum -> targets.aa.
+class AntiAliasPass {
+ public:
+  AntiAliasPass();
+  void run(RenderTargets& targets, GLuint vao);
 
  private:
   gl::Program program_;

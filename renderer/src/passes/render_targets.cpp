@@ -28,6 +28,7 @@ void RenderTargets::ensure(int w, int h, int ow, int oh) {
   ao = gl::make_texture(GL_TEXTURE_2D, GL_R8, w, h);
   shaded = gl::make_texture(GL_TEXTURE_2D, GL_RGBA8, w, h);
   accum = gl::make_texture(GL_TEXTURE_2D, GL_RGBA8, w, h);
+  aa = gl::make_texture(GL_TEXTURE_2D, GL_RGBA8, w, h);
 
   geometry_fbo = gl::make_framebuffer();
   glNamedFramebufferTexture(geometry_fbo.get(), GL_COLOR_ATTACHMENT0, normal_id.get(), 0);
@@ -42,6 +43,7 @@ void RenderTargets::ensure(int w, int h, int ow, int oh) {
   ao_fbo = colour_fbo(ao, "ao");
   shade_fbo = colour_fbo(shaded, "shade");
   accum_fbo = colour_fbo(accum, "accum");
+  aa_fbo = colour_fbo(aa, "aa");
   if (scaled()) {
     output = gl::make_texture(GL_TEXTURE_2D, GL_RGBA8, ow, oh);
     output_fbo = colour_fbo(output, "output");

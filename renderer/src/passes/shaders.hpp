@@ -10,4 +10,5 @@ extern const char* const smooth_normals_frag;
 extern const char* const ao_frag;
 extern const char* const shade_frag;
 extern const char* const halo_frag;
+extern const char* const fxaa_frag;
 }  // namespace synopset::renderer::shaders

@@ -24,6 +24,7 @@ struct ChainSpec {
   float u0 = 0.0f, u1 = 1.0f;     ///< this chain's part of the sequential bar
   float halo = 1.0f;
   float depth_scale = 1.0f;  ///< 1 round spheres .. 0.02 flat discs (see ChainParams)
+  bool square_ends = false;  ///< cut at the end points (no round caps; see ChainParams)
 };
 
 /// Sphere density and culling.

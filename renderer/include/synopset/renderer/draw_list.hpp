@@ -28,6 +28,11 @@ struct SphereInstance {
   std::uint32_t pad_[3] = {0, 0, 0};
 };
 
+/// Largest DrawLayer::halo_band: the identity colour keeps at least 40 % of a tube's width.
+inline constexpr float kMaxHaloBand = 0.6f;
+/// The contour band of tubes and heatbars (levels 2-5).
+inline constexpr float kTubeHaloBand = 0.45f;
+
 /// Per-chain colouring and shading, read by the fragment shaders (std430, 48 bytes).
 struct ChainParams {
   std::uint32_t colour_offset = 0;  ///< first entry of this chain in inside/contour_colours
@@ -39,11 +44,12 @@ struct ChainParams {
   float u0 = 0.0f;              ///< this chain's part [u0, u1] of the sequential bar
   float u1 = 1.0f;
   float shade3d = 1.0f;  ///< 0: flat colour, 1: full screen-space 3D shading and AO
-  float halo = 1.0f;     ///< 0: no contour band, 1: full band in the contour colour
+  float halo = 1.0f;     ///< weight of the contour band (DrawLayer::halo_band): 0 none, 1 full
   /// Depth extent of the spheres relative to their radius: 1 round; small values flatten them into
   /// discs facing the camera, whose outline is exact in pixels (the flat Progress Bar).
   float depth_scale = 1.0f;
-  float pad_ = 0.0f;
+  /// 1: the chain ends exactly at its end points (no round caps; cap = 0), as the Progress Bar.
+  float square_ends = 0.0f;
 };
 
 /// Unit meshes for instanced triangle geometry: sphere of radius 1 at the origin (an ellipsoid
@@ -55,7 +61,7 @@ struct MeshInstance {
   glm::mat4 model{1.0f};
   Rgba8 colour = 0xffffffffu;
   Rgba8 contour = 0xffffffffu;  ///< drawn as the halo band (same as colour for none)
-  float halo = 0.0f;
+  float halo = 0.0f;            ///< weight of the contour colour over the whole mesh (0: none)
   float pad_ = 0.0f;
 };
 
@@ -80,8 +86,11 @@ struct DrawLayer {
   glm::vec4 sequential_edges{1.0f};
   /// Colours of the four parts of the sequential scheme (colours.hpp: sequential_colours).
   std::array<glm::vec3, 4> sequential_colours{};
-  float halo_width_px = 3.0f;  ///< contour band width in output pixels
-  /// A neighbour this much farther away (world units) counts as an edge for the contour band.
+  /// Contour (status) band on each side of a tube or sphere, as a fraction of its radius: the band
+  /// follows the tube's on-screen width at any zoom and the inside (identity) colour keeps 1 - band of
+  /// it (at most kMaxHaloBand, so at least 40 %). 0: no band.
+  float halo_band = 0.0f;
+  /// Depth scale (world units) of the normal filter: neighbours this much farther away weigh little.
   float halo_depth_threshold = 1.0f;
   /// World radius of the screen-space ambient occlusion.
   float ao_radius = 2.0f;

@@ -19,8 +19,17 @@ struct StrandChain {
 };
 
 /// Progress Bar (level 1): the whole bar as one chain over all nucleotides (strands end to end in
-/// heatbar order), centred on screen at the view's target plane. `view` must be the front view.
+/// heatbar order), centred on screen at the view's target plane; drawn with square ends, its centre
+/// line spans progress_bar_length_px(view) whole pixels. `view` must be the front view.
 StrandChain progress_bar_chain(const Scene& scene, const View& view);
+/// Length of the Progress Bar in whole pixels (84 % of the width).
+int progress_bar_length_px(const View& view);
+/// Pixel columns of the Progress Bar's parts, in bar order (correct, single, unbonded, incorrect),
+/// for status counts in that order and a bar `width` pixels long: every non-zero count gets
+/// max(2, round(k / N * width)) columns, the parts above that minimum pay for the minimums (largest
+/// remainder), and the columns add up to `width`. With fewer than 2 columns per non-zero part, or no
+/// nucleotides (all columns grey), plain largest-remainder rounding.
+std::array<int, 4> bar_columns(const std::array<int, 4>& counts, int width);
 /// Heatbar Array (level 2): one straight bar per strand (index = Scene::strands), placed in a 2D grid
 /// in Scene::strand_order, by inverse projection onto the target plane.
 std::vector<StrandChain> heatbar_chains(const Scene& scene, const View& view);
@@ -35,8 +44,9 @@ std::vector<StrandChain> schematic3d_chains(const Scene& scene, const View& view
 void heatbar_colours(const Scene& scene, int s, std::vector<Rgba8>& inside, std::vector<Rgba8>& contour);
 /// Status counts in SPEC order (correct, incorrect, unbonded, single, single_bonded).
 std::array<int, 5> status_counts(const Scene& scene);
-/// Sequential progress-bar edges from the counts (single_bonded counts as incorrect).
-glm::vec4 sequential_edges(const Scene& scene);
+/// Sequential progress-bar edges (fractions of the bar) from the counts (single_bonded counts as
+/// incorrect), on whole pixel columns of a bar `length_px` long (bar_columns).
+glm::vec4 sequential_edges(const Scene& scene, int length_px);
 
 /// Makes a Ballchain input from a strand chain and colours.
 ChainSpec chain_spec(const StrandChain& chain, std::vector<Rgba8> inside, std::vector<Rgba8> contour,

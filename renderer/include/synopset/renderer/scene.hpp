@@ -35,7 +35,6 @@ struct QualitySettings {
   int ao_samples = 16;            ///< screen-space AO samples per pixel (0 disables AO)
   float resolution_scale = 1.0f;  ///< internal render size / output size, in (0, 1]
   int smoothing_radius_px = 2;    ///< trilateral normal filter half-width at internal resolution (0: off)
-  bool halo_inner_ring = true;    ///< the halo also probes at half its width (thin features)
 };
 
 /// The numbers behind a preset.
