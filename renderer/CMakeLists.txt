@@ -44,7 +44,7 @@ embed_text(synopset_renderer synopset::renderer::shaders
   shaders/impostor.vert shaders/impostor.frag
   shaders/mesh.vert shaders/mesh.frag
   shaders/fullscreen.vert
-  shaders/smooth_normals.frag shaders/ao.frag shaders/shade.frag shaders/halo.frag shaders/fxaa.frag)
+  shaders/smooth_normals.frag shaders/ao.frag shaders/shade.frag shaders/halo.frag shaders/fxaa.frag shaders/oklab.frag)
 # The atom template table (renderer/data, made by tools/atom_templates.py), embedded.
 add_library(synopset_renderer_data OBJECT)
 embed_text(synopset_renderer_data synopset::renderer::data data/atom_templates.tsv)

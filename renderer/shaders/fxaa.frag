@@ -1,7 +1,8 @@
 #version 450 core
 // Anti-aliasing as a post filter (FXAA, after Lottes' FXAA 3 console variant): where the local luma
 // contrast is high, the pixel is replaced by samples taken along the edge's direction. Axis-aligned
-// edges (the Progress Bar's) stay exact; stair-stepped silhouettes get intermediate colours.
+// edges stay sharp; stair-stepped silhouettes get intermediate colours. Pixels whose alpha is 0 (flat
+// layers) are left alone.
 uniform sampler2D u_colour;
 
 layout(location = 0) out vec4 o_colour;
@@ -14,6 +15,10 @@ void main() {
   vec2 inv = 1.0 / vec2(textureSize(u_colour, 0));
   vec2 uv = gl_FragCoord.xy * inv;
   vec4 m = texture(u_colour, uv);
+  if (m.a == 0.0) {  // flat, pixel-exact colour edges (the Progress Bar): left as drawn
+    o_colour = vec4(m.rgb, 1.0);
+    return;
+  }
   float l_m = luma(m.rgb);
   float l_nw = luma(textureOffset(u_colour, uv, ivec2(-1, 1)).rgb);
   float l_ne = luma(textureOffset(u_colour, uv, ivec2(1, 1)).rgb);
@@ -22,7 +27,7 @@ void main() {
   float l_min = min(l_m, min(min(l_nw, l_ne), min(l_sw, l_se)));
   float l_max = max(l_m, max(max(l_nw, l_ne), max(l_sw, l_se)));
   if (l_max - l_min < max(0.04, 0.125 * l_max)) {
-    o_colour = m;
+    o_colour = vec4(m.rgb, 1.0);
     return;
   }
   vec2 dir = vec2(-((l_nw + l_ne) - (l_sw + l_se)), (l_nw + l_sw) - (l_ne + l_se));
@@ -31,5 +36,5 @@ void main() {
   vec3 a = 0.5 * (texture(u_colour, uv - dir / 6.0).rgb + texture(u_colour, uv + dir / 6.0).rgb);
   vec3 b = 0.5 * a + 0.25 * (texture(u_colour, uv - 0.5 * dir).rgb + texture(u_colour, uv + 0.5 * dir).rgb);
   float l_b = luma(b);
-  o_colour = vec4(l_b < l_min || l_b > l_max ? a : b, m.a);
+  o_colour = vec4(l_b < l_min || l_b > l_max ? a : b, 1.0);
 }

@@ -1,11 +1,15 @@
 #version 450 core
 // Composites the layer: the shaded inside colour, with the contour (status) colour over the band the
-// geometry pass marked (inside_halo.a: the band's weight, exact per pixel), at the layer's opacity.
+// geometry pass marked (inside_halo.a: the band's weight, exact per pixel), over the layers below at
+// the layer's opacity, blended in OKLab.
 uniform sampler2D u_shaded;
 uniform sampler2D u_inside_halo;
 uniform sampler2D u_contour_shade;
 uniform sampler2D u_depth;
+uniform sampler2D u_below;  // accum: the layers drawn so far (this pixel only)
 uniform float u_opacity;
+
+vec3 mix_oklab(vec3 x, vec3 y, float t);  // oklab.frag
 
 layout(location = 0) out vec4 o_colour;
 
@@ -16,5 +20,8 @@ void main() {
   float band = texelFetch(u_inside_halo, p, 0).a;
   vec4 cs = texelFetch(u_contour_shade, p, 0);
   float light = mix(1.0, shaded.a * 2.0, cs.a);
-  o_colour = vec4(mix(shaded.rgb, cs.rgb * light, band), u_opacity);
+  vec3 colour = mix(shaded.rgb, cs.rgb * light, band);
+  if (u_opacity < 1.0) colour = mix_oklab(texelFetch(u_below, p, 0).rgb, colour, u_opacity);
+  // Alpha: whether the anti-aliasing filter may touch the pixel (not the flat, pixel-exact Progress Bar).
+  o_colour = vec4(colour, cs.a > 0.0 ? 1.0 : 0.0);
 }

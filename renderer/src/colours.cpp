@@ -25,6 +25,11 @@ double srgb_to_linear(double c) {
   return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
 }
 
+double linear_to_srgb(double c) {
+  c = std::clamp(c, 0.0, 1.0);
+  return c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+}
+
 double lab_f(double t) {
   constexpr double d = 6.0 / 29.0;
   return t > d * d * d ? std::cbrt(t) : t / (3.0 * d * d) + 4.0 / 29.0;
@@ -143,6 +148,69 @@ const std::vector<glm::vec3>& identity_sequence() {
 }
 
 }  // namespace
+
+OkLab srgb_to_oklab(glm::dvec3 srgb) {
+  const double r = srgb_to_linear(srgb.r), g = srgb_to_linear(srgb.g), b = srgb_to_linear(srgb.b);
+  const double l = std::cbrt(0.4122214708 * r + 0.5363325363 * g + 0.0514459929 * b);
+  const double m = std::cbrt(0.2119034982 * r + 0.6806995451 * g + 0.1073969566 * b);
+  const double s = std::cbrt(0.0883024619 * r + 0.2817188376 * g + 0.6299787005 * b);
+  return {0.2104542553 * l + 0.7936177850 * m - 0.0040720468 * s,
+          1.9779984951 * l - 2.4285922050 * m + 0.4505937099 * s,
+          0.0259040371 * l + 0.7827717662 * m - 0.8086757660 * s};
+}
+
+namespace {
+
+glm::dvec3 oklab_to_linear(const OkLab& lab) {
+  const double l = std::pow(lab.l + 0.3963377774 * lab.a + 0.2158037573 * lab.b, 3.0);
+  const double m = std::pow(lab.l - 0.1055613458 * lab.a - 0.0638541728 * lab.b, 3.0);
+  const double s = std::pow(lab.l - 0.0894841775 * lab.a - 1.2914855480 * lab.b, 3.0);
+  return {4.0767416621 * l - 3.3077115913 * m + 0.2309699292 * s,
+          -1.2684380046 * l + 2.6097574011 * m - 0.3413193965 * s,
+          -0.0041960863 * l - 0.7034186147 * m + 1.7076147010 * s};
+}
+
+bool in_gamut(const glm::dvec3& linear) {
+  constexpr double e = 1e-6;
+  return linear.r >= -e && linear.g >= -e && linear.b >= -e && linear.r <= 1 + e && linear.g <= 1 + e &&
+         linear.b <= 1 + e;
+}
+
+}  // namespace
+
+glm::dvec3 oklab_to_srgb(const OkLab& lab) {
+  const glm::dvec3 c = oklab_to_linear(lab);
+  return {linear_to_srgb(c.r), linear_to_srgb(c.g), linear_to_srgb(c.b)};
+}
+
+glm::vec3 mix_oklab(glm::vec3 x, glm::vec3 y, float t) {
+  if (t <= 0.0f) return x;
+  if (t >= 1.0f) return y;
+  const OkLab p = srgb_to_oklab(glm::dvec3(x)), q = srgb_to_oklab(glm::dvec3(y));
+  const double u = t, cp = std::hypot(p.a, p.b), cq = std::hypot(q.a, q.b);
+  constexpr double kGrey = 1e-4;
+  double hp = std::atan2(p.b, p.a), hq = std::atan2(q.b, q.a);
+  if (cp < kGrey) hp = hq;
+  if (cq < kGrey) hq = hp;
+  double dh = std::remainder(hq - hp, 2.0 * kPi);
+  const double l = p.l + (q.l - p.l) * u, h = hp + dh * u;
+  double c = cp + (cq - cp) * u;
+  // Outside sRGB (a bright hue between two others): the most chroma that fits, same lightness and hue.
+  if (!in_gamut(oklab_to_linear({l, c * std::cos(h), c * std::sin(h)}))) {
+    double lo = 0.0, hi = c;
+    for (int i = 0; i < 20; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (in_gamut(oklab_to_linear({l, mid * std::cos(h), mid * std::sin(h)})) ? lo : hi) = mid;
+    }
+    c = lo;
+  }
+  return glm::vec3(oklab_to_srgb({l, c * std::cos(h), c * std::sin(h)}));
+}
+
+double oklab_chroma(glm::vec3 srgb) {
+  const OkLab c = srgb_to_oklab(glm::dvec3(srgb));
+  return std::hypot(c.a, c.b);
+}
 
 Lab srgb_to_lab(glm::dvec3 srgb) {
   const double r = srgb_to_linear(srgb.r), g = srgb_to_linear(srgb.g), b = srgb_to_linear(srgb.b);

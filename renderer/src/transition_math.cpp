@@ -162,12 +162,12 @@ float smoothing_radius_for_level(float level, float r0) {
 
 SnakesToMeshes snakes_to_meshes(float t) {
   const float u = clamp01(t);
-  return {1.0f - u, u, u};
+  return {std::min(1.0f, 2.0f * (1.0f - u)), std::min(1.0f, 2.0f * u), u};
 }
 
 MeshesToAtoms meshes_to_atoms(float t) {
   const float u = clamp01(t);
-  return {1.0f - u, u};
+  return {std::min(1.0f, 2.0f * (1.0f - u)), std::min(1.0f, 2.0f * u)};
 }
 
 BarToHeatbars bar_to_heatbars(float t) {

@@ -63,7 +63,9 @@ Camera camera_4to5(const Camera& schematic_camera, const Camera& snake_camera, g
 /// level 5, shrinking linearly to 0 over 5 -> 6, 0 from level 6 on. Callers round it to whole frames.
 float smoothing_radius_for_level(float level, float r0);
 
-/// 5 -> 6 blend at progress t: snakes fade out, nucleotide meshes fade in and grow from the backbone
+/// 5 -> 6 blend at progress t: nucleotide meshes fade in over the snakes during the first half, the
+/// snakes fade out under them during the second (one layer is always opaque: the cross-fade mixes the
+/// two layers' colours, never both towards the background), and the meshes grow from the backbone
 /// outward (growth 0: every part sits on the backbone site, 1: full size and distance).
 struct SnakesToMeshes {
   float snake_opacity = 1.0f;
@@ -72,7 +74,8 @@ struct SnakesToMeshes {
 };
 SnakesToMeshes snakes_to_meshes(float t);
 
-/// 6 -> 7 cross-fade at progress t: opacities of the All-NT meshes and of the atoms.
+/// 6 -> 7 cross-fade at progress t: opacities of the All-NT meshes and of the atoms (drawn under the
+/// meshes), as 5 -> 6: the atoms fade in during the first half, the meshes fade out in the second.
 struct MeshesToAtoms {
   float mesh_opacity = 1.0f;
   float atom_opacity = 0.0f;

@@ -25,6 +25,7 @@ catch_discover_tests(test_renderer PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 add_executable(test_renderer_gl
   render_gl_test.cpp
+  look_gl_test.cpp
   camera_coverage_gl_test.cpp
 )
 target_link_libraries(test_renderer_gl PRIVATE synopset_renderer_test_scenes synopset_test_main)

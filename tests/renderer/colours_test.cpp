@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <glm/geometric.hpp>
+
 #include "synopset/renderer/colours.hpp"
 
 using namespace synopset::renderer;
@@ -78,6 +80,54 @@ TEST_CASE("sRGB converts to CIELAB with the D65 white", "[colours]") {
   const Lab grey = srgb_to_lab(glm::dvec3(119.0 / 255.0));
   CHECK(grey.l == Approx(116.0 * std::cbrt(std::pow((119.0 / 255.0 + 0.055) / 1.055, 2.4)) - 16.0));
   CHECK(std::abs(grey.a) < 1e-4);
+}
+
+TEST_CASE("sRGB converts to OKLab as Ottosson's reference values, and back", "[colours]") {
+  // Reference values from Ottosson's "A perceptual color space for image processing" (2020).
+  struct Ref {
+    glm::dvec3 srgb;
+    double l, a, b;
+  };
+  const Ref refs[] = {{{1, 1, 1}, 1.0, 0.0, 0.0},
+                      {{1, 0, 0}, 0.627955, 0.224863, 0.125846},
+                      {{0, 1, 0}, 0.866440, -0.233888, 0.179498},
+                      {{0, 0, 1}, 0.452014, -0.032457, -0.311528},
+                      {{0, 0, 0}, 0.0, 0.0, 0.0}};
+  for (const Ref& r : refs) {
+    const OkLab c = srgb_to_oklab(r.srgb);
+    INFO(r.srgb.r << " " << r.srgb.g << " " << r.srgb.b << " -> " << c.l << " " << c.a << " " << c.b);
+    CHECK(c.l == Approx(r.l).margin(1e-5));
+    CHECK(c.a == Approx(r.a).margin(1e-5));
+    CHECK(c.b == Approx(r.b).margin(1e-5));
+    const glm::dvec3 back = oklab_to_srgb(c);
+    CHECK(glm::length(back - r.srgb) < 1e-6);
+  }
+  // Mixing: the ends exactly, the middle of red and green keeps more chroma than RGB's olive.
+  const glm::vec3 red(0.86f, 0.13f, 0.13f), green(0.16f, 0.63f, 0.24f);
+  CHECK(mix_oklab(red, green, 0.0f) == red);
+  CHECK(mix_oklab(red, green, 1.0f) == green);
+  CHECK(oklab_chroma(mix_oklab(red, green, 0.5f)) > oklab_chroma(0.5f * (red + green)));
+  const OkLab x = srgb_to_oklab(glm::dvec3(red)), y = srgb_to_oklab(glm::dvec3(green));
+  const glm::vec3 purple(0.56f, 0.19f, 0.88f), grey(0.62f);
+  for (float t : {0.25f, 0.5f, 0.75f}) {
+    const glm::vec3 m = mix_oklab(red, green, t);
+    const OkLab lab = srgb_to_oklab(glm::dvec3(m));
+    CHECK(lab.l == Approx(x.l + (y.l - x.l) * t).margin(2e-3));  // lightness linear (float in and out)
+    // Never muddier than the ends: chroma runs linearly between theirs, unless that leaves sRGB, where
+    // the colour sits on the gamut's boundary (a channel at 0 or 1) with its lightness kept.
+    for (const glm::vec3& from : {red, purple}) {
+      const glm::vec3 mc = mix_oklab(from, green, t);
+      const double linear_chroma = oklab_chroma(from) + (oklab_chroma(green) - oklab_chroma(from)) * t;
+      const float lo = std::min({mc.r, mc.g, mc.b}), hi = std::max({mc.r, mc.g, mc.b});
+      const bool on_boundary = lo < 2e-3f || hi > 1.0f - 2e-3f;
+      INFO("t " << t << " chroma " << oklab_chroma(mc) << " linear " << linear_chroma);
+      CHECK((oklab_chroma(mc) >= linear_chroma - 2e-3 || on_boundary));
+      if (t == 0.5f) CHECK(oklab_chroma(mc) > 1.3 * oklab_chroma(0.5f * (from + green)));  // RGB: muddy
+    }
+    // Towards grey the hue stays and only the chroma shrinks.
+    const OkLab towards_grey = srgb_to_oklab(glm::dvec3(mix_oklab(red, grey, t)));
+    CHECK(std::atan2(towards_grey.b, towards_grey.a) == Approx(std::atan2(x.b, x.a)).margin(0.02));
+  }
 }
 
 TEST_CASE("status palettes: today's colours and the exact colour-blind-safe values", "[colours]") {

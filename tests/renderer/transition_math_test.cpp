@@ -209,4 +209,11 @@ TEST_CASE("5->6 and 6->7 blends run from source to target", "[transition]") {
   CHECK(meshes_to_atoms(0.0f).atom_opacity == 0.0f);
   CHECK(meshes_to_atoms(1.0f).mesh_opacity == 0.0f);
   CHECK(meshes_to_atoms(1.0f).atom_opacity == 1.0f);
+  // One layer is always opaque, so mid-way both read at full contrast against the background.
+  for (float t : {0.0f, 0.1f, 0.3f, 0.5f, 0.7f, 0.9f, 1.0f}) {
+    CHECK(std::max(snakes_to_meshes(t).snake_opacity, snakes_to_meshes(t).mesh_opacity) == 1.0f);
+    CHECK(std::max(meshes_to_atoms(t).mesh_opacity, meshes_to_atoms(t).atom_opacity) == 1.0f);
+  }
+  CHECK(snakes_to_meshes(0.5f).snake_opacity == 1.0f);
+  CHECK(snakes_to_meshes(0.5f).mesh_opacity == 1.0f);
 }

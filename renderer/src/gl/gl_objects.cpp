@@ -106,21 +106,26 @@ VertexArray make_vertex_array() {
   return VertexArray(n);
 }
 
-Program make_program(const char* name, const char* vertex_src, const char* fragment_src) {
+Program make_program(const char* name, const char* vertex_src, const char* fragment_src,
+                     const char* fragment_library) {
   const GLuint vs = compile(name, GL_VERTEX_SHADER, vertex_src);
-  GLuint fs = 0;
+  GLuint fs = 0, lib = 0;
   try {
     fs = compile(name, GL_FRAGMENT_SHADER, fragment_src);
+    if (fragment_library) lib = compile(name, GL_FRAGMENT_SHADER, fragment_library);
   } catch (...) {
     glDeleteShader(vs);
+    if (fs) glDeleteShader(fs);
     throw;
   }
   Program p(glCreateProgram());
   glAttachShader(p.get(), vs);
   glAttachShader(p.get(), fs);
+  if (lib) glAttachShader(p.get(), lib);
   glLinkProgram(p.get());
   glDeleteShader(vs);
   glDeleteShader(fs);
+  if (lib) glDeleteShader(lib);
   GLint ok = 0;
   glGetProgramiv(p.get(), GL_LINK_STATUS, &ok);
   if (!ok) {

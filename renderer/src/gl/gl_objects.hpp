@@ -53,7 +53,9 @@ Query make_query(GLenum target);
 
 /// Compiles and links a program from embedded sources; throws RendererError with the info log and
 /// the shader's name.
-Program make_program(const char* name, const char* vertex_src, const char* fragment_src);
+/// `fragment_library`: a second fragment shader object linked in (functions the first declares).
+Program make_program(const char* name, const char* vertex_src, const char* fragment_src,
+                     const char* fragment_library = nullptr);
 
 /// Throws RendererError("<where>: GL error 0x....") if glGetError reports one; counts errors.
 void check_errors(const char* where);

@@ -3,15 +3,19 @@
 
 namespace synopset::renderer::passes {
 
-HaloPass::HaloPass() : program_(gl::make_program("halo", shaders::fullscreen_vert, shaders::halo_frag)) {}
+HaloPass::HaloPass()
+    : program_(gl::make_program("halo", shaders::fullscreen_vert, shaders::halo_frag, shaders::oklab_frag)) {}
 
 void HaloPass::run(const DrawLayer& layer, RenderTargets& t, GLuint vao) {
   const GLuint p = program_.get();
   glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
   glViewport(0, 0, t.width, t.height);
-  glEnable(GL_BLEND);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  glDisable(GL_BLEND);
+  // The shader reads each pixel of accum once before writing it (the layer below, for the OKLab
+  // cross-fade): allowed after a texture barrier.
+  glTextureBarrier();
   glUseProgram(p);
+  bind_texture(p, "u_below", 4, t.accum);
   bind_texture(p, "u_shaded", 0, t.shaded);
   bind_texture(p, "u_inside_halo", 1, t.inside_halo);
   bind_texture(p, "u_contour_shade", 2, t.contour_shade);
@@ -19,7 +23,6 @@ void HaloPass::run(const DrawLayer& layer, RenderTargets& t, GLuint vao) {
   glProgramUniform1f(p, glGetUniformLocation(p, "u_opacity"), layer.opacity);
   glBindVertexArray(vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDisable(GL_BLEND);
 }
 
 }  // namespace synopset::renderer::passes

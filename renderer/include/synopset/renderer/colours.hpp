@@ -20,6 +20,21 @@ struct Lab {
   double l = 0.0, a = 0.0, b = 0.0;
 };
 
+/// OKLab coordinates (Ottosson 2020): L in [0, 1], a and b about [-0.4, 0.4].
+struct OkLab {
+  double l = 0.0, a = 0.0, b = 0.0;
+};
+/// sRGB in [0, 1] (gamma-encoded) -> OKLab, and back (clamped to [0, 1]). Transitions blend colours in
+/// OKLab (the shaders' oklab.glsl is the same arithmetic).
+OkLab srgb_to_oklab(glm::dvec3 srgb);
+glm::dvec3 oklab_to_srgb(const OkLab& lab);
+/// The colour a fraction t of the way from x to y (x at t = 0, y at t = 1), interpolated in OKLab's
+/// polar form: lightness and chroma linearly, hue along the shorter arc (a grey end takes the other
+/// end's hue), so the way between two colours is never muddier than its ends.
+glm::vec3 mix_oklab(glm::vec3 x, glm::vec3 y, float t);
+/// OKLab chroma sqrt(a^2 + b^2) of an sRGB colour: how far from grey it is.
+double oklab_chroma(glm::vec3 srgb);
+
 /// sRGB in [0, 1] (gamma-encoded, as in "#rrggbb") -> linear -> XYZ (D65) -> CIELAB.
 Lab srgb_to_lab(glm::dvec3 srgb);
 /// CIEDE2000 colour difference (Sharma, Wu, Dalal 2005; kL = kC = kH = 1).
