@@ -14,16 +14,17 @@ float luma(vec3 c) {
 void main() {
   vec2 inv = 1.0 / vec2(textureSize(u_colour, 0));
   vec2 uv = gl_FragCoord.xy * inv;
-  vec4 m = texture(u_colour, uv);
+  ivec2 p = ivec2(gl_FragCoord.xy), last = textureSize(u_colour, 0) - 1;
+  vec4 m = texelFetch(u_colour, p, 0);
   if (m.a == 0.0) {  // flat, pixel-exact colour edges (the Progress Bar): left as drawn
     o_colour = vec4(m.rgb, 1.0);
     return;
   }
   float l_m = luma(m.rgb);
-  float l_nw = luma(textureOffset(u_colour, uv, ivec2(-1, 1)).rgb);
-  float l_ne = luma(textureOffset(u_colour, uv, ivec2(1, 1)).rgb);
-  float l_sw = luma(textureOffset(u_colour, uv, ivec2(-1, -1)).rgb);
-  float l_se = luma(textureOffset(u_colour, uv, ivec2(1, -1)).rgb);
+  float l_nw = luma(texelFetch(u_colour, clamp(p + ivec2(-1, 1), ivec2(0), last), 0).rgb);
+  float l_ne = luma(texelFetch(u_colour, clamp(p + ivec2(1, 1), ivec2(0), last), 0).rgb);
+  float l_sw = luma(texelFetch(u_colour, clamp(p + ivec2(-1, -1), ivec2(0), last), 0).rgb);
+  float l_se = luma(texelFetch(u_colour, clamp(p + ivec2(1, -1), ivec2(0), last), 0).rgb);
   float l_min = min(l_m, min(min(l_nw, l_ne), min(l_sw, l_se)));
   float l_max = max(l_m, max(max(l_nw, l_ne), max(l_sw, l_se)));
   if (l_max - l_min < max(0.04, 0.125 * l_max)) {

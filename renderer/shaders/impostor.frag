@@ -29,8 +29,6 @@ layout(location = 0) out vec4 o_normal_id;
 layout(location = 1) out vec4 o_inside_halo;
 layout(location = 2) out vec4 o_contour_shade;
 
-vec3 mix_oklab(vec3 x, vec3 y, float t);  // oklab.frag
-
 vec3 sequential_colour(float u) {
   if (u < u_edges.x) return u_seq_colours[0];
   if (u < u_edges.y) return u_seq_colours[1];
@@ -87,12 +85,12 @@ void main() {
   uint idx = ch.colour_offset + uint(clamp(floor(cf + 0.5), 0.0, float(ch.colour_count - 1u)));
   vec3 in_col = unpackUnorm4x8(inside[idx]).rgb;
   vec3 ct_col = unpackUnorm4x8(contour[idx]).rgb;
-  if (ch.sequential_mix > 0.0) {
+  if (ch.sequential_mix > 0.5) {
     float span = max(ch.c_max - ch.c_min + 2.0 * ch.cap, 1e-6);
     float u = mix(ch.u0, ch.u1, clamp((cf - ch.c_min + ch.cap) / span, 0.0, 1.0));
     vec3 seq = sequential_colour(u);
-    in_col = mix_oklab(in_col, seq, ch.sequential_mix);
-    ct_col = mix_oklab(ct_col, seq, ch.sequential_mix);
+    in_col = seq;
+    ct_col = seq;
   }
   o_normal_id = vec4(n * 0.5 + 0.5, float(v_chain & 255u) / 255.0);
   o_inside_halo = vec4(in_col, ch.halo * band);

@@ -1,5 +1,5 @@
 #version 450 core
-// OKLab (Ottosson 2020), linked into the shaders that blend colours: the same arithmetic as
+// OKLab (Ottosson 2020), linked into the compositing shader (halo.frag): the same arithmetic as
 // colours.cpp (srgb_to_oklab, oklab_to_srgb, mix_oklab), which the unit tests check.
 vec3 srgb_to_linear(vec3 c) {
   return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), greaterThan(c, vec3(0.04045)));

@@ -9,6 +9,7 @@
 #include "level7_atomistic.hpp"
 #include "level_common.hpp"
 #include "synopset/renderer/camera_auto.hpp"
+#include "synopset/renderer/colours.hpp"
 #include "transition_levels.hpp"
 #include "transition_math.hpp"
 
@@ -25,8 +26,9 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
   const auto pieces = split_progress_bar(bar, scene);
   const auto targets = heatbar_chains(scene, view);
   const auto parts = progress_bar_parts(scene);
-  // The shader maps a chain's c range plus its round caps onto [u0, u1]; give each piece the part of
-  // the bar its spheres cover, caps included, so the split bar shows exactly the whole bar's colours.
+  // Each nucleotide keeps the bar's colour at its place on the bar (u, caps included) and blends it
+  // with its heatbar colours in OKLab (mix_oklab), per nucleotide here rather than per pixel in the
+  // shader (llvmpipe runs the OKLab code slowly).
   float bar_length = 0.0f;
   for (std::size_t i = 0; i + 1 < bar.points.size(); ++i)
     bar_length += glm::distance(bar.points[i], bar.points[i + 1]);
@@ -34,9 +36,12 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
   const float cap = bar_length > 0.0f ? bar.radius * (n_total - 1.0f) / bar_length : 0.0f;
   const float span = std::max(n_total - 1.0f + 2.0f * cap, 1e-6f);
   const BarToHeatbars blend = bar_to_heatbars(t);
+  const glm::vec4 edges = sequential_edges(scene, progress_bar_length_px(view));
+  const auto bar_colours = sequential_colours(scene.palette);
+  auto bar_colour = [&](float u) {
+    return bar_colours[u < edges.x ? 0 : u < edges.y ? 1 : u < edges.z ? 2 : 3];
+  };
   DrawLayer layer;
-  layer.sequential_edges = sequential_edges(scene, progress_bar_length_px(view));
-  layer.sequential_colours = sequential_colours(scene.palette);
   layer.halo_band = kTubeHaloBand;
   StrandChain chain;
   for (std::size_t s = 0; s < targets.size(); ++s) {
@@ -44,11 +49,13 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
     crawl_into(pieces[s], targets[s], t, chain);
     std::vector<Rgba8> inside, contour;
     heatbar_colours(scene, int(s), inside, contour);
-    ChainSpec spec =
-        chain_spec(chain, std::move(inside), std::move(contour), blend.shade3d, blend.sequential_mix);
-    const float first = parts[s].x * n_total, count = float(pieces[s].points.size());
-    spec.u0 = first / span;
-    spec.u1 = (first + count - 1.0f + 2.0f * cap) / span;
+    const float first = parts[s].x * n_total;
+    for (std::size_t j = 0; j < inside.size(); ++j) {
+      const glm::vec3 bar_c = bar_colour((first + float(j) + cap) / span);
+      inside[j] = pack_rgba(mix_oklab(glm::vec3(unpack_rgba(inside[j])), bar_c, blend.sequential_mix));
+      contour[j] = pack_rgba(mix_oklab(glm::vec3(unpack_rgba(contour[j])), bar_c, blend.sequential_mix));
+    }
+    ChainSpec spec = chain_spec(chain, std::move(inside), std::move(contour), blend.shade3d, 0.0f);
     spec.halo = blend.shade3d;
     append_ballchain(spec, view, layer);
   }

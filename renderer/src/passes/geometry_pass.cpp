@@ -56,8 +56,7 @@ void bind_texture(GLuint program, const char* name, int unit, const gl::Texture&
 }
 
 GeometryPass::GeometryPass()
-    : spheres_(
-          gl::make_program("impostor", shaders::impostor_vert, shaders::impostor_frag, shaders::oklab_frag)),
+    : spheres_(gl::make_program("impostor", shaders::impostor_vert, shaders::impostor_frag)),
       meshes_(gl::make_program("mesh", shaders::mesh_vert, shaders::mesh_frag)),
       empty_vao_(gl::make_vertex_array()) {
   for (std::size_t u = 0; u < unit_meshes_.size(); ++u) {

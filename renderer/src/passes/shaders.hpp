@@ -11,5 +11,5 @@ extern const char* const ao_frag;
 extern const char* const shade_frag;
 extern const char* const halo_frag;
 extern const char* const fxaa_frag;
-extern const char* const oklab_frag;  ///< functions linked into impostor and halo
+extern const char* const oklab_frag;  ///< functions linked into halo
 }  // namespace synopset::renderer::shaders

@@ -20,7 +20,7 @@ struct ChainSpec {
   std::vector<Rgba8> inside;      ///< per nucleotide c = 0, 1, ...: inside (identity) colour
   std::vector<Rgba8> contour;     ///< per nucleotide: contour (status) colour; same size as inside
   float shade3d = 1.0f;           ///< 0 flat .. 1 3D
-  float sequential_mix = 0.0f;    ///< 0 per-nucleotide .. 1 progress-bar scheme
+  float sequential_mix = 0.0f;    ///< 0 per-nucleotide, 1 progress-bar scheme (transitions pre-blend)
   float u0 = 0.0f, u1 = 1.0f;     ///< this chain's part of the sequential bar
   float halo = 1.0f;
   float depth_scale = 1.0f;  ///< 1 round spheres .. 0.02 flat discs (see ChainParams)

@@ -40,7 +40,7 @@ struct ChainParams {
   float c_min = 0.0f;               ///< centre-line c range, for the sequential coordinate
   float c_max = 0.0f;
   float cap = 0.0f;             ///< sphere radius in c units (the caps count in the sequential extent)
-  float sequential_mix = 0.0f;  ///< 0: per-nucleotide colours, 1: sequential progress-bar scheme
+  float sequential_mix = 0.0f;  ///< 0: per-nucleotide colours, 1: sequential progress-bar scheme (> 0.5)
   float u0 = 0.0f;              ///< this chain's part [u0, u1] of the sequential bar
   float u1 = 1.0f;
   float shade3d = 1.0f;  ///< 0: flat colour, 1: full screen-space 3D shading and AO
