@@ -98,7 +98,7 @@ void check_red(const renderer::Image& img, float level, glm::vec3 incorrect) {
   const double expected = kMisbonded / kNucleotides;
   CHECK(c.fraction() <= 3.0 * expected);
   if (level < 4.5f) CHECK(c.red > 0);
-  // The bar: red is the last 2/768 of its length, inside its rounded end cap (less than its share of area).
+  // The bar: red is the last 2/768 of its length (at least 2 full-height columns, square end).
   if (level == 1.0f) CHECK(c.fraction() >= 0.25 * expected);
 }
 
