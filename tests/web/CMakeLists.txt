@@ -18,14 +18,15 @@ add_test(NAME web.client_units COMMAND ${SYNOPSET_NODE} --test "${web_dir}/clien
 add_test(NAME web.npm_ci COMMAND ${SYNOPSET_NPM} ci --no-audit --no-fund --loglevel=error WORKING_DIRECTORY "${web_dir}")
 set_tests_properties(web.npm_ci PROPERTIES FIXTURES_SETUP web_node_modules TIMEOUT 600)
 
+# Screenshots of every step are kept under build/test-artifacts/web/{real,mock}/.
 # End to end against the real server (build/synopset serve) on a free port, small real dataset.
 add_test(NAME web.e2e COMMAND ${SYNOPSET_NODE} --test "${web_dir}/e2e.test.mjs" WORKING_DIRECTORY "${web_dir}")
 set_tests_properties(web.e2e PROPERTIES
   FIXTURES_REQUIRED web_node_modules RESOURCE_LOCK chromium TIMEOUT 600
-  ENVIRONMENT "SYNOPSET_BINARY=$<TARGET_FILE:synopset>;SYNOPSET_DATASET=${SYNOPSET_TRIMMED_RUNS}/duplex20-melt")
+  ENVIRONMENT "SYNOPSET_BINARY=$<TARGET_FILE:synopset>;SYNOPSET_DATASET=${SYNOPSET_TRIMMED_RUNS}/duplex20-melt;SYNOPSET_E2E_OUT=${CMAKE_BINARY_DIR}/test-artifacts/web/real")
 
 # The same browser tests against the node stand-in server (tests/web/mock-server.mjs): client
 # behaviour independent of the server's state.
 add_test(NAME web.e2e_mock COMMAND ${SYNOPSET_NODE} --test "${web_dir}/e2e.test.mjs" WORKING_DIRECTORY "${web_dir}")
 set_tests_properties(web.e2e_mock PROPERTIES
-  FIXTURES_REQUIRED web_node_modules RESOURCE_LOCK chromium TIMEOUT 300 ENVIRONMENT "SYNOPSET_E2E_MOCK=1")
+  FIXTURES_REQUIRED web_node_modules RESOURCE_LOCK chromium TIMEOUT 300 ENVIRONMENT "SYNOPSET_E2E_MOCK=1;SYNOPSET_E2E_OUT=${CMAKE_BINARY_DIR}/test-artifacts/web/mock")
