@@ -11,4 +11,4 @@ add_library(synopset_scene
 )
 add_library(synopset::scene ALIAS synopset_scene)
 target_include_directories(synopset_scene PUBLIC include PRIVATE src)
-target_link_libraries(synopset_scene PUBLIC synopset::trajectory synopset::analysis synopset::renderer glm::glm)
+target_link_libraries(synopset_scene PUBLIC synopset::trajectory synopset::analysis synopset::renderer synopset::playback glm::glm)

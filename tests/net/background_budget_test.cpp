@@ -72,6 +72,11 @@ TEST_CASE("two datasets loading at once share one budget of 2 background workers
   }
   done = true;
   sampler.join();
+  // A table's wait() returns once its last batch has counted its frames; the worker that ran the batch
+  // leaves busy() only after the task returns. Idle means busy() reaches 0 soon after, not at once.
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  while (o.budget->busy() != 0 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(1ms);
   CHECK(o.budget->peak() == 2);  // both workers were used, and never more
   CHECK(most.load() <= before + 2);
   CHECK(process_threads() <= before + 2);  // no worker of its own left to either dataset

@@ -1,8 +1,6 @@
 // A large cold file is playable at once (issue 20 item 1): open() indexes a limited number of bytes,
 // refresh(max_bytes) the rest in steps, and the steps add up to the same index as one whole pass,
 // wherever the limits cut the file (inside a number, a header, a line end, a zstd frame).
-#include <zstd.h>
-
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -10,10 +8,13 @@
 
 #include "synopset/trajectory/trajectory_store.hpp"
 #include "test_util.hpp"
+#include "zstd_util.hpp"
 
 using namespace synopset::trajectory;
+using synopset::test::kOxdHeader;
 using synopset::test::TempDir;
 using synopset::test::write_file;
+using synopset::test::zstd_frame;
 
 namespace {
 
@@ -28,16 +29,8 @@ std::string frame_text(std::size_t f, const std::string& eol) {
   return s;
 }
 
-std::string zstd_frame(const std::string& text) {
-  std::string out(ZSTD_compressBound(text.size()), '\0');
-  const std::size_t n = ZSTD_compress(out.data(), out.size(), text.data(), text.size(), 3);
-  REQUIRE(!ZSTD_isError(n));
-  out.resize(n);
-  return out;
-}
-
 std::string trajectory(std::size_t frames, bool zstd, const std::string& eol = "\n") {
-  std::string s = zstd ? std::string("OXD\x01\x01\x03\x00\x00", 8) : "";
+  std::string s = zstd ? kOxdHeader : "";
   for (std::size_t f = 0; f < frames; ++f) s += zstd ? zstd_frame(frame_text(f, eol)) : frame_text(f, eol);
   return s;
 }

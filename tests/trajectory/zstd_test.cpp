@@ -14,16 +14,18 @@
 #include "synopset/trajectory/trajectory_store.hpp"
 #include "test_data.hpp"
 #include "test_util.hpp"
+#include "zstd_util.hpp"
 
 using namespace synopset::trajectory;
+using synopset::test::kOxdHeader;
 using synopset::test::read_file;
 using synopset::test::TempDir;
 using synopset::test::write_file;
+using synopset::test::zstd_frame;
 
 namespace {
 
 constexpr std::size_t kN = 4;
-const std::string kOxdHeader("OXD\x01\x01\x03\x00\x00", 8);
 
 // Frame f's text: step 100 * (f + 1), kN rows of 15 columns; `eol` ends every line.
 std::string frame_text(std::size_t f, const std::string& eol = "\n") {
@@ -32,14 +34,6 @@ std::string frame_text(std::size_t f, const std::string& eol = "\n") {
   for (std::size_t i = 0; i < kN; ++i)
     s += std::to_string(f) + ".5 " + std::to_string(i) + ".25 -3 0 1 0 0 0 1 0.1 0.2 0.3 0 0 0" + eol;
   return s;
-}
-
-std::string zstd_frame(const std::string& text) {
-  std::string out(ZSTD_compressBound(text.size()), '\0');
-  const std::size_t n = ZSTD_compress(out.data(), out.size(), text.data(), text.size(), 3);
-  REQUIRE(!ZSTD_isError(n));
-  out.resize(n);
-  return out;
 }
 
 // Frames [first, first + count) as one zstd frame each; `sizes` gets each zstd frame's size.

@@ -80,7 +80,7 @@ scene::View scene_view(const RenderJob& job) {
   out.frame = v.frame;
   out.sub_frame = v.sub_frame;
   out.level = v.level;
-  out.camera = {v.camera.yaw, v.camera.pitch, v.camera.zoom, v.camera.pan_x, v.camera.pan_y};
+  out.camera = v.camera;
   out.auto_camera = v.auto_camera;
   out.width = v.width;
   out.height = v.height;

@@ -4,19 +4,10 @@
 #include <vector>
 
 #include "synopset/analysis/display.hpp"
+#include "synopset/playback/view_state.hpp"
 #include "synopset/renderer/scene.hpp"
 
 namespace synopset::scene {
-
-/// The user's camera adjustments, relative to the dataset's world frame R (issue 18). With the auto
-/// camera on they orbit and scale the automatic framing; with it off they move the last framing.
-struct CameraControl {
-  double yaw = 0.0;    ///< radians
-  double pitch = 0.0;  ///< radians, |pitch| < pi/2
-  double zoom = 1.0;   ///< > 1: closer
-  double pan_x = 0.0;  ///< in view widths (fraction of the distance)
-  double pan_y = 0.0;
-};
 
 /// Everything a scene depends on besides the dataset. The defaults are what a one-shot image
 /// (`synopset render`, REST) starts from.
@@ -24,7 +15,9 @@ struct View {
   std::int64_t frame = 0;  ///< whole frame (0-based, < frame count)
   double sub_frame = 0.0;  ///< interpolation weight towards frame + 1, in [0, 1)
   double level = 1.0;      ///< continuous level in [1, 7]
-  CameraControl camera;
+  /// The user's camera adjustments, relative to the dataset's world frame R (issue 18): with the auto
+  /// camera on they orbit and scale the automatic framing; with it off they move the last framing.
+  playback::CameraControl camera;
   bool auto_camera = true;
   int width = 1280;
   int height = 720;
