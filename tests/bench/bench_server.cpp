@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <set>
 #include <thread>
 
 #include "../net/temp_dir.hpp"
@@ -170,6 +171,93 @@ void seek_during_bonds(const Args& a, Served& s, const net::DatasetOptions& dopt
                during.median, idle.median, passes);
 }
 
+/// Distinct frames per second while playing [0, frames) at `speed` (above what the server can render, so
+/// it skips frames): frames with different numbers over the time from Play to the last frame or `limit_s`.
+double distinct_fps(testing::WsClient& c, std::uint32_t frames, double speed, double limit_s) {
+  c.send(p::Seek{0});
+  while (auto h = c.next_frame(60s))
+    if (h->frame == 0) break;
+  c.send(p::Speed{speed});
+  const double t0 = bench::now_s();
+  c.send(p::Play{});
+  std::set<std::uint32_t> seen;
+  double t_last = t0;
+  while (bench::now_s() - t0 < limit_s) {
+    auto h = c.next_frame(5s);
+    if (!h) break;
+    if (h->frame != 0 && seen.insert(h->frame).second) t_last = bench::now_s();
+    if (h->frame + 1 >= frames) break;
+  }
+  c.send(p::Pause{});
+  while (c.next_frame(300ms)) {
+  }
+  return t_last > t0 ? static_cast<double>(seen.size()) / (t_last - t0) : 0.0;
+}
+
+/// Milliseconds for one REST image of frame `frame` at `level` (JPEG, the default full quality); median
+/// of `n`.
+bench::Stats rest_image_ms(unsigned short port, const std::string& id, std::uint32_t frame, int level,
+                           const Args& a, int n) {
+  std::vector<double> ms;
+  for (int k = 0; k < n; ++k) {
+    const double t0 = bench::now_s();
+    const auto r = testing::http_get(port, "/api/datasets/" + id + "/frames/" + std::to_string(frame + k) +
+                                               "/image?level=" + std::to_string(level) +
+                                               "&width=" + std::to_string(a.width) +
+                                               "&height=" + std::to_string(a.height));
+    if (r.status != 200) throw std::runtime_error("REST image answered " + std::to_string(r.status));
+    ms.push_back(1000.0 * (bench::now_s() - t0));
+  }
+  return bench::stats_of(ms);
+}
+
+/// The server's own path at 10^5 nt (issue 20 item 3), one client, every level: distinct frames/s
+/// delivered while playing, seek -> changed frame, and a REST image. Compare with bench_levels'
+/// `L*_100000nt` figures at the same size (the renderer alone).
+void large_levels(const Args& a, const net::DatasetOptions& dopt, net::RenderService& render) {
+  net::ServerConfig cfg;
+  cfg.max_frames_per_second = 1000.0;
+  Served s(a.data_dir / "demo-100k", dopt, render, cfg);
+  const auto frames = static_cast<std::uint32_t>(s.dataset->frame_count());
+  testing::WsClient c(s.server->port(), "/ws?dataset=" + s.dataset->id());
+  c.send(p::Hello{a.width, a.height, 80, std::nullopt});
+  const std::string size = std::to_string(a.width) + "x" + std::to_string(a.height);
+  const std::vector<int> levels = a.quick ? std::vector<int>{1, 5} : std::vector<int>{1, 2, 3, 4, 5, 6, 7};
+  for (int level : levels) {
+    c.send(p::Level{static_cast<double>(level), 0.0, p::Easing::linear});
+    while (auto h = c.next_frame(120s))
+      if (h->level_milli == static_cast<std::uint32_t>(level * 1000)) break;
+    const std::string tag = "L" + std::to_string(level) + "_100k";
+    bench::Figure f;
+    f.figure = "net_distinct_fps_" + tag;
+    f.value = distinct_fps(c, frames, 30.0, a.quick ? 6.0 : 12.0);
+    f.unit = "frames/s";
+    f.goal = level <= 5 ? ">= 5 frames/s interactive (10^5 nt)" : "";
+    f.note = "one client, playing at 30 frames/s over " + std::to_string(frames) + " frames, " + size +
+             ", interactive preset while playing";
+    bench::print_figure(f);
+    const auto lat = bench::stats_of(latencies(c, a.quick ? 3 : 6, frames));
+    bench::Figure l;
+    l.figure = "net_command_latency_" + tag;
+    l.value = lat.median;
+    l.unit = "ms";
+    l.stats = lat;
+    l.note = "seek -> first frame showing it, one client, " + size;
+    bench::print_figure(l);
+    const auto rest = rest_image_ms(s.server->port(), s.dataset->id(), 1, level, a, a.quick ? 2 : 4);
+    bench::Figure r;
+    r.figure = "net_rest_image_ms_" + tag;
+    r.value = rest.median;
+    r.unit = "ms";
+    r.stats = rest;
+    r.note = "GET /frames/{n}/image JPEG, full quality, " + size + ", distinct frames";
+    bench::print_figure(r);
+    std::fprintf(stderr, "10^5 nt level %d: %.1f distinct frames/s, seek %.0f ms, REST image %.0f ms\n",
+                 level, f.value, lat.median, rest.median);
+  }
+  s.server->stop("benchmark done");
+}
+
 /// Serves the largest generated dataset (10^5 nt) and plays it through at level 1 with one client:
 /// the process's resident memory while serving, against the trajectory's size on disk.
 void serving_rss(const Args& a, const net::DatasetOptions& dopt, net::RenderService& render) {
@@ -262,8 +350,10 @@ int main(int argc, char** argv) {
       }
     seek_during_bonds(a, served, dopt);
     server.stop("benchmark done");
-    if (!a.data_dir.empty() && fs::is_regular_file(a.data_dir / "demo-100k" / "dataset.json"))
+    if (!a.data_dir.empty() && fs::is_regular_file(a.data_dir / "demo-100k" / "dataset.json")) {
+      large_levels(a, dopt, render);
       serving_rss(a, dopt, render);
+    }
     const double calib1 = bench::calibration_ms();
     bench::Figure c;
     c.figure = "net_calibration_ms";
