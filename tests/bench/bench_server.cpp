@@ -171,8 +171,8 @@ void seek_during_bonds(const Args& a, Served& s, const net::DatasetOptions& dopt
                during.median, idle.median, passes);
 }
 
-/// Distinct frames per second while playing [0, frames) at `speed` (above what the server can render, so
-/// it skips frames): frames with different numbers over the time from Play to the last frame or `limit_s`.
+/// Distinct frames per second while playing [0, frames) at `speed` frames/s: frames with different numbers
+/// over the time from Play to the last frame or `limit_s` (= speed when the server keeps up).
 double distinct_fps(testing::WsClient& c, std::uint32_t frames, double speed, double limit_s) {
   c.send(p::Seek{0});
   while (auto h = c.next_frame(60s))
@@ -230,10 +230,10 @@ void large_levels(const Args& a, const net::DatasetOptions& dopt, net::RenderSer
     const std::string tag = "L" + std::to_string(level) + "_100k";
     bench::Figure f;
     f.figure = "net_distinct_fps_" + tag;
-    f.value = distinct_fps(c, frames, 30.0, a.quick ? 6.0 : 12.0);
+    f.value = distinct_fps(c, frames, 5.0, a.quick ? 6.0 : 10.0);
     f.unit = "frames/s";
     f.goal = level <= 5 ? ">= 5 frames/s interactive (10^5 nt)" : "";
-    f.note = "one client, playing at 30 frames/s over " + std::to_string(frames) + " frames, " + size +
+    f.note = "one client, asked to play at 5 frames/s over " + std::to_string(frames) + " frames, " + size +
              ", interactive preset while playing";
     bench::print_figure(f);
     const auto lat = bench::stats_of(latencies(c, a.quick ? 3 : 6, frames));
