@@ -24,6 +24,8 @@ namespace {
 struct Args {
   fs::path data_dir, tmp_dir = "/tmp";
   bool quick = false;
+  bool only_100k = false;   ///< `--only-100k`: only the 10^5-nt cases
+  std::vector<int> levels;  ///< `--level N` (repeatable): only these levels of the 10^5-nt cases
   int width = 1280, height = 720;
 };
 
@@ -38,6 +40,10 @@ Args parse_args(int argc, char** argv) {
       a.tmp_dir = value();
     else if (s == "--quick")
       a.quick = true;
+    else if (s == "--only-100k")
+      a.only_100k = true;
+    else if (s == "--level")
+      a.levels.push_back(std::stoi(value()));
     else if (s == "--size") {
       const auto v = value();
       std::sscanf(v.c_str(), "%dx%d", &a.width, &a.height);
@@ -222,7 +228,8 @@ void large_levels(const Args& a, const net::DatasetOptions& dopt, net::RenderSer
   testing::WsClient c(s.server->port(), "/ws?dataset=" + s.dataset->id());
   c.send(p::Hello{a.width, a.height, 80, std::nullopt});
   const std::string size = std::to_string(a.width) + "x" + std::to_string(a.height);
-  const std::vector<int> levels = a.quick ? std::vector<int>{1, 5} : std::vector<int>{1, 2, 3, 4, 5, 6, 7};
+  std::vector<int> levels = a.quick ? std::vector<int>{1, 5} : std::vector<int>{1, 2, 3, 4, 5, 6, 7};
+  if (!a.levels.empty()) levels = a.levels;
   for (int level : levels) {
     c.send(p::Level{static_cast<double>(level), 0.0, p::Easing::linear});
     while (auto h = c.next_frame(120s))
@@ -302,6 +309,10 @@ int main(int argc, char** argv) {
     dopt.budget = std::make_shared<parallel::ThreadBudget>(0, parallel::kBackgroundNice);  // as `serve`
     net::RenderService render;
     std::fprintf(stderr, "renderer: %s\n", render.wait_started().c_str());
+    if (a.only_100k) {
+      large_levels(a, dopt, render);
+      return 0;
+    }
     net::ServerConfig cfg;
     cfg.max_frames_per_second = 1000.0;  // measure the pipeline, not the cap
     Served served(dataset_dir(a, tmp), dopt, render, cfg);
