@@ -366,7 +366,10 @@ class App {
     const el = p.stage === 'index' ? $('progress-index') : $('progress-bonds');
     const pct = p.total > 0 ? Math.min(100, (100 * p.done) / p.total) : 0;
     const done = p.total > 0 && p.done >= p.total;
-    const rate = p.per_second > 0 ? ` · ${Math.round(p.per_second).toLocaleString('en-US')} frames/s` : '';
+    // The index counts bytes of the file, the analysis frames.
+    const rate = p.per_second <= 0 ? ''
+      : p.stage === 'index' ? ` · ${Math.round(p.per_second / 1e6).toLocaleString('en-US')} MB/s`
+        : ` · ${Math.round(p.per_second).toLocaleString('en-US')} frames/s`;
     const eta = !done && p.eta_s != null && p.eta_s > 0 ? ` · ${p.eta_s < 60 ? `${p.eta_s.toFixed(1)} s` : `${Math.round(p.eta_s / 60)} min`} left` : '';
     const text = `${Math.floor(pct)} %${rate}${eta}`;
     el.querySelector('.progress-text').textContent = text;

@@ -74,10 +74,7 @@ std::variant<HttpResponse, ImageRequest> image_request(const std::shared_ptr<Dat
     if (!pbc) return error_response(400, "bad_query", "'pbc' must be center, box or none");
     r.pbc = *pbc;
   }
-  if (frame >= d->frame_count())
-    return error_response(404, "no_such_frame",
-                          "frame " + std::to_string(frame) + " is beyond the last frame (" +
-                              std::to_string(d->frame_count()) + " frames)");
+  if (auto missing = frame_missing(*d, frame)) return *missing;
   return r;
 }
 

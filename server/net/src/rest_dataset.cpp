@@ -62,6 +62,23 @@ bool parse_size(const std::map<std::string, std::string>& query, const char* key
   return true;
 }
 
+std::optional<HttpResponse> frame_missing(const Dataset& d, std::size_t frame) {
+  const std::size_t frames = d.frame_count();
+  if (frame < frames) return std::nullopt;
+  const auto p = d.progress();
+  if (p.indexing) {
+    auto r = error_response(
+        503, "frame_not_indexed",
+        "frame " + std::to_string(frame) + " is not indexed yet (" + std::to_string(frames) + " of about " +
+            std::to_string(std::max(frames, p.frames_expected)) + " frames indexed); retry");
+    r.headers.emplace_back("Retry-After", "1");
+    return r;
+  }
+  return error_response(
+      404, "no_such_frame",
+      "frame " + std::to_string(frame) + " is beyond the last frame (" + std::to_string(frames) + " frames)");
+}
+
 json dataset_summary(const Dataset& d) {
   json j = {{"id", d.id()},
             {"name", d.files().name},
@@ -91,7 +108,7 @@ HttpResponse dataset_metadata(const Dataset& d, const std::vector<std::string>& 
     j["strand_lengths"] = d.strand_lengths();
     j["first_step"] = d.step(0);
     j["last_step"] = d.step(n - 1);
-    j["design_source"] = d.design().source;
+    j["design_source"] = d.design_source();
     j["model"] = std::string(analysis::to_string(d.settings().model));
     j["columns"] = d.store()->columns();
   }
@@ -117,10 +134,7 @@ HttpResponse dataset_strands(const Dataset& d) {
 }
 
 HttpResponse frame_bonds(const Dataset& d, std::size_t frame) {
-  if (frame >= d.frame_count())
-    return error_response(404, "no_such_frame",
-                          "frame " + std::to_string(frame) + " is beyond the last frame (" +
-                              std::to_string(d.frame_count()) + " frames)");
+  if (auto missing = frame_missing(d, frame)) return *missing;
   analysis::FrameBonds b;
   try {
     b = d.frame_bonds(frame);

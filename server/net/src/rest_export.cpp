@@ -52,13 +52,6 @@ HttpResponse attachment(std::string body, const std::string& filename, const jso
   return r;
 }
 
-std::optional<HttpResponse> frame_missing(const Dataset& d, std::size_t frame) {
-  if (frame < d.frame_count()) return std::nullopt;
-  return error_response(404, "no_such_frame",
-                        "frame " + std::to_string(frame) + " is beyond the last frame (" +
-                            std::to_string(d.frame_count()) + " frames)");
-}
-
 HttpResponse parse_failed(const Dataset& d, const trajectory::ParseError& e) {
   spdlog::warn("dataset {}: {}", d.id(), e.what());
   return error_response(500, "parse_error", public_error(e.what()));

@@ -103,7 +103,10 @@ void Stream::run(const action::SkipFrame&) {
 }
 
 std::shared_ptr<scene::SceneBuilder> Stream::builder() {
-  if (!builder_) builder_ = std::make_shared<scene::SceneBuilder>(dataset_->source());
+  // A dataset replaces its source once a provisional design is replaced: draw from the new one.
+  auto source = dataset_->source();
+  if (!builder_ || &builder_->source() != source.get())
+    builder_ = std::make_shared<scene::SceneBuilder>(std::move(source));
   return builder_;
 }
 

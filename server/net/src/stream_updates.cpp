@@ -8,10 +8,11 @@ namespace {
 
 protocol::Progress progress_message(const DatasetProgress& p) {
   protocol::Progress msg;
-  if (p.phase == DatasetProgress::Phase::indexing) {
+  // While the index is built (also after ready, while the rest of a large file is indexed): its bytes.
+  if (p.indexing) {
     msg.stage = protocol::Stage::index;
-    msg.done = p.index_fraction * 100.0;
-    msg.total = 100.0;
+    msg.done = static_cast<double>(p.index_bytes);
+    msg.total = static_cast<double>(p.file_bytes);
     msg.per_second = p.index_per_second;
     msg.eta_s = p.index_eta_s;
   } else {
@@ -35,6 +36,7 @@ DatasetFacts Stream::facts() const {
   f.ready = dataset_->ready();
   if (!f.ready) return f;
   f.frames = dataset_->frame_count();
+  f.frames_expected = p.frames_expected;
   if (const auto table = dataset_->table()) {
     const auto bp = table->progress();
     f.has_table = true;

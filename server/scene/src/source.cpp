@@ -95,9 +95,23 @@ std::shared_ptr<const Source> Source::load(const SourceFiles& files,
   s->settings_.model = analysis::select_model(files.model, files.model_dir);
   s->design_ = files.design.empty() ? analysis::infer_design(*s->store_, s->topology_, s->settings_)
                                     : analysis::load_design(files.design, s->topology_, s->settings_);
-  auto positions =
-      design_structure(files, s->topology_, s->design_, *s->store_, s->settings_, store_options);
+  auto positions = design_structure(files, s->topology_, s->design_, *s->store_, s->settings_, store_options);
   s->template_ = make_scene_template(files, s->topology_, std::move(positions), warnings);
+  return s;
+}
+
+std::shared_ptr<const Source> Source::with_design(const Source& base, analysis::Design design,
+                                                  const trajectory::StoreOptions& store_options,
+                                                  std::vector<std::string>& warnings) {
+  std::shared_ptr<Source> s(new Source());
+  s->files_ = base.files_;
+  s->topology_ = base.topology_;
+  s->store_ = base.store_;
+  s->settings_ = base.settings_;
+  s->design_ = std::move(design);
+  auto positions =
+      design_structure(s->files_, s->topology_, s->design_, *s->store_, s->settings_, store_options);
+  s->template_ = make_scene_template(s->files_, s->topology_, std::move(positions), warnings);
   return s;
 }
 

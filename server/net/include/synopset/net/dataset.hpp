@@ -35,6 +35,11 @@ struct DatasetOptions {
       false;  ///< manifest paths may leave the dataset directory (`serve --allow-outside-paths`)
   /// Status colours of streams whose `hello` names no palette (`serve --palette`).
   renderer::Palette palette = renderer::Palette::standard;
+  /// Bytes of an uncached trajectory indexed before the dataset is ready (0: the whole file): a large
+  /// cold file plays at once, and the rest is indexed in steps of `index_step_bytes` (budget tasks, one
+  /// at a time) while the frames indexed so far are served.
+  std::uint64_t initial_index_bytes = std::uint64_t{64} << 20;
+  std::uint64_t index_step_bytes = std::uint64_t{256} << 20;
 };
 
 /// Where a dataset's background work stands. `gone`: the trajectory was deleted while served; the frames
@@ -42,9 +47,18 @@ struct DatasetOptions {
 struct DatasetProgress {
   enum class Phase { indexing, ready, failed, gone };
   Phase phase = Phase::indexing;
-  double index_fraction = 0.0;    ///< bytes indexed / file size while indexing
+  /// The index is still being built: before ready, and while a ready dataset indexes the rest of its
+  /// file in steps (its frames are playable as the index reaches them). False once the index reached the
+  /// end of the file, or stopped at a frame it cannot read (`warning` says which).
+  bool indexing = true;
+  std::uint64_t index_bytes = 0;  ///< bytes of the file indexed (complete frames)
+  std::uint64_t file_bytes = 0;   ///< the file's size as the index last saw it
+  double index_fraction = 0.0;    ///< index_bytes / file_bytes (1 once indexed)
   double index_per_second = 0.0;  ///< bytes per second
   double index_eta_s = 0.0;
+  /// While indexing and ready: about how many frames the file holds (file bytes / bytes of frame 0, at
+  /// least the frames indexed); 0 otherwise.
+  std::size_t frames_expected = 0;
   analysis::BondProgress bonds;  ///< valid once ready
   std::string error;             ///< when failed: `basename:line: message`, no file text (public_error)
   std::string warning;           ///< the last refresh's problem in the same form, empty when none
@@ -52,11 +66,14 @@ struct DatasetProgress {
 
 /// One served dataset: its scene source (topology, trajectory store, design, colours, layouts, world
 /// frame: scene::Source) and the SynopBond table computed in the background. start() returns at once;
-/// indexing, the design and the table run as tasks on the options' budget, and the dataset plays as soon as its index
-/// exists (ready()). refresh() takes in frames appended to a growing trajectory. All public members are
-/// thread-safe; the objects returned by store()/table() stay valid while the Dataset lives (a
-/// re-indexed file replaces them only under refresh(), which keeps the old ones alive through the
-/// shared pointers handed out).
+/// loading, indexing and the table run as tasks on the options' budget. The dataset plays (ready()) once
+/// the first `initial_index_bytes` are indexed; the rest is indexed in steps while it is served, the
+/// table following the index. A design inferred before the whole file is indexed is provisional
+/// (design_source() says so): once indexed it is inferred again and, when it differs, the scene source
+/// and the table are replaced. refresh() takes in frames appended to a growing trajectory. All public
+/// members are thread-safe; the objects returned by source()/store()/table() stay valid while the
+/// Dataset lives (a replaced source or table stays alive through the shared pointers handed out, and the
+/// references topology() and design() return stay valid for the Dataset's life).
 class Dataset {
  public:
   Dataset(DatasetFiles files, DatasetOptions options);
@@ -75,7 +92,8 @@ class Dataset {
   /// ready). Logs itself what else happened, once each: a re-index (shrunk, replaced or rewritten file:
   /// the table is stopped before the store is re-indexed, then made anew), a file that cannot be
   /// re-indexed (the table is recomputed over the frames still indexed), a deleted file (phase `gone`).
-  /// Never throws.
+  /// Never throws. Does nothing while the index is still being built (the index steps take in what
+  /// was appended meanwhile); never runs at the same time as an index step.
   std::size_t refresh();
 
   const DatasetFiles& files() const { return files_; }
@@ -86,12 +104,15 @@ class Dataset {
 
   // Valid only when ready():
   /// What scenes are built from (scene::SceneBuilder): the store, design, colours, layouts, world frame.
-  std::shared_ptr<const scene::Source> source() const { return source_; }
-  const trajectory::Topology& topology() const { return source_->topology(); }
+  /// Replaced (not changed) when a provisional design is replaced: compare pointers to notice.
+  std::shared_ptr<const scene::Source> source() const;
+  const trajectory::Topology& topology() const { return source()->topology(); }
   std::shared_ptr<trajectory::TrajectoryStore> store() const;
   std::shared_ptr<analysis::SynopBondTable> table() const;
-  const analysis::Design& design() const { return source_->design(); }
-  analysis::PairingSettings settings() const { return source_->settings(); }
+  const analysis::Design& design() const { return source()->design(); }
+  /// design().source, with " (provisional: ...)" while an inferred design awaits the whole index.
+  std::string design_source() const;
+  analysis::PairingSettings settings() const { return source()->settings(); }
   std::size_t frame_count() const;
   std::int64_t step(std::size_t frame) const;
   /// Pairs, statuses and strand counts of one frame (reads and analyses it). Throws ParseError.
@@ -103,8 +124,13 @@ class Dataset {
 
  private:
   void load();
+  void post_index_step();
+  void index_step();
+  void stop_indexing(const std::string& why);
+  void note_index(const trajectory::TrajectoryStore& store);
+  void finish_source();
   bool check_gone();
-  std::size_t take_in_changes();
+  std::size_t take_in_changes(std::uint64_t max_bytes);
   void replace_table();
   void on_refresh_error(const std::string& what);
   void set_phase(DatasetProgress::Phase phase, const std::string& warning);
@@ -112,15 +138,27 @@ class Dataset {
   DatasetOptions options_;
   std::future<void> loader_;  // the load() task on the budget
   std::atomic<bool> started_{false}, ready_{false}, stopping_{false};
-  mutable std::mutex mutex_;  // guards progress_, store_, table_, events cache
+  std::atomic<bool> indexing_{false};  // ready, and index steps still to run
+  std::mutex index_mutex_;             // one index pass at a time: an index step or refresh()
+  std::mutex tasks_mutex_;             // guards index_tasks_
+  std::condition_variable tasks_cv_;
+  int index_tasks_ = 0;                     // index steps queued or running (the destructor waits for them)
+  trajectory::StoreOptions store_options_;  // as the store was opened (set by load())
+  mutable std::mutex
+      mutex_;  // guards progress_, source_, retired_, design_provisional_, store_, table_, events
   DatasetProgress progress_;
   std::chrono::steady_clock::time_point index_start_;
-  std::shared_ptr<const scene::Source> source_;  ///< set once by load(), before ready_
+  std::shared_ptr<const scene::Source> source_;  ///< set by load() before ready_; replaced by finish_source()
+  /// Sources replaced by finish_source(): kept so that references from topology() and design() and the
+  /// tables made over them stay valid.
+  std::vector<std::shared_ptr<const scene::Source>> retired_;
+  bool design_provisional_ = false;     // inferred from a part of the file
+  std::size_t provisional_frames_ = 0;  // frames indexed when the provisional design was inferred
   std::shared_ptr<trajectory::TrajectoryStore> store_;
   std::shared_ptr<analysis::SynopBondTable> table_;
   mutable std::vector<analysis::Event> events_;
   mutable std::size_t events_frames_ = static_cast<std::size_t>(-1);
-  std::string refresh_error_;  // the last refresh error logged (refresh() runs on one thread)
+  std::string refresh_error_;  // the last refresh or index error logged (under index_mutex_)
   std::condition_variable ready_cv_;
 };
 

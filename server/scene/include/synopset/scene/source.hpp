@@ -54,6 +54,12 @@ class Source {
   static std::shared_ptr<const Source> load(const SourceFiles& files,
                                             const trajectory::StoreOptions& store_options,
                                             std::vector<std::string>& warnings);
+  /// The same dataset with another design (a provisional inferred design replaced once the whole file is
+  /// indexed): shares base's store, copies its topology and settings, and computes the design structure,
+  /// world frame and layouts anew (warnings as for load). Throws like load.
+  static std::shared_ptr<const Source> with_design(const Source& base, analysis::Design design,
+                                                   const trajectory::StoreOptions& store_options,
+                                                   std::vector<std::string>& warnings);
 
   const SourceFiles& files() const { return files_; }
   const trajectory::Topology& topology() const { return topology_; }
