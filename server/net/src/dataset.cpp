@@ -206,6 +206,12 @@ void Dataset::finish_source() {
                old->design().source, same_pairs ? "" : "; SynopBond table recomputed");
 }
 
+bool Dataset::wait_ready(std::chrono::milliseconds timeout) {
+  std::unique_lock lock(mutex_);
+  ready_cv_.wait_for(lock, timeout, [this] { return progress_.phase != DatasetProgress::Phase::indexing; });
+  return ready_;
+}
+
 std::size_t Dataset::refresh() {
   if (!ready_ || check_gone() || indexing_) return 0;
   std::lock_guard index_lock(index_mutex_);
