@@ -1,4 +1,5 @@
-// Rigid fits of schematic layouts to the structure (issue 18): rotation only, about the centroids.
+// Rigid fits of schematic layouts to the structure (issue 18): rotation only, about the centroids (a 2D
+// drawing may be read mirrored when its axes say so).
 #include <algorithm>
 #include <cmath>
 
@@ -25,6 +26,38 @@ void pairs_of(const Layout& layout, const std::vector<std::vector<std::int32_t>>
     }
 }
 
+void normalise2d(Layout& layout) {
+  float extent = 0.0f;
+  for (const auto& s : layout.strands)
+    for (const auto& p : s.points) extent = std::max({extent, std::abs(p.p.x), std::abs(p.p.y)});
+  if (extent > 0.0f)
+    for (auto& s : layout.strands)
+      for (auto& p : s.points) p.p = glm::vec3(glm::vec2(p.p) / extent, p.p.z);
+}
+
+/// The best turn of the centred points `from` onto `to` in x, y (from's x mirrored when asked), and
+/// how well it fits: |sum f x t, sum f . t| / sqrt(sum |f|^2 sum |t|^2), 1 for a perfect fit.
+struct Turn2d {
+  float angle_rad = 0.0f;
+  double correlation = 0.0;
+};
+Turn2d best_turn(const std::vector<glm::vec3>& from, const std::vector<glm::vec3>& to, bool mirror) {
+  const glm::dvec2 cf(glm::vec2(centroid(from))), ct(glm::vec2(centroid(to)));
+  // The angle minimising sum |rot(f) - t|^2 over 2D rotations: atan2(sum f x t, sum f . t).
+  double cross = 0.0, dot = 0.0, ff = 0.0, tt = 0.0;
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    glm::dvec2 f = glm::dvec2(glm::vec2(from[i])) - cf;
+    const glm::dvec2 t = glm::dvec2(glm::vec2(to[i])) - ct;
+    if (mirror) f.x = -f.x;
+    cross += f.x * t.y - f.y * t.x;
+    dot += glm::dot(f, t);
+    ff += glm::dot(f, f);
+    tt += glm::dot(t, t);
+  }
+  const double norm = std::sqrt(ff * tt);
+  return {float(std::atan2(cross, dot)), norm > 0.0 ? std::hypot(cross, dot) / norm : 0.0};
+}
+
 }  // namespace
 
 std::vector<std::vector<glm::vec3>> layout_nucleotide_points(
@@ -46,6 +79,27 @@ Layout align_layout3d(const Layout& layout, const std::vector<std::vector<std::i
   Layout out = layout;
   for (auto& s : out.strands)
     for (auto& p : s.points) p.p = q * (p.p - c);
+  return out;
+}
+
+Layout align_layout2d(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
+                      const std::vector<glm::vec3>& structure) {
+  std::vector<glm::vec3> from, to;
+  pairs_of(layout, strand_nucleotides, structure, from, to);
+  if (from.empty()) return layout;
+  const Turn2d proper = best_turn(from, to, false), mirrored = best_turn(from, to, true);
+  const bool mirror = mirrored.correlation > proper.correlation + kMirrorMargin;
+  const glm::vec2 centre(centroid(from));
+  const float angle = mirror ? mirrored.angle_rad : proper.angle_rad;
+  const float c = std::cos(angle), s = std::sin(angle);
+  Layout out = layout;
+  for (auto& st : out.strands)
+    for (auto& p : st.points) {
+      glm::vec2 d = glm::vec2(p.p) - centre;
+      if (mirror) d.x = -d.x;
+      p.p = glm::vec3(c * d.x - s * d.y, s * d.x + c * d.y, p.p.z);
+    }
+  normalise2d(out);
   return out;
 }
 

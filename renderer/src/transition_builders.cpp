@@ -151,7 +151,7 @@ void build_transition(int k, float t, const Scene& scene, const View& view, Draw
     case 2: {
       const auto a = heatbar_chains(scene, view);
       const auto b = schematic2d_chains(scene, view);
-      lerp_levels(a, b, t, scene, view, out);
+      lerp_levels(a, b, heatbars_to_schematic(t), scene, view, out);
       return;
     }
     case 3: {

@@ -175,4 +175,9 @@ BarToHeatbars bar_to_heatbars(float t) {
   return {1.0f - u, u};
 }
 
+float heatbars_to_schematic(float t) {
+  const float rest = 1.0f - clamp01(t);
+  return 1.0f - rest * rest;
+}
+
 }  // namespace synopset::renderer

@@ -89,4 +89,10 @@ struct BarToHeatbars {
 };
 BarToHeatbars bar_to_heatbars(float t);
 
+/// 2 -> 3 weight of the straight-line move from the heatbars to the 2D layout at progress t: eased out,
+/// 1 - (1 - t)^2, because the picture changes fastest at the end, as the strands converge onto the
+/// layout's closely packed lines (a layout fitted a quarter turn from the rows moved more per step in its
+/// last 5 % than the whole first third); 0 at t = 0, 1 at t = 1.
+float heatbars_to_schematic(float t);
+
 }  // namespace synopset::renderer

@@ -1,6 +1,6 @@
-// Pure tests of the rigid 3D layout fit and the generated layouts (issue 18): fitted layouts sit closer
-// to the structure, generated 2D layouts of the demo structures have no crossing strands, and the 4 -> 5
-// morph of the plane does not collapse half-way.
+// Pure tests of the rigid layout fits and the generated layouts (issue 18): fitted layouts sit closer
+// to the structure, generated 2D layouts of the demo structures have no crossing strands, and the 3 -> 4
+// and 4 -> 5 morphs of the plane do not collapse half-way.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -15,11 +15,13 @@
 #include "synopset/demo/demo_writer.hpp"
 #include "synopset/demo/tile.hpp"
 #include "synopset/renderer/layout.hpp"
+#include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/orientation.hpp"
-#include "transition_math.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
 #include "test_data.hpp"
+#include "test_scenes.hpp"
+#include "transition_math.hpp"
 
 using namespace synopset;
 using namespace synopset::renderer;
@@ -62,7 +64,7 @@ Structure load(const std::filesystem::path& top_path, const std::filesystem::pat
 }
 
 Structure snodin() {
-  const auto dir = test::shared_data("snodin-plane-37C");
+  const auto dir = synopset::test::shared_data("snodin-plane-37C");
   return load(dir / "generated.top", dir / "trajectory_sim_10Frame.dat", dir / "plane.finalShape",
               dir / "plane.finalShape3D");
 }
@@ -142,7 +144,92 @@ std::vector<StrandChain> morph(const Layout& layout3d, const Structure& s, float
   return out;
 }
 
+/// Largest distance between corresponding control points of two layouts of the same strands.
+float max_point_distance(const Layout& a, const Layout& b) {
+  REQUIRE(a.strands.size() == b.strands.size());
+  float worst = 0.0f;
+  for (std::size_t k = 0; k < a.strands.size(); ++k) {
+    REQUIRE(a.strands[k].points.size() == b.strands[k].points.size());
+    for (std::size_t i = 0; i < a.strands[k].points.size(); ++i)
+      worst = std::max(worst, glm::distance(a.strands[k].points[i].p, b.strands[k].points[i].p));
+  }
+  return worst;
+}
+
+Layout mapped2d(Layout l, glm::mat2 m) {
+  for (auto& s : l.strands)
+    for (auto& p : s.points) p.p = glm::vec3(m * glm::vec2(p.p), p.p.z);
+  return l;
+}
+
+/// The 3 -> 4 geometry at progress t as the transition builds it: level 3's points (the 2D layout on
+/// the front view's target plane) moving linearly to level 4's (the 3D layout), all in the front view.
+std::vector<StrandChain> morph_3to4(const Scene& scene, float t) {
+  const View front = make_view(front_camera(scene.structure_radius, scene.width, scene.height), scene.width,
+                               scene.height, scene.structure_radius);
+  const auto a = schematic2d_chains(scene, front), b = schematic3d_chains(scene, front);
+  std::vector<StrandChain> out(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (a[k].points.size() == b[k].points.size()) lerp_chain_into(a[k], b[k], t, out[k]);
+  return out;
+}
+
+/// Mean distance a nucleotide travels over 3 -> 4 (level 3 to level 4 world points, front view).
+float mean_travel_3to4(const Scene& scene) {
+  const auto a = morph_3to4(scene, 0.0f), b = morph_3to4(scene, 1.0f);
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (std::size_t i = 0; i < a[k].points.size() && i < b[k].points.size(); ++i, ++n)
+      sum += glm::distance(a[k].points[i], b[k].points[i]);
+  return n ? float(sum / double(n)) : 0.0f;
+}
+
 }  // namespace
+
+TEST_CASE("a fitted 2D layout is the same pose from any start, and a mirrored drawing is read mirrored",
+          "[layout_fit]") {
+  const Structure s = snodin();
+  const Layout fitted = align_layout2d(s.layout2d, s.strands, s.design);
+  // The authors' drawing turned by 90 degrees, or mirrored (a file drawn with y down) and turned,
+  // comes back to the pose of the drawing as given: the fit is rigid and reads the handedness.
+  const glm::mat2 quarter(0.0f, 1.0f, -1.0f, 0.0f), mirror(-1.0f, 0.0f, 0.0f, 1.0f);
+  CHECK(max_point_distance(fitted, align_layout2d(mapped2d(s.layout2d, quarter), s.strands, s.design)) <
+        1e-4f);
+  CHECK(max_point_distance(
+            fitted, align_layout2d(mapped2d(s.layout2d, quarter * mirror), s.strands, s.design)) < 1e-4f);
+  // Rigid and normalised: the drawing's shape is kept, only scaled to [-1, 1].
+  float extent = 0.0f;
+  for (const auto& st : fitted.strands)
+    for (const auto& p : st.points) extent = std::max({extent, std::abs(p.p.x), std::abs(p.p.y)});
+  CHECK(extent == Approx(1.0f));
+  const auto& a = s.layout2d.strands[0].points;
+  const auto& b = fitted.strands[0].points;
+  const float ratio = glm::distance(glm::vec2(b[0].p), glm::vec2(b[5].p)) /
+                      glm::distance(glm::vec2(a[0].p), glm::vec2(a[5].p));
+  const float ratio2 = glm::distance(glm::vec2(b[2].p), glm::vec2(b[9].p)) /
+                       glm::distance(glm::vec2(a[2].p), glm::vec2(a[9].p));
+  CHECK(ratio == Approx(ratio2).epsilon(1e-4));
+}
+
+TEST_CASE("mid-way through 3 -> 4 the plane keeps its projected area and strands move into place",
+          "[layout_fit]") {
+  const Scene fitted = renderer::test::snodin_world_scene(320, 180);
+  Scene given = fitted;  // the authors' 2D layout as drawn, a quarter turn from the structure
+  given.layout2d = renderer::test::snodin_scene(320, 180).layout2d;
+  const float a0 = projected_area(morph_3to4(fitted, 0.0f)), a1 = projected_area(morph_3to4(fitted, 1.0f));
+  const float mid = projected_area(morph_3to4(fitted, 0.5f)),
+              mid_given = projected_area(morph_3to4(given, 0.5f));
+  INFO("area at t = 0: " << a0 << ", t = 1: " << a1 << ", mid-way: " << mid
+                         << ", mid-way unfitted: " << mid_given);
+  CHECK(mid >= 0.7f * std::min(a0, a1));
+  CHECK(mid_given < mid);  // the defect it fixes: the drawing as given shrinks on the way
+  // and its nucleotides cross the picture to their places a quarter turn away.
+  const float travel = mean_travel_3to4(fitted), travel_given = mean_travel_3to4(given);
+  INFO("mean travel of a nucleotide: fitted " << travel << ", unfitted " << travel_given
+                                              << " (structure radius " << fitted.structure_radius << ")");
+  CHECK(travel < 0.5f * travel_given);
+}
 
 TEST_CASE("a fitted 3D layout is no farther from the structure than the unfitted one", "[layout_fit]") {
   for (const Structure& s : {snodin(), demo_files()}) {

@@ -13,7 +13,6 @@
 
 #include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/colours.hpp"
-#include "synopset/renderer/orientation.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "test_scenes.hpp"
 
@@ -39,19 +38,6 @@ bool is_background(const Image& img, int x, int y) {
 bool near_background(const Image& img, int x, int y) {
   const auto* p = img.pixel(x, y);
   return p[0] >= 250 && p[1] >= 250 && p[2] >= 250;
-}
-
-// Snodin's plane in its world frame, its 3D layout fitted to it (as the scene builders make it).
-Scene plane_scene(int w, int h) {
-  Scene s = test::snodin_scene(w, h);
-  const WorldFrame frame = principal_world_frame(s.positions);
-  orient_scene(frame.rotation, frame.centre, s);
-  std::vector<std::vector<std::int32_t>> strands;
-  for (const auto& st : s.strands) strands.push_back(st.nucleotides);
-  s.layout3d = align_layout3d(s.layout3d, strands, s.positions);
-  s.camera.yaw = 0.6f;
-  s.camera.pitch = 0.3f;
-  return s;
 }
 
 Image render_at(Scene scene, float level, float zoom = 1.0f) {
@@ -85,7 +71,7 @@ TEST_CASE("anti-aliasing: silhouettes have intermediate colours at levels 4-6 an
           "[gl][look]") {
   for (Quality q : {Quality::full, Quality::interactive})
     for (float level : {4.0f, 5.0f, 6.0f}) {
-      Scene scene = plane_scene(320, 180);
+      Scene scene = test::snodin_world_scene(320, 180);
       scene.quality = q;
       const Image img = render_at(scene, level);
       // Silhouette pixels: foreground with a background neighbour. Blended ones are lighter than the
@@ -119,7 +105,7 @@ TEST_CASE("anti-aliasing: silhouettes have intermediate colours at levels 4-6 an
 TEST_CASE("a thin tube keeps its identity colour on at least 40 % of its width", "[gl][look]") {
   // Precise Snakes small on screen (the structure zoomed out): tubes a few pixels wide.
   for (float zoom : {0.35f, 1.0f}) {
-    Scene scene = plane_scene(320, 180);
+    Scene scene = test::snodin_world_scene(320, 180);
     const Image img = render_at(scene, 5.0f, zoom);
     std::vector<glm::vec3> ids;
     for (const auto& s : scene.strands) ids.push_back(chroma(s.colour));
@@ -192,7 +178,7 @@ TEST_CASE("Progress Bar: 2 misbonded of 768 show as at least 2 full-height red c
 }
 
 TEST_CASE("cross-fades keep their contrast against the background mid-way", "[gl][look]") {
-  const Scene scene = plane_scene(320, 180);
+  const Scene scene = test::snodin_world_scene(320, 180);
   for (int k : {5, 6}) {
     const double a = mean_contrast(render_at(scene, float(k)));
     const double b = mean_contrast(render_at(scene, float(k + 1)));

@@ -5,6 +5,7 @@
 #include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"
+#include "synopset/renderer/orientation.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
 #include "test_data.hpp"
@@ -76,6 +77,19 @@ Scene snodin_scene(int width, int height) {
   scene.layout3d = layout3d_to_world(resolve_layout(read_layout(dir / "plane.finalShape3D"), shapes),
                                      scene.structure_radius);
   return scene;
+}
+
+Scene snodin_world_scene(int width, int height) {
+  Scene s = snodin_scene(width, height);
+  const WorldFrame frame = principal_world_frame(s.positions);
+  orient_scene(frame.rotation, frame.centre, s);
+  std::vector<std::vector<std::int32_t>> strands;
+  for (const auto& st : s.strands) strands.push_back(st.nucleotides);
+  s.layout3d = align_layout3d(s.layout3d, strands, s.positions);
+  s.layout2d = align_layout2d(s.layout2d, strands, s.positions);
+  s.camera.yaw = 0.6f;
+  s.camera.pitch = 0.3f;
+  return s;
 }
 
 std::string save_image(const Image& image, const std::string& name) {

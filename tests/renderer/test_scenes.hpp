@@ -12,6 +12,9 @@ Scene small_scene(int width, int height);
 /// Snodin's plane: topology, first frame's positions (re-centred), the authors' 2D and 3D layouts,
 /// statuses from a fixed pattern (tests of the analysis check real statuses).
 Scene snodin_scene(int width, int height);
+/// Snodin's plane as the scene builders make it (issue 18): snodin_scene turned into its world frame
+/// (principal_world_frame), both layouts rigidly fitted to it, the camera at yaw 0.6, pitch 0.3.
+Scene snodin_world_scene(int width, int height);
 /// Status pattern used by the fixtures: nucleotide i gets pattern_status(i).
 Status pattern_status(int i);
 

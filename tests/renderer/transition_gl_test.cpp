@@ -11,8 +11,6 @@
 #include "level5_precise_snakes.hpp"
 #include "level5_scene_fixture.hpp"
 #include "synopset/renderer/camera_auto.hpp"
-#include "level5_precise_snakes.hpp"
-#include "synopset/renderer/orientation.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "test_scenes.hpp"
 
@@ -62,18 +60,10 @@ Image render_at(Scene scene, float level) {
   return img;
 }
 
-// Snodin's plane as the scene builders make it (issue 18): in its world frame, the 3D layout fitted to
-// it (the authors' 2D layout is drawn as given).
+// Snodin's plane as the scene builders make it (issue 18), at interactive quality.
 Scene plane_scene() {
-  Scene s = renderer::test::snodin_scene(320, 180);
-  const WorldFrame frame = principal_world_frame(s.positions);
-  orient_scene(frame.rotation, frame.centre, s);
-  std::vector<std::vector<std::int32_t>> strands;
-  for (const auto& st : s.strands) strands.push_back(st.nucleotides);
-  s.layout3d = align_layout3d(s.layout3d, strands, s.positions);
+  Scene s = renderer::test::snodin_world_scene(320, 180);
   s.quality = Quality::interactive;
-  s.camera.yaw = 0.6f;
-  s.camera.pitch = 0.3f;
   return s;
 }
 

@@ -137,6 +137,16 @@ TEST_CASE("2->3 and 3->4 interpolate control points linearly", "[transition]") {
     CHECK(glm::distance(out.points[j], expect) < 1e-5f);
   }
   CHECK(out.radius == Approx(0.875f));
+  // 2->3 moves along those straight lines eased out: from 0 at t = 0 to 1 at t = 1, never back.
+  CHECK(heatbars_to_schematic(0.0f) == 0.0f);
+  CHECK(heatbars_to_schematic(1.0f) == 1.0f);
+  float last = 0.0f;
+  for (int i = 1; i <= 20; ++i) {
+    const float w = heatbars_to_schematic(0.05f * float(i));
+    CHECK(w > last);
+    last = w;
+  }
+  CHECK(heatbars_to_schematic(0.5f) == Approx(0.75f));
 }
 
 TEST_CASE("4->5: translate to the mean nucleotide position, then morph into the snakes", "[transition]") {

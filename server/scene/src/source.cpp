@@ -75,8 +75,9 @@ SceneTemplate make_scene_template(const SourceFiles& files, const trajectory::To
                    ? renderer::auto_layout3d(strand_nts, design_positions)
                    : renderer::align_layout3d(renderer::layout3d_to_world(given3d, t.structure_radius),
                                               strand_nts, design_positions);
-  t.layout2d = try_layout(files.layout2d, shapes, "2D", warnings);
-  if (t.layout2d.empty()) t.layout2d = renderer::auto_layout2d(t.layout3d);
+  const auto given2d = try_layout(files.layout2d, shapes, "2D", warnings);
+  t.layout2d = given2d.empty() ? renderer::auto_layout2d(t.layout3d)
+                               : renderer::align_layout2d(given2d, strand_nts, design_positions);
   t.design_positions = std::move(design_positions);
   return t;
 }
@@ -95,8 +96,7 @@ std::shared_ptr<const Source> Source::load(const SourceFiles& files,
   s->settings_.model = analysis::select_model(files.model, files.model_dir);
   s->design_ = files.design.empty() ? analysis::infer_design(*s->store_, s->topology_, s->settings_)
                                     : analysis::load_design(files.design, s->topology_, s->settings_);
-  auto positions =
-      design_structure(files, s->topology_, s->design_, *s->store_, s->settings_, store_options);
+  auto positions = design_structure(files, s->topology_, s->design_, *s->store_, s->settings_, store_options);
   s->template_ = make_scene_template(files, s->topology_, std::move(positions), warnings);
   return s;
 }

@@ -99,6 +99,18 @@ std::vector<std::vector<glm::vec3>> layout_nucleotide_points(
 Layout align_layout3d(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
                       const std::vector<glm::vec3>& structure);
 
+/// Rigid fit of a normalised 2D layout to the structure seen by the front camera (issue 18): the turn
+/// about the image normal that best maps the layout's nucleotides (x, y) onto `structure`'s (x, y; per
+/// nucleotide, in the world frame), about their centroids. A drawing whose mirror image fits clearly
+/// better (correlation higher by kMirrorMargin: a file drawn with y pointing down, or seen from the
+/// back) is mirrored in x first, as a reading of the file's axes. The result is centred on the
+/// nucleotides' centroid and normalised to [-1, 1] again.
+/// Nothing to pair (no strand in range): the layout unchanged.
+Layout align_layout2d(const Layout& layout, const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
+                      const std::vector<glm::vec3>& structure);
+/// How much better (in normalised correlation, 0..1) a mirrored 2D layout must fit to be mirrored.
+inline constexpr float kMirrorMargin = 0.1f;
+
 /// Number of proper crossings between segments of a layout seen in 2D (its x, y): pairs of segments
 /// of different strands, or non-adjacent segments of one strand, whose interiors cross.
 int count_crossings(const Layout& layout);
