@@ -7,6 +7,7 @@
 
 #include "layout_lanes.hpp"
 #include "synopset/renderer/layout.hpp"
+#include "synopset/renderer/orientation.hpp"
 
 namespace synopset::renderer {
 namespace {
@@ -23,6 +24,43 @@ std::vector<glm::vec3> axis_path(const std::vector<std::int32_t>& nts, const std
     out[i] = sum / float(hi - lo + 1);
   }
   return out;
+}
+
+/// Designed partners farther apart than this are not paired in the structure: their midpoint is no
+/// point of a duplex axis (world units; a formed pair's centres are about 1.2 apart).
+constexpr float kMaxPairDistance = 2.0f;
+
+/// The duplex axis under each nucleotide of a strand: the midpoint of it and its designed partner
+/// where that pair is formed in the structure, else the nucleotide itself (single-stranded parts).
+std::vector<glm::vec3> pair_axis_path(const std::vector<std::int32_t>& nts, const std::vector<glm::vec3>& pos,
+                                      const std::vector<std::int32_t>& partner) {
+  std::vector<glm::vec3> out(nts.size());
+  for (std::size_t i = 0; i < nts.size(); ++i) {
+    const glm::vec3 p = pos[nts[i]];
+    const std::int32_t q = std::size_t(nts[i]) < partner.size() ? partner[nts[i]] : -1;
+    const bool formed = q >= 0 && std::size_t(q) < pos.size() && glm::distance(p, pos[q]) < kMaxPairDistance;
+    out[i] = formed ? 0.5f * (p + pos[q]) : p;
+  }
+  return out;
+}
+
+/// Consecutive axis points farther apart than this sit on different helices: the strand crosses over
+/// there (world units; neighbouring base pairs are 0.39 apart along an axis, helices about 2.5).
+constexpr float kCrossoverJump = 1.2f;
+
+/// A stretch of a strand between crossovers, as indices into its axis path (inclusive).
+struct Run {
+  int first = 0, last = 0;
+};
+
+/// The stretches of an axis path between crossovers, in order.
+std::vector<Run> helix_runs(const std::vector<glm::vec3>& axis) {
+  std::vector<Run> runs{{0, 0}};
+  for (int i = 1; i < int(axis.size()); ++i) {
+    if (glm::distance(axis[i - 1], axis[i]) > kCrossoverJump) runs.push_back({i, i});
+    runs.back().last = i;
+  }
+  return runs;
 }
 
 float point_segment_distance(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
@@ -53,20 +91,25 @@ constexpr float kLaneWidth = 0.45f;
 }  // namespace
 
 Layout auto_layout3d(const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
-                     const std::vector<glm::vec3>& design_positions, float tolerance) {
-  glm::dvec3 sum(0.0);
-  for (const auto& p : design_positions) sum += glm::dvec3(p);
-  const glm::vec3 centre =
-      design_positions.empty() ? glm::vec3(0.0f) : glm::vec3(sum / double(design_positions.size()));
+                     const std::vector<glm::vec3>& design_positions, const std::vector<std::int32_t>& partner,
+                     float tolerance) {
+  const glm::vec3 centre = centroid(design_positions);
   Layout out;
   out.strands.resize(strand_nucleotides.size());
   for (std::size_t s = 0; s < strand_nucleotides.size(); ++s) {
     const auto& nts = strand_nucleotides[s];
     if (nts.empty()) continue;
-    const auto path = axis_path(nts, design_positions);
-    std::vector<int> keep{0};
-    douglas_peucker(path, 0, int(path.size()) - 1, tolerance, keep);
-    if (path.size() > 1) keep.push_back(int(path.size()) - 1);
+    const bool paired = !partner.empty();
+    const auto path =
+        paired ? pair_axis_path(nts, design_positions, partner) : axis_path(nts, design_positions);
+    std::vector<int> keep;
+    const auto runs = paired ? helix_runs(path) : std::vector<Run>{{0, int(path.size()) - 1}};
+    for (const Run& r : runs) {
+      // Each run between crossovers is simplified alone: its ends, the crossover corners, always stay.
+      keep.push_back(r.first);
+      douglas_peucker(path, r.first, r.last, tolerance, keep);
+      if (r.last > r.first) keep.push_back(r.last);
+    }
     std::sort(keep.begin(), keep.end());
     for (int k : keep) out.strands[s].points.push_back({k, path[k] - centre});
   }

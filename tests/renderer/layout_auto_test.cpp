@@ -35,7 +35,7 @@ TEST_CASE("auto_layout3d simplifies a bent helix into straight segments with a c
   std::vector<std::int32_t> second;
   helix(pos, second, 60, corner + glm::vec3(0, 0.39f, 0), {0, 1, 0});
   strand.insert(strand.end(), second.begin(), second.end());
-  const Layout l = auto_layout3d({strand}, pos, 1.5f);
+  const Layout l = auto_layout3d({strand}, pos, {}, 1.5f);
   REQUIRE(l.strands.size() == 1);
   const auto& pts = l.strands[0].points;
   REQUIRE(pts.size() >= 3);

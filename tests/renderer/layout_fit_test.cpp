@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "synopset/analysis/design.hpp"
 #include "synopset/analysis/display.hpp"
 #include "synopset/analysis/unwrap.hpp"
 #include "synopset/demo/demo_writer.hpp"
@@ -32,8 +33,9 @@ namespace {
 /// the given layouts (if any) as read.
 struct Structure {
   std::vector<std::vector<std::int32_t>> strands;
-  std::vector<glm::vec3> design;  ///< rotated into principal_world_frame
-  Layout layout2d, layout3d;      ///< given layouts, unfitted (3D in world units)
+  std::vector<glm::vec3> design;      ///< rotated into principal_world_frame
+  std::vector<std::int32_t> partner;  ///< designed partner per nucleotide (-1: none)
+  Layout layout2d, layout3d;          ///< given layouts, unfitted (3D in world units)
 };
 
 void orient(Structure& s) {
@@ -42,7 +44,8 @@ void orient(Structure& s) {
 }
 
 Structure load(const std::filesystem::path& top_path, const std::filesystem::path& conf,
-               const std::filesystem::path& l2, const std::filesystem::path& l3) {
+               const std::filesystem::path& design, const std::filesystem::path& l2,
+               const std::filesystem::path& l3) {
   const auto top = trajectory::read_topology(top_path);
   trajectory::StoreOptions opts;
   opts.use_cache = false;
@@ -53,6 +56,7 @@ Structure load(const std::filesystem::path& top_path, const std::filesystem::pat
   Structure s;
   s.design.assign(f.r.begin(), f.r.end());
   orient(s);
+  s.partner = analysis::load_design(design, top).partner;
   std::vector<StrandShape> shapes;
   for (const auto& st : top.strands) {
     s.strands.push_back(st.five_to_three);
@@ -65,8 +69,8 @@ Structure load(const std::filesystem::path& top_path, const std::filesystem::pat
 
 Structure snodin() {
   const auto dir = synopset::test::shared_data("snodin-plane-37C");
-  return load(dir / "generated.top", dir / "trajectory_sim_10Frame.dat", dir / "plane.finalShape",
-              dir / "plane.finalShape3D");
+  return load(dir / "generated.top", dir / "trajectory_sim_10Frame.dat", dir / "sim_10Frame.dance",
+              dir / "plane.finalShape", dir / "plane.finalShape3D");
 }
 
 /// The demo dataset as `synopset demo` writes it (2 frames; its layouts are the demo's own files).
@@ -76,8 +80,8 @@ Structure demo_files() {
   o.frames = 2;
   o.budget = std::make_shared<synopset::parallel::ThreadBudget>(1);
   demo::write_demo(dir, o);
-  Structure s = load(dir / demo::kTopologyFile, dir / demo::kTrajectoryFile, dir / demo::kLayout2dFile,
-                     dir / demo::kLayout3dFile);
+  Structure s = load(dir / demo::kTopologyFile, dir / demo::kTrajectoryFile, dir / demo::kPairsFile,
+                     dir / demo::kLayout2dFile, dir / demo::kLayout3dFile);
   std::filesystem::remove_all(dir);
   return s;
 }
@@ -88,6 +92,7 @@ Structure demo_tile(std::size_t nucleotides) {
   Structure s;
   for (const auto& nt : tile.design()) s.design.push_back(glm::vec3(nt.r));
   orient(s);
+  s.partner = tile.partner();
   for (const auto& [first, length] : tile.strands()) {
     std::vector<std::int32_t> nts;  // rows run 3' -> 5': the 5' end is the last row
     for (std::int32_t k = length - 1; k >= 0; --k) nts.push_back(first + k);
@@ -305,4 +310,29 @@ TEST_CASE("generated 2D layout of Snodin's plane from its configuration", "[layo
   const Structure s = snodin();
   const Layout l2 = auto_layout2d(auto_layout3d(s.strands, s.design));
   CHECK(count_crossings(l2) == 0);
+}
+
+TEST_CASE("generated 3D layouts keep both corners of every crossover", "[layout_fit]") {
+  // Every staple of the demo tile and of Snodin's plane has two 16-nt domains on neighbouring helices:
+  // with the designed pairs its 3D layout is a U (ends and both crossover corners), not a V.
+  for (const Structure& s : {demo_tile(768), snodin()}) {
+    const Layout with_pairs = auto_layout3d(s.strands, s.design, s.partner);
+    const Layout without = auto_layout3d(s.strands, s.design);
+    int u_shapes = 0, u_without = 0, staples = 0;
+    for (std::size_t k = 0; k < s.strands.size(); ++k) {
+      if (s.strands[k].size() != 32) continue;
+      ++staples;
+      auto is_u = [](const StrandLayout& l) {
+        std::vector<int> ks;
+        for (const auto& p : l.points) ks.push_back(p.k);
+        return ks == std::vector<int>{0, 15, 16, 31};
+      };
+      u_shapes += is_u(with_pairs.strands[k]);
+      u_without += is_u(without.strands[k]);
+    }
+    INFO(staples << " staples, " << u_shapes << " drawn as U with the pairs, " << u_without << " without");
+    CHECK(staples >= 10);
+    CHECK(u_shapes >= staples - 2);  // Snodin's two edge staples are not bridged in its first frame
+    CHECK(u_without < u_shapes);
+  }
 }

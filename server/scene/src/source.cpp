@@ -45,7 +45,7 @@ std::vector<glm::vec3> design_structure(const SourceFiles& files, const trajecto
 }
 
 SceneTemplate make_scene_template(const SourceFiles& files, const trajectory::Topology& top,
-                                  std::vector<glm::vec3> design_positions,
+                                  const analysis::Design& design, std::vector<glm::vec3> design_positions,
                                   std::vector<std::string>& warnings) {
   SceneTemplate t;
   std::vector<renderer::StrandShape> shapes;
@@ -72,12 +72,16 @@ SceneTemplate make_scene_template(const SourceFiles& files, const trajectory::To
   t.structure_radius = std::max(renderer::bounding_radius(design_positions), 1.0f);
   const auto given3d = try_layout(files.layout3d, shapes, "3D", warnings);
   t.layout3d = given3d.empty()
-                   ? renderer::auto_layout3d(strand_nts, design_positions)
+                   ? renderer::auto_layout3d(strand_nts, design_positions, design.partner)
                    : renderer::align_layout3d(renderer::layout3d_to_world(given3d, t.structure_radius),
                                               strand_nts, design_positions);
   const auto given2d = try_layout(files.layout2d, shapes, "2D", warnings);
-  t.layout2d = given2d.empty() ? renderer::auto_layout2d(t.layout3d)
-                               : renderer::align_layout2d(given2d, strand_nts, design_positions);
+  // A generated 2D layout follows the whole-strand simplification (staples as V shapes): on lanes,
+  // the crossover corners of Snodin's distorted first frame still cross (5 crossings).
+  t.layout2d = given2d.empty()
+                   ? renderer::auto_layout2d(
+                         given3d.empty() ? renderer::auto_layout3d(strand_nts, design_positions) : t.layout3d)
+                   : renderer::align_layout2d(given2d, strand_nts, design_positions);
   t.design_positions = std::move(design_positions);
   return t;
 }
@@ -97,7 +101,7 @@ std::shared_ptr<const Source> Source::load(const SourceFiles& files,
   s->design_ = files.design.empty() ? analysis::infer_design(*s->store_, s->topology_, s->settings_)
                                     : analysis::load_design(files.design, s->topology_, s->settings_);
   auto positions = design_structure(files, s->topology_, s->design_, *s->store_, s->settings_, store_options);
-  s->template_ = make_scene_template(files, s->topology_, std::move(positions), warnings);
+  s->template_ = make_scene_template(files, s->topology_, s->design_, std::move(positions), warnings);
   return s;
 }
 

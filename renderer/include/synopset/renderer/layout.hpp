@@ -115,12 +115,17 @@ inline constexpr float kMirrorMargin = 0.1f;
 /// of different strands, or non-adjacent segments of one strand, whose interiors cross.
 int count_crossings(const Layout& layout);
 
-/// Automatic 3D layout (world units, centred on the origin): each strand's path in the design
-/// configuration, smoothed over about one helical turn to follow the duplex axis, simplified by
-/// Douglas-Peucker with tolerance `tolerance` (world units). `strand_nucleotides[s]` lists strand s's
-/// global indices 5'->3'; `design_positions` are per-nucleotide positions of the design configuration.
+/// Automatic 3D layout (world units, centred on the origin): each strand's path along its duplex axes
+/// in the design configuration, simplified by Douglas-Peucker with tolerance `tolerance` (world units).
+/// `strand_nucleotides[s]` lists strand s's global indices 5'->3'; `design_positions` are
+/// per-nucleotide positions of the design configuration. With designed partners (`partner`, per
+/// nucleotide, -1 for none) the axis is the midpoint of each pair formed in the configuration, and the
+/// path is simplified per helix stretch between crossovers (where the axis jumps to another helix), so
+/// every crossover keeps both its corners (a staple is a U, not a V). Without partners (empty) the axis
+/// is the path smoothed over about one helical turn, simplified as a whole.
 Layout auto_layout3d(const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
-                     const std::vector<glm::vec3>& design_positions, float tolerance = 1.5f);
+                     const std::vector<glm::vec3>& design_positions,
+                     const std::vector<std::int32_t>& partner = {}, float tolerance = 1.5f);
 
 /// Automatic 2D layout (normalised to [-1, 1]): the 3D layout as the front camera sees it (its x, y:
 /// in the dataset's principal frame that is its best-fit plane, and the 2D and 3D layouts share one

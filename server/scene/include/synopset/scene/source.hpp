@@ -91,9 +91,9 @@ std::vector<glm::vec3> design_structure(const SourceFiles& files, const trajecto
                                         const trajectory::StoreOptions& store_options);
 
 /// The scene template of a dataset (see SceneTemplate); unusable layout files add a warning each and
-/// are generated instead.
+/// are generated instead (generated 3D layouts follow `design`'s pairs: renderer::auto_layout3d).
 SceneTemplate make_scene_template(const SourceFiles& files, const trajectory::Topology& topology,
-                                  std::vector<glm::vec3> design_positions,
+                                  const analysis::Design& design, std::vector<glm::vec3> design_positions,
                                   std::vector<std::string>& warnings);
 
 }  // namespace synopset::scene
