@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -60,7 +61,7 @@ float max_abs_diff(const glm::mat3& a, const glm::mat3& b) {
 }
 
 /// Fraction of the limiting image side the points' projected bounding box spans (the larger of its
-/// width / image width and height / image height) for the camera at 1280x720.
+/// width / image width and height / image height) for the camera at w x h.
 float coverage(const std::vector<glm::vec3>& pts, const Camera& c, int w, int h) {
   const View v = make_view(c, w, h, bounding_radius(pts) + glm::length(c.target));
   glm::vec2 lo(1e30f), hi(-1e30f);
@@ -154,6 +155,19 @@ TEST_CASE("the automatic camera fills 80 % of the limiting side with a plane and
   old.target = centroid(rod);
   old.distance = fit_distance(1.08f * (bounding_radius(rod) + 1.0f), old.fov_y_deg, float(w) / float(h));
   CHECK(coverage(rod, old, w, h) < 0.8f);
+}
+
+TEST_CASE("in portrait the automatic camera still fills 80 % of the limiting side", "[orientation][camera]") {
+  // Taller than wide: the long axis stays along x (across the narrow side), which then limits the fit.
+  std::mt19937 rng(5);
+  const auto sheet = transformed(plane_points(80, 30, rng), random_rotation(rng), {20.0f, 10.0f, -30.0f});
+  const auto rod = transformed(rod_points(600), random_rotation(rng), {-15.0f, 2.0f, 8.0f});
+  for (const auto& [w, h] : {std::pair{720, 1280}, std::pair{480, 1000}}) {
+    const float c_sheet = framed_coverage(sheet, w, h), c_rod = framed_coverage(rod, w, h);
+    INFO(w << "x" << h << ": plane " << c_sheet << ", rod " << c_rod);
+    CHECK(c_sheet >= 0.8f);
+    CHECK(c_rod >= 0.8f);
+  }
 }
 
 TEST_CASE("fit_distance_projected is exact for the perspective camera", "[camera]") {
