@@ -34,6 +34,7 @@ add_subdirectory(server/demo)
 add_subdirectory(server/analysis)
 add_subdirectory(server/playback)
 add_subdirectory(server/scene)
+add_subdirectory(server/structure)
 add_subdirectory(server/net)
 add_subdirectory(server/app)
 

@@ -1,7 +1,9 @@
-#include "atom_templates.hpp"
+#include "synopset/renderer/atom_templates.hpp"
 
 #include <algorithm>
 #include <charconv>
+
+#include <glm/geometric.hpp>
 
 namespace synopset::renderer {
 
@@ -90,6 +92,15 @@ AtomTemplates parse_atom_templates(std::string_view text, const std::string& fil
       throw AtomTemplateError(file + ": no atoms for base " + std::string(1, "AGCT"[b]));
   }
   return out;
+}
+
+NucleotideAxes nucleotide_axes(glm::vec3 a1, glm::vec3 a3) {
+  NucleotideAxes axes;
+  axes.a3 = glm::normalize(a3);
+  const glm::vec3 ortho = a1 - glm::dot(a1, axes.a3) * axes.a3;
+  axes.a1 = glm::length(ortho) > 1e-8f ? glm::normalize(ortho) : glm::vec3(1, 0, 0);
+  axes.a2 = glm::cross(axes.a3, axes.a1);
+  return axes;
 }
 
 const AtomTemplates& atom_templates() {

@@ -6,7 +6,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "atom_templates.hpp"
+#include "synopset/renderer/atom_templates.hpp"
 #include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "transition_levels.hpp"
@@ -31,15 +31,12 @@ std::size_t append_atoms(const Scene& scene, const View& view, DrawLayer& layer)
     for (std::int32_t nt : strand.nucleotides) {
       const auto i = std::size_t(nt);
       if (i >= n || !view.sphere_visible(scene.positions[i], reach)) continue;
-      const glm::vec3 a3 = glm::normalize(scene.a3[i]);
-      glm::vec3 a1 = scene.a1[i] - glm::dot(scene.a1[i], a3) * a3;
-      a1 = glm::length(a1) > 1e-8f ? glm::normalize(a1) : glm::vec3(1, 0, 0);
-      const glm::vec3 a2 = glm::cross(a3, a1);
+      const NucleotideAxes axes = nucleotide_axes(scene.a1[i], scene.a3[i]);
       const Base base = i < scene.base.size() ? scene.base[i] : Base::other;
       const Rgba8 status = pack_rgba(
           status_colour(i < scene.status.size() ? scene.status[i] : Status::unbonded, scene.palette));
       for (const TemplateAtom& atom : templates.of(base)) {
-        const glm::vec3 p = place_atom(atom, scene.positions[i], a1, a2, a3);
+        const glm::vec3 p = place_atom(atom, scene.positions[i], axes.a1, axes.a2, axes.a3);
         if (!view.sphere_visible(p, atom.radius)) continue;
         layer.inside_colours.push_back(
             pack_rgba(glm::mix(element_colour(atom.element), strand.colour, kAtomStrandBlend)));

@@ -8,6 +8,7 @@ add_library(synopset_analysis
   src/unwrap.cpp
   src/design.cpp
   src/status.cpp
+  src/occupancy.cpp
   src/bond_cache.cpp
   src/synopbond_table.cpp
   src/synopbond_rows.cpp

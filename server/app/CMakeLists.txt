@@ -5,8 +5,10 @@ add_executable(synopset
   cmd_render.cpp
   cmd_bonds.cpp
   cmd_demo.cpp
+  cmd_export.cpp
+  dataset_inputs.cpp
 )
-target_link_libraries(synopset PRIVATE synopset::renderer synopset::scene synopset::analysis)
+target_link_libraries(synopset PRIVATE synopset::renderer synopset::scene synopset::structure synopset::analysis)
 target_link_libraries(synopset PRIVATE synopset::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(synopset PRIVATE synopset::net synopset::demo spdlog::spdlog)
 target_compile_definitions(synopset PRIVATE SYNOPSET_WEB_ROOT="${PROJECT_SOURCE_DIR}/web-client")

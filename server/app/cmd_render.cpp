@@ -7,6 +7,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "dataset_inputs.hpp"
 #include "synopset/analysis/display.hpp"
 #include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/image.hpp"
@@ -20,7 +21,8 @@ namespace an = synopset::analysis;
 namespace rd = synopset::renderer;
 
 struct RenderArgs {
-  std::string topology, trajectory, design, layout2d, layout3d, output, size = "1280x720";
+  std::vector<std::string> inputs;
+  std::string design, layout2d, layout3d, output, size = "1280x720";
   std::string quality = "full", camera = "auto", pbc = "center", model, egl = "auto", palette = "default";
   long long frame = 0;
   float level = 1.0f;
@@ -44,24 +46,18 @@ Size parse_size(const std::string& s) {
 /// The pipeline's scene for the arguments: a fresh builder, so the camera is the deterministic initial
 /// one that REST images also start from.
 rd::Scene build_scene(const RenderArgs& args, Size size) {
-  scene::SourceFiles files;
-  files.topology = args.topology;
-  files.trajectory = args.trajectory;
-  files.design = args.design;
-  files.layout2d = args.layout2d;
-  files.layout3d = args.layout3d;
-  files.model = args.model;
-  files.model_dir = std::filesystem::path(args.trajectory).parent_path();
+  DatasetInputs inputs = resolve_dataset_inputs(args.inputs);
+  scene::SourceFiles& files = inputs.files;
+  if (!args.design.empty()) files.design = args.design;
+  if (!args.layout2d.empty()) files.layout2d = args.layout2d;
+  if (!args.layout3d.empty()) files.layout3d = args.layout3d;
+  if (!args.model.empty()) files.model = args.model;
   std::vector<std::string> warnings;
   const auto source = scene::Source::load(files, store_options(args.common), warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   std::cerr << "design: " << source->design().source << "\n";
-  const std::size_t frames = source->store()->frame_count();
-  if (args.frame < 0 || std::size_t(args.frame) >= frames)
-    throw std::invalid_argument("--frame " + std::to_string(args.frame) + " is out of range: " +
-                                args.trajectory + " has " + std::to_string(frames) + " frames (0-based)");
   scene::View view;
-  view.frame = args.frame;
+  view.frame = static_cast<std::int64_t>(checked_frame(args.frame, *source));
   view.level = args.level;
   view.width = size.w;
   view.height = size.h;
@@ -102,8 +98,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render",
                                  "Render one frame at a level (1-7, fractions are transitions) to PNG/JPEG");
-  cmd->add_option("topology", args->topology, "oxDNA topology")->required();
-  cmd->add_option("trajectory", args->trajectory, "oxDNA trajectory")->required();
+  add_dataset_inputs(*cmd, args->inputs);
   cmd->add_option("--frame", args->frame, "Frame index (0-based)")->required();
   cmd->add_option("--level", args->level, "Level in [1, 7]")->required()->check(CLI::Range(1.0f, 7.0f));
   cmd->add_option("--design", args->design, "Design: pairs file, .dance file or design configuration");

@@ -29,7 +29,7 @@ target_link_libraries(synopset_net
   PUBLIC synopset::trajectory synopset::analysis synopset::renderer synopset::scene synopset::playback
          synopset::protocol
          Boost::headers Threads::Threads
-  PRIVATE nlohmann_json::nlohmann_json spdlog::spdlog)
+  PRIVATE synopset::structure nlohmann_json::nlohmann_json spdlog::spdlog)
 target_precompile_headers(synopset_net PRIVATE src/beast.hpp <nlohmann/json.hpp> <spdlog/spdlog.h>)
 # Beast-free by design: compiled without the precompiled header, so that an include of Beast, asio or
 # nlohmann there fails to compile here rather than hiding behind it.

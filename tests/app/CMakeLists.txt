@@ -1,4 +1,4 @@
-# Binary-level tests: each runs build/synopset as a process (`info`, `bonds`, `demo`, `serve`), so this
+# Binary-level tests: each runs build/synopset as a process (`info`, `bonds`, `demo`, `serve`, `export`), so this
 # is the only test program that waits for the whole application (Beast and the renderer included).
 add_executable(test_app
   info_command_process_test.cpp
@@ -7,6 +7,7 @@ add_executable(test_app
   rest_bonds_process_test.cpp
   serve_command_process_test.cpp
   serve_faults_process_test.cpp
+  export_command_process_test.cpp
 )
 target_link_libraries(test_app PRIVATE synopset::net synopset::demo synopset::analysis synopset::trajectory
                                        Boost::headers nlohmann_json::nlohmann_json synopset_test_main)

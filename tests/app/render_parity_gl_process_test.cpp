@@ -109,6 +109,8 @@ TEST_CASE("synopset render and REST images decode to the same pixels at levels 1
                       quoted(demo_dir / demo::kLayout2dFile) + " --layout3d " +
                       quoted(demo_dir / demo::kLayout3dFile),
                   12};
+  // The same directory given to render as DATASET_DIR: found as the server finds it (the same files).
+  const Case demo_as_dir{"tiny", demo_dir, quoted(demo_dir), 12};
   unsigned short port = 0;
   {
     ReservedPort free;
@@ -124,6 +126,7 @@ TEST_CASE("synopset render and REST images decode to the same pixels at levels 1
   REQUIRE(up);
   check_parity(real, port, tmp.path());
   check_parity(demo, port, tmp.path());
+  check_parity(demo_as_dir, port, tmp.path());
   kill(pid, SIGTERM);
   int status = 0;
   waitpid(pid, &status, 0);

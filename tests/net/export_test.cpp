@@ -9,6 +9,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../structure/many_strands.hpp"
+#include "../structure/structure_parsers.hpp"
 #include "synopset/net/dataset_files.hpp"
 #include "synopset/net/handle_request.hpp"
 #include "synopset/trajectory/topology.hpp"
@@ -28,11 +30,13 @@ struct RunServer {
   ApiContext ctx{registry, metrics, {}};
   std::shared_ptr<Dataset> dataset;
   std::string base;
-  explicit RunServer(const std::string& run, std::vector<std::string> cors = {}) {
+  /// Serves tests/data/oxdna-runs/RUN, or `dir` when given.
+  explicit RunServer(const std::string& run, std::vector<std::string> cors = {}, const fs::path& dir = {}) {
     ctx.cors_origins = std::move(cors);
     DatasetOptions o;
     o.cache_dir = cache.path();
-    dataset = std::make_shared<Dataset>(discover_dataset(synopset::test::fixtures("oxdna-runs/" + run)), o);
+    dataset = std::make_shared<Dataset>(
+        discover_dataset(dir.empty() ? synopset::test::fixtures("oxdna-runs/" + run) : dir), o);
     registry.add(dataset);
     registry.start_all();
     REQUIRE(dataset->wait_ready(std::chrono::seconds(60)));
@@ -258,4 +262,79 @@ TEST_CASE("REST CORS: listed origins only, preflight for GET", "[net][export][co
   CHECK(header(none, "Access-Control-Allow-Origin").empty());
   CHECK(plain.get(plain.base + "/topology", "OPTIONS", oxview).status == 403);
   CHECK(plain.get(plain.base + "/topology", "POST", oxview).status == 405);
+}
+
+TEST_CASE("structure: the frame's atoms as PDB and mmCIF, with provenance headers",
+          "[net][export][structure]") {
+  RunServer s("duplex20-melt");
+  const auto top = synopset::trajectory::read_topology(s.dataset->files().topology);
+  auto r = s.get(s.base + "/frames/7/structure?format=pdb");
+  REQUIRE(r.status == 200);
+  const auto pdb = synopset::test::parse_pdb(r.body);
+  CHECK(pdb.ters == top.strand_count());
+  std::set<std::pair<char, int>> residues;
+  for (const auto& a : pdb.atoms) residues.insert({a.chain, a.seq});
+  CHECK(residues.size() == top.size());
+  CHECK(header(r, "Content-Disposition") == "attachment; filename=\"duplex20-melt-frame7.pdb\"");
+  CHECK(header(r, "X-Synopset-Frame") == "7");
+  CHECK(header(r, "X-Synopset-Step") == std::to_string(s.dataset->step(7)));
+  CHECK(header(r, "X-Synopset-Units").find("Angstrom") != std::string::npos);
+  CHECK(header(r, "X-Synopset-Bfactor").find("1.00 correct") != std::string::npos);
+  // The default format is PDB; mmCIF holds the same atoms.
+  CHECK(s.get(s.base + "/frames/7/structure").body == r.body);
+  auto c = s.get(s.base + "/frames/7/structure?format=cif");
+  REQUIRE(c.status == 200);
+  const auto cif = synopset::test::parse_mmcif(c.body);
+  const auto& rows = cif.loop("_atom_site.").rows;
+  REQUIRE(rows.size() == pdb.atoms.size());
+  const std::size_t x = cif.loop("_atom_site.").column("_atom_site.Cartn_x");
+  CHECK(std::stod(rows.back()[x]) == Approx(pdb.atoms.back().x).margin(1e-9));
+  CHECK(cif.items.at("_synopset.frame") == "7");
+  // Strands and occupancy.
+  auto one = s.get(s.base + "/frames/7/structure?strands=2&bfactor=occupancy&from=0&to=10");
+  REQUIRE(one.status == 200);
+  const auto p2 = synopset::test::parse_pdb(one.body);
+  CHECK(p2.ters == 1);
+  CHECK(header(one, "X-Synopset-Bfactor") == "occupancy");
+  CHECK(header(one, "X-Synopset-From") == "0");
+  CHECK(header(one, "X-Synopset-To") == "10");
+  const auto occ = s.get_json(s.base + "/occupancy?from=0&to=10").at("occupancy");
+  const std::int32_t first = top.strands[1].five_to_three.front();
+  CHECK(p2.atoms.front().bfactor == Approx(occ[std::size_t(first)].get<double>()).margin(5e-3));
+}
+
+TEST_CASE("structure: bad queries are 400 with the error shape, a frame past the end 404",
+          "[net][export][structure]") {
+  RunServer s("duplex20-melt");
+  const auto error_of = [&](const std::string& query, int status) {
+    auto r = s.get(s.base + "/frames/3/structure" + query);
+    INFO(query << " -> " << r.body);
+    CHECK(r.status == status);
+    const auto j = json::parse(r.body);
+    CHECK(j.at("error").at("message").get<std::string>().size() > 0);
+    return j.at("error").at("code").get<std::string>();
+  };
+  CHECK(error_of("?format=xyz", 400) == "bad_query");
+  CHECK(error_of("?bfactor=rainbow", 400) == "bad_query");
+  CHECK(error_of("?bfactor=occupancy&from=9&to=3", 400) == "bad_query");
+  CHECK(error_of("?bfactor=occupancy&from=x", 400) == "bad_query");
+  CHECK(error_of("?from=0&to=5", 400) == "bad_query");  // a range without bfactor=occupancy
+  CHECK(error_of("?strands=9", 400) == "bad_query");
+  CHECK(error_of("?strands=1-", 400) == "bad_query");
+  const auto past = s.get(s.base + "/frames/" + std::to_string(s.dataset->frame_count()) + "/structure");
+  CHECK(past.status == 404);
+  CHECK(json::parse(past.body).at("error").at("code") == "no_such_frame");
+}
+
+TEST_CASE("structure: beyond PDB's limits the answer is 400 too_large_for_pdb, mmCIF works",
+          "[net][export][structure]") {
+  synopset::testing::TempDir data;
+  RunServer s("", {}, synopset::test::write_many_strands(data.path() / "many", 63, 80));
+  auto r = s.get(s.base + "/frames/1/structure?format=pdb");
+  CHECK(r.status == 400);
+  CHECK(json::parse(r.body).at("error").at("code") == "too_large_for_pdb");
+  CHECK(r.body.find("use cif") != std::string::npos);
+  auto cif = s.get(s.base + "/frames/1/structure?format=cif");
+  REQUIRE(cif.status == 200);
+  CHECK(synopset::test::parse_mmcif(cif.body).loop("_struct_asym.").rows.size() == 63);
 }

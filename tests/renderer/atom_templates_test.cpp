@@ -9,7 +9,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "atom_templates.hpp"
+#include "synopset/renderer/atom_templates.hpp"
 
 using namespace synopset::renderer;
 

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "atom_templates.hpp"
+#include "synopset/renderer/atom_templates.hpp"
 #include "level5_scene_fixture.hpp"
 #include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/renderer.hpp"

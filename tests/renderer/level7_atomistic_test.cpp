@@ -3,7 +3,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "atom_templates.hpp"
+#include "synopset/renderer/atom_templates.hpp"
 #include "level5_scene_fixture.hpp"
 #include "level7_atomistic.hpp"
 #include "synopset/renderer/camera_auto.hpp"

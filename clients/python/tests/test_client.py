@@ -99,16 +99,20 @@ def test_errors_carry_the_servers_code(client):
     assert (e.value.status, e.value.code) == (404, "not_found")
 
 
-def test_structure_calls_its_endpoint(client):
-    # /frames/{n}/structure is issue 24 item 1; until the server has it, the call fails with its 404.
-    try:
-        text = client.structure(DATASET, 0, fmt="pdb")
-    except SynopsetError as e:
-        assert e.status == 404
-        assert e.code == "not_found"
-        assert "structure" in e.message
-    else:
-        assert "ATOM" in text
+def test_structure_is_pdb_or_mmcif(client):
+    text = client.structure(DATASET, 0, fmt="pdb")
+    lines = text.splitlines()
+    atoms = [line for line in lines if line.startswith("ATOM  ")]
+    assert atoms and all(len(line) == 80 for line in lines)
+    assert {line[21] for line in atoms} == {"A", "B"}  # one chain per strand
+    assert {line[17:20] for line in atoms} <= {" DA", " DC", " DG", " DT"}
+    assert any(line.startswith("REMARK 999 DATASET: " + DATASET) for line in lines)
+    cif = client.structure(DATASET, 0, fmt="cif", strands=[2], bfactor="occupancy", start=0, stop=10)
+    assert cif.startswith("data_")
+    assert "_atom_site.B_iso_or_equiv" in cif
+    with pytest.raises(SynopsetError) as e:
+        client.structure(DATASET, 0, fmt="xyz")
+    assert (e.value.status, e.value.code) == (400, "bad_query")
 
 
 def test_view_url_and_iframe(client, server):

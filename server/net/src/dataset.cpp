@@ -8,23 +8,6 @@
 
 namespace synopset::net {
 namespace fs = std::filesystem;
-namespace {
-
-/// The scene pipeline's view of a dataset's files (the model: `serve --model`, else the manifest's).
-scene::SourceFiles source_files(const DatasetFiles& files, const DatasetOptions& options) {
-  scene::SourceFiles f;
-  f.topology = files.topology;
-  f.trajectory = files.trajectory;
-  f.design = files.design;
-  f.layout2d = files.layout2d;
-  f.layout3d = files.layout3d;
-  f.model = !options.model.empty() ? options.model : files.model;
-  f.model_dir = files.dir;
-  return f;
-}
-
-}  // namespace
-
 Dataset::Dataset(DatasetFiles files, DatasetOptions options)
     : files_(std::move(files)), options_(std::move(options)) {}
 
@@ -74,7 +57,7 @@ void Dataset::load() {
     };
     // Topology, store (index), model, design and scene template: the scene pipeline's one loader.
     std::vector<std::string> warnings;
-    source_ = scene::Source::load(source_files(files_, options_), so, warnings);
+    source_ = scene::Source::load(source_files(files_, options_.model), so, warnings);
     for (const auto& w : warnings) spdlog::warn("dataset {}: {}", id(), w);
     auto store = source_->store();
     {

@@ -129,6 +129,18 @@ std::string public_error(const std::string& message) {
   return head + rest;
 }
 
+scene::SourceFiles source_files(const DatasetFiles& files, const std::string& model) {
+  scene::SourceFiles f;
+  f.topology = files.topology;
+  f.trajectory = files.trajectory;
+  f.design = files.design;
+  f.layout2d = files.layout2d;
+  f.layout3d = files.layout3d;
+  f.model = !model.empty() ? model : files.model;
+  f.model_dir = files.dir;
+  return f;
+}
+
 DatasetFiles discover_dataset(const fs::path& dir, bool allow_outside_paths) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw DatasetError(dir.string() + ": not a directory");

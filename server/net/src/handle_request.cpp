@@ -112,6 +112,7 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
     if (seg[5] == "conf") return frame_conf(*d, frame);
     if (seg[5] == "oxview") return frame_oxview(*d, frame, t.query);
     if (seg[5] == "status") return frame_status(*d, frame);
+    if (seg[5] == "structure") return frame_structure(*d, frame, t.query);
   }
   return not_found("no endpoint " + t.segments.back() + " for datasets");
 }

@@ -3,12 +3,16 @@
 
 #include <fstream>
 #include <sstream>
+#include <variant>
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
 #include "rest_dataset.hpp"
+#include "synopset/analysis/occupancy.hpp"
 #include "synopset/renderer/colours.hpp"
+#include "synopset/structure/frame_structure.hpp"
+#include "synopset/structure/writers.hpp"
 #include "synopset/trajectory/parse_error.hpp"
 
 namespace synopset::net {
@@ -129,6 +133,65 @@ json oxview_strands(const Dataset& d, const trajectory::Frame& f, const analysis
   return strands;
 }
 
+/// The frames [from, to) of an occupancy query (default: all), at most kMaxOccupancyFrames; else the
+/// error answer.
+std::optional<HttpResponse> occupancy_range(const Dataset& d, const std::map<std::string, std::string>& query,
+                                            std::size_t& from, std::size_t& to) {
+  from = 0;
+  to = d.frame_count();
+  std::string err;
+  if (!parse_size(query, "from", from, err) || !parse_size(query, "to", to, err))
+    return error_response(400, "bad_query", err);
+  to = std::min(to, d.frame_count());
+  if (from >= to) return error_response(400, "bad_query", "'from' must be below 'to' (and the frame count)");
+  if (to - from > kMaxOccupancyFrames)
+    return error_response(400, "range_too_large",
+                          "at most " + std::to_string(kMaxOccupancyFrames) + " frames per occupancy request");
+  return std::nullopt;
+}
+
+/// The parts of a structure query (format, bfactor, from/to, strands) as a request; else the error answer.
+std::variant<HttpResponse, structure::StructureRequest> structure_request(
+    const Dataset& d, std::size_t frame, const std::map<std::string, std::string>& query,
+    structure::Format& format) {
+  const auto fmt = structure::parse_format(query.count("format") ? query.at("format") : "pdb");
+  if (!fmt) return error_response(400, "bad_query", "'format' must be pdb or cif");
+  format = *fmt;
+  structure::StructureRequest r;
+  r.frame = frame;
+  r.dataset = d.id();
+  const std::string bfactor = query.count("bfactor") ? query.at("bfactor") : "status";
+  if (bfactor != "status" && bfactor != "occupancy")
+    return error_response(400, "bad_query", "'bfactor' must be status or occupancy");
+  if (bfactor == "occupancy") {
+    r.bfactor = structure::BFactor::occupancy;
+    if (auto bad = occupancy_range(d, query, r.from, r.to)) return *bad;
+  } else if (query.count("from") || query.count("to")) {
+    return error_response(400, "bad_query", "'from' and 'to' go with bfactor=occupancy");
+  }
+  if (auto it = query.find("strands"); it != query.end()) {
+    try {
+      r.strands = structure::parse_strand_list(it->second, d.topology());
+    } catch (const std::invalid_argument& e) {
+      return error_response(400, "bad_query", e.what());
+    }
+  }
+  return r;
+}
+
+json structure_meta(const Dataset& d, const structure::StructureRequest& r) {
+  json meta = frame_meta(d, r.frame);
+  meta["units"] = structure::kDisplayFrameUnits;
+  if (r.bfactor == structure::BFactor::status) {
+    meta["bfactor"] = structure::kStatusBFactors;
+  } else {
+    meta["bfactor"] = "occupancy";
+    meta["from"] = r.from;
+    meta["to"] = r.to;
+  }
+  return meta;
+}
+
 }  // namespace
 
 HttpResponse topology_file(const Dataset& d) {
@@ -187,34 +250,13 @@ HttpResponse frame_status(const Dataset& d, std::size_t frame) {
 }
 
 HttpResponse occupancy(const Dataset& d, const std::map<std::string, std::string>& query) {
-  std::size_t from = 0, to = d.frame_count();
-  std::string err;
-  if (!parse_size(query, "from", from, err) || !parse_size(query, "to", to, err))
-    return error_response(400, "bad_query", err);
-  to = std::min(to, d.frame_count());
-  if (from >= to) return error_response(400, "bad_query", "'from' must be below 'to' (and the frame count)");
-  if (to - from > kMaxOccupancyFrames)
-    return error_response(400, "range_too_large",
-                          "at most " + std::to_string(kMaxOccupancyFrames) + " frames per occupancy request");
-  const std::size_t n = d.topology().size();
-  std::vector<std::uint32_t> correct(n, 0), bonded(n, 0);
+  std::size_t from = 0, to = 0;
+  if (auto bad = occupancy_range(d, query, from, to)) return *bad;
+  analysis::Occupancy occ;
   try {
-    for (std::size_t k = from; k < to; ++k) {
-      const auto b = d.frame_bonds(k);
-      for (std::size_t i = 0; i < n; ++i) {
-        correct[i] += b.status[i] == analysis::Status::correct;
-        bonded[i] += b.status[i] == analysis::Status::correct || b.status[i] == analysis::Status::incorrect ||
-                     b.status[i] == analysis::Status::single_bonded;
-      }
-    }
+    occ = analysis::occupancy(*d.store(), d.topology(), d.design(), d.settings(), from, to);
   } catch (const trajectory::ParseError& e) {
     return parse_failed(d, e);
-  }
-  const double frames = static_cast<double>(to - from);
-  json occ = json::array(), any = json::array();
-  for (std::size_t i = 0; i < n; ++i) {
-    occ.push_back(correct[i] / frames);
-    any.push_back(bonded[i] / frames);
   }
   json meta = {{"dataset", d.id()},
                {"from", from},
@@ -222,7 +264,31 @@ HttpResponse occupancy(const Dataset& d, const std::map<std::string, std::string
                {"steps", {d.step(from), d.step(to - 1)}},
                {"model", std::string(analysis::to_string(d.settings().model))},
                {"units", "fraction of frames in [from, to)"}};
-  return json_export({{"from", from}, {"to", to}, {"occupancy", occ}, {"bonded", any}}, meta);
+  return json_export({{"from", from}, {"to", to}, {"occupancy", occ.correct}, {"bonded", occ.bonded}}, meta);
+}
+
+HttpResponse frame_structure(const Dataset& d, std::size_t frame,
+                             const std::map<std::string, std::string>& query) {
+  if (auto missing = frame_missing(d, frame)) return *missing;
+  structure::Format format = structure::Format::pdb;
+  auto request = structure_request(d, frame, query, format);
+  if (auto* bad = std::get_if<HttpResponse>(&request)) return *bad;
+  const auto& r = std::get<structure::StructureRequest>(request);
+  std::string text;
+  try {
+    text = structure::write_structure(structure::frame_structure(d.source(), r), format);
+  } catch (const trajectory::ParseError& e) {
+    return parse_failed(d, e);
+  } catch (const structure::FormatLimitError& e) {
+    return error_response(400, "too_large_for_pdb", e.what());
+  } catch (const std::invalid_argument& e) {
+    return error_response(400, "bad_query", e.what());
+  } catch (const std::out_of_range& e) {
+    return error_response(404, "no_such_frame", e.what());  // the trajectory shrank meanwhile
+  }
+  return attachment(std::move(text),
+                    d.id() + "-frame" + std::to_string(frame) + "." + structure::to_string(format),
+                    structure_meta(d, r));
 }
 
 }  // namespace synopset::net

@@ -20,6 +20,12 @@ HttpResponse frame_conf(const Dataset& d, std::size_t frame);
 /// `GET .../frames/{n}/oxview[?color=strand|status]`: the frame as an oxView file.
 HttpResponse frame_oxview(const Dataset& d, std::size_t frame,
                           const std::map<std::string, std::string>& query);
+/// `GET .../frames/{n}/structure?format=pdb|cif[&strands=1,3-5][&bfactor=status|occupancy&from&to]`: the
+/// frame's level-7 atoms as a PDB or mmCIF attachment (structure/frame_structure.hpp). 400 `bad_query`
+/// for a bad format, bfactor, range or strand list, `range_too_large` as /occupancy, `too_large_for_pdb`
+/// when PDB's columns cannot hold the structure.
+HttpResponse frame_structure(const Dataset& d, std::size_t frame,
+                             const std::map<std::string, std::string>& query);
 /// `GET .../frames/{n}/status`: `{"meta", "status": [code per nucleotide]}` with SynopFrame's codes
 /// (2 correct, -2 incorrect, -1 single_bonded, 1 single, 0 unbonded): an oxView overlay.
 HttpResponse frame_status(const Dataset& d, std::size_t frame);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "synopset/scene/source.hpp"
+
 namespace synopset::net {
 
 /// A dataset directory cannot be served: no or several candidates for a role, a bad manifest, a bad
@@ -37,6 +39,10 @@ struct DatasetFiles {
 /// Manifest paths must stay inside `dir` (no absolute paths, no `..` leaving it; symbolic links inside
 /// the directory are followed) unless `allow_outside_paths`.
 DatasetFiles discover_dataset(const std::filesystem::path& dir, bool allow_outside_paths = false);
+
+/// The scene pipeline's view of a dataset's files; the model is `model` (`serve --model`, `--model` of
+/// a command) unless empty, else the manifest's; input* files are looked for in the dataset directory.
+scene::SourceFiles source_files(const DatasetFiles& files, const std::string& model = {});
 
 /// The part of an error message that may be published (REST, WebSocket): a leading file path shortened
 /// to its basename (`basename:line: message`) and quoted file text cut (", got '...'", ": '...'").

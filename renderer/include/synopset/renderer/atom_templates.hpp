@@ -1,4 +1,6 @@
 #pragma once
+// The atom templates of level 7 (SPEC §4): pure data and placement, no GL. Level 7 draws these atoms;
+// the structure exports (server/structure: PDB, mmCIF) write the same ones.
 #include <array>
 #include <stdexcept>
 #include <string>
@@ -48,5 +50,16 @@ const AtomTemplates& atom_templates();
 inline glm::vec3 place_atom(const TemplateAtom& atom, glm::vec3 r, glm::vec3 a1, glm::vec3 a2, glm::vec3 a3) {
   return r + atom.local.x * a1 + atom.local.y * a2 + atom.local.z * a3;
 }
+
+/// A nucleotide's orthonormal frame as level 7 places its atoms: a3 normalised, a1 made orthogonal to
+/// it (x when degenerate), a2 = a3 x a1.
+struct NucleotideAxes {
+  glm::vec3 a1{1.0f, 0.0f, 0.0f};
+  glm::vec3 a2{0.0f, 1.0f, 0.0f};
+  glm::vec3 a3{0.0f, 0.0f, 1.0f};
+};
+
+/// The frame level 7 uses for a nucleotide with orientation vectors a1, a3 (any length, a3 non-zero).
+NucleotideAxes nucleotide_axes(glm::vec3 a1, glm::vec3 a3);
 
 }  // namespace synopset::renderer
