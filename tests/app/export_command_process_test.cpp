@@ -43,7 +43,7 @@ std::string remarks_of(const synopset::test::PdbFile& f) {
 
 }  // namespace
 
-TEST_CASE("export a dataset directory as PDB: chains, residues, provenance", "[export_command]") {
+TEST_CASE("export a dataset directory as PDB: chains and residues and provenance", "[export_command]") {
   TempDir tmp;
   const fs::path out = tmp.path() / "f5.pdb";
   const ProcessResult r = run_export(tmp, q(kDuplex) + " --frame 5 --format pdb -o " + q(out));
@@ -127,7 +127,7 @@ TEST_CASE("export: bad arguments give clear errors and write nothing", "[export_
   fails(q(tmp.path() / "nowhere") + " --frame 0 -o " + q(out), "not a directory");
 }
 
-TEST_CASE("export: 63 strands beyond PDB are refused with 'use cif'; mmCIF writes them", "[export_command]") {
+TEST_CASE("export: 63 strands beyond PDB are refused with use cif and mmCIF writes them", "[export_command]") {
   TempDir tmp;
   const fs::path data = synopset::test::write_many_strands(tmp.path() / "many", 63, 80);
   const fs::path out = tmp.path() / "many.pdb";

@@ -264,7 +264,7 @@ TEST_CASE("REST CORS: listed origins only, preflight for GET", "[net][export][co
   CHECK(plain.get(plain.base + "/topology", "POST", oxview).status == 405);
 }
 
-TEST_CASE("structure: the frame's atoms as PDB and mmCIF, with provenance headers",
+TEST_CASE("structure: the frame's atoms as PDB and mmCIF with provenance headers",
           "[net][export][structure]") {
   RunServer s("duplex20-melt");
   const auto top = synopset::trajectory::read_topology(s.dataset->files().topology);
@@ -303,7 +303,7 @@ TEST_CASE("structure: the frame's atoms as PDB and mmCIF, with provenance header
   CHECK(p2.atoms.front().bfactor == Approx(occ[std::size_t(first)].get<double>()).margin(5e-3));
 }
 
-TEST_CASE("structure: bad queries are 400 with the error shape, a frame past the end 404",
+TEST_CASE("structure: bad queries are 400 with the error shape and a frame past the end 404",
           "[net][export][structure]") {
   RunServer s("duplex20-melt");
   const auto error_of = [&](const std::string& query, int status) {
@@ -326,7 +326,7 @@ TEST_CASE("structure: bad queries are 400 with the error shape, a frame past the
   CHECK(json::parse(past.body).at("error").at("code") == "no_such_frame");
 }
 
-TEST_CASE("structure: beyond PDB's limits the answer is 400 too_large_for_pdb, mmCIF works",
+TEST_CASE("structure: beyond PDB's limits the answer is 400 too_large_for_pdb and mmCIF works",
           "[net][export][structure]") {
   synopset::testing::TempDir data;
   RunServer s("", {}, synopset::test::write_many_strands(data.path() / "many", 63, 80));

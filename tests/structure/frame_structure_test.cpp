@@ -108,7 +108,7 @@ void check_is_level7(const std::shared_ptr<const scene::Source>& source, std::si
 
 }  // namespace
 
-TEST_CASE("a frame's structure is the level-7 spheres times 8.518, a chain per strand", "[structure]") {
+TEST_CASE("a frame's structure is the level-7 spheres times 8.518 with a chain per strand", "[structure]") {
   testing::TempDir tmp;
   SECTION("duplex20-melt") {
     const auto source = load(run("duplex20-melt"), "generated.top", "trajectory.dat", tmp.path());
@@ -151,7 +151,7 @@ TEST_CASE("the Snodin sample's structure is its level-7 spheres", "[structure][s
   check_is_level7(source, 9, s);
 }
 
-TEST_CASE("B-factors: the frame's statuses, or the occupancy over [from, to)", "[structure]") {
+TEST_CASE("B-factors: the frame's statuses or the occupancy over from to to", "[structure]") {
   testing::TempDir tmp;
   const auto source = load(run("duplex20-melt"), "generated.top", "trajectory.dat", tmp.path());
   const auto& top = source->topology();
@@ -206,7 +206,7 @@ TEST_CASE("B-factors: the frame's statuses, or the occupancy over [from, to)", "
   CHECK_THROWS_WITH(frame_structure(source, r), Catch::Contains("non-empty range"));
 }
 
-TEST_CASE("a strand selection writes those strands only, relabelled from A", "[structure]") {
+TEST_CASE("a strand selection writes those strands only and relabels them from A", "[structure]") {
   testing::TempDir tmp;
   const auto source =
       load(run("tetrahedron-25C"), "tetra.top", "trajectory.dat", tmp.path(), "designed_pairs.txt");
@@ -246,7 +246,7 @@ TEST_CASE("a strand selection writes those strands only, relabelled from A", "[s
   CHECK_THROWS_AS(frame_structure(source, r), std::out_of_range);
 }
 
-TEST_CASE("63 strands of 80 nt: PDB refuses (chains, then atoms), mmCIF holds it", "[structure]") {
+TEST_CASE("63 strands of 80 nt: PDB refuses (chains then atoms) and mmCIF holds it", "[structure]") {
   testing::TempDir tmp;
   const fs::path dir = test::write_many_strands(tmp.path() / "many", 63, 80);
   const auto source = load(dir, "many.top", "trajectory.dat", tmp.path());

@@ -35,7 +35,7 @@ Structure made_up(std::size_t chains, int residues, int atoms) {
 
 }  // namespace
 
-TEST_CASE("chain ids are A-Z a-z 0-9 then two characters, never repeating", "[structure]") {
+TEST_CASE("chain ids are A-Z a-z 0-9 then two characters and never repeat", "[structure]") {
   CHECK(chain_id(0) == "A");
   CHECK(chain_id(25) == "Z");
   CHECK(chain_id(26) == "a");
@@ -88,7 +88,7 @@ TEST_CASE("PDB: a long remark wraps within 80 columns", "[structure]") {
   CHECK(joined.find("go on") != std::string::npos);
 }
 
-TEST_CASE("PDB: above 99,999 atoms and TER records it is refused, saying use cif", "[structure]") {
+TEST_CASE("PDB: above 99999 atoms and TER records it is refused and says use cif", "[structure]") {
   // 99,998 atoms in one chain (+1 TER) fit exactly; one more atom does not.
   Structure fits = made_up(1, 1, 0);
   fits.atoms.assign(kPdbMaxSerial - 1, Atom{"C1'", 'C', 0, glm::dvec3(1.0), 1.0});
@@ -104,7 +104,7 @@ TEST_CASE("PDB: above 99,999 atoms and TER records it is refused, saying use cif
   CHECK(cif.loop("_atom_site.").rows.size() == over.atoms.size());
 }
 
-TEST_CASE("PDB: more than 62 chains are refused; mmCIF names them with two characters", "[structure]") {
+TEST_CASE("PDB: more than 62 chains are refused and mmCIF names them with two characters", "[structure]") {
   CHECK_NOTHROW(write_pdb(made_up(62, 1, 1)));
   const Structure s = made_up(63, 1, 2);
   CHECK_THROWS_WITH(write_pdb(s), Catch::Contains("63 chains") && Catch::Contains("use cif"));
@@ -126,7 +126,7 @@ TEST_CASE("PDB: coordinates beyond its 8 columns are refused", "[structure]") {
   CHECK_NOTHROW(test::parse_mmcif(write_mmcif(s)));
 }
 
-TEST_CASE("mmCIF: provenance items, one entity per chain and every atom row", "[structure]") {
+TEST_CASE("mmCIF: provenance items and one entity per chain and every atom row", "[structure]") {
   const Structure s = made_up(2, 3, 5);
   const test::CifFile f = test::parse_mmcif(write_mmcif(s));
   CHECK(f.block.find("frame12") != std::string::npos);
