@@ -20,6 +20,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+# Story videos (server/video): FFmpeg's libraries and FreeType for the captions.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavcodec libavformat libswscale libavutil)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 find_package(CLI11 REQUIRED)
 find_package(FastFloat QUIET)
 
@@ -34,6 +37,7 @@ add_subdirectory(server/demo)
 add_subdirectory(server/analysis)
 add_subdirectory(server/playback)
 add_subdirectory(server/scene)
+add_subdirectory(server/video)
 add_subdirectory(server/net)
 add_subdirectory(server/app)
 

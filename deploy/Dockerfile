@@ -15,6 +15,7 @@ RUN apt-get update \
       build-essential cmake pkg-config ca-certificates \
       libboost-dev nlohmann-json3-dev libspdlog-dev libcli11-dev libfast-float-dev \
       libegl-dev libopengl-dev libglm-dev libturbojpeg0-dev libpng-dev libzstd-dev catch2 \
+      libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libfreetype-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY CMakeLists.txt ./
@@ -31,6 +32,7 @@ RUN apt-get update \
  && apt-get install -y --no-install-recommends \
       libegl1 libopengl0 libegl-mesa0 libgl1-mesa-dri libgbm1 \
       libturbojpeg0 libpng16-16 libzstd1 libspdlog1.10 libfmt9 curl ca-certificates \
+      libavcodec59 libavformat59 libswscale6 libavutil57 libfreetype6 fonts-dejavu-core \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 --home-dir /nonexistent --shell /usr/sbin/nologin synopset \
  && mkdir -p /cache /data && chown synopset:synopset /cache

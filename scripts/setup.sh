@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libboost-dev nlohmann-json3-dev libspdlog-dev libcli11-dev libfast-float-dev
   libegl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri libglm-dev libturbojpeg0-dev libpng-dev libzstd-dev
+  libavcodec-dev libavformat-dev libswscale-dev libavutil-dev libfreetype-dev fonts-dejavu-core
   catch2
 )
 if [[ "${SYNOPSET_TEST_DEPS:-0}" == 1 ]]; then

@@ -5,10 +5,11 @@ add_executable(synopset
   cmd_render.cpp
   cmd_bonds.cpp
   cmd_demo.cpp
+  cmd_video.cpp
 )
 target_link_libraries(synopset PRIVATE synopset::renderer synopset::scene synopset::analysis)
 target_link_libraries(synopset PRIVATE synopset::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_link_libraries(synopset PRIVATE synopset::net synopset::demo spdlog::spdlog)
+target_link_libraries(synopset PRIVATE synopset::net synopset::demo synopset::video spdlog::spdlog)
 target_compile_definitions(synopset PRIVATE SYNOPSET_WEB_ROOT="${PROJECT_SOURCE_DIR}/web-client")
 # The executable is build/synopset (SPEC §5), whatever the build tree layout.
 set_target_properties(synopset PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")

@@ -31,5 +31,6 @@ void add_serve_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
 void add_bonds_command(CLI::App& app, int& exit_code);
 void add_demo_command(CLI::App& app, int& exit_code);
+void add_video_command(CLI::App& app, int& exit_code);
 
 }  // namespace synopset::app

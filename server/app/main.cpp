@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   synopset::app::add_render_command(app, exit_code);
   synopset::app::add_bonds_command(app, exit_code);
   synopset::app::add_demo_command(app, exit_code);
+  synopset::app::add_video_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

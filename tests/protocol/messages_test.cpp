@@ -182,6 +182,14 @@ TEST_CASE("limits.json holds the bounds the C++ validators use", "[protocol]") {
   CHECK(limits.at("render_queue").at("max_waiting_images") == l::kMaxWaitingImages);
   CHECK(limits.at("render_queue").at("max_images_per_connection") == l::kMaxImagesPerConnection);
   CHECK(limits.at("render_queue").size() == 2);
+  const json& video = limits.at("video");
+  CHECK(video.at("max_width") == l::kMaxVideoWidth);
+  CHECK(video.at("max_height") == l::kMaxVideoHeight);
+  CHECK(video.at("max_duration_s") == l::kMaxVideoDurationS);
+  CHECK(video.at("max_jobs") == l::kMaxVideoJobs);
+  CHECK(video.at("max_jobs_per_connection") == l::kMaxVideoJobsPerConnection);
+  CHECK(video.at("keep_files_s") == l::kVideoKeepFilesS);
+  CHECK(video.size() == 6);
   const std::map<std::string, std::size_t> defaults = {
       {"max_connections", l::kMaxConnections},
       {"max_sessions", l::kMaxSessions},

@@ -20,6 +20,13 @@ std::string limits_json(const ServerConfig& c) {
       {"max_queued_messages", c.max_queued_messages},
       {"max_request_body_bytes", c.max_body_bytes},
       {"max_request_header_bytes", c.max_header_bytes},
+      {"video",
+       {{"max_width", l::kMaxVideoWidth},
+        {"max_height", l::kMaxVideoHeight},
+        {"max_duration_s", l::kMaxVideoDurationS},
+        {"max_jobs", l::kMaxVideoJobs},
+        {"max_jobs_per_connection", l::kMaxVideoJobsPerConnection},
+        {"keep_files_s", l::kVideoKeepFilesS}}},
   };
   return j.dump();
 }

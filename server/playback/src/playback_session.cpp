@@ -113,12 +113,20 @@ Applied PlaybackSession::apply(const protocol::ClientMessage& message, double no
   return applied;
 }
 
+FramePosition playing_position(double position, double frames_per_second) {
+  FramePosition p;
+  const double whole = std::floor(position);
+  p.frame = static_cast<std::int64_t>(whole);
+  if (frames_per_second <= PlaybackSession::kMaxSubFrameSpeed)
+    p.sub_frame = static_cast<float>(std::floor((position - whole) * 64.0) / 64.0);
+  return p;
+}
+
 ViewState PlaybackSession::view(double now_s) const {
   ViewState v;
   const double pos = clock_.position(now_s);
   v.frame = static_cast<std::int64_t>(std::floor(pos));
-  if (clock_.playing() && clock_.speed() <= kMaxSubFrameSpeed)
-    v.sub_frame = static_cast<float>(std::floor((pos - std::floor(pos)) * 64.0) / 64.0);
+  if (clock_.playing()) v.sub_frame = playing_position(pos, clock_.speed()).sub_frame;
   v.level = std::round(level_.value(now_s) * 1000.0) / 1000.0;
   v.camera = camera_;
   v.auto_camera = auto_camera_;

@@ -127,8 +127,13 @@ void SceneBuilder::apply_camera(const View& view, renderer::Scene& scene) {
   // centre of the nucleotides' projected extent, the distance growing at once and shrinking slowly.
   // Orientation, zoom and pan come from the view's camera control, relative to the world frame R.
   const auto now = std::chrono::steady_clock::now();
-  const float dt = have_camera_ ? std::chrono::duration<float>(now - last_update_).count() : 0.0f;
+  float dt = have_camera_ ? std::chrono::duration<float>(now - last_update_).count() : 0.0f;
   last_update_ = now;
+  if (view.time_s >= 0.0) {
+    dt = have_camera_ && last_time_s_ >= 0.0 ? static_cast<float>(std::max(0.0, view.time_s - last_time_s_))
+                                             : 0.0f;
+    last_time_s_ = view.time_s;
+  }
   if (!have_camera_ && !view.auto_camera) {
     base_ = renderer::front_camera(scene.structure_radius, scene.width, scene.height);
     have_camera_ = true;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <optional>
 
 #include "synopset/playback/level_animation.hpp"
@@ -15,6 +16,16 @@ struct Applied {
   std::optional<protocol::Screenshot> screenshot;  ///< a screenshot was asked for
   std::optional<protocol::Error> error;            ///< the message was refused
 };
+
+/// A continuous frame time as drawn while playing: the whole frame and the interpolation weight
+/// towards the next, quantised down to 1/64 (so equal states repeat), 0 above
+/// PlaybackSession::kMaxSubFrameSpeed frames per second (fast playback shows whole frames).
+struct FramePosition {
+  std::int64_t frame = 0;
+  float sub_frame = 0.0f;
+};
+/// The FramePosition of `position` (>= 0) played at `frames_per_second`.
+FramePosition playing_position(double position, double frames_per_second);
 
 /// The playback state of one stream (a private session or a shared one): clock, level animation,
 /// camera, auto camera / auto level, size and quality, strand order. Pure: time comes in as seconds.

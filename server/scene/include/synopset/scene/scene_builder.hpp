@@ -52,6 +52,7 @@ class SceneBuilder {
   renderer::Camera base_;  ///< the last framing (held while the auto camera is off)
   bool have_camera_ = false;
   std::chrono::steady_clock::time_point last_update_;
+  double last_time_s_ = -1.0;  ///< the previous scene's View::time_s (negative: none)
 };
 
 }  // namespace synopset::scene

@@ -25,6 +25,10 @@ struct View {
   renderer::Palette palette = renderer::Palette::standard;
   renderer::Quality quality = renderer::Quality::full;
   analysis::PbcMode pbc = analysis::PbcMode::center;  ///< display wrapping of simulated positions
+  /// The sequence's own clock in seconds (a video's frame time), or negative: the automatic camera's
+  /// smoothing then advances by the wall clock between scenes, else by the difference of these times,
+  /// so a video's camera moves the same however fast it renders.
+  double time_s = -1.0;
 };
 
 }  // namespace synopset::scene

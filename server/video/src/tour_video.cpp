@@ -1,0 +1,106 @@
+#include "synopset/video/tour_video.hpp"
+
+#include <chrono>
+#include <system_error>
+
+#include "caption_painter.hpp"
+#include "synopset/renderer/image.hpp"
+#include "synopset/scene/scene_builder.hpp"
+#include "video_encoder.hpp"
+
+namespace synopset::video {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+bool has_captions(const Tour& tour) {
+  for (const Segment& s : tour.segments)
+    if (!s.caption.empty()) return true;
+  return false;
+}
+
+}  // namespace
+
+/// What a video holds while it is made (created in this order, destroyed in reverse).
+struct TourVideo::Parts {
+  Parts(std::shared_ptr<const scene::Source> source, const Tour& tour, const std::filesystem::path& output)
+      : schedule(tour, source->store()->frame_count()),
+        builder(std::move(source)),
+        encoder(output, tour.width, tour.height, tour.fps, tour.quality) {
+    if (has_captions(tour)) captions = std::make_unique<CaptionPainter>(find_caption_font());
+  }
+  Schedule schedule;
+  scene::SceneBuilder builder;
+  std::unique_ptr<CaptionPainter> captions;
+  VideoEncoder encoder;
+  renderer::Scene scene;
+  renderer::Image image;
+};
+
+TourVideo::TourVideo(std::shared_ptr<const scene::Source> source, Tour tour, std::filesystem::path output,
+                     VideoOptions options)
+    : tour_(std::move(tour)), output_(std::move(output)), options_(std::move(options)) {
+  codec_for_path(output_);  // refuse a wrong extension before anything is written
+  try {
+    parts_ = std::make_unique<Parts>(std::move(source), tour_, output_);
+  } catch (...) {
+    std::error_code ec;
+    if (std::filesystem::exists(output_, ec)) std::filesystem::remove(output_, ec);
+    throw;
+  }
+}
+
+TourVideo::~TourVideo() {
+  if (finished_) return;
+  parts_.reset();  // closes the file first
+  std::error_code ec;
+  std::filesystem::remove(output_, ec);
+}
+
+std::size_t TourVideo::frame_count() const {
+  return parts_->schedule.frame_count();
+}
+
+void TourVideo::render_next(renderer::Renderer& renderer) {
+  Parts& p = *parts_;
+  const VideoFrame f = p.schedule.at(done_);
+  scene::View view;
+  view.frame = f.frame;
+  view.sub_frame = f.sub_frame;
+  view.level = f.level;
+  view.camera = f.camera;
+  view.auto_camera = tour_.auto_camera;
+  view.width = tour_.width;
+  view.height = tour_.height;
+  view.strand_order = options_.strand_order;
+  view.palette = options_.palette;
+  view.quality = options_.quality;
+  view.pbc = options_.pbc;
+  view.time_s = f.time_s;
+  auto t0 = Clock::now();
+  p.builder.build(view, p.scene);
+  timings_.scene_ms += ms_since(t0);
+  t0 = Clock::now();
+  renderer.render(p.scene, p.image);
+  timings_.render_ms += ms_since(t0);
+  t0 = Clock::now();
+  if (p.captions) p.captions->draw(*f.caption, p.image);
+  timings_.caption_ms += ms_since(t0);
+  t0 = Clock::now();
+  p.encoder.write(p.image);
+  timings_.encode_ms += ms_since(t0);
+  ++done_;
+}
+
+void TourVideo::finish() {
+  const auto t0 = Clock::now();
+  parts_->encoder.finish();
+  timings_.encode_ms += ms_since(t0);
+  finished_ = true;
+}
+
+}  // namespace synopset::video
