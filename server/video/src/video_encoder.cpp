@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <mutex>
 #include <string>
 
 extern "C" {
@@ -10,6 +11,7 @@ extern "C" {
 #include <libavformat/avformat.h>
 #include <libavutil/dict.h>
 #include <libavutil/error.h>
+#include <libavutil/log.h>
 #include <libavutil/opt.h>
 #include <libswscale/swscale.h>
 }
@@ -151,6 +153,8 @@ struct VideoEncoder::Impl {
 
 VideoEncoder::VideoEncoder(const std::filesystem::path& file, int width, int height, double fps, int crf)
     : impl_(std::make_unique<Impl>()) {
+  static std::once_flag quiet;  // libx264 reports its settings at info level: keep the terminal to ours
+  std::call_once(quiet, [] { av_log_set_level(AV_LOG_ERROR); });
   impl_->file = file;
   impl_->open(codec_for_path(file), width, height, fps, crf);
 }
