@@ -6,6 +6,7 @@ add_executable(synopset
   cmd_bonds.cpp
   cmd_demo.cpp
   cmd_video.cpp
+  dataset_inputs.cpp
 )
 target_link_libraries(synopset PRIVATE synopset::renderer synopset::scene synopset::analysis)
 target_link_libraries(synopset PRIVATE synopset::trajectory CLI11::CLI11 nlohmann_json::nlohmann_json)

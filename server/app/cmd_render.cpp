@@ -20,8 +20,9 @@ namespace an = synopset::analysis;
 namespace rd = synopset::renderer;
 
 struct RenderArgs {
-  std::string topology, trajectory, design, layout2d, layout3d, output, size = "1280x720";
-  std::string quality = "full", camera = "auto", pbc = "center", model, egl = "auto", palette = "default";
+  DatasetInputs dataset;
+  std::string output, size = "1280x720";
+  std::string quality = "full", camera = "auto", pbc = "center", egl = "auto", palette = "default";
   long long frame = 0;
   float level = 1.0f;
   int jpeg_quality = 90;
@@ -44,25 +45,21 @@ Size parse_size(const std::string& s) {
 /// The pipeline's scene for the arguments: a fresh builder, so the camera is the deterministic initial
 /// one that REST images also start from.
 rd::Scene build_scene(const RenderArgs& args, Size size) {
-  scene::SourceFiles files;
-  files.topology = args.topology;
-  files.trajectory = args.trajectory;
-  files.design = args.design;
-  files.layout2d = args.layout2d;
-  files.layout3d = args.layout3d;
-  files.model = args.model;
-  files.model_dir = std::filesystem::path(args.trajectory).parent_path();
+  std::vector<int> strand_order;
+  const scene::SourceFiles files = source_files(args.dataset, &strand_order);
   std::vector<std::string> warnings;
   const auto source = scene::Source::load(files, store_options(args.common), warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   std::cerr << "design: " << source->design().source << "\n";
   const std::size_t frames = source->store()->frame_count();
   if (args.frame < 0 || std::size_t(args.frame) >= frames)
-    throw std::invalid_argument("--frame " + std::to_string(args.frame) + " is out of range: " +
-                                args.trajectory + " has " + std::to_string(frames) + " frames (0-based)");
+    throw std::invalid_argument("--frame " + std::to_string(args.frame) +
+                                " is out of range: " + files.trajectory.string() + " has " +
+                                std::to_string(frames) + " frames (0-based)");
   scene::View view;
   view.frame = args.frame;
   view.level = args.level;
+  view.strand_order = strand_order;
   view.width = size.w;
   view.height = size.h;
   view.auto_camera = args.camera == "auto";
@@ -102,21 +99,15 @@ void add_render_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render",
                                  "Render one frame at a level (1-7, fractions are transitions) to PNG/JPEG");
-  cmd->add_option("topology", args->topology, "oxDNA topology")->required();
-  cmd->add_option("trajectory", args->trajectory, "oxDNA trajectory")->required();
+  add_dataset_inputs(*cmd, args->dataset);
   cmd->add_option("--frame", args->frame, "Frame index (0-based)")->required();
   cmd->add_option("--level", args->level, "Level in [1, 7]")->required()->check(CLI::Range(1.0f, 7.0f));
-  cmd->add_option("--design", args->design, "Design: pairs file, .dance file or design configuration");
-  cmd->add_option("--layout2d", args->layout2d, "Schematic-2D layout (.finalShape); default: automatic");
-  cmd->add_option("--layout3d", args->layout3d, "Schematic-3D layout (.finalShape3D); default: automatic");
   cmd->add_option("--size", args->size, "Image size WxH (default 1280x720)");
   cmd->add_option("--quality", args->quality, "interactive or full")
       ->check(CLI::IsMember({"interactive", "full"}));
   cmd->add_option("--camera", args->camera, "auto or fixed")->check(CLI::IsMember({"auto", "fixed"}));
   cmd->add_option("--pbc", args->pbc, "center, box or none (simulated positions: levels above 4)")
       ->check(CLI::IsMember({"center", "centre", "box", "none"}));
-  cmd->add_option("--model", args->model,
-                  "oxdna2 or oxdna1 (default: from the dataset's input file, else oxdna2)");
   cmd->add_option("--palette", args->palette, "Status colours: default or cvd (colour-blind safe)")
       ->check(CLI::IsMember({"default", "cvd"}));
   cmd->add_option("--jpeg-quality", args->jpeg_quality, "JPEG quality 1-100")->check(CLI::Range(1, 100));

@@ -11,7 +11,6 @@
 
 #include "commands.hpp"
 #include "synopset/analysis/display.hpp"
-#include "synopset/net/dataset_files.hpp"
 #include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/renderer.hpp"
 #include "synopset/video/tour_video.hpp"
@@ -23,36 +22,11 @@ namespace fs = std::filesystem;
 namespace rd = synopset::renderer;
 
 struct VideoArgs {
-  std::vector<std::string> inputs;  ///< DATASET_DIR, or TOPOLOGY TRAJECTORY
-  std::string tour, output, design, layout2d, layout3d, model;
+  DatasetInputs dataset;
+  std::string tour, output;
   std::string quality = "full", pbc = "center", palette = "default", egl = "auto";
   CommonOptions common;
 };
-
-/// The scene files of the arguments: a dataset directory as `serve` discovers it, or the files given.
-scene::SourceFiles source_files(const VideoArgs& args, std::vector<int>& strand_order) {
-  scene::SourceFiles f;
-  if (args.inputs.size() == 1) {
-    const net::DatasetFiles d = net::discover_dataset(args.inputs[0]);
-    f.topology = d.topology;
-    f.trajectory = d.trajectory;
-    f.design = d.design;
-    f.layout2d = d.layout2d;
-    f.layout3d = d.layout3d;
-    f.model = d.model;
-    f.model_dir = d.dir;
-    strand_order = d.strand_order;
-  } else {
-    f.topology = args.inputs[0];
-    f.trajectory = args.inputs[1];
-    f.model_dir = fs::path(args.inputs[1]).parent_path();
-  }
-  if (!args.design.empty()) f.design = args.design;
-  if (!args.layout2d.empty()) f.layout2d = args.layout2d;
-  if (!args.layout3d.empty()) f.layout3d = args.layout3d;
-  if (!args.model.empty()) f.model = args.model;
-  return f;
-}
 
 /// A progress bar with the rate and ETA on stderr: redrawn in place (5 times a second) on a terminal,
 /// a line every 5 s otherwise.
@@ -90,11 +64,9 @@ void print_timings(const video::TourVideo& v, const rd::Renderer& renderer) {
 
 int run_video(const VideoArgs& args) {
   try {
-    if (args.inputs.empty() || args.inputs.size() > 2)
-      throw std::invalid_argument("give a dataset directory, or a topology and a trajectory");
     video::Tour tour = video::read_tour(args.tour);
     video::VideoOptions options;
-    const scene::SourceFiles files = source_files(args, options.strand_order);
+    const scene::SourceFiles files = source_files(args.dataset, &options.strand_order);
     std::vector<std::string> warnings;
     auto source = scene::Source::load(files, store_options(args.common), warnings);
     for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -128,14 +100,9 @@ void add_video_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "video",
       "Render a tour (JSON: segments of frames, levels, camera, captions) to MP4 (H.264) or WebM (VP9)");
-  cmd->add_option("inputs", args->inputs, "DATASET_DIR, or TOPOLOGY TRAJECTORY")->required()->expected(1, 2);
+  add_dataset_inputs(*cmd, args->dataset);
   cmd->add_option("--tour", args->tour, "Tour file (JSON; README \"Story videos\")")->required();
   cmd->add_option("-o,--output", args->output, "Output video (.mp4: H.264, .webm: VP9)")->required();
-  cmd->add_option("--design", args->design, "Design: pairs file, .dance file or design configuration");
-  cmd->add_option("--layout2d", args->layout2d, "Schematic-2D layout (.finalShape); default: automatic");
-  cmd->add_option("--layout3d", args->layout3d, "Schematic-3D layout (.finalShape3D); default: automatic");
-  cmd->add_option("--model", args->model, "oxdna2 or oxdna1 (default: from the dataset's input file)")
-      ->check(CLI::IsMember({"oxdna2", "oxdna1"}));
   cmd->add_option("--render-quality", args->quality, "interactive or full (default full)")
       ->check(CLI::IsMember({"interactive", "full"}));
   cmd->add_option("--pbc", args->pbc, "center, box or none (simulated positions: levels above 4)")

@@ -128,3 +128,26 @@ TEST_CASE("synopset render and REST images decode to the same pixels at levels 1
   int status = 0;
   waitpid(pid, &status, 0);
 }
+
+TEST_CASE("synopset render of a dataset directory draws what the files it holds draw", "[app][gl][scene]") {
+  TempDir tmp;
+  const fs::path tetra = fs::path(SYNOPSET_TRIMMED_RUNS) / "tetrahedron-25C";
+  const auto render = [&](const std::string& inputs, const std::string& name) {
+    const fs::path png = tmp.path() / name;
+    const auto r = run_synopset("render " + inputs + " --frame 3 --level 6 --size 320x180 -o " + quoted(png),
+                                tmp.path());
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    std::ifstream in(png, std::ios::binary);
+    return renderer::decode_png(std::vector<std::uint8_t>(std::istreambuf_iterator<char>(in), {}));
+  };
+  const auto dir = render(quoted(tetra), "dir.png");
+  const auto files = render(quoted(tetra / "tetra.top") + " " + quoted(tetra / "trajectory.dat") +
+                                " --design " + quoted(tetra / "designed_pairs.txt"),
+                            "files.png");
+  CHECK(drawn_pixels(dir) > 200);
+  CHECK(differing_pixels(dir, files) == 0);
+  const auto r = run_synopset("render " + quoted(tmp.path()) + " --frame 0 --level 1 -o x.png", tmp.path());
+  CHECK(r.status == 1);  // a directory without a dataset is refused, naming it
+  CHECK_THAT(r.err, Catch::Contains(tmp.path().string()));
+}

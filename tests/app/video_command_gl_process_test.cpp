@@ -122,4 +122,12 @@ TEST_CASE("synopset video refuses a bad tour, a tour beyond the trajectory and a
   CHECK(r.status == 1);
   CHECK_THAT(r.err, Catch::Contains("must end in .mp4 (H.264) or .webm (VP9)"));
   CHECK_FALSE(fs::exists(tmp.path() / "a.mp4"));  // nothing half-written is left
+  // A refused tour leaves a file already at the output path alone.
+  std::ofstream(tmp.path() / "keep.mp4") << "old";
+  r = run(R"({"segments": [{"from": 0, "to": 9, "speed": 1, "level": 1}]})", "keep.mp4");
+  CHECK(r.status == 1);
+  std::ifstream kept(tmp.path() / "keep.mp4");
+  std::string text;
+  kept >> text;
+  CHECK(text == "old");
 }

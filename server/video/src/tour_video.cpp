@@ -23,16 +23,20 @@ bool has_captions(const Tour& tour) {
   return false;
 }
 
+std::unique_ptr<CaptionPainter> painter_for(const Tour& tour) {
+  return has_captions(tour) ? std::make_unique<CaptionPainter>(find_caption_font()) : nullptr;
+}
+
 }  // namespace
 
-/// What a video holds while it is made (created in this order, destroyed in reverse).
+/// What a video holds while it is made, created in this order (what a user's input can fail first, the
+/// output file last, so a refused tour leaves an existing file alone) and destroyed in reverse.
 struct TourVideo::Parts {
   Parts(std::shared_ptr<const scene::Source> source, const Tour& tour, const std::filesystem::path& output)
       : schedule(tour, source->store()->frame_count()),
         builder(std::move(source)),
-        encoder(output, tour.width, tour.height, tour.fps, tour.quality) {
-    if (has_captions(tour)) captions = std::make_unique<CaptionPainter>(find_caption_font());
-  }
+        captions(painter_for(tour)),
+        encoder(output, tour.width, tour.height, tour.fps, tour.quality) {}
   Schedule schedule;
   scene::SceneBuilder builder;
   std::unique_ptr<CaptionPainter> captions;
@@ -45,13 +49,7 @@ TourVideo::TourVideo(std::shared_ptr<const scene::Source> source, Tour tour, std
                      VideoOptions options)
     : tour_(std::move(tour)), output_(std::move(output)), options_(std::move(options)) {
   codec_for_path(output_);  // refuse a wrong extension before anything is written
-  try {
-    parts_ = std::make_unique<Parts>(std::move(source), tour_, output_);
-  } catch (...) {
-    std::error_code ec;
-    if (std::filesystem::exists(output_, ec)) std::filesystem::remove(output_, ec);
-    throw;
-  }
+  parts_ = std::make_unique<Parts>(std::move(source), tour_, output_);
 }
 
 TourVideo::~TourVideo() {
