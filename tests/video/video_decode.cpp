@@ -88,8 +88,21 @@ DecodedVideo decode_video(const std::filesystem::path& file) {
   return out;
 }
 
-double psnr(const renderer::Image& a, const renderer::Image& b) {
+namespace {
+
+double psnr_of(double squared_error_sum, std::size_t n) {
+  if (squared_error_sum == 0.0) return std::numeric_limits<double>::infinity();
+  return 10.0 * std::log10(255.0 * 255.0 / (squared_error_sum / static_cast<double>(n)));
+}
+
+void check_sizes(const renderer::Image& a, const renderer::Image& b) {
   if (a.width != b.width || a.height != b.height) throw std::invalid_argument("psnr: different sizes");
+}
+
+}  // namespace
+
+double psnr(const renderer::Image& a, const renderer::Image& b) {
+  check_sizes(a, b);
   double sum = 0.0;
   std::size_t n = 0;
   for (std::size_t i = 0; i + 3 < a.rgba.size(); i += 4)
@@ -97,8 +110,19 @@ double psnr(const renderer::Image& a, const renderer::Image& b) {
       const double e = double(a.rgba[i + k]) - double(b.rgba[i + k]);
       sum += e * e;
     }
-  if (sum == 0.0) return std::numeric_limits<double>::infinity();
-  return 10.0 * std::log10(255.0 * 255.0 / (sum / static_cast<double>(n)));
+  return psnr_of(sum, n);
+}
+
+double psnr_luma(const renderer::Image& a, const renderer::Image& b) {
+  check_sizes(a, b);
+  const auto luma = [](const std::uint8_t* p) { return 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2]; };
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < a.rgba.size(); i += 4, ++n) {
+    const double e = luma(&a.rgba[i]) - luma(&b.rgba[i]);
+    sum += e * e;
+  }
+  return psnr_of(sum, n);
 }
 
 }  // namespace synopset::testing

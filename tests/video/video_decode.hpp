@@ -22,5 +22,8 @@ DecodedVideo decode_video(const std::filesystem::path& file);
 
 /// Peak signal-to-noise ratio of the RGB channels of two images of one size, in dB (inf: identical).
 double psnr(const renderer::Image& a, const renderer::Image& b);
+/// The same of their luma (BT.601 Y), video coding's usual measure: 4:2:0 video keeps colour at half
+/// resolution, so thin coloured lines lose chroma whatever the quality.
+double psnr_luma(const renderer::Image& a, const renderer::Image& b);
 
 }  // namespace synopset::testing
