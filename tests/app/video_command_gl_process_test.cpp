@@ -35,7 +35,7 @@ renderer::Image read_png(const fs::path& file) {
 
 }  // namespace
 
-TEST_CASE("synopset video writes MP4 and WebM files with the tour's codec, size, frames and duration",
+TEST_CASE("synopset video writes MP4 and WebM files with the tour's codec and size and frames and duration",
           "[app][gl][video]") {
   TempDir tmp;
   // Two segments: frames [0, 6) at 3 frames/s (2 s) while the level goes 4 -> 5 (the transition plays),
@@ -102,7 +102,7 @@ TEST_CASE(
   CHECK(psnr_luma(v.frames[0], f5) < psnr_luma(v.frames[0], f0));
 }
 
-TEST_CASE("synopset video refuses a bad tour, a tour beyond the trajectory and a wrong extension clearly",
+TEST_CASE("synopset video refuses a bad tour or a tour beyond the trajectory or a wrong extension clearly",
           "[app][video]") {
   TempDir tmp;
   const auto run = [&](const std::string& json, const std::string& out_name) {

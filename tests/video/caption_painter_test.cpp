@@ -33,7 +33,7 @@ Counts count_rows(const renderer::Image& img, int y0, int y1) {
 
 }  // namespace
 
-TEST_CASE("a caption is white text on a dark band near the bottom, the rest of the frame untouched",
+TEST_CASE("a caption is white text on a dark band near the bottom and the rest of the frame is untouched",
           "[video]") {
   CaptionPainter painter(find_caption_font());  // scripts/setup.sh installs fonts-dejavu-core
   renderer::Image img = grey(320, 180);
@@ -52,7 +52,7 @@ TEST_CASE("a caption is white text on a dark band near the bottom, the rest of t
   CHECK(count_rows(none, 0, 180).changed == 0);
 }
 
-TEST_CASE("UTF-8 captions decode to their code points, malformed bytes to U+FFFD", "[video]") {
+TEST_CASE("UTF-8 captions decode to their code points and malformed bytes to U+FFFD", "[video]") {
   CHECK(decode_utf8("ab") == U"ab");
   CHECK(decode_utf8("85 \xC2\xB0"
                     "C") == U"85 \u00B0C");

@@ -45,7 +45,8 @@ TEST_CASE("the output's extension picks H.264 in MP4 or VP9 in WebM", "[video]")
   CHECK_THROWS_WITH(codec_for_path("d.avi"), Catch::Contains("must end in .mp4 (H.264) or .webm (VP9)"));
 }
 
-TEST_CASE("an encoded video decodes back with its codec, size, frame count, duration and pixels", "[video]") {
+TEST_CASE("an encoded video decodes back with its codec and size and frame count and duration and pixels",
+          "[video]") {
   constexpr int kW = 96, kH = 64, kFrames = 24;
   constexpr double kFps = 12.0;
   for (const auto& [name, codec] : {std::pair{"clip.mp4", "h264"}, std::pair{"clip.webm", "vp9"}}) {

@@ -24,7 +24,7 @@ Tour two_segments() {
 
 }  // namespace
 
-TEST_CASE("each segment lasts (to - from) / speed, or duration_s when held, at fps frames a second",
+TEST_CASE("each segment lasts (to - from) / speed or duration_s when held at fps frames a second",
           "[video]") {
   const Tour tour = two_segments();
   const Schedule s(tour, 11);
@@ -34,7 +34,7 @@ TEST_CASE("each segment lasts (to - from) / speed, or duration_s when held, at f
   CHECK(s.duration_s() == 3.5);
 }
 
-TEST_CASE("video frame k of a segment shows time from + k * speed / fps, split as playback splits it",
+TEST_CASE("video frame k of a segment shows time from + k * speed / fps split as playback splits it",
           "[video]") {
   const Tour tour = two_segments();
   const Schedule s(tour, 11);
@@ -87,7 +87,7 @@ TEST_CASE("sub-frames are quantised to 1/64 and dropped above playback's sub-fra
   CHECK(b.at(49).frame == 117);
 }
 
-TEST_CASE("camera keyframes are interpolated linearly in segment seconds, held outside", "[video]") {
+TEST_CASE("camera keyframes are interpolated linearly in segment seconds and held outside", "[video]") {
   const std::vector<CameraKey> keys = {{1.0, 0.0, 0.0, 1.0}, {3.0, 90.0, -30.0, 3.0}};
   CHECK(camera_at({}, 2.0) == synopset::playback::CameraControl{});
   const auto before = camera_at(keys, 0.0);

@@ -132,7 +132,7 @@ TEST_CASE("a tour longer than 10 minutes of video is refused at the segment that
              Catch::StartsWith("segments[0]: the video would last more than 600 s"));
 }
 
-TEST_CASE("read_tour names the file before the JSON path, and the example tour parses", "[video]") {
+TEST_CASE("read_tour names the file before the JSON path and the example tour parses", "[video]") {
   const auto dir = std::filesystem::temp_directory_path() / "synopset_tour_test";
   std::filesystem::create_directories(dir);
   const auto bad = dir / "bad.json";
