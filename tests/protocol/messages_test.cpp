@@ -201,7 +201,7 @@ TEST_CASE("limits.json holds the bounds the C++ validators use", "[protocol]") {
     INFO(key);
     CHECK(limits.at(key) == value);
   }
-  CHECK(limits.size() == defaults.size() + 3);
+  CHECK(limits.size() == defaults.size() + 4);  // + image side, image pixels, render_queue, video
   const int side = kMaxImageSide;
   CHECK(image_size_allowed(3840, 2160));
   CHECK_FALSE(image_size_allowed(3841, 2160));
