@@ -17,7 +17,8 @@ namespace st = synopset::structure;
 
 struct ExportArgs {
   std::vector<std::string> inputs;
-  std::string design, model, format, bfactor = "status", strands, output;
+  FileOverrides overrides;
+  std::string format, bfactor = "status", strands, output;
   long long frame = 0;
   std::size_t from = 0, to = 0;
   CLI::Option* from_option = nullptr;
@@ -67,8 +68,7 @@ int run_export(const ExportArgs& args) {
   try {
     const st::Format format = output_format(args);
     DatasetInputs inputs = resolve_dataset_inputs(args.inputs);
-    if (!args.design.empty()) inputs.files.design = args.design;
-    if (!args.model.empty()) inputs.files.model = args.model;
+    apply_overrides(args.overrides, inputs.files);
     std::vector<std::string> warnings;
     const auto source = scene::Source::load(inputs.files, store_options(args.common), warnings);
     for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
@@ -93,9 +93,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--frame", args->frame, "Frame index (0-based)")->required();
   cmd->add_option("--format", args->format, "pdb or cif (mmCIF); default: from the output's extension")
       ->check(CLI::IsMember({"pdb", "cif", "mmcif"}));
-  cmd->add_option("--design", args->design, "Design: pairs file, .dance file or design configuration");
-  cmd->add_option("--model", args->model,
-                  "oxdna2 or oxdna1 (default: from the dataset's input file, else oxdna2)");
+  add_file_overrides(*cmd, args->overrides, /*layouts=*/false);
   cmd->add_option("--bfactor", args->bfactor,
                   "status (1.00 correct, 0.75 single, 0.50 unbonded, 0.00 incorrect/single_bonded) or "
                   "occupancy (fraction of frames in [--from, --to) bonded to the design partner)")

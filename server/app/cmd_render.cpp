@@ -22,8 +22,9 @@ namespace rd = synopset::renderer;
 
 struct RenderArgs {
   std::vector<std::string> inputs;
-  std::string design, layout2d, layout3d, output, size = "1280x720";
-  std::string quality = "full", camera = "auto", pbc = "center", model, egl = "auto", palette = "default";
+  FileOverrides overrides;
+  std::string output, size = "1280x720";
+  std::string quality = "full", camera = "auto", pbc = "center", egl = "auto", palette = "default";
   long long frame = 0;
   float level = 1.0f;
   int jpeg_quality = 90;
@@ -47,13 +48,9 @@ Size parse_size(const std::string& s) {
 /// one that REST images also start from.
 rd::Scene build_scene(const RenderArgs& args, Size size) {
   DatasetInputs inputs = resolve_dataset_inputs(args.inputs);
-  scene::SourceFiles& files = inputs.files;
-  if (!args.design.empty()) files.design = args.design;
-  if (!args.layout2d.empty()) files.layout2d = args.layout2d;
-  if (!args.layout3d.empty()) files.layout3d = args.layout3d;
-  if (!args.model.empty()) files.model = args.model;
+  apply_overrides(args.overrides, inputs.files);
   std::vector<std::string> warnings;
-  const auto source = scene::Source::load(files, store_options(args.common), warnings);
+  const auto source = scene::Source::load(inputs.files, store_options(args.common), warnings);
   for (const auto& w : warnings) std::cerr << "warning: " << w << "\n";
   std::cerr << "design: " << source->design().source << "\n";
   scene::View view;
@@ -101,17 +98,13 @@ void add_render_command(CLI::App& app, int& exit_code) {
   add_dataset_inputs(*cmd, args->inputs);
   cmd->add_option("--frame", args->frame, "Frame index (0-based)")->required();
   cmd->add_option("--level", args->level, "Level in [1, 7]")->required()->check(CLI::Range(1.0f, 7.0f));
-  cmd->add_option("--design", args->design, "Design: pairs file, .dance file or design configuration");
-  cmd->add_option("--layout2d", args->layout2d, "Schematic-2D layout (.finalShape); default: automatic");
-  cmd->add_option("--layout3d", args->layout3d, "Schematic-3D layout (.finalShape3D); default: automatic");
+  add_file_overrides(*cmd, args->overrides);
   cmd->add_option("--size", args->size, "Image size WxH (default 1280x720)");
   cmd->add_option("--quality", args->quality, "interactive or full")
       ->check(CLI::IsMember({"interactive", "full"}));
   cmd->add_option("--camera", args->camera, "auto or fixed")->check(CLI::IsMember({"auto", "fixed"}));
   cmd->add_option("--pbc", args->pbc, "center, box or none (simulated positions: levels above 4)")
       ->check(CLI::IsMember({"center", "centre", "box", "none"}));
-  cmd->add_option("--model", args->model,
-                  "oxdna2 or oxdna1 (default: from the dataset's input file, else oxdna2)");
   cmd->add_option("--palette", args->palette, "Status colours: default or cvd (colour-blind safe)")
       ->check(CLI::IsMember({"default", "cvd"}));
   cmd->add_option("--jpeg-quality", args->jpeg_quality, "JPEG quality 1-100")->check(CLI::Range(1, 100));

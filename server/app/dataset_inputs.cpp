@@ -24,6 +24,7 @@ DatasetInputs resolve_dataset_inputs(const std::vector<std::string>& inputs) {
         net::discover_dataset(inputs[0], /*allow_outside_paths=*/true);  // the user's own files
     out.files = net::source_files(files);
     out.name = files.id;
+    out.strand_order = files.strand_order;
     return out;
   }
   if (inputs.size() != 2) throw std::invalid_argument("give DATASET_DIR or TOPOLOGY TRAJECTORY");
@@ -32,6 +33,23 @@ DatasetInputs resolve_dataset_inputs(const std::vector<std::string>& inputs) {
   out.files.model_dir = std::filesystem::path(inputs[1]).parent_path();
   out.name = inputs[1];
   return out;
+}
+
+void add_file_overrides(CLI::App& cmd, FileOverrides& o, bool layouts) {
+  cmd.add_option("--design", o.design, "Design: pairs file, .dance file or design configuration");
+  if (layouts) {
+    cmd.add_option("--layout2d", o.layout2d, "Schematic-2D layout (.finalShape); default: automatic");
+    cmd.add_option("--layout3d", o.layout3d, "Schematic-3D layout (.finalShape3D); default: automatic");
+  }
+  cmd.add_option("--model", o.model, "oxdna2 or oxdna1 (default: from the dataset's input file, else oxdna2)")
+      ->check(CLI::IsMember({"oxdna2", "oxdna1"}));
+}
+
+void apply_overrides(const FileOverrides& o, scene::SourceFiles& files) {
+  if (!o.design.empty()) files.design = o.design;
+  if (!o.layout2d.empty()) files.layout2d = o.layout2d;
+  if (!o.layout3d.empty()) files.layout3d = o.layout3d;
+  if (!o.model.empty()) files.model = o.model;
 }
 
 std::size_t checked_frame(long long frame, const scene::Source& source) {

@@ -13,7 +13,19 @@ namespace synopset::app {
 struct DatasetInputs {
   scene::SourceFiles files;
   std::string name;  ///< the dataset id of a directory (as `serve` gives it), else the trajectory path
+  std::vector<int> strand_order;  ///< a directory's manifest strand order (1-based ids); empty: topology order
 };
+
+/// What a command's options replace in the files its inputs name (non-empty values only).
+struct FileOverrides {
+  std::string design, layout2d, layout3d, model;
+};
+
+/// Adds --design and --model to a subcommand, and with `layouts` --layout2d and --layout3d.
+void add_file_overrides(CLI::App& cmd, FileOverrides& o, bool layouts = true);
+
+/// Replaces the files that `o` names.
+void apply_overrides(const FileOverrides& o, scene::SourceFiles& files);
 
 /// Adds the positional `DATASET_DIR | TOPOLOGY TRAJECTORY` (one or two values) to a subcommand.
 void add_dataset_inputs(CLI::App& cmd, std::vector<std::string>& inputs);

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   synopset::app::add_bonds_command(app, exit_code);
   synopset::app::add_demo_command(app, exit_code);
   synopset::app::add_export_command(app, exit_code);
+  synopset::app::add_video_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
