@@ -23,10 +23,7 @@ std::vector<glm::vec3> backbone_sites(const Scene& scene) {
 }
 
 std::vector<StrandChain> snake_chains(const Scene& scene) {
-  const std::vector<glm::vec3> sites =
-      scene.smoothed_backbone.size() == scene.positions.size() && !scene.smoothed_backbone.empty()
-          ? scene.smoothed_backbone
-          : backbone_sites(scene);
+  const std::vector<glm::vec3> sites = backbone_sites(scene);
   std::vector<StrandChain> chains(scene.strands.size());
   for (std::size_t s = 0; s < scene.strands.size(); ++s) {
     StrandChain& c = chains[s];

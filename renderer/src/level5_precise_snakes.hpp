@@ -20,8 +20,7 @@ inline constexpr float kSnakeRadius = 0.3f;
 std::vector<glm::vec3> backbone_sites(const Scene& scene);
 
 /// Level 5 geometry per strand (index = Scene::strands): one point per nucleotide, 5' -> 3', through
-/// the smoothed backbone sites (Scene::smoothed_backbone, else backbone_sites()); circular strands not
-/// closed here (see snake_pieces).
+/// backbone_sites() (time-smoothed by the caller); circular strands not closed here (see snake_pieces).
 std::vector<StrandChain> snake_chains(const Scene& scene);
 
 /// A run of a strand between breaks: nucleotides [first, first + points.size()) of the strand.

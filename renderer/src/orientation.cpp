@@ -135,7 +135,6 @@ void rotate_points(const glm::mat3& rotation, glm::vec3 centre, std::vector<glm:
 void orient_scene(const glm::mat3& rotation, glm::vec3 centre, Scene& scene) {
   rotate_points(rotation, centre, scene.positions);
   rotate_points(rotation, centre, scene.backbone);
-  rotate_points(rotation, centre, scene.smoothed_backbone);
   rotate_points(rotation, glm::vec3(0.0f), scene.a1);
   rotate_points(rotation, glm::vec3(0.0f), scene.a3);
 }

@@ -154,12 +154,6 @@ Camera camera_4to5(const Camera& schematic_camera, const Camera& snake_camera, g
   return c;
 }
 
-float smoothing_radius_for_level(float level, float r0) {
-  if (level <= 5.0f) return r0;
-  if (level >= 6.0f) return 0.0f;
-  return r0 * (6.0f - level);
-}
-
 SnakesToMeshes snakes_to_meshes(float t) {
   const float u = clamp01(t);
   return {std::min(1.0f, 2.0f * (1.0f - u)), std::min(1.0f, 2.0f * u), u};

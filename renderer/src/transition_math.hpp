@@ -59,10 +59,6 @@ void schematic_to_snake_into(const StrandChain& schematic, glm::vec3 offset, con
 Camera camera_4to5(const Camera& schematic_camera, const Camera& snake_camera, glm::vec3 schematic_centroid,
                    glm::vec3 mean_position, float t);
 
-/// Temporal smoothing radius (frames) to use at level L, for the default radius r0 (SPEC §4): r0 up to
-/// level 5, shrinking linearly to 0 over 5 -> 6, 0 from level 6 on. Callers round it to whole frames.
-float smoothing_radius_for_level(float level, float r0);
-
 /// 5 -> 6 blend at progress t: nucleotide meshes fade in over the snakes during the first half, the
 /// snakes fade out under them during the second (one layer is always opaque: the cross-fade mixes the
 /// two layers' colours, never both towards the background), and the meshes grow from the backbone

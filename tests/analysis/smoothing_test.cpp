@@ -276,30 +276,3 @@ TEST_CASE("display wrapping: periodic centre, whole small structures, box mode, 
   CHECK(glm::length(backbone_site(Model::oxdna2, f.r[0], f.a1[0], f.a3[0]) -
                     (f.r[0] - 0.34 * f.a1[0] + 0.3408 * glm::cross(f.a3[0], f.a1[0]))) < 1e-15);
 }
-
-TEST_CASE("smoothed display positions stay in the images of the raw ones (wrap_like)", "[display]") {
-  // duplex20-melt drifts several units within a smoothing window: wrapped on their own, the raw and
-  // smoothed structures land in different box images and the Snakes leave the camera's view.
-  TempDir tmp;
-  const Dataset d = dataset("duplex20-melt");
-  const tr::Topology top = tr::read_topology(d.topology);
-  auto store = open_store(d.trajectory, top.size(), tmp.path());
-  SmoothedTrajectory smooth(top, *store);
-  bool separate_wrap_differs = false;
-  for (std::size_t k = 0; k < store->frame_count(); k += 7) {
-    tr::Frame raw = smooth.unwrapped(k);
-    tr::Frame sm = smooth.smoothed(k);
-    wrap_for_display(raw.r, raw.box, PbcMode::center);
-    tr::Frame alone = sm;
-    wrap_for_display(alone.r, alone.box, PbcMode::center);
-    wrap_like(sm.r, raw.r, raw.box);
-    INFO("frame " << k);
-    for (std::size_t i = 0; i < top.size(); ++i) {
-      for (int c = 0; c < 3; ++c) REQUIRE(std::abs(sm.r[i][c] - raw.r[i][c]) <= 0.5 * raw.box[c] + 1e-9);
-      REQUIRE(distance_modulo_box(sm.r[i], alone.r[i], raw.box) < 1e-9);  // whole box lengths only
-      for (int c = 0; c < 3; ++c)
-        if (std::abs(alone.r[i][c] - raw.r[i][c]) > 0.5 * raw.box[c] + 1e-9) separate_wrap_differs = true;
-    }
-  }
-  CHECK(separate_wrap_differs);  // the case this guards against really occurs in this run
-}

@@ -44,8 +44,4 @@ TEST_CASE("snake chains follow the backbone sites 5' to 3'", "[snakes]") {
       CHECK(d < 1.2f);  // normal backbone link ~0.76
     }
   }
-  // Smoothed sites win when the caller gives them.
-  Scene smoothed = scene;
-  smoothed.smoothed_backbone.assign(scene.size(), glm::vec3(1, 2, 3));
-  CHECK(snake_chains(smoothed)[0].points[5] == glm::vec3(1, 2, 3));
 }

@@ -79,6 +79,95 @@ double mean_contrast(const Image& img) {
   return n ? sum / n : 0.0;
 }
 
+// One strand through `points` (backbone sites, world units) at level 5, every nucleotide correctly
+// paired (green contour), seen from the front (+z) with the camera on `target`.
+Scene tube_scene(const std::vector<glm::vec3>& points, glm::vec3 target, float distance, Quality q) {
+  Scene s;
+  SceneStrand strand;
+  strand.id = 1;
+  strand.colour = strand_colour(0);
+  for (const glm::vec3& p : points) {
+    strand.nucleotides.push_back(std::int32_t(s.positions.size()));
+    s.positions.push_back(p);
+    s.status.push_back(Status::correct);
+    s.base.push_back(Base::A);
+  }
+  s.backbone = s.positions;
+  s.strands.push_back(strand);
+  s.level = 5.0f;
+  s.quality = q;
+  s.width = 480;
+  s.height = 270;
+  s.camera.target = target;
+  s.camera.distance = distance;
+  return s;
+}
+
+// Darkness (1 - luminance) of the tube's outline per 2-pixel bin along it: the foreground pixels within
+// 3 pixels of the background (4-neighbour distance), binned by `along(x, y)` (pixels along the tube's
+// centre line); bins outside [from, to] (the round end caps) are left out.
+template <class Along>
+std::vector<double> outline_darkness(const Image& img, Along along, double from, double to) {
+  const int w = img.width, h = img.height;
+  std::vector<int> dist(std::size_t(w) * h, 0);
+  std::vector<int> queue;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (near_background(img, x, y)) queue.push_back(y * w + x);
+  for (std::size_t q = 0; q < queue.size(); ++q) {  // breadth first from the background
+    const int i = queue[q], x = i % w, y = i / w;
+    const int nx[4] = {x + 1, x - 1, x, x}, ny[4] = {y, y, y + 1, y - 1};
+    for (int k = 0; k < 4; ++k) {
+      if (nx[k] < 0 || ny[k] < 0 || nx[k] >= w || ny[k] >= h) continue;
+      const int j = ny[k] * w + nx[k];
+      if (near_background(img, nx[k], ny[k]) || dist[std::size_t(j)] > 0) continue;
+      dist[std::size_t(j)] = dist[std::size_t(i)] + 1;
+      queue.push_back(j);
+    }
+  }
+  const int bins = int(std::ceil((to - from) / 2.0));
+  std::vector<double> sum(std::size_t(std::max(bins, 0)), 0.0), count(sum.size(), 0.0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int d = dist[std::size_t(y * w + x)];
+      const double a = along(x, y);
+      if (d < 1 || d > 3 || a < from || a >= to) continue;
+      const glm::vec3 c = rgb_at(img, x, y);
+      const auto b = std::size_t((a - from) / 2.0);
+      sum[b] += 1.0 - (0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b);
+      count[b] += 1.0;
+    }
+  for (std::size_t b = 0; b < sum.size(); ++b) sum[b] = count[b] > 0.0 ? sum[b] / count[b] : 0.0;
+  return sum;
+}
+
+// Largest deviation of the darkness from its running mean over +-5 bins (20 px, two bead spacings
+// and more): slow changes (the light's direction along a bend) pass, a dashed fringe does not.
+double dash_amplitude(const std::vector<double>& d) {
+  double worst = 0.0;
+  for (std::size_t b = 5; b + 5 < d.size(); ++b) {
+    double mean = 0.0;
+    for (std::size_t k = b - 5; k <= b + 5; ++k) mean += d[k];
+    worst = std::max(worst, std::abs(d[b] - mean / 11.0));
+  }
+  return worst;
+}
+
+// The old fringe, drawn into an image for the check to see: the outline darkened by `depth` over
+// 2 of every `period` pixels along x (bead junctions).
+Image with_dashed_fringe(Image img, int period, float depth) {
+  for (int y = 1; y + 1 < img.height; ++y)
+    for (int x = 1; x + 1 < img.width; ++x) {
+      if (near_background(img, x, y) || x % period >= 2) continue;
+      const bool edge = near_background(img, x, y - 1) || near_background(img, x, y + 1) ||
+                        near_background(img, x, y - 2) || near_background(img, x, y + 2);
+      if (!edge) continue;
+      auto* p = img.rgba.data() + (std::size_t(y) * img.width + x) * 4;
+      for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(float(p[k]) * (1.0f - depth));
+    }
+  return img;
+}
+
 }  // namespace
 
 TEST_CASE("anti-aliasing: silhouettes have intermediate colours at levels 4-6 and both presets",
@@ -232,4 +321,59 @@ TEST_CASE("1 -> 2: mid-way colours are no muddier than both ends (OKLab chroma)"
   const double c1 = mean_chroma(1.0f), c2 = mean_chroma(2.0f), mid = mean_chroma(1.5f);
   INFO("mean OKLab chroma: level 1 " << c1 << ", 1.5 " << mid << ", level 2 " << c2);
   CHECK(mid >= 0.9 * std::min(c1, c2));
+}
+
+TEST_CASE("ballchain beads leave no dashed fringe along straight and bent tube outlines", "[gl][look]") {
+  // Precise Snakes are Ballchains: impostor spheres every 0.6 radius. Their junctions must not show as
+  // dark dashes along the outline (the paper hides them with its normal filter; here the tube normals
+  // and the exact contour band do). Tubes about 30 px wide, beads about 9 px apart.
+  const float tol = 0.03f;
+  for (Quality q : {Quality::full, Quality::interactive}) {
+    const char* qn = q == Quality::full ? "full" : "interactive";
+    std::vector<glm::vec3> straight, bent;
+    for (int i = 0; i < 40; ++i) straight.push_back(glm::vec3(-13.65f + 0.7f * float(i), 0.0f, 0.0f));
+    const float r = 6.0f;  // a half circle about the origin, 0.7 between sites
+    for (int i = 0; i * 0.7f <= 3.14159f * r; ++i) {
+      const float a = 0.7f * float(i) / r;
+      bent.push_back(glm::vec3(r * std::cos(a), r * std::sin(a) - 0.5f * r, 0.0f));
+    }
+    const Image line = gl().render(tube_scene(straight, glm::vec3(0.0f), 40.0f, q));
+    const Image arc = gl().render(tube_scene(bent, glm::vec3(0.0f), 30.0f, q));
+    // Straight along x through the image's middle; the caps' 40 px left out at each end.
+    int x0 = line.width, x1 = 0;
+    for (int x = 0; x < line.width; ++x)
+      if (!near_background(line, x, line.height / 2)) x0 = std::min(x0, x), x1 = std::max(x1, x);
+    const auto along_x = [](int x, int) { return double(x); };
+    const auto d_line = outline_darkness(line, along_x, x0 + 40, x1 - 40);
+    // The arc, by arc length at its centre line about the circle's centre on screen, found from the
+    // image: the tube's middle at the top of the arc (image column of the origin) and its width across.
+    int top = arc.height, bottom = -1, left = arc.width, right = -1;
+    for (int y = 0; y < arc.height; ++y)
+      if (!near_background(arc, arc.width / 2, y)) top = std::min(top, y), bottom = std::max(bottom, y);
+    for (int x = 0; x < arc.width; ++x)
+      for (int y = 0; y < arc.height; ++y)
+        if (!near_background(arc, x, y)) left = std::min(left, x), right = std::max(right, x);
+    const double tube_px = 0.5 * (bottom - top), radius_px = 0.5 * (right - left) - tube_px;
+    const double cx = 0.5 * arc.width, ry = 0.5 * (top + bottom);
+    // The circle's centre is radius_px from the arc's top, on the side where the arc's ends are.
+    const double up =
+        near_background(arc, int(left + tube_px), int(std::lround(ry - radius_px))) ? -1.0 : 1.0;
+    const double cy = ry - up * radius_px;
+    const auto along_arc = [&](int x, int y) {
+      return radius_px * std::atan2(up * (double(y) - cy), double(x) - cx);
+    };
+    const auto d_arc = outline_darkness(arc, along_arc, radius_px * 0.35, radius_px * (3.14159 - 0.35));
+    const double a_line = dash_amplitude(d_line), a_arc = dash_amplitude(d_arc);
+    INFO(qn << ": dash amplitude straight " << a_line << " (" << d_line.size() << " bins), bent " << a_arc
+            << " (" << d_arc.size() << " bins), centre-line radius " << radius_px << " px");
+    CHECK(d_line.size() >= 60);
+    CHECK(d_arc.size() >= 40);
+    CHECK(a_line <= tol);
+    CHECK(a_arc <= tol);
+    if (a_line > tol) test::save_image(line, std::string("fringe_straight_") + qn + "_failed");
+    if (a_arc > tol) test::save_image(arc, std::string("fringe_bent_") + qn + "_failed");
+    // The check sees a fringe of the old kind: the outline darkened by 25 % at every bead junction.
+    const Image dashed = with_dashed_fringe(line, 9, 0.25f);
+    CHECK(dash_amplitude(outline_darkness(dashed, along_x, x0 + 40, x1 - 40)) > 2.0 * tol);
+  }
 }

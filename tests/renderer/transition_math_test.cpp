@@ -185,20 +185,6 @@ TEST_CASE("4->5 camera: aim follows the translation, distance interpolated", "[t
   CHECK(camera_4to5(c4, c5, centroid, mean, 0.5f).distance == Approx(65.0f));
 }
 
-TEST_CASE("smoothing radius: R up to level 5, shrinking over 5->6, 0 from level 6", "[transition]") {
-  CHECK(smoothing_radius_for_level(4.5f, 12.0f) == 12.0f);
-  CHECK(smoothing_radius_for_level(5.0f, 12.0f) == 12.0f);
-  CHECK(smoothing_radius_for_level(5.5f, 12.0f) == Approx(6.0f));
-  CHECK(smoothing_radius_for_level(6.0f, 12.0f) == 0.0f);
-  CHECK(smoothing_radius_for_level(6.7f, 12.0f) == 0.0f);
-  float prev = 12.0f;
-  for (int i = 1; i <= 20; ++i) {
-    const float r = smoothing_radius_for_level(5.0f + i / 20.0f, 12.0f);
-    CHECK(r <= prev);
-    prev = r;
-  }
-}
-
 TEST_CASE("5->6 and 6->7 blends run from source to target", "[transition]") {
   CHECK(snakes_to_meshes(0.0f).snake_opacity == 1.0f);
   CHECK(snakes_to_meshes(0.0f).mesh_opacity == 0.0f);

@@ -1,4 +1,4 @@
-// Which data each level needs: the gate for simulated positions, smoothed sites and the radius.
+// Which data each level needs: the gate for simulated positions and the smoothing radius.
 #include <catch2/catch.hpp>
 
 #include "synopset/analysis/smoothed_trajectory.hpp"
@@ -12,16 +12,14 @@ TEST_CASE("simulated positions are drawn above level 4 only, as the 4 -> 5 trans
   for (double level : {4.001, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0}) CHECK(draws_simulation(level));
 }
 
-TEST_CASE("smoothed sites are drawn on (4, 6): the Snakes and the transitions touching them", "[scene]") {
-  for (double level : {1.0, 3.0, 4.0, 6.0, 6.5, 7.0}) CHECK_FALSE(draws_smoothed_sites(level));
-  for (double level : {4.001, 4.5, 5.0, 5.5, 5.999}) CHECK(draws_smoothed_sites(level));
-}
-
-TEST_CASE("the smoothing radius is full up to level 5 and shrinks to 0 over 5 -> 6", "[scene]") {
+TEST_CASE("the smoothing radius is full on (4, 5] and shrinks to 0 over 5 -> 6", "[scene]") {
   const int full = synopset::analysis::kDefaultSmoothingRadius;
-  for (double level : {1.0, 4.5, 5.0}) CHECK(smoothing_radius(level) == full);
+  for (double level : {1.0, 3.0, 4.0}) CHECK(smoothing_radius(level) == 0);  // nothing simulated
+  for (double level : {4.001, 4.5, 5.0}) CHECK(smoothing_radius(level) == full);
+  CHECK(smoothing_radius(5.2) == 10);  // lround(12 * 0.8)
   CHECK(smoothing_radius(5.5) == full / 2);
   CHECK(smoothing_radius(5.75) == full / 4);
+  CHECK(smoothing_radius(5.999) == 0);
   for (double level : {6.0, 6.5, 7.0}) CHECK(smoothing_radius(level) == 0);
   for (double level = 5.0; level < 6.0; level += 0.01)
     CHECK(smoothing_radius(level + 0.01) <= smoothing_radius(level));

@@ -58,11 +58,6 @@ void wrap_for_display(std::vector<glm::dvec3>& r, const glm::dvec3& box, PbcMode
     for (int k = 0; k < 3; ++k) p[k] -= box[k] * std::floor((p[k] - low[k]) / box[k]);
 }
 
-void wrap_like(std::vector<glm::dvec3>& r, const std::vector<glm::dvec3>& reference, const glm::dvec3& box) {
-  for (std::size_t i = 0; i < r.size() && i < reference.size(); ++i)
-    for (int k = 0; k < 3; ++k) r[i][k] -= box[k] * std::round((r[i][k] - reference[i][k]) / box[k]);
-}
-
 void backbone_breaks_into(const trajectory::Topology& topology, const trajectory::Frame& frame, Model model,
                           std::vector<std::uint8_t>& out, double max_distance) {
   const std::size_t n = topology.size();

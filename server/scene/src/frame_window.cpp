@@ -17,19 +17,16 @@ void FrameWindow::reset() {
   smooth_.emplace(topology_, provider_, 0);
 }
 
-void FrameWindow::raw_at(double t, trajectory::Frame& raw) {
-  // Radius 0 moves and trims the window to the frames at t; the raw frame is then read from it, exactly
-  // as raw_and_smoothed_at gives it.
-  smooth_->set_radius(0);
-  smooth_->at_time_into(t, scratch_);
-  unwrapped_at(t, raw);
-}
-
-void FrameWindow::raw_and_smoothed_at(double t, int radius, trajectory::Frame& raw,
-                                      trajectory::Frame& smoothed) {
+void FrameWindow::at(double t, int radius, trajectory::Frame& out) {
   smooth_->set_radius(radius);
-  smooth_->at_time_into(t, smoothed);
-  unwrapped_at(t, raw);  // the window just read holds floor(t) and floor(t) + 1: no read
+  if (radius > 0) {
+    smooth_->at_time_into(t, out);
+    return;
+  }
+  // Radius 0 moves and trims the window to the frames at t; the frame is then copied from the cache,
+  // exact (the running sums would round).
+  smooth_->at_time_into(t, scratch_);
+  unwrapped_at(t, out);
 }
 
 void FrameWindow::unwrapped_at(double t, trajectory::Frame& out) {

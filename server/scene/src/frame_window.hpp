@@ -1,6 +1,5 @@
 #pragma once
-// Private: the simulated frames a scene draws, at continuous time, from one window of unwrapped frames.
-#include <cstddef>
+// Private: the simulated frame a scene draws, at continuous time, from one window of unwrapped frames.
 #include <optional>
 
 #include "synopset/analysis/smoothed_trajectory.hpp"
@@ -9,19 +8,19 @@
 
 namespace synopset::scene {
 
-/// Raw (unwrapped) and time-smoothed frames at playback time t, in the same periodic images, from a
-/// single SmoothedTrajectory: the raw frame comes from the smoothing window's own cached frames, so
-/// asking for both reads no frame twice, and stepping to the next frame reads one new frame (issue 20:
-/// switching one window between radius 0 and R re-read about 2R frames per image). Not thread-safe.
+/// The frame at playback time t smoothed over a radius that may change from image to image (the
+/// 5 -> 6 transition shrinks it), from a single SmoothedTrajectory whose cached frames carry over:
+/// stepping to the next frame at a fixed radius reads one new frame, shrinking the radius reads none,
+/// growing it by one reads at most two (issue 20: switching one window between radius 0 and R re-read
+/// about 2R frames per image). Not thread-safe.
 class FrameWindow {
  public:
   FrameWindow(const trajectory::Topology& topology, analysis::FrameProvider provider);
 
   /// The unwrapped frame at time t (clamped to the trajectory; interpolated between floor(t) and
-  /// floor(t) + 1, SPEC §3), without smoothing.
-  void raw_at(double t, trajectory::Frame& raw);
-  /// The same raw frame, and the frame smoothed over `radius` frames (>= 0) in the same images.
-  void raw_and_smoothed_at(double t, int radius, trajectory::Frame& raw, trajectory::Frame& smoothed);
+  /// floor(t) + 1, SPEC §3), smoothed over `radius` frames; radius 0 gives the unwrapped frames
+  /// exactly (no running sums).
+  void at(double t, int radius, trajectory::Frame& out);
   /// Forgets the cached frames (the trajectory was re-indexed: frame numbers changed meaning).
   void reset();
 

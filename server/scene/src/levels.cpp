@@ -10,13 +10,9 @@ bool draws_simulation(double level) {
   return level > 4.0;
 }
 
-bool draws_smoothed_sites(double level) {
-  return level > 4.0 && level < 6.0;
-}
-
 int smoothing_radius(double level) {
+  if (level <= 4.0 || level >= 6.0) return 0;
   if (level <= 5.0) return analysis::kDefaultSmoothingRadius;
-  if (level >= 6.0) return 0;
   return static_cast<int>(std::lround(analysis::kDefaultSmoothingRadius * (6.0 - level)));
 }
 

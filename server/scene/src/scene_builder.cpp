@@ -56,33 +56,24 @@ void SceneBuilder::compute_status(std::size_t frame, renderer::Scene& scene) {
 }
 
 void SceneBuilder::fill_simulated(const View& view, renderer::Scene& scene) {
+  // One frame feeds every simulated layer: smoothed over the level's window on (4, 6), so during
+  // Snakes -> All-NT the nucleotides grow out of the snakes at the same positions while the window
+  // shrinks to zero (paper, "Precise Snakes > All-NT"); raw from level 6 on.
   const double t = static_cast<double>(view.frame) + view.sub_frame;
-  const bool smooth = draws_smoothed_sites(view.level);
-  if (smooth)
-    window_->raw_and_smoothed_at(t, smoothing_radius(view.level), raw_, smoothed_);
-  else
-    window_->raw_at(t, raw_);
-  analysis::wrap_for_display(raw_.r, raw_.box, view.pbc);
-  // Smoothed sites follow the displayed raw positions' images (wrapped on their own they can land a
-  // box length away from where the camera aims).
-  if (smooth && view.pbc != analysis::PbcMode::none) analysis::wrap_like(smoothed_.r, raw_.r, raw_.box);
+  window_->at(t, smoothing_radius(view.level), frame_);
+  analysis::wrap_for_display(frame_.r, frame_.box, view.pbc);
   // Centred on this frame's mean in double before going to float (SPEC §3: raw coordinates reach 10^3).
-  const glm::dvec3 mean = mean_of(raw_.r);
-  const std::size_t n = raw_.size();
+  const glm::dvec3 mean = mean_of(frame_.r);
+  const std::size_t n = frame_.size();
   scene.positions.resize(n);
   scene.a1.resize(n);
   scene.a3.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    scene.positions[i] = glm::vec3(raw_.r[i] - mean);
-    scene.a1[i] = glm::vec3(raw_.a1[i]);
-    scene.a3[i] = glm::vec3(raw_.a3[i]);
+    scene.positions[i] = glm::vec3(frame_.r[i] - mean);
+    scene.a1[i] = glm::vec3(frame_.a1[i]);
+    scene.a3[i] = glm::vec3(frame_.a3[i]);
   }
-  const auto model = source_->settings().model;
-  backbone_sites(model, raw_, mean, scene.backbone);
-  if (smooth)
-    backbone_sites(model, smoothed_, mean, scene.smoothed_backbone);
-  else
-    scene.smoothed_backbone.clear();  // the renderer then uses the backbone (radius 0)
+  backbone_sites(source_->settings().model, frame_, mean, scene.backbone);
   renderer::orient_scene(source_->scene_template().world.rotation, glm::vec3(0.0f), scene);
 }
 
@@ -106,7 +97,6 @@ void SceneBuilder::build(const View& view, renderer::Scene& scene) {
     scene.a1.clear();
     scene.a3.clear();
     scene.backbone.clear();
-    scene.smoothed_backbone.clear();
   }
   scene.strand_order.clear();
   for (int id : view.strand_order)

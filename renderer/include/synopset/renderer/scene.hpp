@@ -55,7 +55,7 @@ struct Camera {
 
 /// Everything one image depends on. Plain data, filled by the caller (server or CLI); the renderer
 /// never keeps references to it beyond a render() call. Per-nucleotide arrays are indexed by global
-/// nucleotide index and must all have the same size N (a1, a3, base, smoothed_* may be empty when the
+/// nucleotide index and must all have the same size N (a1, a3, base, backbone may be empty when the
 /// level does not use them).
 struct Scene {
   std::vector<SceneStrand> strands;
@@ -64,9 +64,10 @@ struct Scene {
   std::vector<glm::vec3> a1;  ///< backbone -> base unit vector per nucleotide
   std::vector<glm::vec3> a3;  ///< base normal per nucleotide
   /// Backbone sites per nucleotide in display coordinates (levels 5-7); empty: derived from positions.
+  /// Every layer of a level is drawn from these positions: the caller time-smooths them where the level
+  /// asks for it (Precise Snakes and its transitions, SPEC §3), so the snakes and the nucleotides growing
+  /// out of them (5 -> 6) stay co-located.
   std::vector<glm::vec3> backbone;
-  /// Time-smoothed backbone sites (Precise Snakes, SPEC §3); empty: use `backbone`.
-  std::vector<glm::vec3> smoothed_backbone;
   std::vector<Status> status;  ///< per nucleotide
   std::vector<Base> base;      ///< per nucleotide
   /// Schematic layouts per strand (index = position in `strands`). layout2d is normalised (SPEC §2,

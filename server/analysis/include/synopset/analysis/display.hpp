@@ -32,11 +32,6 @@ glm::dvec3 periodic_centre(const std::vector<glm::dvec3>& r, const glm::dvec3& b
 /// [c - L/2, c + L/2) with c = periodic_centre(r, box); box: into [0, L); none: unchanged.
 void wrap_for_display(std::vector<glm::dvec3>& r, const glm::dvec3& box, PbcMode mode);
 
-/// Moves each r[i] by whole box lengths to the periodic image nearest reference[i] (same sizes).
-/// Keeps smoothed positions in the images of the displayed raw ones: wrapped on their own, the two
-/// can land a box length apart and the Snakes leave the view the camera aims at.
-void wrap_like(std::vector<glm::dvec3>& r, const std::vector<glm::dvec3>& reference, const glm::dvec3& box);
-
 /// The normal distance between consecutive backbone sites is about 0.76; links longer than this are
 /// drawn broken (SPEC §3).
 inline constexpr double kBreakDistance = 2.5;

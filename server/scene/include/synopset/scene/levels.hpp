@@ -7,12 +7,10 @@ namespace synopset::scene {
 /// below the schematics need only the design structure, so no trajectory window is read.
 bool draws_simulation(double level);
 
-/// True when the level draws time-smoothed backbone sites: the Precise Snakes and the transitions
-/// into and out of them, (4, 6).
-bool draws_smoothed_sites(double level);
-
-/// Smoothing radius in frames: the full radius (analysis::kDefaultSmoothingRadius) up to level 5,
-/// shrinking linearly (rounded) to 0 over the 5 -> 6 transition, 0 from 6 on.
+/// Smoothing radius in frames of the simulated positions every layer of the level is drawn from: the
+/// full radius (analysis::kDefaultSmoothingRadius) on (4, 5] (the Precise Snakes and the morph into
+/// them), shrinking linearly (rounded) to 0 over the 5 -> 6 transition, where the snakes and the
+/// nucleotides growing out of them share it; 0 (raw) from 6 on, and at 4 and below (nothing simulated).
 int smoothing_radius(double level);
 
 }  // namespace synopset::scene

@@ -20,8 +20,9 @@ class FrameWindow;
 /// auto camera carry over between frames); a one-shot image (`synopset render`, REST) uses a fresh one,
 /// whose first scene has the deterministic initial camera: the automatic framing with no history (or,
 /// with the auto camera off, the front camera of the structure). Per scene: statuses from the frame's
-/// pairs, simulated positions above level 4 (unwrapped, smoothed for the Snakes, wrapped by view.pbc,
-/// centred on their mean, rotated into the world frame R), the design structure at levels 1-4, the
+/// pairs, simulated positions above level 4 (unwrapped, smoothed on (4, 6) over
+/// smoothing_radius(level) for every layer drawn, wrapped by view.pbc, centred on their mean, rotated
+/// into the world frame R), the design structure at levels 1-4, the
 /// dataset's strands, colours and layouts. Not thread-safe (a stream uses it on the render thread).
 class SceneBuilder {
  public:
@@ -44,7 +45,7 @@ class SceneBuilder {
   std::unique_ptr<FrameWindow> window_;
   std::uint64_t generation_ = 0;
   analysis::PairFinder finder_;
-  trajectory::Frame status_frame_, raw_, smoothed_;
+  trajectory::Frame status_frame_, frame_;
   std::vector<analysis::Pair> pairs_;
   std::vector<analysis::Status> status_;
   std::vector<std::int32_t> partner_scratch_;
