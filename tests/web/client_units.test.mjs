@@ -69,9 +69,9 @@ test('typeKeysAt: the base key while level 6 is drawn, the element key while lev
 });
 
 test('renderNote says what the server renders: the interactive preset while playing, the full preset when paused', () => {
-  assert.equal(renderNote(1, true).text, 'playing: interactive preset, rendered at 50 % of the view');
-  assert.equal(renderNote(1, false).text, 'paused: full preset, rendered at 100 % of the view');
-  assert.equal(renderNote(0.75, true).text, 'playing: interactive preset, rendered at 38 % of the view');
+  assert.equal(renderNote(1, true).text, 'playing · playback 50 %, still 100 %');
+  assert.equal(renderNote(1, false).text, 'paused · playback 50 %, still 100 %');
+  assert.equal(renderNote(0.75, true).text, 'playing · playback 38 %, still 75 %');
   assert.match(renderNote(0.5, false).title, /Screenshots always use the full preset at 50 %/);
   // The page's number is the renderer's: renderer/src/quality.cpp sets the interactive preset's scale.
   const cpp = readFileSync(new URL('../../renderer/src/quality.cpp', import.meta.url), 'utf8');

@@ -739,16 +739,16 @@ test('auto level holds the level on screen while paused, and resumes its speed b
 test('the resolution control says what playback and stills use', async () => {
   const note = () => page.$eval('#render-note', (el) => ({ text: el.textContent, preset: el.dataset.preset }));
   await until('paused', () => page.evaluate(() => !window.synopset.state.playing));
-  assert.deepEqual(await note(), { preset: 'full', text: 'paused: full preset, rendered at 100 % of the view' });
+  assert.deepEqual(await note(), { preset: 'full', text: 'paused · playback 50 %, still 100 %' });
   await page.selectOption('#resolution', '0.5');
-  assert.deepEqual(await note(), { preset: 'full', text: 'paused: full preset, rendered at 50 % of the view' });
+  assert.deepEqual(await note(), { preset: 'full', text: 'paused · playback 25 %, still 50 %' });
   await page.$eval('#scrubber', (el) => {
     el.value = '0';
     el.dispatchEvent(new Event('input'));
   });
   await page.click('#btn-play');
   await until('playing', () => page.evaluate(() => window.synopset.state.playing));
-  assert.deepEqual(await note(), { preset: 'interactive', text: 'playing: interactive preset, rendered at 25 % of the view' });
+  assert.deepEqual(await note(), { preset: 'interactive', text: 'playing · playback 25 %, still 50 %' });
   await page.click('#btn-play');
   await until('paused', () => page.evaluate(() => !window.synopset.state.playing));
   await page.selectOption('#resolution', '1');

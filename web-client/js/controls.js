@@ -16,12 +16,12 @@ export const INTERACTIVE_RESOLUTION = 0.5;
 /**
  * What the server renders at image scale `scale` (the resolution control: image size / the view's
  * device pixels): while the view changes (playing) its interactive preset at INTERACTIVE_RESOLUTION of
- * the image, upscaled; a still view (paused) with the full preset at the image's size. Pure.
+ * the image, upscaled; a still view (paused) with the full preset at the image's size. The text names
+ * both ("playback 50 %, still 100 %") after the current state. Pure.
  */
 export function renderNote(scale, playing) {
   const pct = (f) => `${Math.round(f * 100)} %`;
-  const text = playing ? `playing: interactive preset, rendered at ${pct(scale * INTERACTIVE_RESOLUTION)} of the view`
-    : `paused: full preset, rendered at ${pct(scale)} of the view`;
+  const text = `${playing ? 'playing' : 'paused'} · playback ${pct(scale * INTERACTIVE_RESOLUTION)}, still ${pct(scale)}`;
   const title = `Images are ${pct(scale)} of the view's device pixels. While the view changes (playback, level ` +
     'transitions, camera moves) the server uses its interactive preset: it renders at ' +
     `${pct(INTERACTIVE_RESOLUTION)} of that size with less ambient occlusion and scales up. A still view is drawn ` +
