@@ -65,6 +65,81 @@ double mean_contrast(const Image& img) {
   return n ? sum / n : 0.0;
 }
 
+// One strand through `points` (backbone sites, world units) at level 5, every nucleotide correctly
+// paired (green contour), seen from the front (+z) with the camera on `target`.
+Scene tube_scene(const std::vector<glm::vec3>& points, glm::vec3 target, float distance, Quality q) {
+  Scene s;
+  SceneStrand strand;
+  strand.id = 1;
+  strand.colour = strand_colour(0);
+  for (const glm::vec3& p : points) {
+    strand.nucleotides.push_back(std::int32_t(s.positions.size()));
+    s.positions.push_back(p);
+    s.status.push_back(Status::correct);
+    s.base.push_back(Base::A);
+  }
+  s.backbone = s.positions;
+  s.strands.push_back(strand);
+  s.level = 5.0f;
+  s.quality = q;
+  s.width = 640;
+  s.height = 360;
+  s.camera.target = target;
+  s.camera.distance = distance;
+  return s;
+}
+
+// Darkness (1 - luminance) of the tube's outline per 4-pixel bin along it (wide enough to average out
+// the ambient occlusion's 4-pixel sample pattern, narrow enough for bead junctions 9 px apart): the
+// pixels 1.5 to 4 px inside the silhouette (`inward(x, y)`: pixels inside it, from the tube's known
+// geometry, so the anti-aliased edge pixel and the pixel grid's staircase stay out), binned by
+// `along(x, y)` (pixels along the centre line); bins outside [from, to] (the end caps) are left out.
+template <class Along, class Inward>
+std::vector<double> outline_darkness(const Image& img, Along along, Inward inward, double from, double to) {
+  const int bins = int(std::ceil((to - from) / 4.0));
+  std::vector<double> sum(std::size_t(std::max(bins, 0)), 0.0), count(sum.size(), 0.0);
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const double d = inward(x, y), a = along(x, y);
+      if (d < 1.5 || d > 4.0 || a < from || a >= to) continue;
+      const glm::vec3 c = rgb_at(img, x, y);
+      const auto b = std::size_t((a - from) / 4.0);
+      sum[b] += 1.0 - (0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b);
+      count[b] += 1.0;
+    }
+  for (std::size_t b = 0; b < sum.size(); ++b) sum[b] = count[b] > 0.0 ? sum[b] / count[b] : 0.0;
+  return sum;
+}
+
+// Largest deviation of the darkness from its running mean over +-3 bins (28 px, three bead spacings):
+// slow changes (the light's direction along a bend) pass, a dashed fringe does not.
+double dash_amplitude(const std::vector<double>& d) {
+  double worst = 0.0;
+  for (std::size_t b = 3; b + 3 < d.size(); ++b) {
+    double mean = 0.0;
+    for (std::size_t k = b - 3; k <= b + 3; ++k) mean += d[k];
+    worst = std::max(worst, std::abs(d[b] - mean / 7.0));
+  }
+  return worst;
+}
+
+// The old fringe, drawn into an image for the check to see: the outline (4 px) darkened by `depth`
+// over 2 of every `period` pixels along x (bead junctions).
+Image with_dashed_fringe(Image img, int period, float depth) {
+  for (int y = 1; y + 1 < img.height; ++y)
+    for (int x = 1; x + 1 < img.width; ++x) {
+      if (near_background(img, x, y) || x % period >= 2) continue;
+      bool edge = false;  // within 4 px of the background across a horizontal tube
+      for (int k = 1; k <= 4 && !edge; ++k)
+        edge = near_background(img, x, std::max(y - k, 0)) ||
+               near_background(img, x, std::min(y + k, img.height - 1));
+      if (!edge) continue;
+      auto* p = img.rgba.data() + (std::size_t(y) * img.width + x) * 4;
+      for (int k = 0; k < 3; ++k) p[k] = std::uint8_t(float(p[k]) * (1.0f - depth));
+    }
+  return img;
+}
+
 }  // namespace
 
 TEST_CASE("anti-aliasing: silhouettes have intermediate colours at levels 4-6 and both presets",
@@ -218,4 +293,72 @@ TEST_CASE("1 -> 2: mid-way colours are no muddier than both ends (OKLab chroma)"
   const double c1 = mean_chroma(1.0f), c2 = mean_chroma(2.0f), mid = mean_chroma(1.5f);
   INFO("mean OKLab chroma: level 1 " << c1 << ", 1.5 " << mid << ", level 2 " << c2);
   CHECK(mid >= 0.9 * std::min(c1, c2));
+}
+
+TEST_CASE("ballchain beads leave no dashed fringe along straight and bent tube outlines", "[gl][look]") {
+  // Precise Snakes are Ballchains: impostor spheres every 0.6 radius. Their junctions must not show as
+  // dark dashes along the outline (the paper hides them with its normal filter; here the tube normals
+  // and the exact contour band do). Tubes about 30 px wide, beads about 9 px apart.
+  // Measured with this check (December 2026): straight 0.010 full / 0.002 interactive, bent 0.028 full
+  // (0.074 interactive: the half-resolution image's staircase along the bend dominates, so the bend is
+  // checked at the full preset only, and more loosely than the straight tube).
+  const float tol = 0.02f, tol_bent = 0.05f;
+  for (Quality q : {Quality::full, Quality::interactive}) {
+    const char* qn = q == Quality::full ? "full" : "interactive";
+    std::vector<glm::vec3> straight, bent;
+    for (int i = 0; i < 16; ++i) straight.push_back(glm::vec3(-5.25f + 0.7f * float(i), 0.0f, 0.0f));
+    const float r = 2.5f;  // a half circle about (0, -r/2), 0.7 between sites
+    for (int i = 0; i * 0.7f <= 3.14159f * r; ++i) {
+      const float a = 0.7f * float(i) / r;
+      bent.push_back(glm::vec3(r * std::cos(a), r * std::sin(a) - 0.5f * r, 0.0f));
+    }
+    // 50 px per unit at 640x360: tubes 30 px wide, beads 9 px apart.
+    const float distance = 3.6f / std::tan(glm::radians(15.0f));
+    const Image line = gl().render(tube_scene(straight, glm::vec3(0.0f), distance, q));
+    const Image arc = gl().render(tube_scene(bent, glm::vec3(0.0f), distance, q));
+    // Straight along x through the image's middle; the caps' 40 px left out at each end.
+    int x0 = line.width, x1 = 0, y0 = line.height, y1 = -1;
+    for (int x = 0; x < line.width; ++x)
+      if (!near_background(line, x, line.height / 2)) x0 = std::min(x0, x), x1 = std::max(x1, x);
+    for (int y = 0; y < line.height; ++y)
+      if (!near_background(line, line.width / 2, y)) y0 = std::min(y0, y), y1 = std::max(y1, y);
+    const auto along_x = [](int x, int) { return double(x); };
+    const auto inward_line = [&](int, int y) { return 0.5 * (y1 - y0 + 1) - std::abs(y - 0.5 * (y0 + y1)); };
+    const auto d_line = outline_darkness(line, along_x, inward_line, x0 + 40, x1 - 40);
+    // The arc, by arc length at its centre line about the circle's centre on screen, found from the
+    // image: the tube's middle at the top of the arc (image column of the origin) and its width across.
+    int top = arc.height, bottom = -1, left = arc.width, right = -1;
+    for (int y = 0; y < arc.height; ++y)
+      if (!near_background(arc, arc.width / 2, y)) top = std::min(top, y), bottom = std::max(bottom, y);
+    for (int x = 0; x < arc.width; ++x)
+      for (int y = 0; y < arc.height; ++y)
+        if (!near_background(arc, x, y)) left = std::min(left, x), right = std::max(right, x);
+    const double tube_px = 0.5 * (bottom - top), radius_px = 0.5 * (right - left) - tube_px;
+    const double cx = 0.5 * arc.width, ry = 0.5 * (top + bottom);
+    // The circle's centre is radius_px from the arc's top, on the side where the arc's ends are.
+    const double up =
+        near_background(arc, int(left + tube_px), int(std::lround(ry - radius_px))) ? -1.0 : 1.0;
+    const double cy = ry - up * radius_px;
+    const auto along_arc = [&](int x, int y) {
+      return radius_px * std::atan2(up * (double(y) - cy), double(x) - cx);
+    };
+    const auto inward_arc = [&](int x, int y) {
+      return tube_px + 0.5 - std::abs(std::hypot(double(x) - cx, double(y) - cy) - radius_px);
+    };
+    const auto d_arc =
+        outline_darkness(arc, along_arc, inward_arc, radius_px * 0.35, radius_px * (3.14159 - 0.35));
+    const double a_line = dash_amplitude(d_line), a_arc = dash_amplitude(d_arc);
+    INFO(qn << ": dash amplitude straight " << a_line << " (" << d_line.size() << " bins), bent " << a_arc
+            << " (" << d_arc.size() << " bins), centre-line radius " << radius_px << " px");
+    CHECK(d_line.size() >= 80);
+    CHECK(d_arc.size() >= 50);
+    CHECK(a_line <= tol);
+    if (q == Quality::full) CHECK(a_arc <= tol_bent);
+    if (a_line > tol) test::save_image(line, std::string("fringe_straight_") + qn + "_failed");
+    if (q == Quality::full && a_arc > tol_bent)
+      test::save_image(arc, std::string("fringe_bent_") + qn + "_failed");
+    // The check sees a fringe of the old kind: the outline darkened by 25 % at every bead junction.
+    const Image dashed = with_dashed_fringe(line, 9, 0.25f);
+    CHECK(dash_amplitude(outline_darkness(dashed, along_x, inward_line, x0 + 40, x1 - 40)) > tol);
+  }
 }
