@@ -4,6 +4,7 @@ add_executable(synopset
   cmd_serve.cpp
   cmd_render.cpp
   cmd_bonds.cpp
+  bond_files.cpp
   cmd_demo.cpp
 )
 target_link_libraries(synopset PRIVATE synopset::renderer synopset::scene synopset::analysis)

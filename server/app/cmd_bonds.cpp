@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -12,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bond_files.hpp"
 #include "commands.hpp"
 #include "synopset/analysis/design.hpp"
 #include "synopset/analysis/hbond.hpp"
@@ -29,7 +29,8 @@ namespace an = synopset::analysis;
 namespace tr = synopset::trajectory;
 
 struct BondsArgs {
-  std::string topology, trajectory, design, model, format = "csv", pairs_out;
+  std::string topology, trajectory, design, model, format = "csv", pairs_out, bond_analysis, synopframe,
+                                                   design_out;
   CommonOptions common;
 };
 
@@ -42,6 +43,7 @@ an::PairingSettings settings_for(const BondsArgs& args) {
 // Progress on stderr, only once a run has taken more than a second.
 class ProgressPrinter {
  public:
+  explicit ProgressPrinter(const char* label) : label_(label) {}
   void operator()(const an::BondProgress& p) {
     std::lock_guard lock(mutex_);
     const auto now = std::chrono::steady_clock::now();
@@ -51,12 +53,13 @@ class ProgressPrinter {
       return;
     last_ = now;
     printed_ = true;
-    std::fprintf(stderr, "%sbonds: %5.1f %% (%zu/%zu frames), %.0f frames/s, ETA %.0f s%s", tty_ ? "\r" : "",
-                 100.0 * p.fraction, p.done, p.total, p.frames_per_second, p.eta_s,
+    std::fprintf(stderr, "%s%s: %5.1f %% (%zu/%zu frames), %.0f frames/s, ETA %.0f s%s", tty_ ? "\r" : "",
+                 label_, 100.0 * p.fraction, p.done, p.total, p.frames_per_second, p.eta_s,
                  tty_ && !p.complete ? "" : "\n");
   }
 
  private:
+  const char* label_;
   std::mutex mutex_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
   bool printed_ = false;
@@ -73,30 +76,25 @@ void write_json(const an::SynopBondTable& table, std::ostream& out) {
   out << "}\n";
 }
 
-// Every frame's pairs, computed in parallel blocks and written in frame order.
-void write_pairs(const tr::TrajectoryStore& store, const tr::Topology& top,
-                 const an::PairingSettings& settings, parallel::ThreadBudget& budget, std::ostream& out) {
-  constexpr std::size_t kChunk = 16;  // frames per parallel_for chunk (one PairFinder each)
-  const std::size_t frames = store.frame_count();
-  const std::size_t block = 4 * kChunk * static_cast<std::size_t>(budget.threads());
-  std::vector<std::vector<an::Pair>> pairs(block);
-  std::vector<std::int64_t> steps(block);
-  for (std::size_t first = 0; first < frames; first += block) {
-    const std::size_t n = std::min(block, frames - first);
-    parallel::parallel_for(budget, n, kChunk, [&](std::size_t b, std::size_t e) {
-      an::PairFinder finder(top, settings);
-      tr::Frame frame;
-      for (std::size_t k = b; k < e; ++k) {
-        store.read_frame(first + k, frame);
-        finder.find_into(frame, pairs[k]);
-        steps[k] = frame.step;
-      }
-    });
-    for (std::size_t k = 0; k < n; ++k) {
-      out << "# step " << steps[k] << "\n";
-      for (const auto& p : pairs[k]) out << p.i << " " << p.j << "\n";
+// The files of --pairs-out, --bond-analysis and --synopframe, opened (so that a bad path fails before
+// the table is computed); written later in one pass over the trajectory.
+std::vector<std::unique_ptr<FrameSink>> requested_files(const BondsArgs& args,
+                                                        const tr::TrajectoryStore& store,
+                                                        const tr::Topology& top,
+                                                        const an::SynopBondTable& table) {
+  std::vector<std::unique_ptr<FrameSink>> sinks;
+  if (!args.pairs_out.empty()) sinks.push_back(pairs_out_sink(args.pairs_out));
+  if (!args.bond_analysis.empty()) {
+    BondFileMeta meta{args.topology, args.trajectory, table.design().source, table.settings().model,
+                      store.frame_count()};
+    if (meta.frames > 0) {
+      meta.first_step = store.step(0);
+      meta.last_step = store.step(meta.frames - 1);
     }
+    sinks.push_back(bond_analysis_sink(args.bond_analysis, table.design(), std::move(meta)));
   }
+  if (!args.synopframe.empty()) sinks.push_back(synopframe_sink(args.synopframe, top, table.design()));
+  return sinks;
 }
 
 int run_bonds(const BondsArgs& args) {
@@ -108,7 +106,8 @@ int run_bonds(const BondsArgs& args) {
     const an::PairingSettings settings = settings_for(args);
     an::Design design = args.design.empty() ? an::infer_design(*store, top, settings)
                                             : an::load_design(args.design, top, settings);
-    ProgressPrinter printer;
+    if (!args.design_out.empty()) write_design_pairs(args.design_out, design);
+    ProgressPrinter printer("bonds");
     an::BondTableOptions options;
     options.settings = settings;
     options.budget = args.common.budget();
@@ -116,6 +115,7 @@ int run_bonds(const BondsArgs& args) {
     options.progress = [&printer](const an::BondProgress& p) { printer(p); };
     an::SynopBondTable table(*store, top, std::move(design), options);
     if (!table.cache_warning().empty()) std::cerr << "warning: " << table.cache_warning() << "\n";
+    const auto files = requested_files(args, *store, top, table);
     table.run();
     std::ios::sync_with_stdio(false);
     if (args.format == "json")
@@ -123,11 +123,10 @@ int run_bonds(const BondsArgs& args) {
     else
       an::write_synopbond_csv(table, 0, table.frames_total(), std::cout);
     std::cout.flush();
-    if (!args.pairs_out.empty()) {
-      std::ofstream out(args.pairs_out, std::ios::binary | std::ios::trunc);
-      if (!out) throw an::AnalysisError(args.pairs_out + ":0: cannot write pairs file");
-      write_pairs(*store, top, settings, *args.common.budget(), out);
-      if (!out.flush()) throw an::AnalysisError(args.pairs_out + ":0: write failed");
+    if (!files.empty()) {
+      ProgressPrinter files_printer("bond files");
+      write_frame_files(*store, top, settings, *args.common.budget(), files,
+                        [&files_printer](const an::BondProgress& p) { files_printer(p); });
     }
     return std::cout ? 0 : 1;
   } catch (const tr::ParseError& e) {
@@ -157,6 +156,15 @@ void add_bonds_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--format", args->format, "csv (default) or json")->check(CLI::IsMember({"csv", "json"}));
   cmd->add_option("--pairs-out", args->pairs_out,
                   "Also write every frame's pairs: '# step N' then 'i j' lines");
+  cmd->add_option("--design-out", args->design_out,
+                  "Also write the design used (given or inferred) as a pairs file: 'i j' lines, lower index "
+                  "first, as the oxDNA analysis tools read it");
+  cmd->add_option("--bond-analysis", args->bond_analysis,
+                  "Also write the oxDNA analysis tools' bond_analysis JSON: total_bonds, correct_bonds, "
+                  "incorrect_bonds per frame (base pairs counted as that tool counts them), meta");
+  cmd->add_option("--synopframe", args->synopframe,
+                  "Also write SynopFrame's status trajectory: per frame 't = STEP', then per nucleotide "
+                  "'2 PARTNER' correct, -2 incorrect, -1 single_bonded, 1 single, 0 unbonded");
   add_common_options(*cmd, args->common);
   cmd->callback([args, &exit_code] { exit_code = run_bonds(*args); });
 }

@@ -13,14 +13,6 @@ namespace tr = synopset::trajectory;
 
 namespace {
 
-PairList read_pairs_file(const fs::path& p) {
-  PairList out;
-  std::ifstream in(p);
-  std::int32_t i, j;
-  while (in >> i >> j) out.emplace_back(i, j);
-  return out;
-}
-
 const fs::path tetra_dir() {
   return shared_data("oxdna-runs/tetrahedron-25C");
 }
@@ -172,4 +164,36 @@ TEST_CASE("blank lines in design files: blanks-only, CRLF and lone-CR lines, tru
   CHECK(d.pairs() == std::vector<std::pair<std::int32_t, std::int32_t>>{{0, 3}, {1, 2}});
   std::ofstream(p, std::ios::trunc) << "0 3\r\r \t\r1 x\n";
   CHECK_THROWS_WITH(load_design(p, top), Catch::Contains("pairs.txt:4:"));
+}
+
+TEST_CASE(
+    "count_design_pairs counts as bond_analysis: once per pair, at a lower index that has a design partner",
+    "[status]") {
+  const tr::Topology top = tr::parse_topology("12 2 5->3\nACGTACGTAC\nGT\n", "c.top");
+  // Design 0-9, 1-8 and 3-6, written in both orders.
+  const Design d = design_from_pairs(top, {{0, 9}, {8, 1}, {6, 3}}, "pairs-file");
+  const std::vector<Pair> pairs = {
+      {0, 9, -1.0},   // correct
+      {1, 7, -1.0},   // incorrect: 1's partner is 8 (once, not once per nucleotide)
+      {2, 10, -1.0},  // 2 has no design partner: not counted
+      {3, 11, -1.0},  // incorrect: 3's partner is 6
+      {6, 8, -1.0},   // 6 is the higher member of 3-6: not counted (the tool's key is 3)
+  };
+  const DesignPairCounts c = count_design_pairs(d, pairs);
+  CHECK(c.correct == 1);
+  CHECK(c.incorrect == 2);
+  CHECK(c.total == 3);
+  // SynopSet's own counts differ: every nucleotide of a misbond is incorrect or single_bonded.
+  const auto status = compute_status(top, d, pairs);
+  CHECK(status[7] == Status::single_bonded);
+  CHECK(status[8] == Status::incorrect);
+  CHECK(count_design_pairs(d, {}).total == 0);
+}
+
+TEST_CASE("synopframe_code gives SynopFrame's five codes", "[status]") {
+  CHECK(synopframe_code(Status::correct) == 2);
+  CHECK(synopframe_code(Status::incorrect) == -2);
+  CHECK(synopframe_code(Status::single_bonded) == -1);
+  CHECK(synopframe_code(Status::single) == 1);
+  CHECK(synopframe_code(Status::unbonded) == 0);
 }

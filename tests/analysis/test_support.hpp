@@ -112,6 +112,30 @@ inline std::vector<std::map<std::pair<std::int32_t, std::int32_t>, double>> read
   });
 }
 
+/// A pairs file's `i j` pairs, in file order.
+inline PairList read_pairs_file(const fs::path& p) {
+  PairList out;
+  std::ifstream in(p);
+  std::int32_t i, j;
+  while (in >> i >> j) out.emplace_back(i, j);
+  return out;
+}
+
+/// frame_steps.txt (`K STEP` lines, `#` lines skipped): the step of each frame.
+inline std::vector<std::int64_t> frame_steps(const fs::path& p) {
+  std::vector<std::int64_t> out;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::int64_t k, step;
+    s >> k >> step;
+    out.push_back(step);
+  }
+  return out;
+}
+
 /// `S.1.k` -> global index.
 inline std::int32_t dance_id(const trajectory::Topology& top, const std::string& token) {
   const auto d1 = token.find('.'), d2 = token.rfind('.');

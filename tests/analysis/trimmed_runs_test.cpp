@@ -29,20 +29,6 @@ const std::vector<Trimmed> kRuns = {
     {"tetrahedron-25C", "tetra.top", 8},
 };
 
-std::vector<std::int64_t> frame_steps(const fs::path& p) {
-  std::vector<std::int64_t> out;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream s(line);
-    std::int64_t k, step;
-    s >> k >> step;
-    out.push_back(step);
-  }
-  return out;
-}
-
 }  // namespace
 
 TEST_CASE("trimmed oxDNA runs: steps, pairs and HB energies equal oxDNA's in every frame",

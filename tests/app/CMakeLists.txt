@@ -3,6 +3,7 @@
 add_executable(test_app
   info_command_process_test.cpp
   bonds_command_process_test.cpp
+  bond_files_process_test.cpp
   demo_command_process_test.cpp
   rest_bonds_process_test.cpp
   serve_command_process_test.cpp

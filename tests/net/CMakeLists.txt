@@ -5,6 +5,7 @@ add_executable(test_net
   colours_test.cpp
   background_budget_test.cpp
   export_test.cpp
+  pair_test.cpp
 )
 target_link_libraries(test_net PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                        spdlog::spdlog PkgConfig::ZSTD synopset_test_main)

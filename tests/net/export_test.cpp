@@ -9,11 +9,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
-#include "synopset/net/dataset_files.hpp"
-#include "synopset/net/handle_request.hpp"
+#include "run_server.hpp"
 #include "synopset/trajectory/topology.hpp"
-#include "temp_dir.hpp"
-#include "test_data.hpp"
 
 using namespace synopset::net;
 using nlohmann::json;
@@ -21,36 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct RunServer {
-  synopset::testing::TempDir cache;
-  DatasetRegistry registry;
-  Metrics metrics;
-  ApiContext ctx{registry, metrics, {}};
-  std::shared_ptr<Dataset> dataset;
-  std::string base;
-  explicit RunServer(const std::string& run, std::vector<std::string> cors = {}) {
-    ctx.cors_origins = std::move(cors);
-    DatasetOptions o;
-    o.cache_dir = cache.path();
-    dataset = std::make_shared<Dataset>(discover_dataset(synopset::test::fixtures("oxdna-runs/" + run)), o);
-    registry.add(dataset);
-    registry.start_all();
-    REQUIRE(dataset->wait_ready(std::chrono::seconds(60)));
-    base = "/api/datasets/" + dataset->id();
-  }
-  HttpResponse get(const std::string& target, const std::string& method = "GET",
-                   const std::string& origin = "") {
-    auto r = handle_request({method, target, origin}, ctx);
-    REQUIRE(std::holds_alternative<HttpResponse>(r));
-    return std::get<HttpResponse>(r);
-  }
-  json get_json(const std::string& target) {
-    auto r = get(target);
-    INFO(target << " -> " << r.body.substr(0, 300));
-    REQUIRE(r.status == 200);
-    return json::parse(r.body);
-  }
-};
+using synopset::testing::RunServer;
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -18,6 +18,34 @@ std::string_view to_string(Status status) {
   return "single";
 }
 
+int synopframe_code(Status status) {
+  switch (status) {
+    case Status::correct:
+      return 2;
+    case Status::incorrect:
+      return -2;
+    case Status::single_bonded:
+      return -1;
+    case Status::single:
+      return 1;
+    case Status::unbonded:
+      return 0;
+  }
+  return 0;
+}
+
+DesignPairCounts count_design_pairs(const Design& design, const std::vector<Pair>& pairs) {
+  DesignPairCounts out;
+  const auto n = static_cast<std::int32_t>(design.partner.size());
+  for (const Pair& p : pairs) {
+    const std::int32_t designed = p.i < n ? design.partner[p.i] : -1;
+    if (designed <= p.i) continue;  // i has no design partner, or is the higher member of its pair
+    ++out.total;
+    ++(designed == p.j ? out.correct : out.incorrect);
+  }
+  return out;
+}
+
 void lowest_energy_partners_into(std::size_t nucleotides, const std::vector<Pair>& pairs,
                                  std::vector<std::int32_t>& out) {
   out.assign(nucleotides, -1);

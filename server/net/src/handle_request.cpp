@@ -7,6 +7,7 @@
 
 #include "rest_dataset.hpp"
 #include "rest_export.hpp"
+#include "rest_pair.hpp"
 #include "synopset/protocol/messages.hpp"
 
 namespace synopset::net {
@@ -74,10 +75,7 @@ std::variant<HttpResponse, ImageRequest> image_request(const std::shared_ptr<Dat
     if (!pbc) return error_response(400, "bad_query", "'pbc' must be center, box or none");
     r.pbc = *pbc;
   }
-  if (frame >= d->frame_count())
-    return error_response(404, "no_such_frame",
-                          "frame " + std::to_string(frame) + " is beyond the last frame (" +
-                              std::to_string(d->frame_count()) + " frames)");
+  if (auto missing = frame_missing(*d, frame)) return *missing;
   return r;
 }
 
@@ -112,6 +110,7 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
     if (seg[5] == "conf") return frame_conf(*d, frame);
     if (seg[5] == "oxview") return frame_oxview(*d, frame, t.query);
     if (seg[5] == "status") return frame_status(*d, frame);
+    if (seg[5] == "pair") return frame_pair(*d, frame, t.query);
   }
   return not_found("no endpoint " + t.segments.back() + " for datasets");
 }

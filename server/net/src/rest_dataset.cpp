@@ -62,6 +62,13 @@ bool parse_size(const std::map<std::string, std::string>& query, const char* key
   return true;
 }
 
+std::optional<HttpResponse> frame_missing(const Dataset& d, std::size_t frame) {
+  if (frame < d.frame_count()) return std::nullopt;
+  return error_response(404, "no_such_frame",
+                        "frame " + std::to_string(frame) + " is beyond the last frame (" +
+                            std::to_string(d.frame_count()) + " frames)");
+}
+
 json dataset_summary(const Dataset& d) {
   json j = {{"id", d.id()},
             {"name", d.files().name},
@@ -117,10 +124,7 @@ HttpResponse dataset_strands(const Dataset& d) {
 }
 
 HttpResponse frame_bonds(const Dataset& d, std::size_t frame) {
-  if (frame >= d.frame_count())
-    return error_response(404, "no_such_frame",
-                          "frame " + std::to_string(frame) + " is beyond the last frame (" +
-                              std::to_string(d.frame_count()) + " frames)");
+  if (auto missing = frame_missing(d, frame)) return *missing;
   analysis::FrameBonds b;
   try {
     b = d.frame_bonds(frame);

@@ -2,6 +2,7 @@
 // Private: the REST endpoints of one dataset (SPEC §5), called by handle_request once the dataset is
 // ready.
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ namespace synopset::net {
 /// Reads an optional non-negative integer query parameter; false (with error) when malformed.
 bool parse_size(const std::map<std::string, std::string>& query, const char* key, std::size_t& out,
                 std::string& error);
+
+/// `404 no_such_frame` naming the frame count when `frame` is beyond the last frame; nullopt otherwise.
+std::optional<HttpResponse> frame_missing(const Dataset& d, std::size_t frame);
 
 nlohmann::json dataset_summary(const Dataset& d);
 nlohmann::json events_json(const Dataset& d);

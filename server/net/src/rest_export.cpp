@@ -52,32 +52,9 @@ HttpResponse attachment(std::string body, const std::string& filename, const jso
   return r;
 }
 
-std::optional<HttpResponse> frame_missing(const Dataset& d, std::size_t frame) {
-  if (frame < d.frame_count()) return std::nullopt;
-  return error_response(404, "no_such_frame",
-                        "frame " + std::to_string(frame) + " is beyond the last frame (" +
-                            std::to_string(d.frame_count()) + " frames)");
-}
-
 HttpResponse parse_failed(const Dataset& d, const trajectory::ParseError& e) {
   spdlog::warn("dataset {}: {}", d.id(), e.what());
   return error_response(500, "parse_error", public_error(e.what()));
-}
-
-int synopframe_code(analysis::Status s) {
-  switch (s) {
-    case analysis::Status::correct:
-      return 2;
-    case analysis::Status::incorrect:
-      return -2;
-    case analysis::Status::single_bonded:
-      return -1;
-    case analysis::Status::single:
-      return 1;
-    case analysis::Status::unbonded:
-      return 0;
-  }
-  return 0;
 }
 
 json vec(const glm::dvec3& v) {
@@ -182,7 +159,7 @@ HttpResponse frame_status(const Dataset& d, std::size_t frame) {
     return parse_failed(d, e);
   }
   json codes = json::array();
-  for (const auto s : b.status) codes.push_back(synopframe_code(s));
+  for (const auto s : b.status) codes.push_back(analysis::synopframe_code(s));
   return json_export({{"status", codes}}, frame_meta(d, frame));
 }
 

@@ -39,9 +39,32 @@ enum class HbAngle { theta1, theta2, theta3, theta4, theta7, theta8 };
 /// the first mesh value below the mesh, the value at x_upp - FLT_EPSILON at or above it. Thread-safe.
 double hb_angular_factor(HbAngle angle, double cos_theta);
 
-/// E_HB of nucleotides p and q in `frame`: 0 when the bases are not complementary (types add to 3) or
-/// p and q are backbone neighbours. p and q are global indices.
+/// Why E_HB(p, q) is 0 whatever the geometry (hbond.md "Rule"), or `none`.
+enum class PairExclusion { none, same_nucleotide, not_complementary, backbone_neighbours };
+
+/// The exclusion of nucleotides p and q (global indices < N): the same nucleotide, bases that do not add
+/// up to 3, or p and q backbone neighbours.
+PairExclusion hb_exclusion(const trajectory::Topology& topology, std::int32_t p, std::int32_t q);
+
+/// E_HB of nucleotides p and q in `frame`: 0 when hb_exclusion is not `none`. p and q are global indices.
 double hb_energy(const trajectory::Topology& topology, const trajectory::Frame& frame, std::int32_t p,
+                 std::int32_t q, const PairingSettings& settings);
+
+/// The factors of one pair's E_HB, evaluated by the code that decides pairing (the same cosines, f1 and f4
+/// meshes as PairFinder and hb_energy).
+struct HbTerms {
+  double r_hb = 0.0;     ///< |r_hb|, the distance of the HB sites (minimum image), oxDNA length units
+  double f1 = 0.0;       ///< the radial factor at r_hb, well depth included
+  double theta[6] = {};  ///< the angles in radians, indexed by HbAngle (theta1, 2, 3, 4, 7, 8)
+  double f4[6] = {};     ///< f4 of each angle as oxDNA's mesh gives it, indexed like theta
+  /// E_HB = f1 * the six f4, except that it is 0 where a cosine lies at or beyond a mesh end at which f4
+  /// vanishes (the product there is below 1e-12); equals hb_energy(...) exactly when hb_exclusion is `none`.
+  double energy = 0.0;
+};
+
+/// The terms of p and q in `frame` (global indices), whatever hb_exclusion says (the well depth of the
+/// two base types as hb_well_depth gives it).
+HbTerms hb_terms(const trajectory::Topology& topology, const trajectory::Frame& frame, std::int32_t p,
                  std::int32_t q, const PairingSettings& settings);
 
 /// True when bases of these types can pair (types add up to 3: A-T, G-C, custom types likewise).

@@ -21,6 +21,10 @@ enum class Status : std::uint8_t {
 /// "correct", "incorrect", "unbonded", "single", "single_bonded".
 std::string_view to_string(Status status);
 
+/// SynopFrame's code of a status (its status files, oxView overlays): 2 correct, -2 incorrect,
+/// -1 single_bonded, 1 single, 0 unbonded.
+int synopframe_code(Status status);
+
 /// Per-strand counts of one frame (vectors indexed by 0-based strand).
 struct StrandCounts {
   std::vector<std::uint32_t> bonded;   ///< nucleotides in at least one pair
@@ -46,6 +50,20 @@ std::vector<Status> compute_status(const trajectory::Topology& topology, const D
 /// Per-strand bonded / correct / inter-strand counts from statuses and pairs.
 void count_strands_into(const trajectory::Topology& topology, const std::vector<Status>& status,
                         const std::vector<Pair>& pairs, StrandCounts& out);
+
+/// A frame's base pairs counted as the oxDNA analysis tools' `bond_analysis` counts them: each pair (i < j,
+/// as oxDNA's hb_list gives it) whose lower index i is the lower member of a design pair, once; correct
+/// when j is i's design partner, incorrect otherwise. Other pairs are not counted (the tool keys its
+/// design by the first column of a pairs file, which SynopSet reads in either order as lower index first).
+/// Unlike count_strands_into, a misbond counts once, not once per nucleotide.
+struct DesignPairCounts {
+  std::uint32_t total = 0;      ///< correct + incorrect
+  std::uint32_t correct = 0;    ///< pairs that are design pairs
+  std::uint32_t incorrect = 0;  ///< pairs whose lower index has a design partner other than j
+};
+
+/// bond_analysis's counts of one frame's pairs (i < j) against `design`.
+DesignPairCounts count_design_pairs(const Design& design, const std::vector<Pair>& pairs);
 
 /// Everything the REST endpoint frames/{n}/bonds reports for one frame.
 struct FrameBonds {
