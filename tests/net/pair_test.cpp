@@ -18,6 +18,7 @@ using namespace synopset::net;
 using nlohmann::json;
 namespace an = synopset::analysis;
 namespace tr = synopset::trajectory;
+namespace fs = std::filesystem;
 
 namespace {
 
