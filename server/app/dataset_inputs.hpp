@@ -13,7 +13,8 @@ namespace synopset::app {
 struct DatasetInputs {
   scene::SourceFiles files;
   std::string name;  ///< the dataset id of a directory (as `serve` gives it), else the trajectory path
-  std::vector<int> strand_order;  ///< a directory's manifest strand order (1-based ids); empty: topology order
+  std::vector<int>
+      strand_order;  ///< a directory's manifest strand order (1-based ids); empty: topology order
 };
 
 /// What a command's options replace in the files its inputs name (non-empty values only).

@@ -7,6 +7,7 @@
 
 #include "rest_dataset.hpp"
 #include "rest_export.hpp"
+#include "rest_pair.hpp"
 #include "synopset/protocol/messages.hpp"
 
 namespace synopset::net {
@@ -110,6 +111,7 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
     if (seg[5] == "oxview") return frame_oxview(*d, frame, t.query);
     if (seg[5] == "status") return frame_status(*d, frame);
     if (seg[5] == "structure") return frame_structure(*d, frame, t.query);
+    if (seg[5] == "pair") return frame_pair(*d, frame, t.query);
   }
   return not_found("no endpoint " + t.segments.back() + " for datasets");
 }
