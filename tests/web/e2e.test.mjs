@@ -532,7 +532,8 @@ const imageLevel = (p) => p.evaluate(() => window.synopset.lastFrame?.level ?? 0
 const pressLevel = async (p, level) => {
   await p.focus('#view');
   await p.keyboard.press(String(level));
-  await until(`an image at level ${level}`, async () => Math.abs((await imageLevel(p)) - level) < 1e-3);
+  // The level animation ends exactly on the target (levels travel in steps of 1/1000: 2.001 is still moving).
+  await until(`an image at level ${level}`, async () => Math.abs((await imageLevel(p)) - level) < 1e-6);
 };
 
 test('the status key shows the palette message\'s colours, sampled from the page', async () => {
@@ -565,7 +566,7 @@ test('base-type and element keys show while levels 6 and 7 are drawn, in the pal
     assert.equal(k.base, k.level < 7 - 1e-6, `base key at level ${k.level}`);
     assert.equal(k.element, k.level > 6 + 1e-6, `element key at level ${k.level}`);
     if (k.level > 6 && k.level < 7) between += 1;
-    if (Math.abs(k.level - 7) < 1e-3) break;
+    if (Math.abs(k.level - 7) < 1e-6) break;
     await new Promise((r) => setTimeout(r, 40));
   }
   assert.deepEqual(await keys(), { level: 7, base: false, element: true });
