@@ -38,7 +38,7 @@ struct DatasetOptions {
   /// Bytes of an uncached trajectory indexed before the dataset is ready (0: the whole file): a large
   /// cold file plays at once, and the rest is indexed in steps of `index_step_bytes` (budget tasks, one
   /// at a time) while the frames indexed so far are served.
-  std::uint64_t initial_index_bytes = std::uint64_t{64} << 20;
+  std::uint64_t initial_index_bytes = std::uint64_t{256} << 20;
   std::uint64_t index_step_bytes = std::uint64_t{256} << 20;
 };
 
