@@ -91,6 +91,7 @@ int run_serve(ServeArgs& a) {
     net::RenderService render;
     registry.start_all();
     net::Server server(a.server, registry, render);
+    server.catch_signals();  // a SIGTERM as soon as the port answers must stop it cleanly
     server.start();
     for (const auto& d : registry.all())
       std::cout << "synopset: serving dataset '" << d->id() << "' at http://" << a.server.host << ":"

@@ -22,6 +22,8 @@ struct Server::Impl {
   std::vector<std::thread> threads;
   std::thread refresher;
   std::unique_ptr<asio::steady_timer> tick_timer;
+  asio::io_context signals_ioc;
+  std::optional<asio::signal_set> signals;
   std::mutex mutex;
   std::condition_variable cv;
   bool running = false;
@@ -117,12 +119,16 @@ void Server::stop(const std::string& reason) {
   if (m.refresher.joinable()) m.refresher.join();
 }
 
+void Server::catch_signals() {
+  auto& m = *impl_;
+  if (!m.signals) m.signals.emplace(m.signals_ioc, SIGINT, SIGTERM);
+}
+
 int Server::run_until_signal() {
-  asio::io_context signals_ioc;
-  asio::signal_set signals(signals_ioc, SIGINT, SIGTERM);
+  catch_signals();
   int caught = 0;
-  signals.async_wait([&](beast::error_code, int sig) { caught = sig; });
-  signals_ioc.run();
+  impl_->signals->async_wait([&](beast::error_code, int sig) { caught = sig; });
+  impl_->signals_ioc.run();
   stop(caught == SIGINT ? "server interrupted (SIGINT)" : "server terminated (SIGTERM)");
   return caught;
 }

@@ -26,7 +26,11 @@ class Server {
   unsigned short port() const;
   /// Closes every session with `reason`, stops accepting and joins the threads. Idempotent.
   void stop(const std::string& reason = "server shutting down");
-  /// Blocks until SIGINT or SIGTERM, then stop(). Returns the signal number.
+  /// Catches SIGINT and SIGTERM from now on instead of letting them end the process; call it before
+  /// start() so that a signal arriving once the server answers is never lost. Idempotent.
+  void catch_signals();
+  /// Blocks until SIGINT or SIGTERM (one caught since catch_signals() counts), then stop(). Returns
+  /// the signal number.
   int run_until_signal();
   Metrics& metrics();
 
