@@ -18,16 +18,17 @@ struct ServerFixture {
   std::unique_ptr<net::Server> server;
   std::shared_ptr<net::Dataset> dataset;
 
-  /// `prepare` may change the dataset directory after the demo is written and before it is served.
+  /// `prepare` may change the dataset directory after the demo is written and before it is served;
+  /// `dopt` is how the dataset is opened (its cache directory is the fixture's own).
   explicit ServerFixture(std::size_t frames = 400, net::ServerConfig config = {},
-                         const std::function<void(const std::filesystem::path&)>& prepare = {}) {
+                         const std::function<void(const std::filesystem::path&)>& prepare = {},
+                         net::DatasetOptions dopt = {}) {
     demo::DemoOptions o;
     o.nucleotides = 768;
     o.frames = frames;
     o.seed = 1;
     demo::write_demo(tmp.path() / "demo", o);
     if (prepare) prepare(tmp.path() / "demo");
-    net::DatasetOptions dopt;
     dopt.cache_dir = tmp.path() / "cache";
     dataset = std::make_shared<net::Dataset>(net::discover_dataset(tmp.path() / "demo"), dopt);
     registry.add(dataset);

@@ -185,10 +185,16 @@ TEST_CASE("20 concurrent clients each get frames", "[net][session][gl]") {
   }
 }
 
-TEST_CASE("a client that stops reading does not stall the others", "[net][session][gl]") {
-  ServerFixture f(2000);
-  // The stalled client watches the same shared session as the controller, and never acks.
+namespace {
+// The controller plays fast in a shared session whose other member never reads nor acks; the
+// controller and a private session elsewhere must keep getting frames. The stalled member connects
+// only once the controller has joined: otherwise it may join first and hold control (the controller's
+// play is then refused, as seen in CI).
+void check_stalled_member_does_not_stall(ServerFixture& f) {
   auto controller = f.connect("demo-share");
+  auto joined = controller->next<p::State>(kDeadline);
+  REQUIRE(joined);
+  REQUIRE(joined->role == p::Role::control);
   auto stalled = f.connect("demo-share");
   REQUIRE(controller->next_frame(kDeadline));
   controller->send(p::Speed{20});
@@ -202,9 +208,23 @@ TEST_CASE("a client that stops reading does not stall the others", "[net][sessio
     last = h->frame;
   }
   CHECK(last > 0);
-  // A private session elsewhere is not held up either.
   auto other = f.connect();
   CHECK(other->next_frame(kDeadline));
+}
+}  // namespace
+
+TEST_CASE("a client that stops reading does not stall the others", "[net][session][gl]") {
+  ServerFixture f(2000);
+  check_stalled_member_does_not_stall(f);
+}
+
+TEST_CASE("a client that stops reading does not stall the others while the file is indexed",
+          "[net][session][gl]") {
+  net::DatasetOptions dopt;  // about 20 frames playable at once, then one more per step
+  dopt.initial_index_bytes = std::uint64_t{1} << 20;
+  dopt.index_step_bytes = std::uint64_t{64} << 10;
+  ServerFixture f(2000, {}, {}, dopt);
+  check_stalled_member_does_not_stall(f);
 }
 
 TEST_CASE("shared sessions: first controls, others watch, control can be handed over", "[net][session][gl]") {
