@@ -1,6 +1,8 @@
 // Unwrapping, temporal smoothing, sub-frame interpolation, display wrapping and break flags.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <condition_variable>
+#include <mutex>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -50,7 +52,8 @@ struct Frames {
             [this](std::size_t f, tr::Frame& out) {
               ++reads;
               out = frames.at(f);
-            }};
+            },
+            nullptr};
   }
 };
 
@@ -184,6 +187,47 @@ TEST_CASE("a jump of the playhead re-anchors images, display wrapping makes it i
   wrap_for_display(a.r, a.box, PbcMode::center);
   wrap_for_display(b.r, b.box, PbcMode::center);
   for (std::size_t i = 0; i < top.size(); ++i) REQUIRE(glm::length(a.r[i] - b.r[i]) < 1e-9);
+}
+
+TEST_CASE("frames read in parallel smooth exactly as frames read one by one", "[smoothing]") {
+  const auto top = two_strands();
+  Frames data;
+  const int n = 120;
+  for (int f = 0; f < n; ++f) {
+    data.frames.push_back(make_frame(top, f, glm::dvec3(0.3, 0.1, 0.05) * double(f)));
+    wrap_each(data.frames.back());
+  }
+  // Each parallel read waits (up to a second) for a second read to be in flight: reads that overlap
+  // show the window is read at once, not one frame after another.
+  std::mutex m;
+  std::condition_variable cv;
+  int in_flight = 0, most = 0;
+  FrameProvider parallel = data.provider();
+  parallel.read = [&](std::size_t f, tr::Frame& out) {
+    std::unique_lock lock(m);
+    most = std::max(most, ++in_flight);
+    cv.notify_all();
+    cv.wait_for(lock, std::chrono::seconds(1), [&] { return in_flight > 1; });
+    out = data.frames.at(f);
+    --in_flight;
+  };
+  parallel.readers = std::make_shared<synopset::parallel::ThreadBudget>(4);
+  SmoothedTrajectory one_by_one(top, data.provider(), 6), at_once(top, parallel, 6);
+  // A jump, steps both ways, a jump back, a radius change: the same frames to the last bit.
+  for (std::size_t f : {60, 61, 62, 59, 58, 100, 99, 7, 0, 119}) {
+    INFO("frame " << f);
+    const tr::Frame a = one_by_one.smoothed(f);
+    const tr::Frame b = at_once.smoothed(f);
+    for (std::size_t i = 0; i < top.size(); ++i) {
+      REQUIRE(a.r[i] == b.r[i]);
+      REQUIRE(a.a1[i] == b.a1[i]);
+      REQUIRE(a.a3[i] == b.a3[i]);
+    }
+  }
+  one_by_one.set_radius(9);
+  at_once.set_radius(9);
+  REQUIRE(one_by_one.smoothed(30).r == at_once.smoothed(30).r);
+  CHECK(most >= 2);
 }
 
 TEST_CASE("radius 0 gives the unwrapped frame, sub-frame interpolation is linear and orthonormal",

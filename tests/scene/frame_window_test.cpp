@@ -42,7 +42,8 @@ struct Frames {
             [this](std::size_t f, tr::Frame& out) {
               ++reads;
               out = frames.at(f);
-            }};
+            },
+            nullptr};
   }
 };
 

@@ -18,9 +18,10 @@ constexpr std::size_t kMargin = 2;
 
 }  // namespace
 
-FrameProvider provider_for(const trajectory::TrajectoryStore& store) {
+FrameProvider provider_for(const trajectory::TrajectoryStore& store,
+                           std::shared_ptr<parallel::ThreadBudget> readers) {
   return {[&store] { return store.frame_count(); },
-          [&store](std::size_t f, trajectory::Frame& out) { store.read_frame(f, out); }};
+          [&store](std::size_t f, trajectory::Frame& out) { store.read_frame(f, out); }, std::move(readers)};
 }
 
 SmoothedTrajectory::SmoothedTrajectory(const trajectory::Topology& topology, FrameProvider provider,
@@ -35,28 +36,45 @@ void SmoothedTrajectory::set_radius(int radius) {
   radius_ = std::max(radius, 0);
 }
 
-void SmoothedTrajectory::push_back_frame() {
-  const std::size_t f = cache_first_ + cache_.size();
-  provider_.read(f, read_buf_);
-  std::vector<glm::dvec3> centres;
-  if (cache_.empty()) {
-    make_strands_whole(topology_, read_buf_);
-    strand_centres_into(topology_, read_buf_, centres);
-    cache_first_ = f;
-  } else {
-    unwrap_against(topology_, cache_centres_.back(), read_buf_, centres);
-  }
-  cache_.push_back(read_buf_);
-  cache_centres_.push_back(std::move(centres));
+// Frames [first, first + count), in parallel on the provider's readers when it has them.
+std::vector<trajectory::Frame> SmoothedTrajectory::read_frames(std::size_t first, std::size_t count) {
+  std::vector<trajectory::Frame> out(count);
+  auto read = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) provider_.read(first + k, out[k]);
+  };
+  if (count > 1 && provider_.readers)
+    parallel::parallel_for(*provider_.readers, count, 1, read);
+  else
+    read(0, count);
+  return out;
 }
 
-void SmoothedTrajectory::push_front_frame() {
-  provider_.read(cache_first_ - 1, read_buf_);
-  std::vector<glm::dvec3> centres;
-  unwrap_against(topology_, cache_centres_.front(), read_buf_, centres);
-  cache_.push_front(read_buf_);
-  cache_centres_.push_front(std::move(centres));
-  --cache_first_;
+// Appends the next `count` frames, each unwrapped against the one before it (the first of an empty
+// cache is made whole and anchors the images).
+void SmoothedTrajectory::append_frames(std::size_t count) {
+  for (auto& f : read_frames(cache_first_ + cache_.size(), count)) {
+    std::vector<glm::dvec3> centres;
+    if (cache_.empty()) {
+      make_strands_whole(topology_, f);
+      strand_centres_into(topology_, f, centres);
+    } else {
+      unwrap_against(topology_, cache_centres_.back(), f, centres);
+    }
+    cache_.push_back(std::move(f));
+    cache_centres_.push_back(std::move(centres));
+  }
+}
+
+// Prepends the `count` frames before the cache, each unwrapped against the one after it.
+void SmoothedTrajectory::prepend_frames(std::size_t count) {
+  auto frames = read_frames(cache_first_ - count, count);
+  for (std::size_t k = count; k-- > 0;) {
+    std::vector<glm::dvec3> centres;
+    unwrap_against(topology_, cache_centres_.front(), frames[k], centres);
+    cache_.push_front(std::move(frames[k]));
+    cache_centres_.push_front(std::move(centres));
+    --cache_first_;
+  }
 }
 
 // Makes the cache hold [lo, hi] (inclusive). Extends it when it touches the range; otherwise starts afresh
@@ -69,11 +87,11 @@ void SmoothedTrajectory::ensure_cached(std::size_t lo, std::size_t hi) {
     cache_centres_.clear();
     have_sums_ = false;
     cache_first_ = lo;
-    while (cache_first_ + cache_.size() <= hi) push_back_frame();
+    append_frames(hi - lo + 1);
     return;
   }
-  while (cache_first_ > lo) push_front_frame();
-  while (cache_first_ + cache_.size() <= hi) push_back_frame();
+  if (cache_first_ > lo) prepend_frames(cache_first_ - lo);
+  if (cache_first_ + cache_.size() <= hi) append_frames(hi + 1 - cache_first_ - cache_.size());
 }
 
 void SmoothedTrajectory::trim_cache(std::size_t lo, std::size_t hi) {

@@ -40,7 +40,8 @@ void backbone_sites(analysis::Model model, const trajectory::Frame& f, glm::dvec
 
 SceneBuilder::SceneBuilder(std::shared_ptr<const Source> source)
     : source_(std::move(source)),
-      window_(std::make_unique<FrameWindow>(source_->topology(), analysis::provider_for(*source_->store()))),
+      window_(std::make_unique<FrameWindow>(
+          source_->topology(), analysis::provider_for(*source_->store(), parallel::default_budget()))),
       generation_(source_->store()->generation()),
       finder_(source_->topology(), source_->settings()) {}
 

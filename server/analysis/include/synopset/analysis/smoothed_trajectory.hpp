@@ -6,6 +6,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "synopset/parallel/thread_budget.hpp"
 #include "synopset/trajectory/frame.hpp"
 #include "synopset/trajectory/topology.hpp"
 #include "synopset/trajectory/trajectory_store.hpp"
@@ -16,10 +17,14 @@ namespace synopset::analysis {
 struct FrameProvider {
   std::function<std::size_t()> count;
   std::function<void(std::size_t frame, trajectory::Frame& out)> read;
+  /// When set, frames needed at once (a jump needs 2R + 1) are read in parallel on these workers, and
+  /// `read` must be safe to call from several threads. Parsing dominates a jump at 10^5 nucleotides.
+  std::shared_ptr<parallel::ThreadBudget> readers;
 };
 
-/// A provider reading from a store (which must outlive it).
-FrameProvider provider_for(const trajectory::TrajectoryStore& store);
+/// A provider reading from a store (which must outlive it), in parallel on `readers` when given.
+FrameProvider provider_for(const trajectory::TrajectoryStore& store,
+                           std::shared_ptr<parallel::ThreadBudget> readers = nullptr);
 
 /// Default smoothing radius in frames (SPEC §3; the paper's 12).
 inline constexpr int kDefaultSmoothingRadius = 12;
@@ -54,8 +59,9 @@ class SmoothedTrajectory {
 
  private:
   void ensure_cached(std::size_t lo, std::size_t hi);
-  void push_back_frame();
-  void push_front_frame();
+  std::vector<trajectory::Frame> read_frames(std::size_t first, std::size_t count);
+  void append_frames(std::size_t count);
+  void prepend_frames(std::size_t count);
   void add_to_sums(std::size_t frame, double sign);
   void set_window(std::size_t lo, std::size_t hi);
   void trim_cache(std::size_t lo, std::size_t hi);
@@ -71,7 +77,7 @@ class SmoothedTrajectory {
   bool have_sums_ = false;
   std::size_t updates_since_rebuild_ = 0;
   std::vector<glm::dvec3> sum_r_, sum_a1_, sum_a3_;
-  trajectory::Frame out_, unwrapped_out_, tmp_a_, tmp_b_, read_buf_;
+  trajectory::Frame out_, unwrapped_out_, tmp_a_, tmp_b_;
 };
 
 }  // namespace synopset::analysis
