@@ -5,7 +5,9 @@
 #include <catch2/catch.hpp>
 
 #include "../net/temp_dir.hpp"
+#include "synopset/demo/demo_writer.hpp"
 #include "synopset/renderer/colours.hpp"
+#include "synopset/renderer/layout.hpp"
 #include "synopset/scene/source.hpp"
 
 using namespace synopset;
@@ -104,4 +106,29 @@ TEST_CASE("a layout file that cannot be used is generated instead, with one warn
   REQUIRE(warnings.size() == 1);
   CHECK(warnings[0].find("generating a 2D layout instead") != std::string::npos);
   CHECK_FALSE(source->scene_template().layout2d.empty());
+}
+
+TEST_CASE("a 20000-nt demo without layout files gets a generated 2D layout with no crossing strands",
+          "[scene][layout]") {
+  // The whole path a dataset without layouts takes (design structure, world frame, generated 3D layout,
+  // its front view with lanes, fitting), not only the layout functions on the tile's ideal geometry.
+  testing::TempDir tmp;
+  demo::DemoOptions o;
+  o.nucleotides = 20000;
+  o.frames = 3;
+  o.kind = demo::Kind::kDisassembly;  // frame 0 is the folded tile
+  demo::write_demo(tmp.path() / "demo", o);
+  scene::SourceFiles files;
+  files.topology = tmp.path() / "demo" / demo::kTopologyFile;
+  files.trajectory = tmp.path() / "demo" / demo::kTrajectoryFile;
+  files.design = tmp.path() / "demo" / demo::kPairsFile;
+  files.model_dir = tmp.path() / "demo";
+  const auto source = load(files, tmp.path() / "cache");
+  const auto& layout = source->scene_template().layout2d;
+  INFO(layout.strands.size() << " strands");
+  REQUIRE(layout.strands.size() > 250);
+  std::size_t points = 0;
+  for (const auto& s : layout.strands) points += s.points.size();
+  REQUIRE(points > 2 * layout.strands.size());
+  CHECK(rd::count_crossings(layout) == 0);
 }
