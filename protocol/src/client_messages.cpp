@@ -77,7 +77,7 @@ ClientMessage read_screenshot(FieldReader& r) {
 
 ClientMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "hello") return read_hello(r);
-  if (type == "play") return Play{};
+  if (type == "play") return Play{r.boolean("between_events", false)};
   if (type == "pause") return Pause{};
   if (type == "seek") return Seek{r.integer64("frame", 0, std::int64_t{1} << 40)};
   if (type == "step") return Step{r.integer64("delta", -(std::int64_t{1} << 40), std::int64_t{1} << 40, 1)};
@@ -125,7 +125,9 @@ struct ClientJson {
     if (m.palette) j["palette"] = palette_name(*m.palette);
     return j;
   }
-  json operator()(const Play&) const { return json::object(); }
+  json operator()(const Play& m) const {
+    return m.between_events ? json{{"between_events", true}} : json::object();
+  }
   json operator()(const Pause&) const { return json::object(); }
   json operator()(const Seek& m) const { return {{"frame", m.frame}}; }
   json operator()(const Step& m) const { return {{"delta", m.delta}}; }

@@ -28,6 +28,7 @@ struct ServerJson {
             {"auto_camera", m.auto_camera},
             {"auto_level", m.auto_level},
             {"follow", m.follow},
+            {"between_events", m.between_events},
             {"role", m.role == Role::control ? "control" : "watch"},
             {"session", m.session},
             {"controller", m.controller},
@@ -89,6 +90,7 @@ State read_state(FieldReader& r) {
   m.auto_camera = r.boolean("auto_camera");
   m.auto_level = r.boolean("auto_level");
   m.follow = r.boolean("follow");
+  m.between_events = r.boolean("between_events", false);
   m.role = r.choice("role", {"control", "watch"}) == "control" ? Role::control : Role::watch;
   m.session = r.string("session", 256);
   m.controller = r.string("controller", 256);

@@ -143,3 +143,52 @@ TEST_CASE("auto level picks less detail for faster playback", "[playback]") {
     prev = auto_level_for_speed(fps);
   }
 }
+
+TEST_CASE("between events: the set speed near an event, 20 times faster elsewhere", "[playback]") {
+  PlaybackClock c;
+  c.set_frame_count(10'000, 0.0);
+  c.set_speed(10.0, 0.0);
+  c.set_events({1000, 1040, 5000}, 0.0);  // near: [950, 1090] (two merged) and [4950, 5050]
+  c.play(0.0, true);
+  CHECK(c.between_events());
+  // From 0 to 950 at 200 frames/s: 4.75 s.
+  CHECK(c.position(1.0) == Approx(200.0));
+  CHECK(c.speed_at(200.0) == Approx(200.0));
+  CHECK(c.position(4.75) == Approx(950.0));
+  // Then the merged stretch near the two events at 10 frames/s: 14 s.
+  CHECK(c.position(5.75) == Approx(960.0));
+  CHECK(c.speed_at(1000.0) == Approx(10.0));
+  CHECK(c.position(4.75 + 14.0) == Approx(1090.0));
+  // Fast again up to 4950 (19.3 s), slow over 100 frames (10 s), fast to the end.
+  CHECK(c.position(18.75 + 19.3) == Approx(4950.0));
+  CHECK(c.position(18.75 + 19.3 + 5.0) == Approx(5000.0));
+  // update() re-anchors on the way; the positions stay the same.
+  for (double t = 0.0; t < 43.05; t += 0.37) c.update(t);
+  CHECK(c.position(43.05) == Approx(5000.0));
+  CHECK(c.position(48.05 + 1.0) == Approx(5250.0));
+  // The end still stops playback.
+  c.update(1000.0);
+  CHECK_FALSE(c.playing());
+  CHECK(c.frame(1000.0) == 9999);
+}
+
+TEST_CASE("between events: at most 10^4 frames/s, plain play is unchanged", "[playback]") {
+  PlaybackClock c;
+  c.set_frame_count(1'000'000, 0.0);
+  c.set_speed(2000.0, 0.0);
+  c.set_events({900'000}, 0.0);
+  c.play(0.0, true);
+  CHECK(c.position(1.0) == Approx(1e4));  // 20 × 2000 capped
+  c.play(1.0);                            // playing again without: the set speed everywhere
+  CHECK_FALSE(c.between_events());
+  CHECK(c.position(2.0) == Approx(12'000.0));
+  // Without any event, between-events play runs fast throughout.
+  PlaybackClock d;
+  d.set_frame_count(10'000, 0.0);
+  d.set_speed(5.0, 0.0);
+  d.play(0.0, true);
+  CHECK(d.position(2.0) == Approx(200.0));
+  // A slow speed is never slowed further: 20 × 0.1 = 2 frames/s.
+  d.set_speed(0.1, 2.0);
+  CHECK(d.position(3.0) == Approx(202.0));
+}

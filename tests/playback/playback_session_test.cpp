@@ -93,3 +93,15 @@ TEST_CASE("hello's palette reaches the view, a hello without one keeps it", "[pl
   s.apply(p::Hello{320, 200, 70, p::ColourPalette::standard}, 0.0);
   CHECK(s.view(0.0).palette == p::ColourPalette::standard);
 }
+
+TEST_CASE("play between events reaches the clock and the state", "[playback]") {
+  PlaybackSession s(10'000, 0.0);
+  s.apply(p::Speed{10.0}, 0.0);
+  s.set_events({500}, 0.0);
+  s.apply(p::Play{true}, 0.0);
+  CHECK(s.state(0.0).between_events);
+  CHECK(s.view(1.0).frame == 200);       // 20 × 10 frames/s away from the event
+  CHECK(s.view(1.0).sub_frame == 0.0f);  // 200 frames/s: whole frames only
+  s.apply(p::Play{}, 1.0);
+  CHECK_FALSE(s.state(1.0).between_events);
+}

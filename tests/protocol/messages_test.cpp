@@ -57,6 +57,14 @@ TEST_CASE("fixtures carry the values of their files", "[protocol]") {
   REQUIRE(level);
   CHECK(std::get<Level>(*level.message).target == 4.0);
   CHECK(std::get<Level>(*level.message).easing == Easing::smooth);
+  auto play = parse_client_message(read_fixture("play.json"));
+  REQUIRE(play);
+  CHECK(std::get<Play>(*play.message).between_events);
+  auto plain_play = parse_client_message(R"({"type":"play"})");
+  REQUIRE(plain_play);
+  CHECK_FALSE(std::get<Play>(*plain_play.message).between_events);
+  CHECK(to_json(*plain_play.message) == R"({"type":"play"})");
+  CHECK(parse_client_message(R"({"type":"play","between_events":1})").error.code == "bad_message");
   auto sb = parse_server_message(read_fixture("synopbond.json"));
   REQUIRE(sb);
   const auto& s = std::get<SynopBond>(*sb.message);

@@ -10,6 +10,7 @@ import { INTERACTIVE_RESOLUTION, formatSpeed, frameReadout, renderNote } from '.
 import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
+import { eventAfter, eventBefore, eventLine } from '../../web-client/js/events_nav.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -131,4 +132,21 @@ test('the frame readout is 1-based, says the total is an estimate while indexing
   assert.equal(frameReadout(1999, 5, { ...cold, pending_seek: 29999 }),
     'frame 2,000 of ~370,000 · step 5 · 2,000 indexed · waiting for frame 30,000');
   assert.equal(frameReadout(0, undefined, null), 'frame 1 of – · step –');
+});
+
+test('next and previous event are the nearest events strictly after and before the frame', () => {
+  const events = [{ frame: 10 }, { frame: 10 }, { frame: 40 }, { frame: 900 }];
+  assert.equal(eventAfter(events, 0).frame, 10);
+  assert.equal(eventAfter(events, 10).frame, 40);
+  assert.equal(eventAfter(events, 900), null);
+  assert.equal(eventBefore(events, 41).frame, 40);
+  assert.equal(eventBefore(events, 40).frame, 10);
+  assert.equal(eventBefore(events, 10), null);
+  assert.equal(eventAfter([], 3), null);
+});
+
+test('an event line shows the 1-based frame, the strand and the kind', () => {
+  const label = (id) => `strand ${id}`;
+  assert.equal(eventLine({ frame: 1200, strand: 3, kind: 'bond_change', text: 'x' }, label), 'frame 1,201 · strand 3 · bond change');
+  assert.equal(eventLine({ frame: 0, strand: 0, kind: 'correct_fraction', text: 'x' }, label), 'frame 1 · whole structure · correct fraction');
 });

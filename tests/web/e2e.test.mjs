@@ -204,6 +204,58 @@ test('a click on the SynopBond figure seeks there', async () => {
   await page.screenshot({ path: join(shots, '3-after-seek.png') });
 });
 
+test('events: next and previous seek to them, the list shows them 1-based and seeks, play runs between them', async () => {
+  const frames = await until('events from the server', () => page.evaluate(() => {
+    const e = window.synopset.events;
+    return e.length > 0 && e.map((x) => x.frame);
+  }));
+  const at = () => page.evaluate(() => window.synopset.state.frame);
+  const shown = () => page.evaluate(() => window.synopset.lastFrame?.frame);
+  const start = await at();
+  const after = (f) => frames.find((x) => x > f);
+  const before = (f) => [...frames].reverse().find((x) => x < f);
+  let want = after(start) ?? frames[0];
+  if (after(start) === undefined) {
+    await page.click(`#btn-events`);
+    await page.click(`.event-item[data-frame="${frames[0]}"]`);
+    await page.click(`#btn-events-close`);
+  } else {
+    await page.click('#btn-event-next');
+  }
+  await until(`frame ${want} (an event)`, async () => (await at()) === want && (await shown()) === want);
+  const next = after(want);
+  if (next !== undefined) {
+    await page.focus('#view');
+    await page.keyboard.press(']');
+    await until(`the next event at ${next} after ]`, async () => (await at()) === next && (await shown()) === next);
+    await page.keyboard.press('[');
+    await until(`back to ${want} after [`, async () => (await at()) === want);
+    want = next;
+  }
+  const prev = before(want);
+  if (prev !== undefined) {
+    await page.click('#btn-event-prev');
+    await until(`the previous event at ${prev}`, async () => (await at()) === prev);
+  }
+  // The list: one line per event with its 1-based frame; a click goes there.
+  await page.click('#btn-events');
+  const items = await page.$$eval('.event-item', (els) => els.map((el) => ({ frame: Number(el.dataset.frame), text: el.textContent })));
+  assert.equal(items.length, Math.min(frames.length, 5000));
+  assert.match(items[0].text, new RegExp(`^frame ${(items[0].frame + 1).toLocaleString('en-US')} · `));
+  const pick = items[Math.floor(items.length / 2)].frame;
+  await page.click(`.event-item[data-frame="${pick}"]`);
+  await until(`frame ${pick} from the list`, async () => (await at()) === pick);
+  await page.screenshot({ path: join(shots, '3b-events.png') });
+  await page.click('#btn-events-close');
+  // Play between events: the server says so in its state.
+  await page.check('#between-events');
+  await page.click('#btn-play');
+  await until('playing between events', () => page.evaluate(() => window.synopset.state.playing && window.synopset.state.between_events));
+  await page.click('#btn-play');
+  await until('paused', () => page.evaluate(() => !window.synopset.state.playing));
+  await page.uncheck('#between-events');
+});
+
 /** The status key as shown: its frame and the number of each status row. */
 const statusKey = (p) => p.$eval('#status-key', (el) => ({
   frame: el.dataset.frame,

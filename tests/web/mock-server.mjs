@@ -88,7 +88,7 @@ function session(name) {
   if (!sessions.has(name)) {
     sessions.set(name, {
       name, clients: new Set(), controller: null, playing: false, frame: 0, speed: 10, level: 1,
-      auto_camera: true, auto_level: false, follow: false, timer: null, width: 320, height: 200, palette: 'default',
+      auto_camera: true, auto_level: false, follow: false, between_events: false, timer: null, width: 320, height: 200, palette: 'default',
     });
   }
   return sessions.get(name);
@@ -96,7 +96,7 @@ function session(name) {
 function stateOf(s, c) {
   return {
     type: 'state', playing: s.playing, frame: s.frame, step: (s.frame + 1) * 1000, frames: FRAMES, frames_estimated: FRAMES, indexing: false, pending_seek: null, speed: s.speed,
-    level: s.level, auto_camera: s.auto_camera, auto_level: s.auto_level, follow: s.follow,
+    level: s.level, auto_camera: s.auto_camera, auto_level: s.auto_level, follow: s.follow, between_events: s.between_events,
     role: s.controller === c ? 'control' : 'watch', session: s.name, controller: s.controller?.id ?? '',
   };
 }
@@ -183,7 +183,7 @@ function handle(s, c, m) {
     return;
   }
   switch (m.type) {
-    case 'play': setPlaying(s, true); break;
+    case 'play': s.between_events = m.between_events === true; setPlaying(s, true); break;
     case 'pause': setPlaying(s, false); break;
     case 'seek': s.frame = Math.min(FRAMES - 1, m.frame); break;
     case 'step': s.frame = Math.max(0, Math.min(FRAMES - 1, s.frame + m.delta)); break;

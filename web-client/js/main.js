@@ -10,6 +10,7 @@ import { StrandPanel } from './strands.js';
 import { Controls } from './controls.js';
 import { StatusKey } from './status_key.js';
 import { TypeKeys } from './type_keys.js';
+import { EventsNav } from './events_nav.js';
 
 const $ = (id) => document.getElementById(id);
 const TOAST_MS = 7000;
@@ -92,9 +93,18 @@ class App {
       tooltip: (text, x, y) => this.tooltip(text, x, y),
       frameCounts: (frame) => this.frameCounts(frame),
     });
+    this.eventsNav = new EventsNav({
+      seek: (f) => this.send(msg.seek(f)),
+      canSteer: () => this.canSteer(),
+      frame: () => this.lastFrame?.frame ?? this.state?.frame ?? 0,
+      strandLabel: (id) => this.figure.strandLabel(id),
+    });
+    $('between-events').addEventListener('change', () => {
+      if (this.state?.playing && this.canSteer()) this.send(msg.play(this.eventsNav.betweenEvents));
+    });
     this.strands = new StrandPanel($('strand-list'), (order) => this.setStrandOrder(order));
     this.controls = new Controls({
-      play: () => this.send(msg.play()),
+      play: () => this.send(msg.play(this.eventsNav.betweenEvents)),
       pause: () => this.send(msg.pause()),
       step: (d) => this.send(msg.step(d)),
       seek: (f) => this.send(msg.seek(f)),
@@ -211,7 +221,9 @@ class App {
         this.strands.set(m.strand_lengths, this.strandOrder, this.names, this.strandColours);
         return undefined;
       case 'progress': return this.onProgress(m);
-      case 'events': return this.figure.setEvents(m.events);
+      case 'events':
+        this.eventsNav.setEvents(m.events);
+        return this.figure.setEvents(m.events);
       case 'counts': return this.statusKey.remember(m);
       case 'palette': return this.onPalette(m);
       case 'error':
@@ -279,6 +291,7 @@ class App {
     }
     if (s.role === 'control') this.lastOwnState = { ...s };
     this.controls.show(s, this.drawn > 0);
+    this.eventsNav.showState(s, s.role === 'control');
     this.figure.setFramesTotal(s.frames);
     if (this.drawn === 0) this.figure.setFrame(s.frame);
     this.showRole(s);
@@ -304,7 +317,7 @@ class App {
     if (s.auto_camera !== last.auto_camera) this.send(msg.autoCamera(last.auto_camera));
     if (s.auto_level !== last.auto_level) this.send(msg.autoLevel(last.auto_level));
     if (this.strandOrder) this.send(msg.strandOrder(this.strandOrder));
-    if (s.playing !== last.playing) this.send(last.playing ? msg.play() : msg.pause());
+    if (s.playing !== last.playing) this.send(last.playing ? msg.play(last.between_events === true) : msg.pause());
     this.toast('info', 'reconnected: playback state restored', true);
     return false;
   }
@@ -524,6 +537,7 @@ async function start() {
     get drawn() { return app.drawn; },
     get lastScreenshot() { return app.lastScreenshot; },
     get colours() { return app.colours; },
+    get events() { return app.eventsNav.events; },
     pixelStats: () => app.view.pixelStats(),
     shareUrl: () => app.shareUrl(),
     drop: () => app.conn.drop(),

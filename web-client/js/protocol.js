@@ -99,7 +99,9 @@ const CLIENT_CHECKS = {
     needNum(m, 'quality', w, { int: true, min: 1, max: 100 });
     if (m.palette !== undefined) needOneOf(m, 'palette', w, PALETTES);
   },
-  play: () => {},
+  play: (m, w) => {
+    if (m.between_events !== undefined) needBool(m, 'between_events', w);
+  },
   pause: () => {},
   seek: (m, w) => needNum(m, 'frame', w, { int: true, min: 0 }),
   step: (m, w) => needNum(m, 'delta', w, { int: true }),
@@ -182,7 +184,8 @@ export const msg = Object.freeze({
   /** `palette` ('default' | 'cvd') is left out when undefined: the server's default applies. */
   hello: (width, height, quality, palette) =>
     encodeClient('hello', palette === undefined ? { width, height, quality } : { width, height, quality, palette }),
-  play: () => encodeClient('play'),
+  /** With `betweenEvents`, the server plays at the set speed near events and 20× faster elsewhere. */
+  play: (betweenEvents = false) => encodeClient('play', betweenEvents ? { between_events: true } : {}),
   pause: () => encodeClient('pause'),
   seek: (frame) => encodeClient('seek', { frame }),
   step: (delta) => encodeClient('step', { delta }),
@@ -233,6 +236,7 @@ const SERVER_CHECKS = {
     needBool(m, 'auto_camera', w);
     needBool(m, 'auto_level', w);
     needBool(m, 'follow', w);
+    if (m.between_events !== undefined) needBool(m, 'between_events', w);
     needOneOf(m, 'role', w, ['control', 'watch']);
     needStr(m, 'session', w);
     need(typeof m.controller === 'string' || m.controller === null, `${w}: 'controller' must be a string`,

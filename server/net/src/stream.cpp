@@ -87,6 +87,9 @@ void Stream::run(const action::SendSynopBond& a) {
 
 void Stream::run(const action::SendEvents& a) {
   const auto events = wire_events(dataset_->events(), dataset_->topology());
+  std::vector<std::int64_t> frames;
+  for (const auto& e : events.events) frames.push_back(e.frame);
+  policy_.events_sent(frames, now_s());
   const protocol::ServerMessage msg = events;
   send_text(a.to, std::make_shared<const std::string>(protocol::to_json(msg)), Coalesce::none, false);
 }

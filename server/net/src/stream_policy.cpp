@@ -294,6 +294,10 @@ void StreamPolicy::send_synopbond(Member& m) {
   out_.push_back(action::SendSynopBond{m.id, m.columns});
 }
 
+void StreamPolicy::events_sent(const std::vector<std::int64_t>& frames, double now_s) {
+  playback_.set_events(frames, now_s);
+}
+
 void StreamPolicy::send_events(const std::string& to, double now) {
   if (!facts_.has_table) return;
   out_.push_back(action::SendEvents{to});

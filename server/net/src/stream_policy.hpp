@@ -124,6 +124,8 @@ class StreamPolicy {
                    std::optional<protocol::Counts> counts = std::nullopt);
   /// The timer armed by ArmTimer fired.
   Actions timer(double now_s);
+  /// The frames of the dataset's events as last sent (SendEvents): playing between events follows them.
+  void events_sent(const std::vector<std::int64_t>& frames, double now_s);
 
   const std::string& controller() const { return controller_; }
   std::size_t members() const { return members_.size(); }

@@ -28,6 +28,10 @@ void PlaybackSession::set_frame_count(std::size_t frames, double now_s, std::siz
   clock_.set_frame_count(frames, now_s, expected);
 }
 
+void PlaybackSession::set_events(const std::vector<std::int64_t>& frames, double now_s) {
+  clock_.set_events(frames, now_s);
+}
+
 void PlaybackSession::update(double now_s) {
   clock_.update(now_s);
   // Paused or at the end, auto level holds the level on screen: a still is no reason to change the
@@ -65,7 +69,7 @@ Applied PlaybackSession::apply(const protocol::ClientMessage& message, double no
   const Applied both{true, true, {}, {}};
   Applied applied =
       std::visit(Overloaded{
-                     [&](const p::Play&) { return clock_.play(now_s), both; },
+                     [&](const p::Play& m) { return clock_.play(now_s, m.between_events), both; },
                      [&](const p::Pause&) { return clock_.pause(now_s), both; },
                      [&](const p::Seek& m) { return clock_.seek(m.frame, now_s), both; },
                      [&](const p::Step& m) { return clock_.step(m.delta, now_s), both; },
@@ -126,7 +130,7 @@ ViewState PlaybackSession::view(double now_s) const {
   ViewState v;
   const double pos = clock_.position(now_s);
   v.frame = static_cast<std::int64_t>(std::floor(pos));
-  if (clock_.playing()) v.sub_frame = playing_position(pos, clock_.speed()).sub_frame;
+  if (clock_.playing()) v.sub_frame = playing_position(pos, clock_.speed_at(pos)).sub_frame;
   v.level = std::round(level_.value(now_s) * 1000.0) / 1000.0;
   v.camera = camera_;
   v.auto_camera = auto_camera_;
@@ -151,6 +155,7 @@ protocol::State PlaybackSession::state(double now_s) const {
   s.auto_camera = auto_camera_;
   s.auto_level = auto_level_;
   s.follow = clock_.follow();
+  s.between_events = clock_.between_events();
   return s;
 }
 

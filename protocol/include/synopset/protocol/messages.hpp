@@ -33,7 +33,11 @@ struct Hello {
   int quality = 80;
   std::optional<ColourPalette> palette;
 };
-struct Play {};
+/// `play` {between_events?}: with between_events, playback runs at the set speed within 50 frames of an
+/// event and 20 times faster (at most 10^4 frames/s) elsewhere.
+struct Play {
+  bool between_events = false;
+};
 struct Pause {};
 /// `seek` {frame}: 0-based frame index.
 struct Seek {
@@ -129,6 +133,7 @@ struct State {
   bool auto_camera = true;
   bool auto_level = false;
   bool follow = false;
+  bool between_events = false;  ///< the current (or last) play runs between events
   Role role = Role::control;
   std::string session;     ///< session name (shared) or the private session's id
   std::string controller;  ///< client id of the controlling client

@@ -42,6 +42,8 @@ class PlaybackSession {
   /// The trajectory grew (or is known to have this many frames); `expected` > frames: more are being
   /// indexed (PlaybackClock::set_frame_count).
   void set_frame_count(std::size_t frames, double now_s, std::size_t expected = 0);
+  /// The frames of the dataset's events, for playing between them (PlaybackClock::set_events).
+  void set_events(const std::vector<std::int64_t>& frames, double now_s);
   /// Brings the clock to now (stops at the end, auto level follows speed).
   void update(double now_s);
 
