@@ -138,4 +138,15 @@ Layout auto_layout2d(const Layout& layout3d) {
   return out;
 }
 
+Layout generated_layout2d(const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
+                          const std::vector<glm::vec3>& design_positions,
+                          const std::vector<std::int32_t>& partner) {
+  Layout u = auto_layout2d(auto_layout3d(strand_nucleotides, design_positions, partner));
+  if (partner.empty()) return u;
+  const int u_crossings = count_crossings(u);
+  if (u_crossings == 0) return u;
+  Layout v = auto_layout2d(auto_layout3d(strand_nucleotides, design_positions));
+  return count_crossings(v) < u_crossings ? v : u;
+}
+
 }  // namespace synopset::renderer

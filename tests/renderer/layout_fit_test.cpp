@@ -273,8 +273,7 @@ TEST_CASE("mid-way through 4 -> 5 the plane keeps its projected area", "[layout_
 TEST_CASE("generated 2D layouts of the demo structures have no crossing strands", "[layout_fit]") {
   for (std::size_t n : {std::size_t(768), std::size_t(20000)}) {
     const Structure s = demo_tile(n);
-    const Layout l3 = auto_layout3d(s.strands, s.design);
-    const Layout l2 = auto_layout2d(l3);
+    const Layout l2 = generated_layout2d(s.strands, s.design, s.partner);
     INFO(n << " nucleotides, " << s.strands.size() << " strands");
     CHECK(count_crossings(l2) == 0);
   }
@@ -307,9 +306,38 @@ TEST_CASE("generated 2D and 3D layouts share one orientation", "[layout_fit]") {
 }
 
 TEST_CASE("generated 2D layout of Snodin's plane from its configuration", "[layout_fit]") {
+  // Its first frame is crumpled: the U shapes' rungs cross other strands (5 crossings), so the
+  // pairless V shapes (none) are drawn.
   const Structure s = snodin();
-  const Layout l2 = auto_layout2d(auto_layout3d(s.strands, s.design));
-  CHECK(count_crossings(l2) == 0);
+  CHECK(count_crossings(auto_layout2d(auto_layout3d(s.strands, s.design, s.partner))) > 0);
+  CHECK(count_crossings(generated_layout2d(s.strands, s.design, s.partner)) == 0);
+}
+
+TEST_CASE("generated 2D layouts draw the demo tile's staples as U shapes on lanes", "[layout_fit]") {
+  // The front view of the paired 3D layout: each staple's two domains on neighbouring helices joined
+  // by a rung at the crossover, as origami is drawn (the pairless layout zigzags: V shapes).
+  for (std::size_t n : {std::size_t(768), std::size_t(20000)}) {
+    const Structure s = demo_tile(n);
+    const Layout l2 = generated_layout2d(s.strands, s.design, s.partner);
+    int staples = 0, u_shapes = 0;
+    for (std::size_t k = 0; k < s.strands.size(); ++k) {
+      if (s.strands[k].size() != 32) continue;
+      ++staples;
+      std::vector<int> ks;
+      for (const auto& p : l2.strands[k].points) ks.push_back(p.k);
+      if (ks != std::vector<int>{0, 15, 16, 31}) continue;
+      // A U: the two domains run (anti)parallel, the rung across them.
+      const auto& p = l2.strands[k].points;
+      const glm::vec2 d1 = glm::normalize(glm::vec2(p[1].p - p[0].p)),
+                      d2 = glm::normalize(glm::vec2(p[3].p - p[2].p));
+      const glm::vec2 rung = glm::normalize(glm::vec2(p[2].p - p[1].p));
+      if (glm::dot(d1, d2) < -0.95f && std::abs(glm::dot(d1, rung)) < 0.2f) ++u_shapes;
+    }
+    INFO(n << " nucleotides: " << staples << " staples, " << u_shapes << " U shapes");
+    CHECK(staples >= 10);
+    CHECK(u_shapes == staples);
+    CHECK(count_crossings(l2) == 0);
+  }
 }
 
 TEST_CASE("generated 3D layouts keep both corners of every crossover", "[layout_fit]") {

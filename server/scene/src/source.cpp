@@ -76,12 +76,10 @@ SceneTemplate make_scene_template(const SourceFiles& files, const trajectory::To
                    : renderer::align_layout3d(renderer::layout3d_to_world(given3d, t.structure_radius),
                                               strand_nts, design_positions);
   const auto given2d = try_layout(files.layout2d, shapes, "2D", warnings);
-  // A generated 2D layout follows the whole-strand simplification (staples as V shapes): on lanes,
-  // the crossover corners of Snodin's distorted first frame still cross (5 crossings).
-  t.layout2d = given2d.empty()
-                   ? renderer::auto_layout2d(
-                         given3d.empty() ? renderer::auto_layout3d(strand_nts, design_positions) : t.layout3d)
-                   : renderer::align_layout2d(given2d, strand_nts, design_positions);
+  t.layout2d = !given2d.empty() ? renderer::align_layout2d(given2d, strand_nts, design_positions)
+               : !given3d.empty()
+                   ? renderer::auto_layout2d(t.layout3d)
+                   : renderer::generated_layout2d(strand_nts, design_positions, design.partner);
   t.design_positions = std::move(design_positions);
   return t;
 }

@@ -133,4 +133,13 @@ Layout auto_layout3d(const std::vector<std::vector<std::int32_t>>& strand_nucleo
 /// apart.
 Layout auto_layout2d(const Layout& layout3d);
 
+/// The generated 2D layout of a structure without a 2D layout file: the front view of the paired 3D
+/// layout, where staples are U shapes whose crossovers are rungs between helices, as origami is drawn.
+/// When the design configuration is crumpled (e.g. Snodin's first frame) those rungs can cross other
+/// strands; the layout then falls back to the pairless 3D layout's front view (V shapes) if that has
+/// fewer crossings (count_crossings).
+Layout generated_layout2d(const std::vector<std::vector<std::int32_t>>& strand_nucleotides,
+                          const std::vector<glm::vec3>& design_positions,
+                          const std::vector<std::int32_t>& partner);
+
 }  // namespace synopset::renderer
