@@ -13,6 +13,7 @@ add_library(synopset_analysis
   src/synopbond_table.cpp
   src/synopbond_rows.cpp
   src/events.cpp
+  src/comparison.cpp
   src/display.cpp
   src/smoothed_trajectory.cpp
 )

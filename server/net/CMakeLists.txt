@@ -10,6 +10,7 @@ add_library(synopset_net
   src/palette_message.cpp
   src/metrics.cpp
   src/rest_dataset.cpp
+  src/rest_compare.cpp
   src/rest_export.cpp
   src/rest_pair.cpp
   src/handle_request.cpp

@@ -5,6 +5,7 @@ add_executable(test_analysis
   synopbond_faults_test.cpp
   smoothing_test.cpp
   events_test.cpp
+  comparison_test.cpp
   design_status_test.cpp
   trimmed_runs_test.cpp
 )

@@ -1,6 +1,7 @@
 add_executable(test_net
   handlers_test.cpp
   rest_test.cpp
+  rest_compare_test.cpp
   dataset_faults_test.cpp
   colours_test.cpp
   background_budget_test.cpp

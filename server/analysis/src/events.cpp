@@ -75,18 +75,14 @@ void design_reached(const BondCounts& c, std::size_t s, std::vector<Event>& out)
 }
 
 void fraction_crossings(const BondCounts& c, const EventSettings& cfg, std::vector<Event>& out) {
-  double designed = 0;
-  for (auto d : c.designed) designed += d;
-  if (designed == 0) return;
+  if (c.designed_total() == 0) return;
   static constexpr double kLevels[] = {0.25, 0.5, 0.75, 1.0};
   bool above[4] = {};
   for (std::size_t f = 0; f < c.frames(); ++f) {
-    double correct = 0;
-    for (std::size_t s = 0; s < c.strands; ++s) correct += c.correct_at(f, s);
-    const double x = correct / designed;
+    const double x = c.correct_fraction_at(f);
     for (int k = 0; k < 4; ++k) {
       const double level = kLevels[k];
-      const bool up = !above[k] && x >= level - 1e-12;
+      const bool up = !above[k] && BondCounts::fraction_reached(x, level);
       const bool down = above[k] && x < level - cfg.fraction_hysteresis;
       if (!up && !down) continue;
       above[k] = up;

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "rest_compare.hpp"
 #include "rest_dataset.hpp"
 #include "rest_export.hpp"
 #include "rest_pair.hpp"
@@ -84,13 +85,7 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
   auto d = ctx.datasets.find(seg[2]);
   if (!d) return not_found("no dataset '" + seg[2] + "'");
   if (seg.size() == 3) return dataset_metadata(*d, ctx.cors_origins);
-  if (!d->ready()) {
-    const auto p = d->progress();
-    if (p.phase == DatasetProgress::Phase::failed) return error_response(500, "dataset_failed", p.error);
-    auto r = error_response(503, "not_ready", "dataset '" + d->id() + "' is still being indexed");
-    r.headers.emplace_back("Retry-After", "1");
-    return r;
-  }
+  if (auto unavailable = dataset_unavailable(*d)) return *unavailable;
   const std::string& what = seg[3];
   if (seg.size() == 4) {
     if (what == "strands") return dataset_strands(*d);
@@ -208,6 +203,7 @@ std::variant<HttpResponse, ImageRequest> route(const HttpRequest& req, const Api
       return r;
     }
     if (seg.size() == 2 && seg[1] == "datasets") return dataset_list(ctx);
+    if (seg.size() == 2 && seg[1] == "compare") return compare(ctx.datasets, t.query);
     if (seg.size() >= 3 && seg[1] == "datasets") {
       if (!valid_dataset_id(seg[2]))
         return error_response(400, "bad_dataset_id", "dataset ids are names of [A-Za-z0-9._-], never paths");

@@ -62,6 +62,15 @@ bool parse_size(const std::map<std::string, std::string>& query, const char* key
   return true;
 }
 
+std::optional<HttpResponse> dataset_unavailable(const Dataset& d) {
+  if (d.ready()) return std::nullopt;
+  const auto p = d.progress();
+  if (p.phase == DatasetProgress::Phase::failed) return error_response(500, "dataset_failed", p.error);
+  auto r = error_response(503, "not_ready", "dataset '" + d.id() + "' is still being indexed");
+  r.headers.emplace_back("Retry-After", "1");
+  return r;
+}
+
 std::optional<HttpResponse> frame_missing(const Dataset& d, std::size_t frame) {
   const std::size_t frames = d.frame_count();
   if (frame < frames) return std::nullopt;

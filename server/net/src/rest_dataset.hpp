@@ -17,6 +17,10 @@ namespace synopset::net {
 bool parse_size(const std::map<std::string, std::string>& query, const char* key, std::size_t& out,
                 std::string& error);
 
+/// Null when the dataset is ready; else the error to answer: 500 `dataset_failed` with its error, or 503
+/// `not_ready` with `Retry-After: 1` while it is being loaded.
+std::optional<HttpResponse> dataset_unavailable(const Dataset& d);
+
 /// Null when `frame` is indexed; else the error to answer: while the index is still being built, 503
 /// `frame_not_indexed` with `Retry-After: 1` (the frame may exist: ask again), else 404 `no_such_frame`.
 std::optional<HttpResponse> frame_missing(const Dataset& d, std::size_t frame);

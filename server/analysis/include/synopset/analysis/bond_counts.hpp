@@ -20,6 +20,25 @@ struct BondCounts {
   std::uint32_t bonded_at(std::size_t f, std::size_t s) const { return bonded[f * strands + s]; }
   std::uint32_t correct_at(std::size_t f, std::size_t s) const { return correct[f * strands + s]; }
   std::uint32_t inter_at(std::size_t f, std::size_t s) const { return inter[f * strands + s]; }
+  /// Nucleotides with a design partner, over all strands.
+  std::uint64_t designed_total() const {
+    std::uint64_t n = 0;
+    for (auto d : designed) n += d;
+    return n;
+  }
+  /// The structure's correct fraction at frame f: correct nucleotides / designed_total() (0 when nothing
+  /// is designed). The one definition that events' correct_fraction crossings and comparison milestones
+  /// share.
+  double correct_fraction_at(std::size_t f) const {
+    const std::uint64_t d = designed_total();
+    if (d == 0) return 0.0;
+    std::uint64_t c = 0;
+    for (std::size_t s = 0; s < strands; ++s) c += correct_at(f, s);
+    return static_cast<double>(c) / static_cast<double>(d);
+  }
+  /// Whether a correct fraction has reached `level` (within 1e-12, so that 3 of 4 reaches 0.75 whatever
+  /// the rounding); below it otherwise.
+  static bool fraction_reached(double fraction, double level) { return fraction >= level - 1e-12; }
   /// Appends one frame's row (each vector has `strands` entries).
   void push_frame(std::int64_t step, const std::vector<std::uint32_t>& b, const std::vector<std::uint32_t>& c,
                   const std::vector<std::uint32_t>& i) {
