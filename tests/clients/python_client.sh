@@ -20,5 +20,5 @@ cp -r "$src/clients/python/pyproject.toml" "$src/clients/python/README.md" "$src
 "$work/venv/bin/pip" install --quiet --no-index --no-build-isolation "$work/src"
 cd "$work"
 export SYNOPSET_BIN=$bin
-export SYNOPSET_DATASETS=$src/tests/data/oxdna-runs/duplex20-melt
+export SYNOPSET_DATASETS=$src/tests/data/oxdna-runs/duplex20-melt:$src/tests/data/oxdna-runs/duplex20-zstd-85C
 exec "$work/venv/bin/python" -m pytest -q -p no:cacheprovider "$src/clients/python/tests"

@@ -4,7 +4,7 @@ import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 
 import { wsUrl } from '../../web-client/js/connection.js';
-import { RAMPS, aggregateEvents, laneHoverText, plotBackground, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
+import { DIFF_ENDS, RAMPS, aggregateEvents, diffColor, laneHoverText, plotBackground, rampColor, rampGradientCss } from '../../web-client/js/synopbond.js';
 import { moveItem } from '../../web-client/js/strands.js';
 import { INTERACTIVE_RESOLUTION, formatSpeed, frameReadout, renderNote } from '../../web-client/js/controls.js';
 import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
@@ -48,6 +48,69 @@ test('rampColor: in both palettes L* falls monotonically from the plot backgroun
   assert.notEqual(rampColor(0.3, 'cvd'), rampColor(0.3, 'default'));
   assert.match(rampGradientCss(), /^linear-gradient\(90deg, rgb\(247,252,245\) 0\.0%, .* rgb\(0,68,27\) 100\.0%\)$/);
   assert.match(rampGradientCss('cvd'), /^linear-gradient\(90deg, rgb\(247,252,253\) 0\.0%, .* rgb\(0,68,27\) 100\.0%\)$/);
+});
+
+/** CIELAB (D65) of [r, g, b] in 0..255. */
+function cieLab(rgb) {
+  const lin = (v) => { const c = v / 255; return c <= 0.04045 ? c / 12.92 : ((c + 0.055) / 1.055) ** 2.4; };
+  const [r, g, b] = rgb.map(lin);
+  const f = (t) => (t > 216 / 24389 ? Math.cbrt(t) : ((24389 / 27) * t + 16) / 116);
+  const x = f((0.4124564 * r + 0.3575761 * g + 0.1804375 * b) / 0.95047);
+  const y = f(0.2126729 * r + 0.7151522 * g + 0.072175 * b);
+  const z = f((0.0193339 * r + 0.119192 * g + 0.9503041 * b) / 1.08883);
+  return [116 * y - 16, 500 * (x - y), 200 * (y - z)];
+}
+
+/** CIEDE2000 (Sharma, Wu, Dalal 2005), as renderer::ciede2000. */
+function ciede2000([L1, a1, b1], [L2, a2, b2]) {
+  const rad = Math.PI / 180, p7 = (c) => c ** 7 / (c ** 7 + 25 ** 7);
+  const G = 0.5 * (1 - Math.sqrt(p7((Math.hypot(a1, b1) + Math.hypot(a2, b2)) / 2)));
+  const C1 = Math.hypot((1 + G) * a1, b1), C2 = Math.hypot((1 + G) * a2, b2);
+  const hue = (b, a) => (a === 0 && b === 0 ? 0 : (Math.atan2(b, a) / rad + 360) % 360);
+  const h1 = hue(b1, (1 + G) * a1), h2 = hue(b2, (1 + G) * a2);
+  let dh = C1 * C2 === 0 ? 0 : h2 - h1;
+  dh += dh > 180 ? -360 : dh < -180 ? 360 : 0;
+  const dH = 2 * Math.sqrt(C1 * C2) * Math.sin((dh * rad) / 2);
+  let hb = h1 + h2;
+  if (C1 * C2 !== 0) hb = Math.abs(h1 - h2) <= 180 ? hb / 2 : hb < 360 ? (hb + 360) / 2 : (hb - 360) / 2;
+  const T = 1 - 0.17 * Math.cos((hb - 30) * rad) + 0.24 * Math.cos(2 * hb * rad) +
+    0.32 * Math.cos((3 * hb + 6) * rad) - 0.2 * Math.cos((4 * hb - 63) * rad);
+  const Lb = (L1 + L2) / 2, Cb = (C1 + C2) / 2;
+  const Sl = 1 + (0.015 * (Lb - 50) ** 2) / Math.sqrt(20 + (Lb - 50) ** 2), Sc = 1 + 0.045 * Cb, Sh = 1 + 0.015 * Cb * T;
+  const Rt = -Math.sin(2 * 30 * Math.exp(-(((hb - 275) / 25) ** 2)) * rad) * 2 * Math.sqrt(p7(Cb));
+  const l = (L2 - L1) / Sl, c = (C2 - C1) / Sc, h = dH / Sh;
+  return Math.sqrt(l * l + c * c + h * h + Rt * c * h);
+}
+
+test('diffColor: the plot background at no difference, and far from every status colour and the cursor', () => {
+  // Sharma et al.'s test pairs 1 and 17 check the formula.
+  assert.ok(Math.abs(ciede2000([50, 2.6772, -79.7751], [50, 0, -82.7485]) - 2.0425) < 1e-4);
+  assert.ok(Math.abs(ciede2000([50, 2.5, 0], [73, 25, -18]) - 27.1492) < 1e-4);
+  // The status colours of both palettes as renderer/src/colours.cpp defines them, and the figure's cursor.
+  const cpp = readFileSync(new URL('../../renderer/src/colours.cpp', import.meta.url), 'utf8');
+  const js = readFileSync(new URL('../../web-client/js/synopbond.js', import.meta.url), 'utf8');
+  const hexes = [...['kStandard', 'kCvd'].flatMap((name) => cpp.match(new RegExp(`${name}\\[4\\] = \\{([^}]*)\\}`))[1]
+    .match(/0x[0-9a-f]{6}/gi)), js.match(/const CURSOR = '#([0-9a-f]{6})'/i)[1]];
+  assert.equal(hexes.length, 9);
+  const reserved = hexes.map((h) => parseInt(h.replace('0x', ''), 16)).map((v) => cieLab([v >> 16, (v >> 8) & 255, v & 255]));
+  const rgbOf = (css) => css.match(/\d+/g).map(Number);
+  for (const palette of PALETTES) {
+    assert.equal(diffColor(0, palette), plotBackground(palette));
+    assert.equal(diffColor(-2, palette), `rgb(${DIFF_ENDS.fewer.join(',')})`);
+    assert.equal(diffColor(2, palette), `rgb(${DIFF_ENDS.more.join(',')})`);
+    for (let i = 1; i <= 60; ++i) {
+      for (const d of [1 / 3 + (2 / 3) * (i / 60), -(1 / 3 + (2 / 3) * (i / 60))]) {
+        const worst = Math.min(...reserved.map((r) => ciede2000(cieLab(rgbOf(diffColor(d, palette))), r)));
+        assert.ok(worst >= 20, `${palette}: ${diffColor(d, palette)} at ${d.toFixed(3)} is ${worst.toFixed(1)} from a status colour`);
+      }
+      // Lightness falls away from no difference on both sides.
+      const f = (i - 1) / 60, g = i / 60;
+      assert.ok(lightness(diffColor(g, palette)) < lightness(diffColor(f, palette)));
+      assert.ok(lightness(diffColor(-g, palette)) < lightness(diffColor(-f, palette)));
+    }
+  }
+  // The two sides are told apart.
+  assert.ok(ciede2000(cieLab(DIFF_ENDS.fewer), cieLab(DIFF_ENDS.more)) > 30);
 });
 
 test('laneHoverText: strand name, 1-based frame of the run, bonded / correct / length', () => {

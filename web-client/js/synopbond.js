@@ -35,6 +35,23 @@ export function rampColor(f, palette = 'default') {
   return `rgb(${c[0]},${c[1]},${c[2]})`;
 }
 
+/**
+ * The ends of a comparison's difference lanes (a run's bonded fraction minus the first run's, in
+ * [-1, 1]): magenta where the run has fewer bonds, sky blue where it has more. The only hues left far
+ * from every status colour of both palettes and from the cursor: from a third of the way out from the
+ * plot background to either end, CIEDE2000 stays at 20 or more from each (client_units checks).
+ */
+export const DIFF_ENDS = Object.freeze({ fewer: [192, 0, 176], more: [0, 128, 252] });
+
+/** A difference in [-1, 1] (clamped) → CSS colour: the plot background at 0, DIFF_ENDS at ±1. */
+export function diffColor(d, palette = 'default') {
+  const bg = rampOf(palette)[0];
+  const end = d < 0 ? DIFF_ENDS.fewer : DIFF_ENDS.more;
+  const t = Math.min(1, Math.abs(d));
+  const c = bg.map((v, k) => Math.round(v + (end[k] - v) * t));
+  return `rgb(${c[0]},${c[1]},${c[2]})`;
+}
+
 const MARK_CSS = 8; // an event diamond's size: lanes thinner than this get aggregated marks
 const BIN_CSS = 8; // width of one aggregated mark's bin
 

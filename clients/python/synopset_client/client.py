@@ -79,6 +79,21 @@ class Client:
         rows = [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(io.StringIO(text))]
         return _table(rows)
 
+    def compare(self, datasets, clock=None, buckets=None):
+        """Runs with the same number of strands lined up on one clock ("step" or "fraction") in `buckets`
+        slices: the answer of /api/compare as a dict (datasets, clock, runs, buckets, milestones)."""
+        return self._json("/api/compare", datasets=",".join(datasets), clock=clock, buckets=buckets)
+
+    def compare_table(self, datasets, clock=None, buckets=None):
+        """The same comparison as rows of its CSV (bucket, clock_from, clock_to, dataset, frame_from,
+        frame_to, strand, bonded, correct, diff; None where a run has no frame in the bucket), as a
+        DataFrame, or a list of dicts without pandas."""
+        text = self._get("/api/compare", datasets=",".join(datasets), clock=clock, buckets=buckets,
+                         format="csv").decode("utf-8")
+        rows = [{k: v if k == "dataset" else (None if v == "" else _number(v)) for k, v in row.items()}
+                for row in csv.DictReader(io.StringIO(text))]
+        return _table(rows)
+
     def bonds(self, dataset_id, frame):
         """One frame's pairs, per-nucleotide statuses and per-strand counts (a dict)."""
         return self._json(f"{self._dataset(dataset_id)}/frames/{int(frame)}/bonds")

@@ -1,4 +1,5 @@
-"""synopset_client against a real server on the oxDNA runs of tests/data (duplex20-melt: 40 nt, 2 strands)."""
+"""synopset_client against a real server on the oxDNA runs of tests/data (duplex20-melt: 40 nt, 2 strands;
+duplex20-zstd-85C, the same duplex at 85 C, to compare with)."""
 
 import csv
 import io
@@ -10,6 +11,7 @@ import pytest
 from synopset_client import Client, SynopsetError
 
 DATASET = "duplex20-melt"
+OTHER = "duplex20-zstd-85C"
 
 
 @pytest.fixture(scope="session")
@@ -18,8 +20,8 @@ def client(server):
     deadline = time.time() + 60
     # Ready and the SynopBond table complete (analysis runs in the background).
     while time.time() < deadline:
-        meta = c._json("/api/datasets/" + DATASET)
-        if meta["ready"] and meta["progress"]["bonds"]["complete"]:
+        metas = [c._json("/api/datasets/" + d) for d in (DATASET, OTHER)]
+        if all(m["ready"] and m["progress"]["bonds"]["complete"] for m in metas):
             return c
         time.sleep(0.1)
     pytest.fail("the dataset did not become ready")
@@ -121,3 +123,28 @@ def test_view_url_and_iframe(client, server):
     frame = client.view(DATASET)
     assert isinstance(frame, ipython.IFrame)
     assert frame.src == f"{server}/?dataset={DATASET}"
+
+
+def test_compare_json_and_table_agree(client):
+    c = client.compare([DATASET, OTHER], clock="fraction", buckets=4)
+    assert c["datasets"] == [DATASET, OTHER]
+    assert c["clock"] == "fraction"
+    assert len(c["buckets"]) == 4
+    assert set(c["milestones"]) == {DATASET, OTHER}
+    assert set(c["milestones"][DATASET]) == {"25", "50", "75"}
+    rows = client.compare_table([DATASET, OTHER], clock="fraction", buckets=4)
+    try:
+        rows = rows.to_dict("records")
+    except AttributeError:  # no pandas: the list of dicts itself
+        pass
+    assert len(rows) == 4 * 2 * 2  # buckets x runs x strands
+    for row in rows:
+        k, r, s = row["bucket"], [DATASET, OTHER].index(row["dataset"]), row["strand"] - 1
+        assert row["bonded"] == c["buckets"][k]["bonded"][r][s]
+        if r == 0:
+            assert row["diff"] is None or row["diff"] != row["diff"]  # None, or NaN in a DataFrame
+        else:
+            assert row["diff"] == c["buckets"][k]["diff"][0][s]
+    with pytest.raises(SynopsetError) as e:
+        client.compare([DATASET], buckets=4)
+    assert (e.value.status, e.value.code) == (400, "bad_query")
