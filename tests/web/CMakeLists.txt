@@ -30,3 +30,9 @@ set_tests_properties(web.e2e PROPERTIES
 add_test(NAME web.e2e_mock COMMAND ${SYNOPSET_NODE} --test "${web_dir}/e2e.test.mjs" WORKING_DIRECTORY "${web_dir}")
 set_tests_properties(web.e2e_mock PROPERTIES
   FIXTURES_REQUIRED web_node_modules RESOURCE_LOCK chromium TIMEOUT 300 ENVIRONMENT "SYNOPSET_E2E_MOCK=1;SYNOPSET_E2E_OUT=${CMAKE_BINARY_DIR}/test-artifacts/web/mock")
+
+# The comparison page (?compare=A,B) against a real server of two runs of the same duplex.
+add_test(NAME web.e2e_compare COMMAND ${SYNOPSET_NODE} --test "${web_dir}/compare.test.mjs" WORKING_DIRECTORY "${web_dir}")
+set_tests_properties(web.e2e_compare PROPERTIES
+  FIXTURES_REQUIRED web_node_modules RESOURCE_LOCK chromium TIMEOUT 300
+  ENVIRONMENT "SYNOPSET_BINARY=$<TARGET_FILE:synopset>;SYNOPSET_DATASETS=${SYNOPSET_TRIMMED_RUNS}/duplex20-melt:${SYNOPSET_TRIMMED_RUNS}/duplex20-zstd-85C;SYNOPSET_E2E_OUT=${CMAKE_BINARY_DIR}/test-artifacts/web/compare")

@@ -10,6 +10,7 @@ import { INTERACTIVE_RESOLUTION, formatSpeed, frameReadout, renderNote } from '.
 import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
+import { bucketsFor, cellColor, compareRows, milestoneX } from '../../web-client/js/compare.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -194,4 +195,34 @@ test('the frame readout is 1-based, says the total is an estimate while indexing
   assert.equal(frameReadout(1999, 5, { ...cold, pending_seek: 29999 }),
     'frame 2,000 of ~370,000 · step 5 · 2,000 indexed · waiting for frame 30,000');
   assert.equal(frameReadout(0, undefined, null), 'frame 1 of – · step –');
+});
+
+test('the comparison figure: rows per run and difference lanes, cells from the answer, milestones on its clock', () => {
+  const answer = {
+    clock: 'fraction', clock_from: 0, clock_to: 1,
+    runs: [{ dataset: 'hot', first_step: 1000, last_step: 3000, strand_lengths: [10, 20], direction: 'disassembly' },
+      { dataset: 'cold', first_step: 0, last_step: 100, strand_lengths: [10, 20], direction: 'flat' }],
+    buckets: [{ bonded: [[1, 0.5], null], diff: [null] }, { bonded: [[0.2, 0.4], [0.1, 0.9]], diff: [[-0.1, 0.5]] }],
+    milestones: { hot: { 25: 2500, 50: null, 75: 1000 }, cold: { 25: null, 50: null, 75: null } },
+  };
+  const rows = compareRows(answer);
+  assert.deepEqual(rows.map((r) => `${r.kind}:${r.run}:${r.strand ?? '-'}`),
+    ['milestones:0:-', 'bonded:0:0', 'bonded:0:1', 'milestones:1:-', 'bonded:1:0', 'bonded:1:1', 'head:1:-', 'diff:1:0', 'diff:1:1']);
+  assert.equal(rows[0].label, 'hot · disassembly');
+  assert.equal(rows[6].label, 'cold − hot');
+  assert.equal(cellColor(answer, rows[2], 0), rampColor(0.5));
+  assert.equal(cellColor(answer, rows[4], 0), null); // cold has no frame in bucket 0
+  assert.equal(cellColor(answer, rows[5], 1, 'cvd'), rampColor(0.9, 'cvd'));
+  assert.equal(cellColor(answer, rows[7], 0), null);
+  assert.equal(cellColor(answer, rows[7], 1), diffColor(-0.1));
+  assert.equal(cellColor(answer, rows[8], 1), diffColor(0.5));
+  assert.equal(cellColor(answer, rows[0], 1), null);
+  assert.equal(milestoneX(answer, 0, 2500), 0.75); // by fraction: a quarter before hot's end
+  assert.equal(milestoneX({ ...answer, clock: 'step', clock_from: 1000, clock_to: 3000 }, 0, 1500), 0.25);
+  // One bucket per pixel, no more than the shortest run's frame gaps; runs not ready yet do not count.
+  const list = [{ id: 'hot', frames: 61 }, { id: 'cold', frames: 100 }, { id: 'other', frames: 5 }, { id: 'new' }];
+  assert.equal(bucketsFor(800.7, list, ['hot', 'cold']), 60);
+  assert.equal(bucketsFor(40, list, ['hot', 'cold']), 40);
+  assert.equal(bucketsFor(800, list, ['cold', 'new']), 99);
+  assert.equal(bucketsFor(0, list, ['new']), 1);
 });

@@ -10,6 +10,7 @@ import { StrandPanel } from './strands.js';
 import { Controls } from './controls.js';
 import { StatusKey } from './status_key.js';
 import { TypeKeys } from './type_keys.js';
+import { startCompare } from './compare.js';
 
 const $ = (id) => document.getElementById(id);
 const TOAST_MS = 7000;
@@ -490,8 +491,23 @@ function datasetPhase(d) {
   return ` · ${p.phase}${p.error ? `: ${p.error}` : ''}`;
 }
 
+/** ?palette= in the URL, else this browser's last choice; undefined: the server's default. */
+function askedPalette(params) {
+  let asked = params.get('palette');
+  try {
+    asked = asked ?? localStorage.getItem(PALETTE_STORE);
+  } catch (e) {
+    /* storage refused: the server's default */
+  }
+  return PALETTES.includes(asked) ? asked : undefined;
+}
+
 async function start() {
   const params = new URLSearchParams(location.search);
+  if (params.get('compare')) {
+    startCompare(params.get('compare').split(','), params.get('clock'), askedPalette(params) ?? 'default', $);
+    return;
+  }
   let dataset = params.get('dataset');
   if (!dataset) dataset = await chooseDataset();
   if (!dataset) return;
@@ -501,14 +517,7 @@ async function start() {
   u.searchParams.set('dataset', dataset);
   u.searchParams.set('session', session);
   history.replaceState(null, '', u);
-  // ?palette= in the URL, else this browser's last choice, else the server's default.
-  let asked = params.get('palette');
-  try {
-    asked = asked ?? localStorage.getItem(PALETTE_STORE);
-  } catch (e) {
-    /* storage refused: the server's default */
-  }
-  const palette = PALETTES.includes(asked) ? asked : undefined;
+  const palette = askedPalette(params);
   // The server's bounds (image size, …) before the first message: the page never asks for more.
   try {
     applyLimits(await fetchJson('/api/limits'));

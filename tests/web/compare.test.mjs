@@ -1,0 +1,126 @@
+// The comparison page (?compare=A,B) in headless Chromium against a real `synopset serve` of two runs:
+// the stacked figure shows, cell by cell, the colours of the server's /api/compare answer.
+//   SYNOPSET_BINARY=build/synopset SYNOPSET_DATASETS=DIR_A:DIR_B node --test compare.test.mjs
+import { after, before, test } from 'node:test';
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
+import { createServer } from 'node:net';
+import { tmpdir } from 'node:os';
+import { basename, join } from 'node:path';
+import { chromium } from 'playwright-core';
+
+import { cellColor } from '../../web-client/js/compare.js';
+import { plotBackground } from '../../web-client/js/synopbond.js';
+
+const DEADLINE_MS = 60_000;
+const CHROMIUM = process.env.SYNOPSET_CHROMIUM || '/usr/bin/chromium';
+const FLAGS = ['--no-sandbox', '--disable-gpu', '--disable-quic', '--disable-background-networking',
+  '--disable-component-update', '--disable-sync', '--no-first-run'];
+const tmp = mkdtempSync(join(tmpdir(), 'synopset-compare-'));
+const shots = process.env.SYNOPSET_E2E_OUT || join(tmp, 'shots');
+mkdirSync(shots, { recursive: true });
+const dirs = (process.env.SYNOPSET_DATASETS || '').split(':').filter(Boolean);
+const ids = dirs.map((d) => basename(d));
+let server;
+let serverLog = '';
+let base;
+let context;
+
+function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.once('error', reject);
+    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
+  });
+}
+
+async function until(what, fn, ms = DEADLINE_MS) {
+  const end = Date.now() + ms;
+  let last;
+  for (;;) {
+    try {
+      last = await fn();
+      if (last) return last;
+    } catch (e) {
+      last = e;
+    }
+    if (Date.now() > end) throw new Error(`timed out waiting for ${what} (last: ${last})\n${serverLog.slice(-3000)}`);
+    await new Promise((r) => setTimeout(r, 200));
+  }
+}
+
+before(async () => {
+  assert.ok(process.env.SYNOPSET_BINARY && dirs.length === 2, 'set SYNOPSET_BINARY and SYNOPSET_DATASETS=A:B');
+  const port = await freePort();
+  server = spawn(process.env.SYNOPSET_BINARY, ['serve', ...dirs, '--host', '127.0.0.1', '--port', String(port),
+    '--cache-dir', join(tmp, 'cache')], { stdio: ['ignore', 'pipe', 'pipe'] });
+  server.stdout.on('data', (d) => { serverLog += d; });
+  server.stderr.on('data', (d) => { serverLog += d; });
+  base = `http://127.0.0.1:${port}/`;
+  await until('/api/health', async () => (await fetch(`${base}api/health`)).ok);
+  context = await chromium.launchPersistentContext(join(tmp, 'profile'), {
+    executablePath: CHROMIUM, headless: true, args: FLAGS, viewport: { width: 1000, height: 700 }, deviceScaleFactor: 1,
+  });
+});
+
+after(async () => {
+  await context?.close().catch(() => {});
+  if (server && server.exitCode === null) server.kill('SIGTERM');
+  if (!process.env.SYNOPSET_E2E_OUT) rmSync(tmp, { recursive: true, force: true });
+});
+
+test('?compare=A,B draws both runs and the difference lanes in the colours of /api/compare', async () => {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  // The page asks again while the tables are computed (503 bonds_incomplete), then draws.
+  await page.goto(`${base}?compare=${ids.join(',')}&clock=fraction`);
+  const shown = await until('the comparison drawn', () => page.evaluate(() => {
+    const c = window.synopset?.compare;
+    if (c?.error) throw new Error(c.error);
+    return c?.layout ? { url: c.url, rows: c.layout.rows, tops: c.layout.tops, rowH: c.layout.rowH,
+      colX: [...Array(c.answer.buckets.length + 1).keys()].map((k) => c.layout.colX(k)) } : null;
+  }));
+  await page.screenshot({ path: join(shots, 'compare.png') });
+  const answer = await (await fetch(shown.url)).json();
+  assert.deepEqual(answer.datasets, ids);
+  assert.equal(answer.clock, 'fraction');
+  const strands = answer.runs[0].strand_lengths.length;
+  assert.equal(shown.rows.filter((r) => r.kind === 'bonded').length, 2 * strands);
+  assert.equal(shown.rows.filter((r) => r.kind === 'diff').length, strands);
+  assert.match(await page.textContent('#dataset-name'), new RegExp(`${ids[0]} vs ${ids[1]}`));
+  // Every drawn row, at the middle of a few buckets: the pixel is the cell's colour (the background where
+  // the run has no frame).
+  const n = answer.buckets.length;
+  const probes = [];
+  shown.rows.forEach((row, i) => {
+    if (row.kind !== 'bonded' && row.kind !== 'diff') return;
+    for (const k of [0, Math.floor(n / 3), Math.floor((2 * n) / 3), n - 1]) {
+      if (shown.colX[k + 1] - shown.colX[k] < 1) continue;
+      probes.push({ x: Math.floor((shown.colX[k] + shown.colX[k + 1] - 1) / 2), y: shown.tops[i] + Math.floor(shown.rowH / 2),
+        want: cellColor(answer, row, k), row: `${row.kind} ${row.run} ${row.strand}`, k });
+    }
+  });
+  assert.ok(probes.length > 0);
+  const got = await page.evaluate((ps) => {
+    const c = document.getElementById('figure-canvas');
+    const ctx = c.getContext('2d');
+    return ps.map((p) => { const d = ctx.getImageData(p.x, p.y, 1, 1).data; return `rgb(${d[0]},${d[1]},${d[2]})`; });
+  }, probes);
+  const background = plotBackground();
+  probes.forEach((p, i) => assert.equal(got[i], p.want ?? background, `${p.row} bucket ${p.k}`));
+  // The two runs differ somewhere, so the difference lanes are not all background.
+  assert.ok(probes.some((p, i) => p.row.startsWith('diff') && got[i] !== background));
+  assert.deepEqual(errors, []);
+});
+
+test('?compare of runs that cannot be compared says why', async () => {
+  const page = await context.newPage();
+  await page.goto(`${base}?compare=${ids[0]},no-such-run`);
+  const text = await until('the error', async () => {
+    const t = await page.textContent('#figure-progress');
+    return t.includes('cannot compare') ? t : null;
+  });
+  assert.match(text, /no dataset 'no-such-run'/);
+});

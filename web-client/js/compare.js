@@ -1,0 +1,144 @@
+// The comparison page (?compare=A,B[&clock=fraction]): the runs' SynopBond figures stacked on one clock
+// (GET /api/compare), then per run after the first a difference lane per strand (its bonded fraction
+// minus the first run's, on diffColor's diverging scale), with each run's 25/50/75 % milestones marked.
+// The lockstep views of a comparison session (issue 25 item 2) are not built yet: this page has no views.
+import { diffColor, plotBackground, rampColor } from './synopbond.js';
+
+/** Width of the row labels left of the plot, CSS pixels. */
+export const COMPARE_GUTTER_CSS = 150;
+const HEAD_CSS = 16; // the milestone strip above each run's lanes
+const MAX_ROW_CSS = 14;
+const RETRY_MS = 1000;
+
+/** The figure's rows top to bottom: each run's milestone strip and strands, then the difference lanes. */
+export function compareRows(answer) {
+  const strands = answer.runs[0].strand_lengths.length;
+  const rows = [];
+  answer.runs.forEach((run, r) => {
+    rows.push({ kind: 'milestones', run: r, label: `${run.dataset} · ${run.direction}` });
+    for (let s = 0; s < strands; ++s) rows.push({ kind: 'bonded', run: r, strand: s, label: `strand ${s + 1}` });
+  });
+  answer.runs.slice(1).forEach((run, i) => {
+    rows.push({ kind: 'head', run: i + 1, label: `${run.dataset} − ${answer.runs[0].dataset}` });
+    for (let s = 0; s < strands; ++s) rows.push({ kind: 'diff', run: i + 1, strand: s, label: `Δ strand ${s + 1}` });
+  });
+  return rows;
+}
+
+/** The CSS colour of `row` in bucket k, or null where the run has no frame in it (or the row has no cells). */
+export function cellColor(answer, row, k, palette = 'default') {
+  const b = answer.buckets[k];
+  if (row.kind === 'bonded') return b.bonded[row.run] === null ? null : rampColor(b.bonded[row.run][row.strand], palette);
+  if (row.kind === 'diff') return b.diff[row.run - 1] === null ? null : diffColor(b.diff[row.run - 1][row.strand], palette);
+  return null;
+}
+
+/** Where a run's milestone step lies along the comparison's clock, 0 (clock_from) .. 1 (clock_to). */
+export function milestoneX(answer, r, step) {
+  const run = answer.runs[r];
+  const span = run.last_step - run.first_step;
+  const c = answer.clock === 'fraction' ? (span === 0 ? 0 : (step - run.first_step) / span) : step;
+  return (c - answer.clock_from) / (answer.clock_to - answer.clock_from || 1);
+}
+
+/** Draws the comparison into `canvas` (CSS width `width`), sizing its height to the rows. */
+function draw(canvas, answer, palette) {
+  const rows = compareRows(answer);
+  const rowH = Math.max(3, Math.min(MAX_ROW_CSS, Math.floor(480 / rows.length)));
+  const tops = [];
+  let y = 0;
+  for (const row of rows) tops.push(y), (y += row.kind === 'milestones' || row.kind === 'head' ? HEAD_CSS : rowH);
+  const width = canvas.parentElement.clientWidth;
+  const dpr = window.devicePixelRatio || 1;
+  canvas.style.height = `${y}px`;
+  canvas.parentElement.style.height = `${y}px`;
+  canvas.width = Math.round(width * dpr);
+  canvas.height = Math.round(y * dpr);
+  const ctx = canvas.getContext('2d');
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  const x0 = COMPARE_GUTTER_CSS, plotW = Math.max(1, width - x0), n = answer.buckets.length;
+  const colX = (k) => x0 + Math.round((k * plotW) / n);
+  ctx.font = '11px system-ui, sans-serif';
+  ctx.textBaseline = 'middle';
+  rows.forEach((row, i) => {
+    const h = row.kind === 'milestones' || row.kind === 'head' ? HEAD_CSS : rowH;
+    ctx.fillStyle = '#c9d1d9';
+    ctx.fillText(row.label, 4, tops[i] + h / 2, x0 - 8);
+    if (row.kind === 'milestones') drawMilestones(ctx, answer, row.run, x0, plotW, tops[i]);
+    if (row.kind !== 'bonded' && row.kind !== 'diff') return;
+    ctx.fillStyle = plotBackground(palette);
+    ctx.fillRect(x0, tops[i], plotW, h);
+    for (let k = 0; k < n; ++k) {
+      const c = cellColor(answer, row, k, palette);
+      if (c === null) continue;
+      ctx.fillStyle = c;
+      ctx.fillRect(colX(k), tops[i], colX(k + 1) - colX(k), h);
+    }
+  });
+  return { rows, tops, rowH, x0, plotW, colX };
+}
+
+function drawMilestones(ctx, answer, r, x0, plotW, top) {
+  const m = answer.milestones[answer.runs[r].dataset];
+  ctx.fillStyle = '#c9d1d9';
+  for (const pct of ['25', '50', '75']) {
+    if (m[pct] === null) continue;
+    const x = x0 + milestoneX(answer, r, m[pct]) * plotW;
+    ctx.fillRect(Math.round(x), top + 2, 1, HEAD_CSS - 4);
+    ctx.fillText(`${pct} %`, Math.round(x) + 3, top + HEAD_CSS / 2);
+  }
+}
+
+/**
+ * Buckets to ask for: one per plot pixel, but no more than the shortest run has frame gaps, so that by
+ * fraction every bucket holds a frame of every run (runs not listed as ready yet: the pixels).
+ */
+export function bucketsFor(plotPx, datasets, ids) {
+  let n = Math.max(1, Math.min(2000, Math.floor(plotPx)));
+  for (const d of datasets) if (ids.includes(d.id) && d.frames > 1) n = Math.min(n, d.frames - 1);
+  return n;
+}
+
+async function compareUrl(ids, clock, plotPx) {
+  const list = await (await fetch(new URL('api/datasets', location.href))).json().catch(() => null);
+  const q = new URLSearchParams({ datasets: ids.join(','), buckets: String(bucketsFor(plotPx, list?.datasets ?? [], ids)) });
+  if (clock) q.set('clock', clock);
+  return new URL(`api/compare?${q}`, location.href).href;
+}
+
+async function fetchCompare(ids, clock, plotPx, shown, say) {
+  for (;;) {
+    const url = await compareUrl(ids, clock, plotPx);
+    shown.url = url;
+    const res = await fetch(url);
+    const body = await res.json().catch(() => null);
+    if (res.ok) return body;
+    const message = body?.error?.message || `HTTP ${res.status}`;
+    if (res.status !== 503) throw new Error(message);
+    say(`waiting: ${message}`);
+    await new Promise((r) => setTimeout(r, RETRY_MS));
+  }
+}
+
+/** Shows the comparison of `ids` in the page's figure section instead of the one-run view. */
+export async function startCompare(ids, clock, palette, $) {
+  document.body.classList.add('comparing');
+  $('dataset-name').textContent = ids.join(' vs ');
+  $('figure-sub').textContent = `bonded fraction per strand by ${clock === 'fraction' ? 'fraction of each run' : 'step'}; Δ lanes: magenta fewer bonds, blue more than ${ids[0]}`;
+  const say = (text, state = 'loading') => { // the figure's note and the page's status badge
+    $('figure-progress').textContent = text;
+    $('conn').dataset.state = state;
+    $('conn-text').textContent = state === 'loading' ? 'loading the comparison…' : state === 'idle' ? 'comparison' : 'cannot compare';
+  };
+  const canvas = $('figure-canvas');
+  const shown = { url: null, answer: null, layout: null, error: null };
+  window.synopset = { compare: shown };
+  try {
+    shown.answer = await fetchCompare(ids, clock, canvas.parentElement.clientWidth - COMPARE_GUTTER_CSS, shown, say);
+    say('', 'idle');
+    shown.layout = draw(canvas, shown.answer, palette);
+  } catch (e) {
+    shown.error = e.message;
+    say(`cannot compare: ${e.message}`, 'failed');
+  }
+}
