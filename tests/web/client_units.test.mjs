@@ -10,7 +10,7 @@ import { INTERACTIVE_RESOLUTION, formatSpeed, frameReadout, renderNote } from '.
 import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
-import { bucketsFor, cellColor, compareRows, milestoneX } from '../../web-client/js/compare.js';
+import { bucketsFor, cellColor, compareRows, eventBucket, milestoneX } from '../../web-client/js/compare.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -225,4 +225,8 @@ test('the comparison figure: rows per run and difference lanes, cells from the a
   assert.equal(bucketsFor(40, list, ['hot', 'cold']), 40);
   assert.equal(bucketsFor(800, list, ['cold', 'new']), 99);
   assert.equal(bucketsFor(0, list, ['new']), 1);
+  // An event's frame lies in the bucket whose frames of its run hold it.
+  const framed = { buckets: [{ frames: [[0, 3], null] }, { frames: [[3, 5], [0, 2]] }] };
+  assert.deepEqual([0, 2, 3, 4, 5].map((f) => eventBucket(framed, 0, f)), [0, 0, 1, 1, -1]);
+  assert.deepEqual([0, 1, 2].map((f) => eventBucket(framed, 1, f)), [1, 1, -1]);
 });

@@ -79,7 +79,7 @@ test('?compare=A,B draws both runs and the difference lanes in the colours of /a
   const shown = await until('the comparison drawn', () => page.evaluate(() => {
     const c = window.synopset?.compare;
     if (c?.error) throw new Error(c.error);
-    return c?.layout ? { url: c.url, rows: c.layout.rows, tops: c.layout.tops, rowH: c.layout.rowH,
+    return c?.marks ? { url: c.url, marks: c.marks, rows: c.layout.rows, tops: c.layout.tops, rowH: c.layout.rowH,
       colX: [...Array(c.answer.buckets.length + 1).keys()].map((k) => c.layout.colX(k)) } : null;
   }));
   await page.screenshot({ path: join(shots, 'compare.png') });
@@ -112,6 +112,18 @@ test('?compare=A,B draws both runs and the difference lanes in the colours of /a
   probes.forEach((p, i) => assert.equal(got[i], p.want ?? background, `${p.row} bucket ${p.k}`));
   // The two runs differ somewhere, so the difference lanes are not all background.
   assert.ok(probes.some((p, i) => p.row.startsWith('diff') && got[i] !== background));
+  // Each run's events that fall on the clock are marked on its strip, in the event colour.
+  let marked = 0;
+  for (const [r, id] of ids.entries()) {
+    const { events } = await (await fetch(`${base}api/datasets/${id}/events`)).json();
+    const onClock = events.filter((e) => answer.buckets.some((b) => b.frames[r] && b.frames[r][0] <= e.frame && e.frame < b.frames[r][1]));
+    assert.equal(shown.marks[r].length, onClock.length, `${id}: one mark per event`);
+    marked += onClock.length;
+  }
+  assert.ok(marked > 0, 'the runs have events');
+  const mark = shown.marks.flat().at(-1);
+  const centre = await page.evaluate(({ x, y }) => [...document.getElementById('figure-canvas').getContext('2d').getImageData(x, y, 1, 1).data].slice(0, 3), mark);
+  assert.deepEqual(centre, [245, 165, 36]);
   assert.deepEqual(errors, []);
 });
 

@@ -1,6 +1,7 @@
 // The comparison page (?compare=A,B[&clock=fraction]): the runs' SynopBond figures stacked on one clock
 // (GET /api/compare), then per run after the first a difference lane per strand (its bonded fraction
-// minus the first run's, on diffColor's diverging scale), with each run's 25/50/75 % milestones marked.
+// minus the first run's, on diffColor's diverging scale), with each run's 25/50/75 % milestones and its
+// events marked.
 // The lockstep views of a comparison session (issue 25 item 2) are not built yet: this page has no views.
 import { diffColor, plotBackground, rampColor } from './synopbond.js';
 
@@ -39,6 +40,37 @@ export function milestoneX(answer, r, step) {
   const span = run.last_step - run.first_step;
   const c = answer.clock === 'fraction' ? (span === 0 ? 0 : (step - run.first_step) / span) : step;
   return (c - answer.clock_from) / (answer.clock_to - answer.clock_from || 1);
+}
+
+/** The bucket whose frames of run `r` include `frame`, or -1 (a frame outside the clock's span). */
+export function eventBucket(answer, r, frame) {
+  return answer.buckets.findIndex((b) => b.frames[r] !== null && b.frames[r][0] <= frame && frame < b.frames[r][1]);
+}
+
+const EVENT_FILL = '#f5a524'; // as the one-run figure's event marks (synopbond.js)
+
+/** Each run's events as marks on its milestone strip: [{x, y, text}] per run. */
+function drawEvents(ctx, answer, events, layout) {
+  const marks = [];
+  answer.runs.forEach((run, r) => {
+    const top = layout.tops[layout.rows.findIndex((row) => row.kind === 'milestones' && row.run === r)];
+    marks.push([]);
+    for (const e of events[r] ?? []) {
+      const k = eventBucket(answer, r, e.frame);
+      if (k < 0) continue;
+      const x = Math.round((layout.colX(k) + layout.colX(k + 1)) / 2), y = top + HEAD_CSS / 2;
+      ctx.fillStyle = EVENT_FILL;
+      ctx.beginPath();
+      ctx.moveTo(x, y - 4);
+      ctx.lineTo(x + 4, y);
+      ctx.lineTo(x, y + 4);
+      ctx.lineTo(x - 4, y);
+      ctx.closePath();
+      ctx.fill();
+      marks[r].push({ x, y, text: e.text });
+    }
+  });
+  return marks;
 }
 
 /** Draws the comparison into `canvas` (CSS width `width`), sizing its height to the rows. */
@@ -137,6 +169,10 @@ export async function startCompare(ids, clock, palette, $) {
     shown.answer = await fetchCompare(ids, clock, canvas.parentElement.clientWidth - COMPARE_GUTTER_CSS, shown, say);
     say('', 'idle');
     shown.layout = draw(canvas, shown.answer, palette);
+    // The events of every run (best effort: a run whose events cannot be read shows none).
+    const events = await Promise.all(ids.map((id) => fetch(new URL(`api/datasets/${encodeURIComponent(id)}/events`, location.href))
+      .then((r) => r.json()).then((b) => b.events ?? []).catch(() => [])));
+    shown.marks = drawEvents(canvas.getContext('2d'), shown.answer, events, shown.layout);
   } catch (e) {
     shown.error = e.message;
     say(`cannot compare: ${e.message}`, 'failed');
