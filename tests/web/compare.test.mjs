@@ -5,13 +5,13 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { basename, join } from 'node:path';
 import { chromium } from 'playwright-core';
 
 import { cellColor } from '../../web-client/js/compare.js';
 import { plotBackground } from '../../web-client/js/synopbond.js';
+import { freePort, untilWith } from './e2e_support.mjs';
 
 const DEADLINE_MS = 60_000;
 const CHROMIUM = process.env.SYNOPSET_CHROMIUM || '/usr/bin/chromium';
@@ -27,28 +27,7 @@ let serverLog = '';
 let base;
 let context;
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.once('error', reject);
-    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => resolve(port)); });
-  });
-}
-
-async function until(what, fn, ms = DEADLINE_MS) {
-  const end = Date.now() + ms;
-  let last;
-  for (;;) {
-    try {
-      last = await fn();
-      if (last) return last;
-    } catch (e) {
-      last = e;
-    }
-    if (Date.now() > end) throw new Error(`timed out waiting for ${what} (last: ${last})\n${serverLog.slice(-3000)}`);
-    await new Promise((r) => setTimeout(r, 200));
-  }
-}
+const until = untilWith(DEADLINE_MS, () => serverLog);
 
 before(async () => {
   assert.ok(process.env.SYNOPSET_BINARY && dirs.length === 2, 'set SYNOPSET_BINARY and SYNOPSET_DATASETS=A:B');

@@ -7,13 +7,13 @@ import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdtempSync, mkdirSync, readFileSync, rmSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 import { GUTTER_CSS, rampColor } from '../../web-client/js/synopbond.js';
+import { freePort, untilWith } from './e2e_support.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const DEADLINE_MS = 60_000; // the machine sometimes runs at half speed: generous deadlines
@@ -31,33 +31,7 @@ const tmp = mkdtempSync(join(tmpdir(), 'synopset-e2e-'));
 const shots = process.env.SYNOPSET_E2E_OUT || join(tmp, 'shots');
 mkdirSync(shots, { recursive: true });
 
-function freePort() {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.once('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const { port } = s.address();
-      s.close(() => resolve(port));
-    });
-  });
-}
-
-async function until(what, fn, ms = DEADLINE_MS) {
-  const end = Date.now() + ms;
-  let last;
-  for (;;) {
-    try {
-      last = await fn();
-      if (last) return last;
-    } catch (e) {
-      last = e;
-    }
-    if (Date.now() > end) {
-      throw new Error(`timed out after ${ms / 1000} s waiting for ${what} (last: ${last})\n--- server log:\n${serverLog.slice(-4000)}`);
-    }
-    await new Promise((r) => setTimeout(r, 200));
-  }
-}
+const until = untilWith(DEADLINE_MS, () => serverLog);
 
 async function startServer() {
   const port = await freePort();
