@@ -10,7 +10,7 @@ import { INTERACTIVE_RESOLUTION, formatSpeed, frameReadout, renderNote } from '.
 import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
-import { bucketsFor, cellColor, compareRows, eventBucket, milestoneX } from '../../web-client/js/compare.js';
+import { bucketAt, bucketsFor, cellColor, compareRows, cursorText, eventBucket, milestoneX } from '../../web-client/js/compare.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -229,4 +229,11 @@ test('the comparison figure: rows per run and difference lanes, cells from the a
   const framed = { buckets: [{ frames: [[0, 3], null] }, { frames: [[3, 5], [0, 2]] }] };
   assert.deepEqual([0, 2, 3, 4, 5].map((f) => eventBucket(framed, 0, f)), [0, 0, 1, 1, -1]);
   assert.deepEqual([0, 1, 2].map((f) => eventBucket(framed, 1, f)), [1, 1, -1]);
+  // The cursor: the bucket under x, and what it reads there.
+  assert.deepEqual([10, 100, 150, 199, 200, 400].map((x) => bucketAt(answer, x, 100, 100)), [-1, 0, 1, 1, 1, 1]);
+  const timed = { ...answer, buckets: [{ ...answer.buckets[0], clock_from: 0, clock_to: 0.5, frames: [[0, 3], null] },
+    { ...answer.buckets[1], clock_from: 0.5, clock_to: 1, frames: [[3, 4], [0, 2]] }] };
+  assert.equal(cursorText(timed, 0), '0.0 % – 50.0 % · hot: frames 1–3 · cold: no frame');
+  assert.equal(cursorText(timed, 1), '50.0 % – 100.0 % · hot: frame 4 · cold: frames 1–2');
+  assert.equal(cursorText({ ...timed, clock: 'step' }, 1), 'step 1 – step 1 · hot: frame 4 · cold: frames 1–2');
 });

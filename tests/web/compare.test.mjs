@@ -103,6 +103,22 @@ test('?compare=A,B draws both runs and the difference lanes in the colours of /a
   const mark = shown.marks.flat().at(-1);
   const centre = await page.evaluate(({ x, y }) => [...document.getElementById('figure-canvas').getContext('2d').getImageData(x, y, 1, 1).data].slice(0, 3), mark);
   assert.deepEqual(centre, [245, 165, 36]);
+  // One cursor: hovering a bucket draws it across both runs' lanes and the difference lanes, and the
+  // readout names each run's frames there.
+  const k = Math.floor(n / 2);
+  const box = await page.locator('#figure-canvas').boundingBox();
+  const x = (shown.colX[k] + shown.colX[k + 1]) / 2;
+  await page.mouse.move(box.x + x, box.y + shown.tops[1] + 2);
+  await until('the cursor', () => page.evaluate(() => window.synopset.compare.cursor >= 0));
+  assert.equal(await page.evaluate(() => window.synopset.compare.cursor), k);
+  const cx = Math.round(x) - 1;
+  const lanes = shown.rows.map((r, i) => i).filter((i) => shown.rows[i].kind !== 'milestones' && shown.rows[i].kind !== 'head');
+  const under = await page.evaluate(({ cx, ys }) => ys.map((y) => [...document.getElementById('figure-canvas').getContext('2d').getImageData(cx, y, 1, 1).data].slice(0, 3)),
+    { cx, ys: lanes.map((i) => shown.tops[i] + 1) });
+  for (const px of under) assert.deepEqual(px, [0x24, 0x46, 0xd8]);
+  const readout = await page.textContent('#figure-progress');
+  for (const [r, id] of ids.entries()) assert.ok(readout.includes(`${id}: frame`) && readout.includes(`${answer.buckets[k].frames[r][1]}`), readout);
+  await page.screenshot({ path: join(shots, 'compare-cursor.png') });
   assert.deepEqual(errors, []);
 });
 

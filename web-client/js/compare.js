@@ -1,9 +1,9 @@
 // The comparison page (?compare=A,B[&clock=fraction]): the runs' SynopBond figures stacked on one clock
 // (GET /api/compare), then per run after the first a difference lane per strand (its bonded fraction
 // minus the first run's, on diffColor's diverging scale), with each run's 25/50/75 % milestones and its
-// events marked.
+// events marked, and one cursor across all of them (hover) that names each run's frames under it.
 // The lockstep views of a comparison session (issue 25 item 2) are not built yet: this page has no views.
-import { diffColor, plotBackground, rampColor } from './synopbond.js';
+import { CURSOR, diffColor, plotBackground, rampColor } from './synopbond.js';
 
 /** Width of the row labels left of the plot, CSS pixels. */
 export const COMPARE_GUTTER_CSS = 150;
@@ -138,6 +138,30 @@ async function compareUrl(ids, clock, plotPx) {
   return new URL(`api/compare?${q}`, location.href).href;
 }
 
+/** The bucket under CSS x of the plot, or -1 left of it. */
+export function bucketAt(answer, x, x0, plotW) {
+  if (x < x0) return -1;
+  return Math.min(answer.buckets.length - 1, Math.max(0, Math.floor(((x - x0) / plotW) * answer.buckets.length)));
+}
+
+const fmtClock = (answer, c) => (answer.clock === 'fraction' ? `${(c * 100).toFixed(1)} %` : `step ${Math.round(c)}`);
+
+/** What the cursor at bucket k reads: the clock span and each run's frames there (1-based, as the page shows). */
+export function cursorText(answer, k) {
+  const b = answer.buckets[k];
+  const runs = answer.runs.map((run, r) => {
+    const f = b.frames[r];
+    if (f === null) return `${run.dataset}: no frame`;
+    return `${run.dataset}: frame${f[1] - f[0] > 1 ? `s ${f[0] + 1}–${f[1]}` : ` ${f[0] + 1}`}`;
+  });
+  return `${fmtClock(answer, b.clock_from)} – ${fmtClock(answer, b.clock_to)} · ${runs.join(' · ')}`;
+}
+
+function drawCursor(ctx, layout, k, height) {
+  ctx.fillStyle = CURSOR;
+  ctx.fillRect(Math.round((layout.colX(k) + layout.colX(k + 1)) / 2) - 1, 0, 2, height);
+}
+
 async function fetchCompare(ids, clock, plotPx, shown, say) {
   for (;;) {
     const url = await compareUrl(ids, clock, plotPx);
@@ -156,23 +180,32 @@ async function fetchCompare(ids, clock, plotPx, shown, say) {
 export async function startCompare(ids, clock, palette, $) {
   document.body.classList.add('comparing');
   $('dataset-name').textContent = ids.join(' vs ');
-  $('figure-sub').textContent = `bonded fraction per strand by ${clock === 'fraction' ? 'fraction of each run' : 'step'}; Δ lanes: magenta fewer bonds, blue more than ${ids[0]}`;
+  $('figure-sub').textContent = `bonded fraction by ${clock === 'fraction' ? 'fraction of each run' : 'step'} · Δ: magenta fewer, blue more bonds than ${ids[0]}`;
   const say = (text, state = 'loading') => { // the figure's note and the page's status badge
     $('figure-progress').textContent = text;
     $('conn').dataset.state = state;
     $('conn-text').textContent = state === 'loading' ? 'loading the comparison…' : state === 'idle' ? 'comparison' : 'cannot compare';
   };
   const canvas = $('figure-canvas');
-  const shown = { url: null, answer: null, layout: null, error: null };
+  const shown = { url: null, answer: null, layout: null, marks: null, cursor: -1, error: null };
   window.synopset = { compare: shown };
   try {
     shown.answer = await fetchCompare(ids, clock, canvas.parentElement.clientWidth - COMPARE_GUTTER_CSS, shown, say);
-    say('', 'idle');
-    shown.layout = draw(canvas, shown.answer, palette);
     // The events of every run (best effort: a run whose events cannot be read shows none).
     const events = await Promise.all(ids.map((id) => fetch(new URL(`api/datasets/${encodeURIComponent(id)}/events`, location.href))
       .then((r) => r.json()).then((b) => b.events ?? []).catch(() => [])));
-    shown.marks = drawEvents(canvas.getContext('2d'), shown.answer, events, shown.layout);
+    const paint = () => {
+      shown.layout = draw(canvas, shown.answer, palette);
+      shown.marks = drawEvents(canvas.getContext('2d'), shown.answer, events, shown.layout);
+      if (shown.cursor >= 0) drawCursor(canvas.getContext('2d'), shown.layout, shown.cursor, canvas.clientHeight);
+      say(shown.cursor >= 0 ? cursorText(shown.answer, shown.cursor) : '', 'idle');
+    };
+    shown.cursor = -1;
+    canvas.addEventListener('pointermove', (e) => {
+      const k = bucketAt(shown.answer, e.offsetX, shown.layout.x0, shown.layout.plotW);
+      if (k !== shown.cursor) (shown.cursor = k), paint();
+    });
+    paint();
   } catch (e) {
     shown.error = e.message;
     say(`cannot compare: ${e.message}`, 'failed');

@@ -23,7 +23,7 @@ const rampOf = (palette) => RAMPS[palette] ?? RAMPS.default;
 export function plotBackground(palette = 'default') {
   return `rgb(${rampOf(palette)[0].join(',')})`;
 }
-const CURSOR = '#2446d8'; // the current frame: blue, a colour no status and no ramp step has
+export const CURSOR = '#2446d8'; // the current frame: blue, a colour no status and no ramp step has
 
 /** Bonded fraction in [0, 1] → CSS colour on the figure's ramp of `palette`. */
 export function rampColor(f, palette = 'default') {
