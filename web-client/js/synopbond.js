@@ -23,7 +23,7 @@ const rampOf = (palette) => RAMPS[palette] ?? RAMPS.default;
 export function plotBackground(palette = 'default') {
   return `rgb(${rampOf(palette)[0].join(',')})`;
 }
-const CURSOR = '#2446d8'; // the current frame: blue, a colour no status and no ramp step has
+export const CURSOR = '#2446d8'; // the current frame: blue, a colour no status and no ramp step has
 
 /** Bonded fraction in [0, 1] → CSS colour on the figure's ramp of `palette`. */
 export function rampColor(f, palette = 'default') {
@@ -32,6 +32,23 @@ export function rampColor(f, palette = 'default') {
   const i = Math.min(ramp.length - 2, Math.floor(t));
   const u = t - i;
   const c = ramp[i].map((v, k) => Math.round(v + (ramp[i + 1][k] - v) * u));
+  return `rgb(${c[0]},${c[1]},${c[2]})`;
+}
+
+/**
+ * The ends of a comparison's difference lanes (a run's bonded fraction minus the first run's, in
+ * [-1, 1]): magenta where the run has fewer bonds, sky blue where it has more. The only hues left far
+ * from every status colour of both palettes and from the cursor: from a third of the way out from the
+ * plot background to either end, CIEDE2000 stays at 20 or more from each (client_units checks).
+ */
+export const DIFF_ENDS = Object.freeze({ fewer: [192, 0, 176], more: [0, 128, 252] });
+
+/** A difference in [-1, 1] (clamped) → CSS colour: the plot background at 0, DIFF_ENDS at ±1. */
+export function diffColor(d, palette = 'default') {
+  const bg = rampOf(palette)[0];
+  const end = d < 0 ? DIFF_ENDS.fewer : DIFF_ENDS.more;
+  const t = Math.min(1, Math.abs(d));
+  const c = bg.map((v, k) => Math.round(v + (end[k] - v) * t));
   return `rgb(${c[0]},${c[1]},${c[2]})`;
 }
 
