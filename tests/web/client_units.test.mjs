@@ -213,6 +213,8 @@ test('an event line shows the 1-based frame, the strand and the kind', () => {
   const label = (id) => `strand ${id}`;
   assert.equal(eventLine({ frame: 1200, strand: 3, kind: 'bond_change', text: 'x' }, label), 'frame 1,201 · strand 3 · bond change');
   assert.equal(eventLine({ frame: 0, strand: 0, kind: 'correct_fraction', text: 'x' }, label), 'frame 1 · whole structure · correct fraction');
+});
+
 test('the comparison figure: rows per run and difference lanes, cells from the answer, milestones on its clock', () => {
   const answer = {
     clock: 'fraction', clock_from: 0, clock_to: 1,
