@@ -34,6 +34,7 @@ add_library(synopset_renderer STATIC
   src/level5_precise_snakes.cpp
   src/level6_all_nt.cpp
   src/level7_atomistic.cpp
+  src/pick.cpp
 )
 add_library(synopset::renderer ALIAS synopset_renderer)
 target_include_directories(synopset_renderer PUBLIC include PRIVATE src)

@@ -75,6 +75,15 @@ ClientMessage read_screenshot(FieldReader& r) {
   return m;
 }
 
+ClientMessage read_pick(FieldReader& r) {
+  Pick m;
+  m.x = r.number("x", 0.0, kMaxPixels);
+  m.y = r.number("y", 0.0, kMaxPixels);
+  if (r.find("seq"))
+    m.seq = static_cast<std::uint32_t>(r.integer64("seq", 0, std::numeric_limits<std::uint32_t>::max()));
+  return m;
+}
+
 ClientMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "hello") return read_hello(r);
   if (type == "play") return Play{};
@@ -99,6 +108,7 @@ ClientMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "give_control") return GiveControl{r.string("to", 256)};
   if (type == "ack")
     return Ack{static_cast<std::uint32_t>(r.integer64("seq", 0, std::numeric_limits<std::uint32_t>::max()))};
+  if (type == "pick") return read_pick(r);
   throw UnknownType("unknown message type '" + type.substr(0, 64) + "'");
 }
 
@@ -149,12 +159,17 @@ struct ClientJson {
   json operator()(const TakeControl&) const { return json::object(); }
   json operator()(const GiveControl& m) const { return {{"to", m.to}}; }
   json operator()(const Ack& m) const { return {{"seq", m.seq}}; }
+  json operator()(const Pick& m) const {
+    json j = {{"x", m.x}, {"y", m.y}};
+    if (m.seq) j["seq"] = *m.seq;
+    return j;
+  }
 };
 
 constexpr const char* kClientTypes[] = {
     "hello",   "play",         "pause",       "seek",         "step",         "speed",
     "level",   "camera",       "auto_camera", "auto_level",   "follow",       "resize",
-    "quality", "strand_order", "screenshot",  "take_control", "give_control", "ack"};
+    "quality", "strand_order", "screenshot",  "take_control", "give_control", "ack", "pick"};
 static_assert(std::size(kClientTypes) == std::variant_size_v<ClientMessage>);
 
 }  // namespace

@@ -62,6 +62,22 @@ struct ServerJson {
     return {{"name", palette_name(m.name)}, {"status", m.status}, {"base", m.base}, {"element", m.element}};
   }
   json operator()(const Error& m) const { return {{"code", m.code}, {"message", m.message}}; }
+  json operator()(const Picked& m) const {
+    auto or_null = [](const auto& v) { return v ? json(*v) : json(nullptr); };
+    return {{"x", m.x},
+            {"y", m.y},
+            {"seq", m.seq},
+            {"frame", m.frame},
+            {"step", m.step},
+            {"nucleotide", or_null(m.nucleotide)},
+            {"strand", or_null(m.strand)},
+            {"base", or_null(m.base)},
+            {"from_5p", or_null(m.from_5p)},
+            {"status", or_null(m.status)},
+            {"partner", or_null(m.partner)},
+            {"design_partner", or_null(m.design_partner)},
+            {"e_hb", or_null(m.e_hb)}};
+  }
   json operator()(const Counts& m) const {
     return {{"frame", m.frame},
             {"correct", m.correct},
@@ -71,8 +87,8 @@ struct ServerJson {
   }
 };
 
-constexpr const char* kServerTypes[] = {"state",   "synopbond", "progress", "events",
-                                        "palette", "error",     "counts"};
+constexpr const char* kServerTypes[] = {"state", "synopbond", "progress", "events",
+                                        "palette", "error",    "counts",   "picked"};
 static_assert(std::size(kServerTypes) == std::variant_size_v<ServerMessage>);
 
 State read_state(FieldReader& r) {
@@ -193,6 +209,31 @@ Counts read_counts(FieldReader& r) {
   return m;
 }
 
+/// An optional index field: null or absent is nullopt.
+std::optional<std::int64_t> index_or_null(FieldReader& r, const char* key) {
+  if (!r.find(key)) return std::nullopt;
+  return r.integer64(key, 0, kMaxFrame);
+}
+
+Picked read_picked(FieldReader& r) {
+  Picked m;
+  m.x = r.number("x", 0.0, 1e9);
+  m.y = r.number("y", 0.0, 1e9);
+  m.seq = static_cast<std::uint32_t>(r.integer64("seq", 0, std::numeric_limits<std::uint32_t>::max()));
+  m.frame = r.integer64("frame", 0, kMaxFrame);
+  m.step = r.integer64("step", std::numeric_limits<std::int64_t>::min() / 2, kMaxFrame * 1024);
+  m.nucleotide = index_or_null(r, "nucleotide");
+  m.strand = index_or_null(r, "strand");
+  if (r.find("base")) m.base = r.string("base", 64);
+  m.from_5p = index_or_null(r, "from_5p");
+  if (r.find("status"))
+    m.status = r.choice("status", {"correct", "incorrect", "unbonded", "single", "single_bonded"});
+  m.partner = index_or_null(r, "partner");
+  m.design_partner = index_or_null(r, "design_partner");
+  if (r.find("e_hb")) m.e_hb = r.number("e_hb", -1e6, 1e6);
+  return m;
+}
+
 ServerMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "state") return read_state(r);
   if (type == "synopbond") return read_synopbond(r);
@@ -201,6 +242,7 @@ ServerMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "palette") return read_palette(r);
   if (type == "error") return Error{r.string("code", 64), r.string("message", 1 << 16, "")};
   if (type == "counts") return read_counts(r);
+  if (type == "picked") return read_picked(r);
   throw UnknownType("unknown message type '" + type.substr(0, 64) + "'");
 }
 

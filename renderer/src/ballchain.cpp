@@ -76,13 +76,18 @@ void append_ballchain(const ChainSpec& chain, const View& view, DrawLayer& out,
   if (chain.points.empty() || chain.points.size() != chain.c.size()) return;
   ChainParams params;
   params.colour_offset = std::uint32_t(out.inside_colours.size());
+  // Entries before this chain's that carry no nucleotide (layers filled by hand) stay -1.
+  out.colour_nucleotides.resize(out.inside_colours.size(), -1);
   if (chain.inside.empty()) {
     out.inside_colours.push_back(0xffffffffu);
     out.contour_colours.push_back(0xffffffffu);
+    out.colour_nucleotides.push_back(-1);
   } else {
     out.inside_colours.insert(out.inside_colours.end(), chain.inside.begin(), chain.inside.end());
-    for (std::size_t i = 0; i < chain.inside.size(); ++i)
+    for (std::size_t i = 0; i < chain.inside.size(); ++i) {
       out.contour_colours.push_back(i < chain.contour.size() ? chain.contour[i] : chain.inside[i]);
+      out.colour_nucleotides.push_back(i < chain.nucleotides.size() ? chain.nucleotides[i] : -1);
+    }
   }
   params.colour_count = std::uint32_t(std::max<std::size_t>(chain.inside.size(), 1));
   params.c_min = chain.c.front();

@@ -116,6 +116,7 @@ void add_snake_layer(const Scene& scene, const View& view, const std::vector<Str
     std::vector<Rgba8> inside, contour;
     heatbar_colours(scene, piece.strand, inside, contour);
     ChainSpec spec = chain_spec(piece.chain, std::move(inside), std::move(contour), 1.0f, 0.0f);
+    spec.nucleotides = scene.strands[std::size_t(piece.strand)].nucleotides;
     for (std::size_t i = 0; i < spec.c.size(); ++i) spec.c[i] = float(piece.first) + float(i);
     if (piece.chain.points.size() > 1 && std::size_t(piece.first) + piece.chain.points.size() >
                                              scene.strands[std::size_t(piece.strand)].nucleotides.size()) {

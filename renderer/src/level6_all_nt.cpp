@@ -75,15 +75,14 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
     const Rgba8 strand_colour = pack_rgba(strand.colour);
     // Backbone spheres are impostors (one chain per strand, one colour): exact spheres at a fraction of
     // the triangles a mesh costs llvmpipe.
+    // Each sphere has its own colour entry (all the strand colour), so that the entry names its nucleotide.
     ChainParams chain;
+    layer.colour_nucleotides.resize(layer.inside_colours.size(), -1);
     chain.colour_offset = std::uint32_t(layer.inside_colours.size());
-    chain.colour_count = 1;
     chain.shade3d = 1.0f;
     chain.halo = 0.0f;
     const std::uint32_t chain_id = std::uint32_t(layer.chains.size());
-    layer.chains.push_back(chain);
-    layer.inside_colours.push_back(strand_colour);
-    layer.contour_colours.push_back(strand_colour);
+    std::uint32_t entries = 0;
     for (std::size_t j = 0; j < strand.nucleotides.size(); ++j) {
       const auto i = std::size_t(strand.nucleotides[j]);
       if (i >= n) continue;
@@ -94,14 +93,19 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
         if (k < n && k != i && glm::dot(d, d) <= max2 &&
             view.sphere_visible(b + 0.5f * d, 0.5f * glm::length(d))) {
           sticks.instances.push_back(instance(stick(b, bb[k], style.backbone_stick_radius), strand_colour));
+          sticks.nucleotides.push_back(std::int32_t(i));
           ++counts.backbone_sticks;
         }
       }
       if (!view.sphere_visible(b, style.base_offset + 1.0f)) continue;
       SphereInstance sphere;
       sphere.centre_radius = glm::vec4(b, style.backbone_radius);
+      sphere.dc_dworld_c.w = float(entries++);
       sphere.chain = chain_id;
       layer.spheres.push_back(sphere);
+      layer.inside_colours.push_back(strand_colour);
+      layer.contour_colours.push_back(strand_colour);
+      layer.colour_nucleotides.push_back(std::int32_t(i));
       ++counts.backbone_spheres;
       if (!oriented || g <= 0.0f) continue;
       const glm::vec3 a3 = glm::normalize(scene.a3[i]);
@@ -117,12 +121,22 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
       const Rgba8 base_col = near ? pack_rgba(base_colour(base)) : status;
       spheres.instances.push_back(
           instance(ellipsoid(centre, a1, a2, a3, g * style.base_semi_axes), base_col));
+      spheres.nucleotides.push_back(std::int32_t(i));
       nearest = std::min(nearest, view.depth_of(centre));
       ++counts.base_ellipsoids;
       counts.base_coloured += near ? 1 : 0;
       sticks.instances.push_back(instance(stick(b, centre, g * style.base_stick_radius), status));
+      sticks.nucleotides.push_back(std::int32_t(i));
       ++counts.base_sticks;
     }
+    if (entries == 0) {  // nothing of the strand in view: one unused entry keeps the chain valid
+      layer.inside_colours.push_back(strand_colour);
+      layer.contour_colours.push_back(strand_colour);
+      layer.colour_nucleotides.push_back(-1);
+      entries = 1;
+    }
+    chain.colour_count = entries;
+    layer.chains.push_back(chain);
   }
   // Level of detail per batch: when even the nearest ellipsoid is only a few pixels across (the usual
   // overview), the coarse unit meshes look the same at a fraction of the triangles.

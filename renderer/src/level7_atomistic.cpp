@@ -27,6 +27,7 @@ std::size_t append_atoms(const Scene& scene, const View& view, DrawLayer& layer)
     params.halo = 1.0f;
     params.sequential_mix = 0.0f;
     const std::uint32_t chain = std::uint32_t(layer.chains.size());
+    layer.colour_nucleotides.resize(layer.inside_colours.size(), -1);
     std::uint32_t colours = 0;
     for (std::int32_t nt : strand.nucleotides) {
       const auto i = std::size_t(nt);
@@ -41,6 +42,7 @@ std::size_t append_atoms(const Scene& scene, const View& view, DrawLayer& layer)
         layer.inside_colours.push_back(
             pack_rgba(glm::mix(element_colour(atom.element), strand.colour, kAtomStrandBlend)));
         layer.contour_colours.push_back(status);
+        layer.colour_nucleotides.push_back(nt);
         SphereInstance sphere;
         sphere.centre_radius = glm::vec4(p, atom.radius);
         sphere.dc_dworld_c = glm::vec4(0.0f, 0.0f, 0.0f, float(colours));
@@ -53,6 +55,7 @@ std::size_t append_atoms(const Scene& scene, const View& view, DrawLayer& layer)
     if (colours == 0) {
       layer.inside_colours.push_back(0xffffffffu);
       layer.contour_colours.push_back(0xffffffffu);
+      layer.colour_nucleotides.push_back(-1);
       colours = 1;
     }
     params.colour_count = colours;

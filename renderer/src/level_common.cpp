@@ -56,8 +56,9 @@ void add_heatbar_layer(const Scene& scene, const View& view, const std::vector<S
     if (chains[s].points.empty()) continue;
     std::vector<Rgba8> inside, contour;
     heatbar_colours(scene, int(s), inside, contour);
-    append_ballchain(chain_spec(chains[s], std::move(inside), std::move(contour), shade3d, 0.0f), view,
-                     layer);
+    ChainSpec spec = chain_spec(chains[s], std::move(inside), std::move(contour), shade3d, 0.0f);
+    spec.nucleotides = scene.strands[s].nucleotides;
+    append_ballchain(spec, view, layer);
     radius_sum += chains[s].radius;
   }
   const float r = chains.empty() ? 1.0f : radius_sum / float(chains.size());

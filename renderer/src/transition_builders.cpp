@@ -56,6 +56,7 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
       contour[j] = pack_rgba(mix_oklab(glm::vec3(unpack_rgba(contour[j])), bar_c, blend.sequential_mix));
     }
     ChainSpec spec = chain_spec(chain, std::move(inside), std::move(contour), blend.shade3d, 0.0f);
+    spec.nucleotides = scene.strands[s].nucleotides;
     spec.halo = blend.shade3d;
     append_ballchain(spec, view, layer);
   }

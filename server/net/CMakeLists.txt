@@ -17,6 +17,8 @@ add_library(synopset_net
   src/render_job.cpp
   src/stream.cpp
   src/stream_policy.cpp
+  src/stream_policy_pick.cpp
+  src/pick_job.cpp
   src/stream_updates.cpp
   src/wire_events.cpp
   src/shared_state.cpp
@@ -34,5 +36,6 @@ target_link_libraries(synopset_net
 target_precompile_headers(synopset_net PRIVATE src/beast.hpp <nlohmann/json.hpp> <spdlog/spdlog.h>)
 # Beast-free by design: compiled without the precompiled header, so that an include of Beast, asio or
 # nlohmann there fails to compile here rather than hiding behind it.
-set_source_files_properties(src/stream_policy.cpp src/render_job.cpp src/wire_events.cpp
+set_source_files_properties(src/stream_policy.cpp src/stream_policy_pick.cpp src/pick_job.cpp src/render_job.cpp
+  src/wire_events.cpp
   PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

@@ -607,3 +607,57 @@ TEST_CASE("while the index is built, state says so and a seek beyond the indexed
   CHECK_FALSE(states.back().second.indexing);
   CHECK(states.back().second.frames_estimated == 8000);
 }
+
+TEST_CASE("pick asks for the scene of the image the member means: its last one, or one it names",
+          "[net][policy][pick]") {
+  Fixture f;
+  f.greet("a");
+  f.join("b");
+  f.msg("b", p::Hello{320, 200, 80, std::nullopt});
+  // Nothing sent yet: nothing to pick.
+  CHECK(error_codes(f.msg("a", p::Pick{10, 20, std::nullopt}), "a") == std::vector<std::string>{"no_image"});
+  auto first = std::make_shared<const renderer::Scene>();
+  f.at(1.0, [&](auto& s, double t) { return s.rendered(frame_bytes(), "", t, std::nullopt, first); });
+  auto picked = f.msg("a", p::Pick{10, 20, std::nullopt});
+  REQUIRE(all<action::Pick>(picked).size() == 1);
+  const auto& job = all<action::Pick>(picked)[0];
+  CHECK(job.to == "a");
+  CHECK(job.seq == 1);
+  CHECK(job.frame == 0);
+  CHECK(job.step == 0);
+  CHECK(job.scene == first);
+  CHECK(job.pick.x == 10);
+  // A member that watches may pick too: it changes nothing.
+  auto watcher = f.msg("b", p::Pick{5, 6, 1u});
+  REQUIRE(to<action::Pick>(watcher, "b").size() == 1);
+  CHECK(error_codes(watcher, "b").empty());
+  // An image never sent is refused.
+  CHECK(error_codes(f.msg("a", p::Pick{1, 1, 7u}), "a") == std::vector<std::string>{"no_image"});
+}
+
+TEST_CASE("pick keeps the scenes of the newest images only, each with the frame it shows", "[net][policy][pick]") {
+  Fixture f;
+  f.greet("a");
+  std::vector<std::shared_ptr<const renderer::Scene>> scenes;
+  const std::size_t n = StreamPolicy::kPickableImages + 2;
+  for (std::size_t k = 0; k < n; ++k) {
+    scenes.push_back(std::make_shared<const renderer::Scene>());
+    const double t = 1.0 + double(k);
+    f.at(t, [&](auto& s, double now) { return s.rendered(frame_bytes(), "", now, std::nullopt, scenes.back()); });
+    f.msg("a", p::Ack{static_cast<std::uint32_t>(k + 1)});
+    f.at(t + 0.5, [&](auto& s, double now) { return s.message("a", p::Seek{std::int64_t(10 * (k + 1))}, now); });
+  }
+  for (std::uint32_t seq = 1; seq <= n; ++seq) {
+    INFO("seq " << seq);
+    const auto a = f.msg("a", p::Pick{0, 0, seq});
+    if (seq <= n - StreamPolicy::kPickableImages) {
+      CHECK(error_codes(a, "a") == std::vector<std::string>{"no_image"});
+      continue;
+    }
+    REQUIRE(all<action::Pick>(a).size() == 1);
+    CHECK(all<action::Pick>(a)[0].scene == scenes[seq - 1]);
+    // Image k shows the frame sought before it was rendered (10 k; the first, frame 0).
+    CHECK(all<action::Pick>(a)[0].frame == std::int64_t(10 * (seq - 1)));
+    CHECK(all<action::Pick>(a)[0].step == std::int64_t(100 * (seq - 1)));
+  }
+}

@@ -11,8 +11,8 @@ using namespace synopset::protocol;
 using nlohmann::json;
 
 namespace {
-const std::set<std::string> kServerTypes = {"state",   "synopbond", "progress", "events",
-                                            "palette", "error",     "counts"};
+const std::set<std::string> kServerTypes = {"state", "synopbond", "progress", "events",
+                                            "palette", "error",    "counts",   "picked"};
 }  // namespace
 
 TEST_CASE("every fixture parses and serialises back to itself", "[protocol]") {
@@ -127,6 +127,42 @@ TEST_CASE("the counts fixture carries its frame and four status counts, bad coun
     bad.erase(field);
     CHECK_FALSE(parse_server_message(bad.dump()));
   }
+}
+
+TEST_CASE("pick's seq is optional, picked carries nulls where nothing is picked", "[protocol]") {
+  auto fixture = parse_client_message(read_fixture("pick.json"));
+  REQUIRE(fixture);
+  CHECK(std::get<Pick>(*fixture.message).seq == 57u);
+  CHECK(std::get<Pick>(*fixture.message).y == 233.5);
+  auto last = parse_client_message(R"({"type":"pick","x":3,"y":4})");
+  REQUIRE(last);
+  CHECK_FALSE(std::get<Pick>(*last.message).seq);
+  CHECK(json::parse(to_json(*last.message)).count("seq") == 0);
+  for (const char* bad : {R"({"type":"pick","x":-1,"y":4})", R"({"type":"pick","x":1})",
+                          R"({"type":"pick","x":1,"y":2,"seq":-3})", R"({"type":"pick","x":"1","y":2})"}) {
+    INFO(bad);
+    CHECK(parse_client_message(bad).error.code == "bad_message");
+  }
+
+  const json full = json::parse(read_fixture("picked.json"));
+  auto picked = parse_server_message(full.dump());
+  REQUIRE(picked);
+  const auto& p = std::get<Picked>(*picked.message);
+  CHECK(p.nucleotide == 417);
+  CHECK(p.strand == 3);
+  CHECK(p.from_5p == 9);
+  CHECK(p.e_hb == Approx(-0.734));
+  // Nothing there: every nucleotide field null, and null again on the way out.
+  json none = full;
+  for (const char* key : {"nucleotide", "strand", "base", "from_5p", "status", "partner", "design_partner", "e_hb"})
+    none[key] = nullptr;
+  auto empty = parse_server_message(none.dump());
+  REQUIRE(empty);
+  CHECK_FALSE(std::get<Picked>(*empty.message).nucleotide);
+  CHECK(json::parse(to_json(*empty.message)) == none);
+  json bad = full;
+  bad["status"] = "bonded";
+  CHECK_FALSE(parse_server_message(bad.dump()));
 }
 
 TEST_CASE("malformed client messages give the listed error code", "[protocol]") {

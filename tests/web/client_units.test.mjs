@@ -10,6 +10,7 @@ import { INTERACTIVE_RESOLUTION, formatSpeed, frameReadout, renderNote } from '.
 import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
+import { imagePixel, pickedLines } from '../../web-client/js/pick.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -131,4 +132,30 @@ test('the frame readout is 1-based, says the total is an estimate while indexing
   assert.equal(frameReadout(1999, 5, { ...cold, pending_seek: 29999 }),
     'frame 2,000 of ~370,000 · step 5 · 2,000 indexed · waiting for frame 30,000');
   assert.equal(frameReadout(0, undefined, null), 'frame 1 of – · step –');
+});
+
+test('pick: a click maps to the pixel of the fitted image, outside it to nothing', () => {
+  // A 200x100 image in a 400x400 canvas: drawn 400x200, 100 canvas pixels from the top.
+  assert.deepEqual(imagePixel(0, 100, 400, 400, 200, 100), { x: 0, y: 0 });
+  assert.deepEqual(imagePixel(399, 299, 400, 400, 200, 100), { x: 199.5, y: 99.5 });
+  assert.equal(imagePixel(10, 50, 400, 400, 200, 100), null);
+  assert.equal(imagePixel(10, 300, 400, 400, 200, 100), null);
+  assert.deepEqual(imagePixel(5, 7, 640, 360, 640, 360), { x: 5, y: 7 });
+});
+
+test('pick: the tooltip names strand, base, 5′ position, status, partner and E_HB, frames 1-based', () => {
+  const fx = JSON.parse(readFileSync(new URL('../../protocol/fixtures/picked.json', import.meta.url), 'utf8'));
+  const text = pickedLines(fx).join('\n');
+  assert.match(text, new RegExp(`strand ${fx.strand} · ${fx.base} · ${fx.from_5p + 1}th from 5′`));
+  assert.match(text, new RegExp(`#${fx.nucleotide}\\b`));
+  assert.match(text, new RegExp(`frame ${fx.frame + 1}\\b`));
+  assert.match(text, new RegExp(`paired with #${fx.partner}, E_HB ${fx.e_hb.toFixed(3)}`));
+  assert.match(text, new RegExp(`design partner #${fx.design_partner}`));
+  assert.match(text, /incorrect/);
+  const none = { ...fx, nucleotide: null, strand: null, base: null, from_5p: null, status: null, partner: null,
+    design_partner: null, e_hb: null };
+  assert.equal(pickedLines(none), null);
+  assert.deepEqual(pickedLines({ ...none, status: 'unbonded' }), [`unbonded part of the bar · frame ${fx.frame + 1}`]);
+  assert.match(pickedLines({ ...fx, partner: null, e_hb: null, design_partner: null }).join('\n'),
+    /no hydrogen bond\nno design partner/);
 });

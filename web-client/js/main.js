@@ -10,6 +10,7 @@ import { StrandPanel } from './strands.js';
 import { Controls } from './controls.js';
 import { StatusKey } from './status_key.js';
 import { TypeKeys } from './type_keys.js';
+import { pickedLines } from './pick.js';
 
 const $ = (id) => document.getElementById(id);
 const TOAST_MS = 7000;
@@ -81,6 +82,8 @@ class App {
       onDecodeError: (f, e) => this.toast('image', `frame ${f.frame + 1} could not be decoded: ${e.message}`),
       onCamera: (op, a, b) => this.camera(op, a, b),
       canSteer: () => this.canSteer(),
+      onPick: (x, y, cx, cy) => this.pick(x, y, cx, cy),
+      onPointerDown: () => this.tooltip(''),
     });
     $('legend-ramp').style.background = rampGradientCss();
     this.statusKey = new StatusKey($('status-key'));
@@ -214,6 +217,7 @@ class App {
       case 'events': return this.figure.setEvents(m.events);
       case 'counts': return this.statusKey.remember(m);
       case 'palette': return this.onPalette(m);
+      case 'picked': return this.onPicked(m);
       case 'error':
         // An error before any state on this connection means the server refused it: stop retrying.
         if (!this.stateOnThisConnection) {
@@ -433,6 +437,19 @@ class App {
     $('toasts').append(t);
     while ($('toasts').children.length > 4) $('toasts').firstChild.remove();
     setTimeout(() => t.remove(), TOAST_MS);
+  }
+
+  /** Asks what the image on screen shows at image pixel (x, y); the answer appears at (clientX, clientY). */
+  pick(x, y, clientX, clientY) {
+    if (!this.lastFrame) return;
+    this.pickAt = { seq: this.lastFrame.seq, x: clientX, y: clientY };
+    this.send(msg.pick(Math.floor(x), Math.floor(y), this.lastFrame.seq));
+  }
+
+  onPicked(m) {
+    if (!this.pickAt || m.seq !== this.pickAt.seq) return;
+    const lines = pickedLines(m);
+    this.tooltip(lines ? lines.join('\n') : '', this.pickAt.x, this.pickAt.y);
   }
 
   tooltip(text, x, y) {

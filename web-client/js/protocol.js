@@ -135,6 +135,12 @@ const CLIENT_CHECKS = {
   take_control: () => {},
   give_control: (m, w) => needStr(m, 'to', w),
   ack: (m, w) => needNum(m, 'seq', w, { int: true, min: 0, max: 0xffffffff }),
+  // Image pixels (origin top-left); seq absent = the last image this client was sent.
+  pick: (m, w) => {
+    needNum(m, 'x', w, { min: 0, max: MAX_IMAGE_SIDE });
+    needNum(m, 'y', w, { min: 0, max: MAX_IMAGE_SIDE });
+    if (m.seq !== undefined) needNum(m, 'seq', w, { int: true, min: 0, max: 0xffffffff });
+  },
 };
 
 /** Names of all client → server message types. */
@@ -203,6 +209,7 @@ export const msg = Object.freeze({
   takeControl: () => encodeClient('take_control'),
   giveControl: (to) => encodeClient('give_control', { to }),
   ack: (seq) => encodeClient('ack', { seq }),
+  pick: (x, y, seq) => encodeClient('pick', seq === undefined ? { x, y } : { x, y, seq }),
 });
 
 // ---------------------------------------------------------------------------------------------
@@ -215,6 +222,8 @@ export const PALETTE_KEYS = Object.freeze({
   base: ['A', 'C', 'G', 'T', 'other'],
   element: ['C', 'N', 'O', 'P', 'H', 'other'],
 });
+/** A nucleotide's five statuses (SPEC §3). */
+export const NUCLEOTIDE_STATUSES = Object.freeze(['correct', 'incorrect', 'unbonded', 'single', 'single_bonded']);
 /** The fields of a `counts` message: its frame, then the four statuses in legend order. */
 export const STATUS_KEYS = Object.freeze(['frame', 'correct', 'single', 'unbonded', 'incorrect']);
 
@@ -300,6 +309,20 @@ const SERVER_CHECKS = {
   // The status counts of a frame, sent right before its image (incorrect includes single_bonded).
   counts: (m, w) => {
     for (const key of STATUS_KEYS) needNum(m, key, w, { int: true, min: 0 });
+  },
+  // What an image shows at a pixel; the nucleotide fields are null where no nucleotide is drawn.
+  picked: (m, w) => {
+    needNum(m, 'x', w, { min: 0 });
+    needNum(m, 'y', w, { min: 0 });
+    needNum(m, 'seq', w, { int: true, min: 0 });
+    needNum(m, 'frame', w, { int: true, min: 0 });
+    needNum(m, 'step', w, { int: true });
+    for (const key of ['nucleotide', 'strand', 'from_5p', 'partner', 'design_partner']) {
+      need(m[key] === null || (isInt(m[key]) && m[key] >= 0), `${w}: '${key}' must be an index or null`, key);
+    }
+    need(m.base === null || typeof m.base === 'string', `${w}: 'base' must be a string or null`, 'base');
+    need(m.status === null || NUCLEOTIDE_STATUSES.includes(m.status), `${w}: 'status' must be a status or null`, 'status');
+    need(m.e_hb === null || isNum(m.e_hb), `${w}: 'e_hb' must be a number or null`, 'e_hb');
   },
 };
 

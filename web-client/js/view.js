@@ -1,6 +1,7 @@
 // The rendered view: a canvas sized to the viewport in device pixels, JPEG frames decoded in order and
 // drawn (then acknowledged), and mouse/touch gestures turned into camera operations.
 import { frameMime, MAX_IMAGE_PIXELS } from './protocol.js';
+import { CLICK_MAX_MS, CLICK_SLOP_PX, imagePixel } from './pick.js';
 
 const MAX_SIDE = 4096; // the header's u16 allows more; keep renders sane
 const RESIZE_DEBOUNCE_MS = 150;
@@ -9,7 +10,8 @@ const WHEEL_ZOOM_PER_PIXEL = 0.0015;
 export class View {
   /**
    * @param {HTMLElement} el container; @param {HTMLCanvasElement} canvas
-   * @param {object} h onResize(w, h), onDrawn(frame), onCamera(op, args), canSteer()
+   * @param {object} h onResize(w, h), onDrawn(frame), onCamera(op, args), canSteer(),
+   *   onPick(x, y, clientX, clientY) (a click: x, y in pixels of the image shown), onPointerDown()
    */
   constructor(el, canvas, h) {
     this.el = el;
@@ -155,8 +157,31 @@ export class View {
     this.queueCamera_('zoom', factor);
   }
 
+  /** A click (not a drag) on the image: h.onPick with the image pixel under it. Watchers may pick too. */
+  installPick_(shown) {
+    let down = null;
+    this.el.addEventListener('pointerdown', (e) => {
+      down = e.isPrimary && e.button === 0 ? { x: e.clientX, y: e.clientY, t: performance.now() } : null;
+      this.h.onPointerDown?.();
+    });
+    this.el.addEventListener('pointerup', (e) => {
+      if (!down || !shown()) return;
+      const moved = Math.hypot(e.clientX - down.x, e.clientY - down.y);
+      const quick = performance.now() - down.t <= CLICK_MAX_MS;
+      down = null;
+      if (moved > CLICK_SLOP_PX || !quick) return;
+      const r = this.canvas.getBoundingClientRect();
+      const cx = (e.clientX - r.left) * (this.canvas.width / r.width);
+      const cy = (e.clientY - r.top) * (this.canvas.height / r.height);
+      const { width, height } = shown();
+      const px = imagePixel(cx, cy, this.canvas.width, this.canvas.height, width, height);
+      if (px) this.h.onPick?.(px.x, px.y, e.clientX, e.clientY);
+    });
+  }
+
   installGestures_() {
     const el = this.el;
+    this.installPick_(() => this.lastBitmap && { width: this.lastBitmap.width, height: this.lastBitmap.height });
     el.addEventListener('contextmenu', (e) => e.preventDefault());
     el.addEventListener('pointerdown', (e) => {
       if (!this.h.canSteer()) return;

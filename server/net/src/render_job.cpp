@@ -52,9 +52,9 @@ RenderResult draw(const RenderJob& job, RenderContext& ctx, Metrics& metrics) {
   std::optional<scene::SceneBuilder> own;
   scene::SceneBuilder* builder = job.builder.get();
   if (!builder) builder = &own.emplace(job.dataset->source());
-  renderer::Scene scene;
-  builder->build(scene_view(job), scene);
-  ctx.renderer->render(scene, *ctx.image);
+  auto scene = std::make_shared<renderer::Scene>();
+  builder->build(scene_view(job), *scene);
+  ctx.renderer->render(*scene, *ctx.image);
   const auto t1 = Clock::now();
   std::vector<std::uint8_t> encoded;
   if (job.encoding == ImageEncoding::png)
@@ -65,7 +65,8 @@ RenderResult draw(const RenderJob& job, RenderContext& ctx, Metrics& metrics) {
   r.bytes = package(job, *ctx.image, encoded);
   r.width = ctx.image->width;
   r.height = ctx.image->height;
-  r.counts = status_counts(job.view.frame, scene.status);
+  r.counts = status_counts(job.view.frame, scene->status);
+  if (job.keep_scene) r.scene = std::move(scene);
   metrics.render_us_total += micros(t1 - t0);
   metrics.encode_us_total += micros(Clock::now() - t1);
   metrics.frames_rendered_total++;

@@ -35,6 +35,7 @@ struct RenderJob {
   /// Set: the bytes are a binary frame message (a header of this kind with sequence 0, then the image;
   /// the sender numbers it with protocol::write_sequence). Unset: the encoded image alone.
   std::optional<protocol::FrameKind> frame_kind;
+  bool keep_scene = false;  ///< hand the scene drawn back in RenderResult::scene (stream frames: `pick`)
 };
 
 /// Why a job gave no image. Every image path answers with these (REST as status codes, WebSocket as
@@ -52,6 +53,8 @@ struct RenderResult {
   std::string message;
   /// The status counts of the scene drawn (view.frame), so a legend matches the picture; unset on error.
   std::optional<protocol::Counts> counts;
+  /// The scene drawn, when the job asked to keep it (immutable from here on; any thread may read it).
+  std::shared_ptr<const renderer::Scene> scene;
 };
 
 /// The scene pipeline's view for a job: the view state's frame, time, level, camera, size and strand

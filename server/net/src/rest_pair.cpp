@@ -34,12 +34,6 @@ std::optional<HttpResponse> read_index(const std::map<std::string, std::string>&
   return std::nullopt;
 }
 
-std::string base_name(const trajectory::Topology& top, std::int32_t i) {
-  const char letter = top.base_letter[static_cast<std::size_t>(i)];
-  return letter == '?' ? "type " + std::to_string(top.base_type[static_cast<std::size_t>(i)])
-                       : std::string(1, letter);
-}
-
 std::string exclusion_reason(const trajectory::Topology& top, std::int32_t i, std::int32_t j,
                              analysis::PairExclusion why) {
   if (why == analysis::PairExclusion::backbone_neighbours)
@@ -61,6 +55,12 @@ json terms_json(const analysis::HbTerms& t) {
 }
 
 }  // namespace
+
+std::string base_name(const trajectory::Topology& top, std::int32_t i) {
+  const char letter = top.base_letter[static_cast<std::size_t>(i)];
+  return letter == '?' ? "type " + std::to_string(top.base_type[static_cast<std::size_t>(i)])
+                       : std::string(1, letter);
+}
 
 HttpResponse frame_pair(const Dataset& d, std::size_t frame,
                         const std::map<std::string, std::string>& query) {

@@ -8,6 +8,9 @@
 
 namespace synopset::net {
 
+/// Nucleotide i's base as people read it: "A", "C", "G", "T", "U", or "type N" for a custom base.
+std::string base_name(const trajectory::Topology& top, std::int32_t i);
+
 /// `{"frame", "step", "i", "j", "model", "e_hb", "bonded", "threshold", "terms"}`: the pair's E_HB in
 /// frame n and its factors (analysis::hb_terms: r_hb, f1, theta1-4/7/8 in radians, f4_theta*), from the
 /// code that decides pairing. A pair that cannot bond whatever its geometry (bases not Watson-Crick

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "pick_job.hpp"
 #include "render_job.hpp"
 #include "wire_events.hpp"
 
@@ -118,10 +119,23 @@ void Stream::run(const action::Render& a) {
   job.quality = a.quality;
   job.jpeg_quality = a.view.jpeg_quality;
   job.frame_kind = protocol::FrameKind::stream_jpeg;
+  job.keep_scene = true;
   submit_frame(render_, metrics_, std::move(job), [self = shared_from_this()](RenderResult r) {
     asio::post(self->strand_, [self, r = std::move(r)] {
-      self->execute(self->policy_.rendered(r.bytes, r.message, self->now_s(), r.counts));
+      self->execute(self->policy_.rendered(r.bytes, r.message, self->now_s(), r.counts, r.scene));
     });
+  });
+}
+
+void Stream::run(const action::Pick& a) {
+  // Answered from the render thread straight to the member (ClientLink is thread-safe), as screenshots.
+  std::weak_ptr<ClientLink> to = link(a.to);
+  PickJob job{dataset_, a.scene, a.pick, a.seq, a.frame, a.step};
+  submit_pick(render_, metrics_, a.to, std::move(job), [self = shared_from_this(), to](protocol::ServerMessage m) {
+    auto l = to.lock();
+    if (!l) return;
+    if (std::holds_alternative<protocol::Error>(m)) self->metrics_.ws_errors_sent_total++;
+    l->send_text(std::make_shared<const std::string>(protocol::to_json(m)));
   });
 }
 

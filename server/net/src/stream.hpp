@@ -50,6 +50,7 @@ class Stream : public std::enable_shared_from_this<Stream> {
   void run(const action::Render& a);
   void run(const action::Screenshot& a);
   void run(const action::ArmTimer& a);
+  void run(const action::Pick& a);
   /// Queues `text` for member `to` (empty: every member); counts error messages.
   void send_text(const std::string& to, std::shared_ptr<const std::string> text, Coalesce kind, bool error);
   std::shared_ptr<ClientLink> link(const std::string& id) const;

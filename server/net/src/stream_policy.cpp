@@ -69,6 +69,8 @@ Actions StreamPolicy::message(const std::string& id, const p::ClientMessage& mes
     hello(*m, message, now);
   } else if (const auto* shot = std::get_if<p::Screenshot>(&message)) {
     screenshot(*m, *shot, now);
+  } else if (const auto* what = std::get_if<p::Pick>(&message)) {
+    pick(*m, *what);
   } else if (std::holds_alternative<p::TakeControl>(message)) {
     controller_ = id;
     broadcast_state(now);
@@ -204,7 +206,8 @@ void StreamPolicy::maybe_render(double now) {
 }
 
 Actions StreamPolicy::rendered(std::shared_ptr<std::vector<std::uint8_t>> frame, const std::string& error,
-                               double now_s, std::optional<p::Counts> counts) {
+                               double now_s, std::optional<p::Counts> counts,
+                               std::shared_ptr<const renderer::Scene> scene) {
   render_in_flight_ = false;
   if (!frame) {
     if (!render_error_sent_) send("", p::Error{"render_failed", error});
@@ -214,6 +217,7 @@ Actions StreamPolicy::rendered(std::shared_ptr<std::vector<std::uint8_t>> frame,
   render_error_sent_ = false;
   // Numbered before anyone sees the buffer.
   p::write_sequence(*frame, ++seq_);
+  keep_for_pick(std::move(scene));
   last_frame_ = std::move(frame);
   last_counts_ = std::move(counts);
   for (auto& m : members_) deliver(m);

@@ -73,10 +73,20 @@ struct Screenshot {
 struct ArmTimer {
   double at_s = 0.0;
 };
+/// Answer member `to`'s `pick` of image `seq` (drawn from `scene`, frame `frame`) with `picked`.
+struct Pick {
+  std::string to;
+  protocol::Pick pick;
+  std::uint32_t seq = 0;
+  std::int64_t frame = 0;
+  std::int64_t step = 0;
+  std::shared_ptr<const renderer::Scene> scene;
+};
 }  // namespace action
 
 using Action = std::variant<action::Send, action::SendSynopBond, action::SendEvents, action::SendFrame,
-                            action::SkipFrame, action::Render, action::Screenshot, action::ArmTimer>;
+                            action::SkipFrame, action::Render, action::Screenshot, action::ArmTimer,
+                            action::Pick>;
 using Actions = std::vector<Action>;
 
 /// The decisions of one stream as a pure state machine: time (seconds since the stream began) and
@@ -96,6 +106,8 @@ class StreamPolicy {
   static constexpr double kSynopbondIntervalS = 1.0;  ///< refinements while the analysis runs
   static constexpr double kEventsIntervalS = 2.0;
   static constexpr int kMaxColumns = 4096;  ///< SynopBond columns a member may ask for (hello.width)
+  /// Images whose scenes are kept for `pick` (the newest; a member is at most kMaxUnacked behind).
+  static constexpr std::size_t kPickableImages = kMaxUnacked + 2;
 
   struct Settings {
     std::string name;        ///< session name (`state.session`)
@@ -119,9 +131,11 @@ class StreamPolicy {
   Actions tick(const DatasetFacts& facts, double now_s);
   /// The Render in flight finished: `frame` is a frame message with sequence 0 (numbered here), or
   /// null with `error` saying why. `counts` are the status counts of the scene drawn: each member that
-  /// gets this frame gets them right before it (a member that skips the frame gets neither).
+  /// gets this frame gets them right before it (a member that skips the frame gets neither). `scene` is
+  /// the scene drawn, kept for `pick` (null: this image cannot be picked).
   Actions rendered(std::shared_ptr<std::vector<std::uint8_t>> frame, const std::string& error, double now_s,
-                   std::optional<protocol::Counts> counts = std::nullopt);
+                   std::optional<protocol::Counts> counts = std::nullopt,
+                   std::shared_ptr<const renderer::Scene> scene = nullptr);
   /// The timer armed by ArmTimer fired.
   Actions timer(double now_s);
 
@@ -152,6 +166,9 @@ class StreamPolicy {
   void schedule(double at_s);
   void deliver(Member& m);
   void screenshot(const Member& m, const protocol::Screenshot& shot, double now);
+  /// `pick` (stream_policy_pick.cpp): any member, of an image it was sent that is still kept.
+  void pick(const Member& m, const protocol::Pick& pick);
+  void keep_for_pick(std::shared_ptr<const renderer::Scene> scene);
   void send_synopbond(Member& m);
   void send_events(const std::string& to, double now);
   void send_progress();
@@ -178,6 +195,14 @@ class StreamPolicy {
   std::size_t events_frames_sent_ = static_cast<std::size_t>(-1);
   double last_synopbond_s_ = -10.0;
   double last_events_s_ = -10.0;
+  /// The newest images' scenes for `pick`, oldest first (at most kPickableImages).
+  struct Pickable {
+    std::uint32_t seq = 0;
+    std::int64_t frame = 0;
+    std::int64_t step = 0;
+    std::shared_ptr<const renderer::Scene> scene;
+  };
+  std::vector<Pickable> pickable_;
   bool render_error_sent_ = false;   ///< render_failed was sent; cleared by the next good frame
   bool dataset_error_sent_ = false;  ///< dataset_failed was sent (once per stream)
 };

@@ -105,9 +105,18 @@ struct Ack {
   std::uint32_t seq = 0;
 };
 
+/// `pick` {x, y, seq}: what the image with sequence number `seq` (absent: the last image this client was
+/// sent) shows at pixel (x, y): image pixels of the frame header's width x height, origin top-left, +y
+/// down; answered with `picked`.
+struct Pick {
+  double x = 0.0;
+  double y = 0.0;
+  std::optional<std::uint32_t> seq;
+};
+
 using ClientMessage =
     std::variant<Hello, Play, Pause, Seek, Step, Speed, Level, Camera, AutoCamera, AutoLevel, Follow, Resize,
-                 Quality, StrandOrder, Screenshot, TakeControl, GiveControl, Ack>;
+                 Quality, StrandOrder, Screenshot, TakeControl, GiveControl, Ack, Pick>;
 
 // Server -> client JSON messages.
 
@@ -195,7 +204,32 @@ struct Counts {
   bool operator==(const Counts&) const = default;
 };
 
-using ServerMessage = std::variant<State, SynopBond, Progress, Events, Palette, Error, Counts>;
+/// `picked`: the answer to `pick`, for the image `seq` (frame, step as drawn). `nucleotide` (global
+/// 0-based index) is null where nothing, or no single nucleotide, is drawn; then the nucleotide fields are
+/// null too. `strand` is the 1-based id of `/strands`, `from_5p` the 0-based position from the strand's 5'
+/// end, `base` its letter ("A", "C", "G", "T", "U", or "type N"), `status` one of the five statuses as
+/// drawn; on the Progress Bar (no nucleotide order) `status` is the part of the bar at the pixel
+/// (correct, single, unbonded, incorrect). `partner` is the nucleotide's lowest-energy hydrogen-bond
+/// partner in the frame and `e_hb` that pair's energy (null when unbonded); `design_partner` its partner
+/// in the design (null when it has none).
+struct Picked {
+  double x = 0.0;
+  double y = 0.0;
+  std::uint32_t seq = 0;
+  std::int64_t frame = 0;
+  std::int64_t step = 0;
+  std::optional<std::int64_t> nucleotide;
+  std::optional<std::int64_t> strand;
+  std::optional<std::string> base;
+  std::optional<std::int64_t> from_5p;
+  std::optional<std::string> status;
+  std::optional<std::int64_t> partner;
+  std::optional<std::int64_t> design_partner;
+  std::optional<double> e_hb;
+  bool operator==(const Picked&) const = default;
+};
+
+using ServerMessage = std::variant<State, SynopBond, Progress, Events, Palette, Error, Counts, Picked>;
 
 /// The outcome of parsing a message: the message, or an error code (`bad_json`, `bad_message`,
 /// `unknown_type`) with a human-readable message.

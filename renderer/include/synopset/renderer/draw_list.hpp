@@ -70,6 +70,9 @@ struct MeshBatch {
   std::vector<MeshInstance> instances;
   /// Every instance is small on screen: drawn with the coarse unit mesh (a fraction of the triangles).
   bool coarse = false;
+  /// For picking (not uploaded): the global nucleotide index each instance belongs to, parallel to
+  /// `instances`; missing entries or -1: none.
+  std::vector<std::int32_t> nucleotides;
 };
 
 /// One opaque layer: drawn into its own G-buffer, post-processed (normal smoothing, shading, AO,
@@ -80,6 +83,10 @@ struct DrawLayer {
   std::vector<ChainParams> chains;
   std::vector<Rgba8> inside_colours;   ///< per chain entry (identity colour)
   std::vector<Rgba8> contour_colours;  ///< per chain entry (status colour)
+  /// For picking (not uploaded): the global nucleotide index each colour entry stands for, parallel to
+  /// `inside_colours` (the entry a sphere's pixel shows, chosen by c, names the nucleotide drawn there);
+  /// missing entries or -1: none (the Progress Bar).
+  std::vector<std::int32_t> colour_nucleotides;
   std::vector<MeshBatch> meshes;
   /// Sequential scheme (Progress Bar): u in [0, e.x) correct, [e.x, e.y) single, [e.y, e.z)
   /// unbonded, [e.z, 1] incorrect.

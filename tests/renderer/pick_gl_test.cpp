@@ -1,0 +1,214 @@
+// Picking (issue 22) against what the GPU draws: render a known scene, project known sites of its
+// nucleotides, and pick them; the pick's hit mask agrees with the image's non-background pixels.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+
+#include "level5_precise_snakes.hpp"
+#include "level6_all_nt.hpp"
+#include "representation.hpp"
+#include "synopset/renderer/camera_auto.hpp"
+#include "synopset/renderer/colours.hpp"
+#include "synopset/renderer/level_chains.hpp"
+#include "synopset/renderer/pick.hpp"
+#include "synopset/renderer/renderer.hpp"
+#include "test_scenes.hpp"
+
+using namespace synopset::renderer;
+
+namespace {
+
+constexpr int kW = 480, kH = 320;
+
+/// Three straight strands of 10 along x, 3 units apart, every base facing the camera (a1 = +z, the eye
+/// of yaw 0 looks down -z): no nucleotide hides another's site.
+Scene facing_scene() {
+  Scene scene;
+  scene.width = kW;
+  scene.height = kH;
+  int next = 0;
+  for (int s = 0; s < 3; ++s) {
+    SceneStrand strand;
+    strand.id = s + 1;
+    strand.colour = strand_colour(std::size_t(s));
+    for (int k = 0; k < 10; ++k) {
+      strand.nucleotides.push_back(next++);
+      scene.positions.push_back(glm::vec3(0.8f * float(k) - 3.6f, 3.0f * float(s - 1), 0.0f));
+      scene.a1.push_back(glm::vec3(0, 0, 1));
+      scene.a3.push_back(glm::vec3(1, 0, 0));
+      scene.status.push_back(test::pattern_status(next - 1));
+      scene.base.push_back(Base((next - 1) % 4));
+    }
+    scene.strands.push_back(strand);
+  }
+  scene.structure_radius = bounding_radius(scene.positions);
+  scene.camera = fit_camera(Camera{}, scene.positions, float(kW) / float(kH));
+  return scene;
+}
+
+/// Top-left pixel coordinates of a world point in `view`.
+glm::dvec2 pixel_of(const View& view, glm::vec3 world) {
+  const glm::vec2 p = view.project(world);
+  return {double(p.x), double(view.height) - double(p.y)};
+}
+
+bool background_at(const Image& img, double x, double y) {
+  const std::size_t row = std::size_t(img.height - 1 - int(std::floor(y)));  // images are bottom-up
+  const std::size_t at = (row * std::size_t(img.width) + std::size_t(std::floor(x))) * 4;
+  return img.rgba[at] > 245 && img.rgba[at + 1] > 245 && img.rgba[at + 2] > 245;
+}
+
+/// The site of nucleotide i (strand s, k from the 5' end) at which the level draws it, in world units.
+using SiteFn = std::function<glm::vec3(int s, int k, int i)>;
+
+SiteFn site_for(const Scene& scene, const View& view, float level) {
+  if (level == 2.0f || level == 3.0f || level == 4.0f) {
+    const auto chains = level == 2.0f   ? heatbar_chains(scene, view)
+                        : level == 3.0f ? schematic2d_chains(scene, view)
+                                        : schematic3d_chains(scene, view);
+    return [chains](int s, int k, int) { return chains[std::size_t(s)].points[std::size_t(k)]; };
+  }
+  const auto backbone = backbone_sites(scene);
+  // Snakes (and the nucleotides growing out of them) at the backbone; from 6 on the base, in front.
+  if (level < 6.0f) return [backbone](int, int, int i) { return backbone[std::size_t(i)]; };
+  return [scene](int, int, int i) {
+    return scene.positions[std::size_t(i)] + AllNtStyle{}.base_offset * scene.a1[std::size_t(i)];
+  };
+}
+
+/// Picks every nucleotide's site; each must be drawn (not background) and picked as itself.
+void check_sites(Renderer& gl, Scene scene, float level) {
+  scene.level = level;
+  const Image img = gl.render(scene);
+  const DrawList list = build_draw_list(scene);
+  const SiteFn site = site_for(scene, list.view, level);
+  int checked = 0, wrong = 0;
+  for (std::size_t s = 0; s < scene.strands.size(); ++s) {
+    const auto& nts = scene.strands[s].nucleotides;
+    for (std::size_t k = 0; k < nts.size(); ++k) {
+      const glm::dvec2 px = pixel_of(list.view, site(int(s), int(k), nts[k]));
+      INFO("level " << level << ", strand " << s + 1 << ", from_5p " << k << " at " << px.x << ", " << px.y);
+      REQUIRE(px.x >= 0.0);
+      REQUIRE(px.y >= 0.0);
+      REQUIRE(px.x < double(kW));
+      REQUIRE(px.y < double(kH));
+      CHECK_FALSE(background_at(img, px.x, px.y));
+      const PickResult r = pick_draw_list(list, px.x, px.y);
+      CHECK(r.hit);
+      CHECK_FALSE(r.band);
+      CHECK(r.nucleotide == nts[k]);
+      wrong += r.nucleotide != nts[k];
+      ++checked;
+    }
+  }
+  CHECK(checked == int(scene.size()));
+  if (wrong) test::save_image(img, "pick_level_" + std::to_string(int(level * 10)));
+}
+
+/// The pick hits exactly where the image is not background, on a grid (edges may differ by the
+/// anti-aliasing: at most 3 % of the grid points, which lie mostly inside or outside the shapes).
+void check_mask(Renderer& gl, Scene scene, float level) {
+  scene.level = level;
+  const Image img = gl.render(scene);
+  const DrawList list = build_draw_list(scene);
+  int points = 0, drawn = 0, disagree = 0;
+  for (int y = 2; y < kH; y += 6)
+    for (int x = 2; x < kW; x += 6) {
+      const bool shown = !background_at(img, x, y);
+      const bool hit = pick_draw_list(list, x, y).hit;
+      ++points;
+      drawn += shown;
+      disagree += shown != hit;
+    }
+  INFO("level " << level << ": " << drawn << " of " << points << " grid points drawn, " << disagree
+                << " disagree");
+  CHECK(drawn > 20);
+  CHECK(disagree <= std::max(2, drawn * 3 / 100));
+  if (disagree > std::max(2, drawn * 3 / 100)) test::save_image(img, "pick_mask_" + std::to_string(int(level * 10)));
+}
+
+}  // namespace
+
+TEST_CASE("pick returns the nucleotide drawn at its projected site, levels 2-7", "[gl][pick]") {
+  auto gl = Renderer::create();
+  const Scene scene = facing_scene();
+  for (const float level : {2.0f, 3.0f, 4.0f, 5.0f, 5.5f, 6.0f, 6.5f, 7.0f}) check_sites(*gl, scene, level);
+  CHECK(gl->gl_error_count() == 0);
+}
+
+TEST_CASE("pick hits where the image shows something, at every level and between levels", "[gl][pick]") {
+  auto gl = Renderer::create();
+  const Scene scene = facing_scene();
+  for (const float level : {1.0f, 1.5f, 2.0f, 2.5f, 3.0f, 3.5f, 4.0f, 4.5f, 5.0f, 5.5f, 6.0f, 6.5f, 7.0f})
+    check_mask(*gl, scene, level);
+}
+
+TEST_CASE("pick on the Progress Bar gives the part's status and no nucleotide", "[gl][pick]") {
+  auto gl = Renderer::create();
+  Scene scene = test::small_scene(kW, kH);
+  scene.level = 1.0f;
+  const Image img = gl->render(scene);
+  const DrawList list = build_draw_list(scene);
+  const auto colours = sequential_colours(scene.palette);
+  const Status kParts[4] = {Status::correct, Status::single, Status::unbonded, Status::incorrect};
+  int columns = 0, mismatched = 0, seen[4] = {0, 0, 0, 0};
+  const double y = 0.5 * kH;
+  for (int x = 0; x < kW; ++x) {
+    const PickResult r = pick_draw_list(list, x, y);
+    if (!r.hit) {
+      CHECK(background_at(img, x, y));
+      continue;
+    }
+    REQUIRE(r.band);
+    CHECK(r.nucleotide == -1);
+    // The part whose colour the image shows in this column.
+    const std::size_t row = std::size_t(kH - 1 - int(y));
+    const std::uint8_t* px = &img.rgba[(row * kW + std::size_t(x)) * 4];
+    int nearest = 0;
+    float best = 1e9f;
+    for (int c = 0; c < 4; ++c) {
+      const glm::vec3 d = glm::vec3(px[0], px[1], px[2]) / 255.0f - colours[std::size_t(c)];
+      if (glm::dot(d, d) < best) best = glm::dot(d, d), nearest = c;
+    }
+    ++columns;
+    ++seen[nearest];
+    mismatched += kParts[nearest] != *r.band;
+  }
+  INFO(columns << " bar columns, " << mismatched << " show another part than picked");
+  CHECK(columns == progress_bar_length_px(list.view));
+  CHECK(mismatched <= 6);  // the anti-aliased edges between parts
+  for (int c = 0; c < 4; ++c) CHECK(seen[c] > 0);
+}
+
+TEST_CASE("pick finds every nucleotide of Snodin's plane at levels 2 and 3", "[pick]") {
+  Scene scene = test::snodin_world_scene(1280, 720);
+  for (const float level : {2.0f, 3.0f}) {
+    scene.level = level;
+    const DrawList list = build_draw_list(scene);
+    const SiteFn site = site_for(scene, list.view, level);
+    int wrong = 0;
+    for (std::size_t s = 0; s < scene.strands.size(); ++s) {
+      const auto& nts = scene.strands[s].nucleotides;
+      for (std::size_t k = 0; k < nts.size(); ++k) {
+        const glm::dvec2 px = pixel_of(list.view, site(int(s), int(k), nts[k]));
+        wrong += pick_draw_list(list, px.x, px.y).nucleotide != nts[k];
+      }
+    }
+    INFO("level " << level);
+    CHECK(wrong == 0);
+  }
+}
+
+TEST_CASE("pick outside the image or on the background finds nothing", "[pick]") {
+  Scene scene = facing_scene();
+  scene.level = 6.0f;
+  for (const auto& [x, y] : {std::pair{-1.0, 10.0}, {10.0, -0.5}, {double(kW), 10.0}, {10.0, double(kH)},
+                             {1.0, 1.0}, {double(kW) - 1.0, double(kH) - 1.0}}) {
+    INFO(x << ", " << y);
+    const PickResult r = pick(scene, x, y);
+    CHECK_FALSE(r.hit);
+    CHECK(r.nucleotide == -1);
+  }
+}
