@@ -167,9 +167,9 @@ struct ClientJson {
 };
 
 constexpr const char* kClientTypes[] = {
-    "hello",   "play",         "pause",       "seek",         "step",         "speed",
-    "level",   "camera",       "auto_camera", "auto_level",   "follow",       "resize",
-    "quality", "strand_order", "screenshot",  "take_control", "give_control", "ack", "pick"};
+    "hello",      "play",         "pause",        "seek",   "step",   "speed",   "level",
+    "camera",     "auto_camera",  "auto_level",   "follow", "resize", "quality", "strand_order",
+    "screenshot", "take_control", "give_control", "ack",    "pick"};
 static_assert(std::size(kClientTypes) == std::variant_size_v<ClientMessage>);
 
 }  // namespace

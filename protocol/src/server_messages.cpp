@@ -87,8 +87,8 @@ struct ServerJson {
   }
 };
 
-constexpr const char* kServerTypes[] = {"state", "synopbond", "progress", "events",
-                                        "palette", "error",    "counts",   "picked"};
+constexpr const char* kServerTypes[] = {"state",   "synopbond", "progress", "events",
+                                        "palette", "error",     "counts",   "picked"};
 static_assert(std::size(kServerTypes) == std::variant_size_v<ServerMessage>);
 
 State read_state(FieldReader& r) {

@@ -66,7 +66,9 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
   const bool oriented = scene.a1.size() == n && scene.a3.size() == n;
   const std::vector<glm::vec3> bb = backbone_sites(scene);
   const float g = std::clamp(growth, 0.0f, 1.0f);
-  MeshBatch spheres{MeshKind::sphere, {}}, sticks{MeshKind::cylinder, {}};
+  MeshBatch spheres, sticks;
+  spheres.kind = MeshKind::sphere;
+  sticks.kind = MeshKind::cylinder;
   const float max2 = kSnakeBreakDistance * kSnakeBreakDistance;
   const float near2 = style.base_colour_distance * style.base_colour_distance;
   float nearest = std::numeric_limits<float>::max();  // depth of the nearest base ellipsoid

@@ -24,3 +24,9 @@ set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_
 add_executable(bench_server bench_server.cpp)
 target_link_libraries(bench_server PRIVATE synopset::net synopset::demo Boost::headers)
 set_target_properties(bench_server PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
+
+# pick: ms per `pick` on the server's path (draw list + ray cast, partner search), 768 nt, 1280x720.
+add_executable(bench_pick bench_pick.cpp)
+target_include_directories(bench_pick PRIVATE ${PROJECT_SOURCE_DIR}/server/net/src)
+target_link_libraries(bench_pick PRIVATE synopset::net synopset::demo synopset_test_data)
+set_target_properties(bench_pick PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")

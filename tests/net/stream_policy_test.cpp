@@ -620,7 +620,7 @@ TEST_CASE("pick asks for the scene of the image the member means: its last one, 
   f.at(1.0, [&](auto& s, double t) { return s.rendered(frame_bytes(), "", t, std::nullopt, first); });
   auto picked = f.msg("a", p::Pick{10, 20, std::nullopt});
   REQUIRE(all<action::Pick>(picked).size() == 1);
-  const auto& job = all<action::Pick>(picked)[0];
+  const auto job = all<action::Pick>(picked)[0];
   CHECK(job.to == "a");
   CHECK(job.seq == 1);
   CHECK(job.frame == 0);
@@ -635,18 +635,31 @@ TEST_CASE("pick asks for the scene of the image the member means: its last one, 
   CHECK(error_codes(f.msg("a", p::Pick{1, 1, 7u}), "a") == std::vector<std::string>{"no_image"});
 }
 
-TEST_CASE("pick keeps the scenes of the newest images only, each with the frame it shows", "[net][policy][pick]") {
+TEST_CASE("pick keeps the scenes of the newest images only, each with the frame it shows",
+          "[net][policy][pick]") {
   Fixture f;
-  f.greet("a");
+  // The frame of the render in flight, from the last Render action seen.
+  std::int64_t rendering = -1;
+  auto note = [&](const Actions& a) {
+    if (!all<action::Render>(a).empty()) rendering = all<action::Render>(a).back().view.frame;
+    return a;
+  };
+  note(f.greet("a"));
   std::vector<std::shared_ptr<const renderer::Scene>> scenes;
+  std::vector<std::int64_t> frames;
   const std::size_t n = StreamPolicy::kPickableImages + 2;
   for (std::size_t k = 0; k < n; ++k) {
     scenes.push_back(std::make_shared<const renderer::Scene>());
+    frames.push_back(rendering);
     const double t = 1.0 + double(k);
-    f.at(t, [&](auto& s, double now) { return s.rendered(frame_bytes(), "", now, std::nullopt, scenes.back()); });
-    f.msg("a", p::Ack{static_cast<std::uint32_t>(k + 1)});
-    f.at(t + 0.5, [&](auto& s, double now) { return s.message("a", p::Seek{std::int64_t(10 * (k + 1))}, now); });
+    note(f.at(t, [&](auto& s, double now) {
+      return s.rendered(frame_bytes(), "", now, std::nullopt, scenes.back());
+    }));
+    note(f.msg("a", p::Ack{static_cast<std::uint32_t>(k + 1)}));
+    note(f.at(t + 0.5,
+              [&](auto& s, double now) { return s.message("a", p::Seek{std::int64_t(10 * (k + 1))}, now); }));
   }
+  REQUIRE(frames.front() == 0);
   for (std::uint32_t seq = 1; seq <= n; ++seq) {
     INFO("seq " << seq);
     const auto a = f.msg("a", p::Pick{0, 0, seq});
@@ -655,9 +668,9 @@ TEST_CASE("pick keeps the scenes of the newest images only, each with the frame 
       continue;
     }
     REQUIRE(all<action::Pick>(a).size() == 1);
-    CHECK(all<action::Pick>(a)[0].scene == scenes[seq - 1]);
-    // Image k shows the frame sought before it was rendered (10 k; the first, frame 0).
-    CHECK(all<action::Pick>(a)[0].frame == std::int64_t(10 * (seq - 1)));
-    CHECK(all<action::Pick>(a)[0].step == std::int64_t(100 * (seq - 1)));
+    const auto job = all<action::Pick>(a)[0];
+    CHECK(job.scene == scenes[seq - 1]);
+    CHECK(job.frame == frames[seq - 1]);
+    CHECK(job.step == 10 * frames[seq - 1]);
   }
 }

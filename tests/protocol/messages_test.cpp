@@ -11,8 +11,8 @@ using namespace synopset::protocol;
 using nlohmann::json;
 
 namespace {
-const std::set<std::string> kServerTypes = {"state", "synopbond", "progress", "events",
-                                            "palette", "error",    "counts",   "picked"};
+const std::set<std::string> kServerTypes = {"state",   "synopbond", "progress", "events",
+                                            "palette", "error",     "counts",   "picked"};
 }  // namespace
 
 TEST_CASE("every fixture parses and serialises back to itself", "[protocol]") {
@@ -154,7 +154,8 @@ TEST_CASE("pick's seq is optional, picked carries nulls where nothing is picked"
   CHECK(p.e_hb == Approx(-0.734));
   // Nothing there: every nucleotide field null, and null again on the way out.
   json none = full;
-  for (const char* key : {"nucleotide", "strand", "base", "from_5p", "status", "partner", "design_partner", "e_hb"})
+  for (const char* key :
+       {"nucleotide", "strand", "base", "from_5p", "status", "partner", "design_partner", "e_hb"})
     none[key] = nullptr;
   auto empty = parse_server_message(none.dump());
   REQUIRE(empty);

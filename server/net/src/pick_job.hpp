@@ -15,7 +15,7 @@ namespace synopset::net {
 
 /// One pick of a stream image: the scene that image was drawn from and where it was clicked.
 struct PickJob {
-  std::shared_ptr<Dataset> dataset;  ///< ready
+  std::shared_ptr<Dataset> dataset;              ///< ready
   std::shared_ptr<const renderer::Scene> scene;  ///< the scene of image `seq`, as rendered
   protocol::Pick pick;
   std::uint32_t seq = 0;

@@ -84,9 +84,9 @@ struct Pick {
 };
 }  // namespace action
 
-using Action = std::variant<action::Send, action::SendSynopBond, action::SendEvents, action::SendFrame,
-                            action::SkipFrame, action::Render, action::Screenshot, action::ArmTimer,
-                            action::Pick>;
+using Action =
+    std::variant<action::Send, action::SendSynopBond, action::SendEvents, action::SendFrame,
+                 action::SkipFrame, action::Render, action::Screenshot, action::ArmTimer, action::Pick>;
 using Actions = std::vector<Action>;
 
 /// The decisions of one stream as a pure state machine: time (seconds since the stream began) and

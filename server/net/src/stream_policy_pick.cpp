@@ -16,7 +16,8 @@ void StreamPolicy::pick(const Member& m, const p::Pick& pick) {
   // Without a seq: the last image this member was sent (it may be behind the stream by its window).
   const std::uint32_t seq = pick.seq.value_or(m.last_sent);
   if (seq == 0 || seq > m.last_sent)
-    return send(m.id, p::Error{"no_image", "pick: image " + std::to_string(seq) + " was not sent to this client"});
+    return send(m.id,
+                p::Error{"no_image", "pick: image " + std::to_string(seq) + " was not sent to this client"});
   for (const auto& kept : pickable_) {
     if (kept.seq != seq) continue;
     if (!kept.scene) break;

@@ -21,9 +21,9 @@ struct ChainSpec {
   std::vector<Rgba8> contour;     ///< per nucleotide: contour (status) colour; same size as inside
   /// per colour entry: the global nucleotide index it stands for (picking); missing entries are -1
   std::vector<std::int32_t> nucleotides;
-  float shade3d = 1.0f;           ///< 0 flat .. 1 3D
-  float sequential_mix = 0.0f;    ///< 0 per-nucleotide, 1 progress-bar scheme (transitions pre-blend)
-  float u0 = 0.0f, u1 = 1.0f;     ///< this chain's part of the sequential bar
+  float shade3d = 1.0f;         ///< 0 flat .. 1 3D
+  float sequential_mix = 0.0f;  ///< 0 per-nucleotide, 1 progress-bar scheme (transitions pre-blend)
+  float u0 = 0.0f, u1 = 1.0f;   ///< this chain's part of the sequential bar
   float halo = 1.0f;
   float depth_scale = 1.0f;  ///< 1 round spheres .. 0.02 flat discs (see ChainParams)
   bool square_ends = false;  ///< cut at the end points (no round caps; see ChainParams)
