@@ -43,7 +43,8 @@ p::FrameHeader frame_at_level(WsClient& c, std::uint32_t level_milli) {
 void check_against_rest(const ServerFixture& f, const p::Picked& m) {
   const std::int64_t i = *m.nucleotide;
   bool found = false;
-  for (const auto& s : rest(f, "/strands").at("strands")) {
+  const json strands = rest(f, "/strands");
+  for (const auto& s : strands.at("strands")) {
     const auto& nts = s.at("nucleotides_5to3");
     for (std::size_t k = 0; k < nts.size(); ++k) {
       if (nts[k].get<std::int64_t>() != i) continue;
@@ -96,18 +97,22 @@ TEST_CASE(
   c->send(p::Level{6.0, 0.0, p::Easing::linear});
   auto h = frame_at_level(*c, 6000);
   while (h.frame != 150) h = frame_at_level(*c, 6000);
-  // Scan the image until a pixel shows a nucleotide (the structure fills the middle of the view).
-  std::optional<p::Picked> hit;
-  for (int y = 60; y <= 140 && !hit; y += 8)
-    for (int x = 100; x <= 220 && !hit; x += 8) {
+  // Scan the middle of the image (the structure fills it): every nucleotide picked agrees with REST, and
+  // some are paired (their partner's E_HB is checked too).
+  int nucleotides = 0, paired = 0;
+  for (int y = 40; y <= 160; y += 6)
+    for (int x = 80; x <= 240; x += 6) {
       const auto m = pick(*c, x, y, h.sequence);
       CHECK(m.seq == h.sequence);
       CHECK(m.frame == 150);
-      if (m.nucleotide) hit = m;
+      if (!m.nucleotide || nucleotides >= 40) continue;
+      INFO(p::to_json(p::ServerMessage{m}));
+      check_against_rest(f, m);
+      ++nucleotides;
+      paired += m.partner.has_value();
     }
-  REQUIRE(hit);
-  INFO(p::to_json(p::ServerMessage{*hit}));
-  check_against_rest(f, *hit);
+  CHECK(nucleotides > 5);
+  CHECK(paired > 0);
 
   // An image never sent cannot be picked.
   c->send(p::Pick{10, 10, 999999u});

@@ -672,5 +672,24 @@ TEST_CASE("pick keeps the scenes of the newest images only, each with the frame 
     CHECK(job.scene == scenes[seq - 1]);
     CHECK(job.frame == frames[seq - 1]);
     CHECK(job.step == 10 * frames[seq - 1]);
+    f.policy.pick_done("a");
   }
+}
+
+TEST_CASE("one pick per member is in flight: one that comes meanwhile waits, replaced by a newer one",
+          "[net][policy][pick]") {
+  Fixture f;
+  f.greet("a");
+  f.at(1.0, [&](auto& s, double t) {
+    return s.rendered(frame_bytes(), "", t, std::nullopt, std::make_shared<const renderer::Scene>());
+  });
+  REQUIRE(all<action::Pick>(f.msg("a", p::Pick{1, 1, std::nullopt})).size() == 1);
+  CHECK(all<action::Pick>(f.msg("a", p::Pick{2, 2, std::nullopt})).empty());
+  CHECK(all<action::Pick>(f.msg("a", p::Pick{3, 3, std::nullopt})).empty());
+  const auto next = f.policy.pick_done("a");
+  REQUIRE(all<action::Pick>(next).size() == 1);
+  CHECK(all<action::Pick>(next)[0].pick.x == 3);
+  CHECK(all<action::Pick>(f.policy.pick_done("a")).empty());
+  CHECK(all<action::Pick>(f.msg("a", p::Pick{4, 4, std::nullopt})).size() == 1);
+  CHECK(f.policy.pick_done("nobody").empty());
 }

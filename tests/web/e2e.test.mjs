@@ -386,6 +386,37 @@ test('mouse drag orbits, wheel zooms and a touch pinch zooms the camera', async 
   await until('auto camera on', () => page.evaluate(() => window.synopset.state.auto_camera === true));
 });
 
+test('a click on the view shows what is drawn there: strand, base, status, partner, 1-based frame', async () => {
+  await page.keyboard.press('6');
+  await until('level 6', () => page.evaluate(() => Math.abs((window.synopset.lastFrame?.level ?? 0) - 6) < 1e-3));
+  const box = await page.$eval('#view', (el) => {
+    const r = el.getBoundingClientRect();
+    return { x: r.left, y: r.top, w: r.width, h: r.height };
+  });
+  // The structure fills the middle of the view; scan it until a click lands on a nucleotide.
+  let text = null;
+  for (let i = 0; i < 25 && !text; ++i) {
+    const mark = page.sent.length;
+    await page.mouse.click(box.x + box.w * (0.3 + 0.1 * (i % 5)), box.y + box.h * (0.3 + 0.1 * Math.floor(i / 5)));
+    const picks = await until('the click to send pick', async () => {
+      const sent = page.sent.slice(mark).filter((m) => m.type === 'pick');
+      return sent.length > 0 ? sent : false;
+    });
+    const seq = await page.evaluate(() => window.synopset.lastFrame.seq);
+    assert.equal(picks[0].seq, seq, 'pick names the image on screen');
+    await new Promise((r) => setTimeout(r, 300));
+    const tip = await page.$eval('#tooltip', (el) => (el.hidden ? null : el.textContent));
+    if (tip && /strand \d+/.test(tip)) text = tip;
+  }
+  assert.ok(text, 'no click showed a nucleotide');
+  const frame = await page.evaluate(() => window.synopset.lastFrame.frame);
+  assert.match(text, new RegExp(`frame ${frame + 1}\\b`));
+  assert.match(text, /(correct|incorrect|unbonded|single)/);
+  assert.match(text, /(paired with #\d+, E_HB -?\d|no hydrogen bond)/);
+  await page.screenshot({ path: join(shots, '7d-pick.png') });
+  assert.deepEqual(page.errors, []);
+});
+
 test('the view follows the window size and device pixel ratio (resize)', async () => {
   const cdp = await context.newCDPSession(page);
   await cdp.send('Emulation.setDeviceMetricsOverride', { width: 900, height: 640, deviceScaleFactor: 2, mobile: false });

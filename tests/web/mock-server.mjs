@@ -205,6 +205,10 @@ function handle(s, c, m) {
       c.ws.send(encodeFrame({ seq: c.seq++, frame: s.frame, step: 0, level: s.level, width: 64, height: 48,
         kind: m.format === 'png' ? 2 : 1, payload: renderImage(s, 64, 48) }));
       return;
+    case 'pick': // anywhere: the fourth nucleotide of strand 1, paired with its design partner
+      c.ws.send(JSON.stringify({ type: 'picked', x: m.x, y: m.y, seq: m.seq ?? c.seq - 1, frame: s.frame, step: 0,
+        nucleotide: 3, strand: 1, base: 'A', from_5p: 3, status: 'correct', partner: 36, design_partner: 36, e_hb: -0.9 }));
+      return;
     default: break;
   }
   broadcast(s);

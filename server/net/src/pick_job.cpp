@@ -70,20 +70,14 @@ protocol::Picked picked_message(const PickJob& job) {
   return out;
 }
 
-void submit_pick(RenderService& service, Metrics& metrics, const std::string& owner, PickJob job,
-                 std::function<void(protocol::ServerMessage)> done) {
-  auto shared_done = std::make_shared<std::function<void(protocol::ServerMessage)>>(std::move(done));
-  const bool queued =
-      service.try_post_image(owner + "/pick", [job = std::move(job), shared_done](RenderContext&) {
-        try {
-          (*shared_done)(picked_message(job));
-        } catch (const std::exception& e) {
-          (*shared_done)(protocol::Error{"pick_failed", e.what()});
-        }
-      });
-  if (queued) return;
-  metrics.images_refused_total++;
-  (*shared_done)(protocol::Error{"busy", "the render queue is full; pick again in a second"});
+void submit_pick(RenderService& service, PickJob job, std::function<void(protocol::ServerMessage)> done) {
+  service.post([job = std::move(job), done = std::move(done)](RenderContext&) {
+    try {
+      done(picked_message(job));
+    } catch (const std::exception& e) {
+      done(protocol::Error{"pick_failed", e.what()});
+    }
+  });
 }
 
 }  // namespace synopset::net

@@ -6,7 +6,6 @@
 #include <string>
 
 #include "synopset/net/dataset.hpp"
-#include "synopset/net/metrics.hpp"
 #include "synopset/net/render_service.hpp"
 #include "synopset/protocol/messages.hpp"
 #include "synopset/renderer/scene.hpp"
@@ -30,10 +29,9 @@ struct PickJob {
 /// trajectory::ParseError when the frame cannot be read.
 protocol::Picked picked_message(const PickJob& job);
 
-/// Queues `job` on the render thread's one-off queue (owner `owner`/pick: one pick at a time per client)
-/// and calls `done` there with `picked`, or with `error` {busy} at once when the queue is full, or
-/// {pick_failed} when the frame cannot be read. Never throws.
-void submit_pick(RenderService& service, Metrics& metrics, const std::string& owner, PickJob job,
-                 std::function<void(protocol::ServerMessage)> done);
+/// Runs `job` on the render thread (its stream queue: never refused; the stream's policy keeps at most
+/// one pick per member in flight) and calls `done` there with `picked`, or with `error` {pick_failed}
+/// when the frame cannot be read. Never throws.
+void submit_pick(RenderService& service, PickJob job, std::function<void(protocol::ServerMessage)> done);
 
 }  // namespace synopset::net

@@ -128,16 +128,17 @@ void Stream::run(const action::Render& a) {
 }
 
 void Stream::run(const action::Pick& a) {
-  // Answered from the render thread straight to the member (ClientLink is thread-safe), as screenshots.
+  // Answered from the render thread straight to the member (ClientLink is thread-safe), as screenshots;
+  // then the policy may send that member's next pick.
   std::weak_ptr<ClientLink> to = link(a.to);
   PickJob job{dataset_, a.scene, a.pick, a.seq, a.frame, a.step};
-  submit_pick(render_, metrics_, a.to, std::move(job),
-              [self = shared_from_this(), to](protocol::ServerMessage m) {
-                auto l = to.lock();
-                if (!l) return;
-                if (std::holds_alternative<protocol::Error>(m)) self->metrics_.ws_errors_sent_total++;
-                l->send_text(std::make_shared<const std::string>(protocol::to_json(m)));
-              });
+  submit_pick(render_, std::move(job), [self = shared_from_this(), to, id = a.to](protocol::ServerMessage m) {
+    if (auto l = to.lock()) {
+      if (std::holds_alternative<protocol::Error>(m)) self->metrics_.ws_errors_sent_total++;
+      l->send_text(std::make_shared<const std::string>(protocol::to_json(m)));
+    }
+    asio::post(self->strand_, [self, id] { self->execute(self->policy_.pick_done(id)); });
+  });
 }
 
 void Stream::run(const action::Screenshot& a) {

@@ -73,7 +73,8 @@ struct Screenshot {
 struct ArmTimer {
   double at_s = 0.0;
 };
-/// Answer member `to`'s `pick` of image `seq` (drawn from `scene`, frame `frame`) with `picked`.
+/// Answer member `to`'s `pick` of image `seq` (drawn from `scene`, frame `frame`) with `picked`, then
+/// call StreamPolicy::pick_done. At most one per member is in flight.
 struct Pick {
   std::string to;
   protocol::Pick pick;
@@ -138,6 +139,8 @@ class StreamPolicy {
                    std::shared_ptr<const renderer::Scene> scene = nullptr);
   /// The timer armed by ArmTimer fired.
   Actions timer(double now_s);
+  /// Member `id`'s Pick was answered: its newest pick that waited, if any, goes out now.
+  Actions pick_done(const std::string& id);
 
   const std::string& controller() const { return controller_; }
   std::size_t members() const { return members_.size(); }
@@ -150,6 +153,9 @@ class StreamPolicy {
     std::vector<std::uint32_t> unacked;
     std::uint32_t last_sent = 0;
     std::size_t synopbond_done = static_cast<std::size_t>(-1);
+    bool picking = false;  ///< a Pick is in flight
+    /// A pick that came while one was in flight: only the newest waits (a click replaces a click).
+    std::optional<action::Pick> next_pick;
   };
   Member* find(const std::string& id);
   Actions take();
@@ -167,7 +173,7 @@ class StreamPolicy {
   void deliver(Member& m);
   void screenshot(const Member& m, const protocol::Screenshot& shot, double now);
   /// `pick` (stream_policy_pick.cpp): any member, of an image it was sent that is still kept.
-  void pick(const Member& m, const protocol::Pick& pick);
+  void pick(Member& m, const protocol::Pick& pick);
   void keep_for_pick(std::shared_ptr<const renderer::Scene> scene);
   void send_synopbond(Member& m);
   void send_events(const std::string& to, double now);
