@@ -51,28 +51,24 @@ void bench(const std::string& name, const std::shared_ptr<net::Dataset>& d, int 
     view.level = level;
     auto scene = std::make_shared<renderer::Scene>();
     builder.build(view, *scene);
-    std::vector<double> whole, renderer_part;
-    int hits = 0;
+    std::vector<double> on_nucleotide, elsewhere, renderer_part;
     for (int gy = 0; gy < grid; ++gy)
       for (int gx = 0; gx < grid; ++gx) {
         const double x = (gx + 0.5) * view.width / grid, y = (gy + 0.5) * view.height / grid;
         auto t0 = std::chrono::steady_clock::now();
-        const auto r = renderer::pick(*scene, x, y);
+        renderer::pick(*scene, x, y);
         renderer_part.push_back(ms_since(t0));
         net::PickJob job{d, scene, protocol::Pick{x, y, std::nullopt}, 1, 0, 0};
         t0 = std::chrono::steady_clock::now();
         const auto m = net::picked_message(job);
-        whole.push_back(ms_since(t0));
-        hits += m.nucleotide.has_value() || r.band.has_value();
+        (m.nucleotide ? on_nucleotide : elsewhere).push_back(ms_since(t0));
       }
     std::printf(
-        "BENCH {\"figure\": \"pick_%s_L%.1f_1280x720_ms\", \"value\": %.3f, \"unit\": \"ms\", \"min\": %.3f, "
-        "\"max\": %.3f, \"n\": %zu, \"note\": \"picked_message per pick; renderer::pick (draw list + ray "
-        "cast) "
-        "%.3f ms of it; %d of %zu pixels on a nucleotide or the bar\"}\n",
-        name.c_str(), level, median(whole), *std::min_element(whole.begin(), whole.end()),
-        *std::max_element(whole.begin(), whole.end()), whole.size(), median(renderer_part), hits,
-        whole.size());
+        "BENCH {\"figure\": \"pick_%s_L%.1f_1280x720_ms\", \"value\": %.3f, \"unit\": \"ms\", \"n\": %zu, "
+        "\"note\": \"picked_message on a nucleotide (median; with the frame read and pair search); elsewhere "
+        "%.3f ms (n %zu); renderer::pick alone (draw list + ray cast) %.3f ms\"}\n",
+        name.c_str(), level, median(on_nucleotide), on_nucleotide.size(), median(elsewhere), elsewhere.size(),
+        median(renderer_part));
     std::fflush(stdout);
   }
 }
@@ -89,7 +85,7 @@ int main(int argc, char** argv) {
   }
   const fs::path scratch = tmp / ("synopset-bench-pick-" + std::to_string(::getpid()));
   fs::create_directories(scratch);
-  const int grid = quick ? 4 : 8;
+  const int grid = quick ? 6 : 16;
   try {
     fs::path demo = data_dir.empty() ? fs::path() : data_dir / "demo-768";
     if (demo.empty() || !fs::exists(demo)) {
