@@ -11,6 +11,7 @@ import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
 import { imagePixel, pickedLines } from '../../web-client/js/pick.js';
+import { formatIndexFile, parseIndexFile } from '../../web-client/js/index_file.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -158,4 +159,15 @@ test('pick: the tooltip names strand, base, 5′ position, status, partner and E
   assert.deepEqual(pickedLines({ ...none, status: 'unbonded' }), [`unbonded part of the bar · frame ${fx.frame + 1}`]);
   assert.match(pickedLines({ ...fx, partner: null, e_hb: null, design_partner: null }).join('\n'),
     /no hydrogen bond\nno design partner/);
+});
+
+test('index files (analysis tools -i): blanks of any kind separate 0-based indices; bad entries name their line', () => {
+  assert.deepEqual(parseIndexFile('3 1 2\n\n  7\t5 \r\n1\n', 10), [1, 2, 3, 5, 7]);
+  assert.deepEqual(parseIndexFile('', 10), []);
+  assert.throws(() => parseIndexFile('1 2\n3 x\n', 10), /line 2: 'x' is not a nucleotide index \(0 to 9\)/);
+  assert.throws(() => parseIndexFile('1 10', 10), /line 1: '10'/);
+  assert.throws(() => parseIndexFile('-1', 10), /line 1: '-1'/);
+  assert.throws(() => parseIndexFile('1.5', 10), /'1.5'/);
+  assert.equal(formatIndexFile([5, 1, 3, 1]), '1 3 5\n');
+  assert.deepEqual(parseIndexFile(formatIndexFile([9, 0, 4]), 10), [0, 4, 9]);
 });
