@@ -12,9 +12,9 @@ namespace synopset::renderer {
 struct PickResult {
   bool hit = false;              ///< a primitive covers the pixel (false: background)
   std::int32_t nucleotide = -1;  ///< global index of the nucleotide drawn there; -1: none
-  /// Where the Progress Bar's sequential colours are drawn (level 1, early 1 -> 2): the part of the bar
-  /// at the pixel (correct, single, unbonded or incorrect; single_bonded is in the incorrect part), and
-  /// `nucleotide` is -1 (the bar has no nucleotide order).
+  /// Where the Progress Bar's sequential colours are drawn (level 1; from 1 -> 2 on, every piece is a
+  /// strand and names its nucleotides): the part of the bar at the pixel (correct, single, unbonded or
+  /// incorrect; single_bonded is in the incorrect part), and `nucleotide` is -1 (no nucleotide order).
   std::optional<Status> band;
   float depth = 0.0f;  ///< view depth of the surface hit (world units)
 };
