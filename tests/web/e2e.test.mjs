@@ -397,13 +397,16 @@ test('a click on the view shows what is drawn there: strand, base, status, partn
   let text = null;
   for (let i = 0; i < 25 && !text; ++i) {
     const mark = page.sent.length;
+    const shownBefore = await page.evaluate(() => window.synopset.lastFrame.seq);
     await page.mouse.click(box.x + box.w * (0.3 + 0.1 * (i % 5)), box.y + box.h * (0.3 + 0.1 * Math.floor(i / 5)));
     const picks = await until('the click to send pick', async () => {
       const sent = page.sent.slice(mark).filter((m) => m.type === 'pick');
       return sent.length > 0 ? sent : false;
     });
-    const seq = await page.evaluate(() => window.synopset.lastFrame.seq);
-    assert.equal(picks[0].seq, seq, 'pick names the image on screen');
+    // The image on screen when the click came (a newer one may have been drawn since).
+    const shownAfter = await page.evaluate(() => window.synopset.lastFrame.seq);
+    assert.ok(picks[0].seq >= shownBefore && picks[0].seq <= shownAfter,
+      `pick names image ${picks[0].seq}, not one shown around the click (${shownBefore} to ${shownAfter})`);
     await new Promise((r) => setTimeout(r, 300));
     const tip = await page.$eval('#tooltip', (el) => (el.hidden ? null : el.textContent));
     if (tip && /strand \d+/.test(tip)) text = tip;
