@@ -607,3 +607,89 @@ TEST_CASE("while the index is built, state says so and a seek beyond the indexed
   CHECK_FALSE(states.back().second.indexing);
   CHECK(states.back().second.frames_estimated == 8000);
 }
+
+TEST_CASE("pick asks for the scene of the image the member means: its last one, or one it names",
+          "[net][policy][pick]") {
+  Fixture f;
+  f.greet("a");
+  f.join("b");
+  f.msg("b", p::Hello{320, 200, 80, std::nullopt});
+  // Nothing sent yet: nothing to pick.
+  CHECK(error_codes(f.msg("a", p::Pick{10, 20, std::nullopt}), "a") == std::vector<std::string>{"no_image"});
+  auto first = std::make_shared<const renderer::Scene>();
+  f.at(1.0, [&](auto& s, double t) { return s.rendered(frame_bytes(), "", t, std::nullopt, first); });
+  auto picked = f.msg("a", p::Pick{10, 20, std::nullopt});
+  REQUIRE(all<action::Pick>(picked).size() == 1);
+  const auto job = all<action::Pick>(picked)[0];
+  CHECK(job.to == "a");
+  CHECK(job.seq == 1);
+  CHECK(job.frame == 0);
+  CHECK(job.step == 0);
+  CHECK(job.scene == first);
+  CHECK(job.pick.x == 10);
+  // A member that watches may pick too: it changes nothing.
+  auto watcher = f.msg("b", p::Pick{5, 6, 1u});
+  REQUIRE(to<action::Pick>(watcher, "b").size() == 1);
+  CHECK(error_codes(watcher, "b").empty());
+  // An image never sent is refused.
+  CHECK(error_codes(f.msg("a", p::Pick{1, 1, 7u}), "a") == std::vector<std::string>{"no_image"});
+}
+
+TEST_CASE("pick keeps the scenes of the newest images only, each with the frame it shows",
+          "[net][policy][pick]") {
+  Fixture f;
+  // The frame of the render in flight, from the last Render action seen.
+  std::int64_t rendering = -1;
+  auto note = [&](const Actions& a) {
+    if (!all<action::Render>(a).empty()) rendering = all<action::Render>(a).back().view.frame;
+    return a;
+  };
+  note(f.greet("a"));
+  std::vector<std::shared_ptr<const renderer::Scene>> scenes;
+  std::vector<std::int64_t> frames;
+  const std::size_t n = StreamPolicy::kPickableImages + 2;
+  for (std::size_t k = 0; k < n; ++k) {
+    scenes.push_back(std::make_shared<const renderer::Scene>());
+    frames.push_back(rendering);
+    const double t = 1.0 + double(k);
+    note(f.at(t, [&](auto& s, double now) {
+      return s.rendered(frame_bytes(), "", now, std::nullopt, scenes.back());
+    }));
+    note(f.msg("a", p::Ack{static_cast<std::uint32_t>(k + 1)}));
+    note(f.at(t + 0.5,
+              [&](auto& s, double now) { return s.message("a", p::Seek{std::int64_t(10 * (k + 1))}, now); }));
+  }
+  REQUIRE(frames.front() == 0);
+  for (std::uint32_t seq = 1; seq <= n; ++seq) {
+    INFO("seq " << seq);
+    const auto a = f.msg("a", p::Pick{0, 0, seq});
+    if (seq <= n - StreamPolicy::kPickableImages) {
+      CHECK(error_codes(a, "a") == std::vector<std::string>{"no_image"});
+      continue;
+    }
+    REQUIRE(all<action::Pick>(a).size() == 1);
+    const auto job = all<action::Pick>(a)[0];
+    CHECK(job.scene == scenes[seq - 1]);
+    CHECK(job.frame == frames[seq - 1]);
+    CHECK(job.step == 10 * frames[seq - 1]);
+    f.policy.pick_done("a");
+  }
+}
+
+TEST_CASE("one pick per member is in flight: one that comes meanwhile waits, replaced by a newer one",
+          "[net][policy][pick]") {
+  Fixture f;
+  f.greet("a");
+  f.at(1.0, [&](auto& s, double t) {
+    return s.rendered(frame_bytes(), "", t, std::nullopt, std::make_shared<const renderer::Scene>());
+  });
+  REQUIRE(all<action::Pick>(f.msg("a", p::Pick{1, 1, std::nullopt})).size() == 1);
+  CHECK(all<action::Pick>(f.msg("a", p::Pick{2, 2, std::nullopt})).empty());
+  CHECK(all<action::Pick>(f.msg("a", p::Pick{3, 3, std::nullopt})).empty());
+  const auto next = f.policy.pick_done("a");
+  REQUIRE(all<action::Pick>(next).size() == 1);
+  CHECK(all<action::Pick>(next)[0].pick.x == 3);
+  CHECK(all<action::Pick>(f.policy.pick_done("a")).empty());
+  CHECK(all<action::Pick>(f.msg("a", p::Pick{4, 4, std::nullopt})).size() == 1);
+  CHECK(f.policy.pick_done("nobody").empty());
+}

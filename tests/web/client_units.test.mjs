@@ -12,6 +12,8 @@ import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
 import { eventAfter, eventBefore, eventLine } from '../../web-client/js/events_nav.js';
 import { bucketAt, bucketsFor, cellColor, compareRows, cursorText, eventBucket, milestoneX } from '../../web-client/js/compare.js';
+import { imagePixel, pickedLines } from '../../web-client/js/pick.js';
+import { formatIndexFile, parseIndexFile } from '../../web-client/js/index_file.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -254,4 +256,41 @@ test('the comparison figure: rows per run and difference lanes, cells from the a
   assert.equal(cursorText(timed, 0), '0.0 % – 50.0 % · hot: frames 1–3 · cold: no frame');
   assert.equal(cursorText(timed, 1), '50.0 % – 100.0 % · hot: frame 4 · cold: frames 1–2');
   assert.equal(cursorText({ ...timed, clock: 'step' }, 1), 'step 1 – step 1 · hot: frame 4 · cold: frames 1–2');
+});
+
+test('pick: a click maps to the pixel of the fitted image, outside it to nothing', () => {
+  // A 200x100 image in a 400x400 canvas: drawn 400x200, 100 canvas pixels from the top.
+  assert.deepEqual(imagePixel(0, 100, 400, 400, 200, 100), { x: 0, y: 0 });
+  assert.deepEqual(imagePixel(399, 299, 400, 400, 200, 100), { x: 199.5, y: 99.5 });
+  assert.equal(imagePixel(10, 50, 400, 400, 200, 100), null);
+  assert.equal(imagePixel(10, 300, 400, 400, 200, 100), null);
+  assert.deepEqual(imagePixel(5, 7, 640, 360, 640, 360), { x: 5, y: 7 });
+});
+
+test('pick: the tooltip names strand, base, 5′ position, status, partner and E_HB, frames 1-based', () => {
+  const fx = JSON.parse(readFileSync(new URL('../../protocol/fixtures/picked.json', import.meta.url), 'utf8'));
+  const text = pickedLines(fx).join('\n');
+  assert.match(text, new RegExp(`strand ${fx.strand} · ${fx.base} · ${fx.from_5p + 1}th from 5′`));
+  assert.match(text, new RegExp(`#${fx.nucleotide}\\b`));
+  assert.match(text, new RegExp(`frame ${fx.frame + 1}\\b`));
+  assert.match(text, new RegExp(`paired with #${fx.partner}, E_HB ${fx.e_hb.toFixed(3)}`));
+  assert.match(text, new RegExp(`design partner #${fx.design_partner}`));
+  assert.match(text, /incorrect/);
+  const none = { ...fx, nucleotide: null, strand: null, base: null, from_5p: null, status: null, partner: null,
+    design_partner: null, e_hb: null };
+  assert.equal(pickedLines(none), null);
+  assert.deepEqual(pickedLines({ ...none, status: 'unbonded' }), [`unbonded part of the bar · frame ${fx.frame + 1}`]);
+  assert.match(pickedLines({ ...fx, partner: null, e_hb: null, design_partner: null }).join('\n'),
+    /no hydrogen bond\nno design partner/);
+});
+
+test('index files (analysis tools -i): blanks of any kind separate 0-based indices; bad entries name their line', () => {
+  assert.deepEqual(parseIndexFile('3 1 2\n\n  7\t5 \r\n1\n', 10), [1, 2, 3, 5, 7]);
+  assert.deepEqual(parseIndexFile('', 10), []);
+  assert.throws(() => parseIndexFile('1 2\n3 x\n', 10), /line 2: 'x' is not a nucleotide index \(0 to 9\)/);
+  assert.throws(() => parseIndexFile('1 10', 10), /line 1: '10'/);
+  assert.throws(() => parseIndexFile('-1', 10), /line 1: '-1'/);
+  assert.throws(() => parseIndexFile('1.5', 10), /'1.5'/);
+  assert.equal(formatIndexFile([5, 1, 3, 1]), '1 3 5\n');
+  assert.deepEqual(parseIndexFile(formatIndexFile([9, 0, 4]), 10), [0, 4, 9]);
 });
