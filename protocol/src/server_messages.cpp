@@ -14,6 +14,10 @@ using nlohmann::json;
 constexpr std::int64_t kMaxFrame = std::int64_t{1} << 50;
 constexpr std::size_t kMaxItems = 1 << 24;
 
+constexpr const char* kStages[] = {"index", "bonds", "video"};
+constexpr std::initializer_list<const char*> kVideoStates = {"queued", "rendering", "done", "failed",
+                                                             "cancelled"};
+
 struct ServerJson {
   json operator()(const State& m) const {
     return {{"playing", m.playing},
@@ -26,6 +30,7 @@ struct ServerJson {
             {"speed", m.speed},
             {"level", m.level},
             {"auto_camera", m.auto_camera},
+            {"camera", {{"yaw", m.camera.yaw}, {"pitch", m.camera.pitch}, {"zoom", m.camera.zoom}}},
             {"auto_level", m.auto_level},
             {"follow", m.follow},
             {"role", m.role == Role::control ? "control" : "watch"},
@@ -46,11 +51,15 @@ struct ServerJson {
             {"bonded", m.bonded}};
   }
   json operator()(const Progress& m) const {
-    return {{"stage", m.stage == Stage::index ? "index" : "bonds"},
-            {"done", m.done},
-            {"total", m.total},
-            {"per_second", m.per_second},
-            {"eta_s", m.eta_s}};
+    json j = {{"stage", kStages[static_cast<int>(m.stage)]},
+              {"done", m.done},
+              {"total", m.total},
+              {"per_second", m.per_second},
+              {"eta_s", m.eta_s}};
+    if (m.stage != Stage::video) return j;
+    j["job"] = m.job;
+    j["state"] = m.state;
+    return j;
   }
   json operator()(const Events& m) const {
     json list = json::array();
@@ -87,6 +96,11 @@ State read_state(FieldReader& r) {
   m.speed = r.number("speed", 0.0, 1e12);
   m.level = r.number("level", 1.0, 7.0);
   m.auto_camera = r.boolean("auto_camera");
+  if (const auto* camera = r.find("camera")) {
+    if (!camera->is_object()) throw FieldError("camera: expected an object {yaw, pitch, zoom}");
+    const FieldReader c(*camera);
+    m.camera = {c.number("yaw", -1e6, 1e6), c.number("pitch", -90.0, 90.0), c.number("zoom", 0.0, 1e6)};
+  }
   m.auto_level = r.boolean("auto_level");
   m.follow = r.boolean("follow");
   m.role = r.choice("role", {"control", "watch"}) == "control" ? Role::control : Role::watch;
@@ -131,11 +145,15 @@ SynopBond read_synopbond(FieldReader& r) {
 
 Progress read_progress(FieldReader& r) {
   Progress m;
-  m.stage = r.choice("stage", {"index", "bonds"}) == "index" ? Stage::index : Stage::bonds;
+  const std::string stage = r.choice("stage", {"index", "bonds", "video"});
+  m.stage = stage == "index" ? Stage::index : stage == "bonds" ? Stage::bonds : Stage::video;
   m.done = r.number("done", 0, 1e18);
   m.total = r.number("total", 0, 1e18);
   m.per_second = r.number("per_second", 0, 1e18, 0.0);
   m.eta_s = r.number("eta_s", 0, 1e18, 0.0);
+  if (m.stage != Stage::video) return m;
+  m.job = r.string("job", 64);
+  m.state = r.choice("state", kVideoStates);
   return m;
 }
 

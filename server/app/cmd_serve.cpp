@@ -135,6 +135,9 @@ void add_serve_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-fps", a->server.max_frames_per_second, "Frames per second per stream at most")
       ->capture_default_str();
   cmd->add_option("--io-threads", a->server.io_threads, "Network threads")->capture_default_str();
+  cmd->add_option("--video-dir", a->server.video_dir,
+                  "Where video jobs' files go (a fresh directory under it, removed at exit; default: the "
+                  "system temp directory)");
   cmd->add_option("--palette", a->palette,
                   "Status colours of sessions whose hello names none: default or cvd")
       ->check(CLI::IsMember({"default", "cvd"}))

@@ -34,25 +34,22 @@ struct VideoArgs {
 /// a line every 5 s otherwise.
 class ProgressBar {
  public:
-  void update(std::size_t done, std::size_t total) {
+  void update(const video::VideoProgress& p) {
     const auto now = std::chrono::steady_clock::now();
-    const bool last = done == total;
+    const bool last = p.done == p.total;
     if (!last && now - last_ < (tty_ ? std::chrono::milliseconds(200) : std::chrono::seconds(5))) return;
     last_ = now;
     constexpr int kWidth = 30;
-    const double fraction = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;
-    const double eta = rate > 0.0 ? static_cast<double>(total - done) / rate : 0.0;
+    const double fraction = p.total == 0 ? 1.0 : static_cast<double>(p.done) / static_cast<double>(p.total);
     const int filled = static_cast<int>(fraction * kWidth);
     std::fprintf(stderr, "%svideo [%s%s] %5.1f %% (%zu/%zu frames), %.1f frames/s, ETA %.0f s%s",
                  tty_ ? "\r" : "", std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '.').c_str(), 100.0 * fraction, done, total, rate, eta,
-                 tty_ && !last ? "" : "\n");
+                 std::string(kWidth - filled, '.').c_str(), 100.0 * fraction, p.done, p.total, p.per_second,
+                 p.eta_s, tty_ && !last ? "" : "\n");
   }
 
  private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
+  std::chrono::steady_clock::time_point last_{};
   bool tty_ = ::isatty(STDERR_FILENO) != 0;
 };
 
@@ -84,11 +81,8 @@ int run_video(const VideoArgs& args) {
                                               : rd::EglPlatform::automatic;
     auto renderer = rd::Renderer::create(ro);
     ProgressBar bar;
-    while (video.frames_done() < video.frame_count()) {
-      video.render_next(*renderer);
-      bar.update(video.frames_done(), video.frame_count());
-    }
-    video.finish();
+    while (video.step(*renderer)) bar.update(video.progress());
+    bar.update(video.progress());
     print_timings(video, *renderer);
     return 0;
   } catch (const std::exception& e) {

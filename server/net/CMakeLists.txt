@@ -12,6 +12,8 @@ add_library(synopset_net
   src/rest_dataset.cpp
   src/rest_export.cpp
   src/rest_pair.cpp
+  src/rest_video.cpp
+  src/video_jobs.cpp
   src/handle_request.cpp
   src/render_service.cpp
   src/render_job.cpp
@@ -30,7 +32,7 @@ target_link_libraries(synopset_net
   PUBLIC synopset::trajectory synopset::analysis synopset::renderer synopset::scene synopset::playback
          synopset::protocol
          Boost::headers Threads::Threads
-  PRIVATE synopset::structure nlohmann_json::nlohmann_json spdlog::spdlog)
+  PRIVATE synopset::structure synopset::video nlohmann_json::nlohmann_json spdlog::spdlog)
 target_precompile_headers(synopset_net PRIVATE src/beast.hpp <nlohmann/json.hpp> <spdlog/spdlog.h>)
 # Beast-free by design: compiled without the precompiled header, so that an include of Beast, asio or
 # nlohmann there fails to compile here rather than hiding behind it.

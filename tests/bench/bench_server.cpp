@@ -7,6 +7,8 @@
 #include <set>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "../net/temp_dir.hpp"
 #include "../net/ws_client.hpp"
 #include "bench_util.hpp"
@@ -25,6 +27,7 @@ struct Args {
   fs::path data_dir, tmp_dir = "/tmp";
   bool quick = false;
   bool only_100k = false;   ///< `--only-100k`: only the 10^5-nt cases
+  bool only_video = false;  ///< `--only-video`: only a viewer's frame rate while a video job runs
   std::vector<int> levels;  ///< `--level N` (repeatable): only these levels of the 10^5-nt cases
   int width = 1280, height = 720;
 };
@@ -42,6 +45,8 @@ Args parse_args(int argc, char** argv) {
       a.quick = true;
     else if (s == "--only-100k")
       a.only_100k = true;
+    else if (s == "--only-video")
+      a.only_video = true;
     else if (s == "--level")
       a.levels.push_back(std::stoi(value()));
     else if (s == "--size") {
@@ -175,6 +180,67 @@ void seek_during_bonds(const Args& a, Served& s, const net::DatasetOptions& dopt
   bench::print_figure(f);
   std::fprintf(stderr, "seek during a cold SynopBond pass: median %.1f ms (idle %.1f ms, %zu passes)\n",
                during.median, idle.median, passes);
+}
+
+/// A playing viewer's delivered frames/s without and with a server video job rendering (issue 23):
+/// interleaved A B A B ... rounds of `seconds` each; a fresh job is started for every B round and
+/// cancelled after it. The job renders at the viewer's size at the level the viewer plays.
+void viewer_fps_during_video(const Args& a, Served& s) {
+  const auto& d = s.dataset;
+  const int level = 4;
+  const std::string tour =
+      "{\"width\": " + std::to_string(a.width) + ", \"height\": " + std::to_string(a.height) +
+      ", \"fps\": 30, \"segments\": [{\"from\": 0, \"to\": " + std::to_string(d->frame_count()) +
+      ", \"speed\": 30, \"level\": 4}]}";
+  const double seconds = a.quick ? 3.0 : 6.0;
+  const int rounds = a.quick ? 2 : 3;
+  std::vector<std::unique_ptr<testing::WsClient>> viewer;
+  viewer.push_back(std::make_unique<testing::WsClient>(s.server->port(), "/ws?dataset=" + d->id()));
+  viewer[0]->send(p::Hello{a.width, a.height, 80, std::nullopt});
+  viewer[0]->send(p::Level{static_cast<double>(level), 0.0, p::Easing::linear});
+  while (auto h = viewer[0]->next_frame(60s))
+    if (h->level_milli == static_cast<std::uint32_t>(level * 1000)) break;
+  std::vector<double> idle, busy, job_fps;
+  for (int r = 0; r < rounds; ++r) {
+    idle.push_back(delivered_fps(viewer, seconds));
+    const auto created = testing::http_request(s.server->port(), testing::http::verb::post,
+                                               "/api/datasets/" + d->id() + "/videos", tour);
+    if (created.status != 202) throw std::runtime_error("video job refused: " + created.body);
+    const std::string job = nlohmann::json::parse(created.body).at("job");
+    const auto done_of = [&] {
+      const auto r = testing::http_get(s.server->port(), "/api/videos/" + job);
+      return nlohmann::json::parse(r.body).at("done").get<double>();
+    };
+    std::this_thread::sleep_for(500ms);  // the job is under way
+    const double before = done_of();
+    const double t0 = bench::now_s();
+    busy.push_back(delivered_fps(viewer, seconds));
+    job_fps.push_back((done_of() - before) / (bench::now_s() - t0));
+    testing::http_request(s.server->port(), testing::http::verb::delete_, "/api/videos/" + job);
+    std::this_thread::sleep_for(500ms);
+  }
+  idle.push_back(delivered_fps(viewer, seconds));
+  const auto i = bench::stats_of(idle), b = bench::stats_of(busy), j = bench::stats_of(job_fps);
+  const std::string size = std::to_string(a.width) + "x" + std::to_string(a.height);
+  bench::Figure f;
+  f.figure = "net_viewer_fps_during_video_L4";
+  f.value = b.median;
+  f.unit = "frames/s";
+  f.goal = ">= 0.8 x without a job (" + bench::json_number(0.8 * i.median) + " frames/s)";
+  f.baseline = "the same viewer without a video job";
+  f.baseline_ratio = b.median / i.median;
+  f.stats = b;
+  f.note = "one viewer playing at level 4, " + size + ", while a " + size +
+           " video job renders at background priority (its own rate meanwhile: median " +
+           bench::json_number(j.median) + " video frames/s); without a job: median " +
+           bench::json_number(i.median) + " frames/s (" + bench::json_number(i.min) + "-" +
+           bench::json_number(i.max) + ")";
+  bench::print_figure(f);
+  std::fprintf(
+      stderr,
+      "viewer during a video job: %.1f frames/s (%.1f-%.1f) vs %.1f without (%.1f-%.1f): ratio %.2f; "
+      "the job meanwhile %.2f video frames/s\n",
+      b.median, b.min, b.max, i.median, i.min, i.max, b.median / i.median, j.median);
 }
 
 /// Distinct frames per second while playing [0, frames) at `speed` frames/s: frames with different numbers
@@ -316,6 +382,10 @@ int main(int argc, char** argv) {
     net::ServerConfig cfg;
     cfg.max_frames_per_second = 1000.0;  // measure the pipeline, not the cap
     Served served(dataset_dir(a, tmp), dopt, render, cfg);
+    if (a.only_video) {
+      viewer_fps_during_video(a, served);
+      return 0;
+    }
     const auto& dataset = served.dataset;
     net::Server& server = *served.server;
     const std::string target = "/ws?dataset=" + dataset->id();
@@ -360,6 +430,7 @@ int main(int argc, char** argv) {
                      level, n, fps, lat.median, lat.p99);
       }
     seek_during_bonds(a, served, dopt);
+    viewer_fps_during_video(a, served);
     server.stop("benchmark done");
     if (!a.data_dir.empty() && fs::is_regular_file(a.data_dir / "demo-100k" / "dataset.json")) {
       large_levels(a, dopt, render);

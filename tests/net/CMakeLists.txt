@@ -26,3 +26,9 @@ add_executable(test_net_sessions session_gl_test.cpp hostile_client_gl_test.cpp)
 target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                                 synopset_test_main)
 catch_discover_tests(test_net_sessions PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})
+
+# Video jobs over REST with the real renderer; their files decoded back with libavformat.
+add_executable(test_net_video video_jobs_gl_test.cpp)
+target_link_libraries(test_net_video PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
+                                             synopset_test_video_decode synopset_test_main)
+catch_discover_tests(test_net_video PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})

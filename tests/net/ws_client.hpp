@@ -155,22 +155,34 @@ class WsClient {
   bool done_ = false;
 };
 
-/// GET over loopback; returns status and body (and content type).
+/// One HTTP request over loopback; returns status and body (and content type and the other headers).
 struct HttpAnswer {
   int status = 0;
   std::string body;
   std::string content_type;
+  std::vector<std::pair<std::string, std::string>> headers;
+  /// The value of header `name` (case-sensitive as sent), empty when absent.
+  std::string header(const std::string& name) const {
+    for (const auto& [k, v] : headers)
+      if (k == name) return v;
+    return {};
+  }
 };
-inline HttpAnswer http_get(unsigned short port, const std::string& target,
-                           const std::vector<std::pair<http::field, std::string>>& headers = {}) {
+inline HttpAnswer http_request(unsigned short port, http::verb method, const std::string& target,
+                               const std::string& body = {},
+                               const std::vector<std::pair<http::field, std::string>>& headers = {}) {
   asio::io_context ioc;
   beast::tcp_stream s(ioc);
   tcp::resolver resolver(ioc);
   s.expires_after(120s);
   s.connect(resolver.resolve("127.0.0.1", std::to_string(port)));
-  http::request<http::string_body> req{http::verb::get, target, 11};
+  http::request<http::string_body> req{method, target, 11};
   req.set(http::field::host, "127.0.0.1:" + std::to_string(port));
   for (const auto& [k, v] : headers) req.set(k, v);
+  if (!body.empty() || method == http::verb::post) {
+    req.body() = body;
+    req.prepare_payload();
+  }
   http::write(s, req);
   beast::flat_buffer b;
   http::response_parser<http::string_body> p;
@@ -179,7 +191,15 @@ inline HttpAnswer http_get(unsigned short port, const std::string& target,
   auto res = p.release();
   beast::error_code ec;
   s.socket().shutdown(tcp::socket::shutdown_both, ec);
-  return {static_cast<int>(res.result_int()), res.body(), std::string(res[http::field::content_type])};
+  HttpAnswer a{
+      static_cast<int>(res.result_int()), res.body(), std::string(res[http::field::content_type]), {}};
+  for (const auto& f : res) a.headers.emplace_back(std::string(f.name_string()), std::string(f.value()));
+  return a;
+}
+/// GET over loopback.
+inline HttpAnswer http_get(unsigned short port, const std::string& target,
+                           const std::vector<std::pair<http::field, std::string>>& headers = {}) {
+  return http_request(port, http::verb::get, target, {}, headers);
 }
 
 }  // namespace synopset::testing

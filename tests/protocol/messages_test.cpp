@@ -226,3 +226,23 @@ TEST_CASE("every error code the server sends has an example that parses", "[prot
   for (const char* code : {"busy", "image_too_large", "bad_message", "not_controller"})
     CHECK(codes.count(code));
 }
+
+TEST_CASE("a video job's progress carries its job and state, other stages do not", "[protocol]") {
+  const json video = {{"type", "progress"}, {"stage", "video"}, {"done", 12.0}, {"total", 90.0},
+                      {"per_second", 6.0},  {"eta_s", 13.0},    {"job", "v3"},  {"state", "rendering"}};
+  auto r = parse_server_message(video.dump());
+  REQUIRE(r);
+  const auto& p = std::get<Progress>(*r.message);
+  CHECK(p.stage == Stage::video);
+  CHECK(p.job == "v3");
+  CHECK(p.state == "rendering");
+  CHECK(json::parse(to_json(*r.message)) == video);
+  json bad = video;
+  bad["state"] = "paused";
+  CHECK_FALSE(parse_server_message(bad.dump()));
+  bad.erase("state");
+  CHECK_FALSE(parse_server_message(bad.dump()));
+  const auto bonds = json::parse(to_json(ServerMessage{Progress{Stage::bonds, 1, 2, 3, 4, "v1", "done"}}));
+  CHECK_FALSE(bonds.contains("job"));
+  CHECK_FALSE(bonds.contains("state"));
+}

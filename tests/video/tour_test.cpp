@@ -132,6 +132,25 @@ TEST_CASE("a tour longer than 10 minutes of video is refused at the segment that
              Catch::StartsWith("segments[0]: the video would last more than 600 s"));
 }
 
+TEST_CASE("a tour over a video limit says which limit, other errors say none", "[video]") {
+  const auto limit_of = [](const std::string& json) {
+    try {
+      parse_tour(json);
+    } catch (const TourError& e) {
+      return e.limit();
+    }
+    FAIL("no error for " << json);
+    return TourLimit::none;
+  };
+  CHECK(limit_of(R"({"width": 1922, "segments": []})") == TourLimit::frame_size);
+  CHECK(limit_of(R"({"height": 1082, "segments": []})") == TourLimit::frame_size);
+  CHECK(limit_of(R"({"width": 8, "segments": []})") == TourLimit::none);
+  CHECK(limit_of(R"({"width": 321, "segments": []})") == TourLimit::none);
+  CHECK(limit_of(R"({"segments": [{"from": 0, "to": 400, "speed": 1, "level": 1},
+                                  {"from": 0, "duration_s": 300, "level": 1}]})") == TourLimit::duration);
+  CHECK(limit_of(one_segment(R"(, "speed": -1)")) == TourLimit::none);
+}
+
 TEST_CASE("read_tour names the file before the JSON path and the example tour parses", "[video]") {
   const auto dir = std::filesystem::temp_directory_path() / "synopset_tour_test";
   std::filesystem::create_directories(dir);

@@ -9,7 +9,8 @@ import { moveItem } from '../../web-client/js/strands.js';
 import { INTERACTIVE_RESOLUTION, formatSpeed, frameReadout, renderNote } from '../../web-client/js/controls.js';
 import { BASE_KEY, ELEMENT_KEY, typeKeysAt } from '../../web-client/js/type_keys.js';
 import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
-import { PALETTES, PALETTE_KEYS, STATUS_KEYS } from '../../web-client/js/protocol.js';
+import { PALETTES, PALETTE_KEYS, STATUS_KEYS, validateServerMessage } from '../../web-client/js/protocol.js';
+import { VIDEO_DEFAULTS, tourFromView, videoProgressText, videoSize } from '../../web-client/js/recorder.js';
 
 test('wsUrl is relative to the page and carries dataset and session', () => {
   assert.equal(wsUrl('http://127.0.0.1:8080/?dataset=old&session=x', 'duplex20-melt', 'demo'),
@@ -131,4 +132,43 @@ test('the frame readout is 1-based, says the total is an estimate while indexing
   assert.equal(frameReadout(1999, 5, { ...cold, pending_seek: 29999 }),
     'frame 2,000 of ~370,000 · step 5 · 2,000 indexed · waiting for frame 30,000');
   assert.equal(frameReadout(0, undefined, null), 'frame 1 of – · step –');
+});
+
+const viewState = (extra = {}) => ({ frame: 10, frames: 400, speed: 30, level: 4.5, auto_camera: true,
+  camera: { yaw: 0, pitch: 0, zoom: 1 }, ...extra });
+
+test('tourFromView: from the frame on screen to the end at the playback speed, level and camera', () => {
+  const t = tourFromView(viewState({ camera: { yaw: -30.1234, pitch: 15, zoom: 1.5 } }), { width: 1000, height: 500 });
+  assert.deepEqual(t, {
+    width: 1000, height: 500, fps: 30, quality: 23, auto_camera: true,
+    segments: [{ from: 10, to: 400, speed: 30, level: 4.5, camera: [{ t: 0, yaw: -30.123, pitch: 15, zoom: 1.5 }] }],
+  });
+  // The automatic camera untouched: no keyframes; auto camera off is said.
+  const still = tourFromView(viewState({ auto_camera: false }), { width: 640, height: 360 });
+  assert.equal(still.segments[0].camera, undefined);
+  assert.equal(still.auto_camera, false);
+});
+
+test('tourFromView: the last frame is held, a long range is cut at the longest video, sizes fit the bounds', () => {
+  assert.deepEqual(tourFromView(viewState({ frame: 399 }), { width: 640, height: 360 }).segments[0],
+    { from: 399, duration_s: 2, level: 4.5 });
+  const slow = tourFromView(viewState({ frame: 0, frames: 100000, speed: 2 }), { width: 640, height: 360 });
+  assert.equal(slow.segments[0].to, 2 * VIDEO_DEFAULTS.max_duration_s);
+  assert.equal((slow.segments[0].to - slow.segments[0].from) / slow.segments[0].speed, VIDEO_DEFAULTS.max_duration_s);
+  // A 4K view: scaled to fit 1280 x 720, sides even; a small bound from /api/limits wins.
+  assert.deepEqual(videoSize(3840, 2000), { width: 1280, height: 666 });
+  assert.deepEqual(videoSize(641, 361), { width: 640, height: 360 });
+  const small = tourFromView(viewState(), { width: 1920, height: 1080 }, { ...VIDEO_DEFAULTS, max_width: 800, max_height: 600 });
+  assert.deepEqual([small.width, small.height], [800, 450]);
+});
+
+test('video progress: messages of stage video validate, the dialog text says the state and time left', () => {
+  const p = { type: 'progress', stage: 'video', done: 30, total: 120, per_second: 6, eta_s: 15, job: 'ab12', state: 'rendering' };
+  assert.doesNotThrow(() => validateServerMessage(p));
+  assert.throws(() => validateServerMessage({ ...p, state: 'paused' }));
+  assert.throws(() => validateServerMessage({ ...p, job: undefined }));
+  assert.equal(videoProgressText(p), '30 / 120 frames · 6.0 frames/s · 15 s left');
+  assert.equal(videoProgressText({ ...p, eta_s: 150 }), '30 / 120 frames · 6.0 frames/s · 2.5 min left');
+  assert.equal(videoProgressText({ ...p, done: 120, state: 'done' }), '120 / 120 frames · done');
+  assert.equal(videoProgressText({ ...p, state: 'failed', error: 'no renderer' }), 'failed: no renderer');
 });

@@ -819,3 +819,44 @@ test('the palette toggle recolours the view, the keys and the figure, for watche
   await until(`the palette back at '${start}'`, () => page.evaluate((n) => window.synopset.colours.name === n, start));
   assert.deepEqual(page.errors, []);
 });
+
+test('Record turns the view into a tour, the server renders it with progress, and the video downloads', {
+  skip: process.env.SYNOPSET_E2E_MOCK === '1' ? 'the mock server makes no videos' : false,
+}, async () => {
+  await pressLevel(page, 4);
+  const s = await page.evaluate(() => window.synopset.state);
+  await page.click('#btn-record');
+  assert.equal(await page.$eval('#record', (el) => el.hidden), false, 'the dialog opens');
+  const tour = JSON.parse(await page.$eval('#record-tour', (el) => el.value));
+  const seg = tour.segments[0];
+  assert.equal(seg.from, s.frame, 'from the frame on screen');
+  assert.equal(seg.level, Math.round(s.level * 1000) / 1000, 'at the level of the session');
+  assert.equal(tour.auto_camera, s.auto_camera);
+  if (seg.to !== undefined) assert.equal(seg.speed, Math.round(s.speed * 1000) / 1000, 'at the playback speed');
+  // "Download tour" saves the JSON as it stands in the dialog.
+  const [saved] = await Promise.all([page.waitForEvent('download', { timeout: DEADLINE_MS }),
+    page.click('#btn-record-save-tour')]);
+  assert.match(saved.suggestedFilename(), /tour\.json$/);
+  const savedPath = join(tmp, 'tour.json');
+  await saved.saveAs(savedPath);
+  assert.deepEqual(JSON.parse(readFileSync(savedPath, 'utf8')), tour);
+  // A short edit of it keeps the e2e quick: 4 frames at 160x96.
+  const from = Math.max(0, Math.min(seg.from, s.frames - 4));
+  const short = { ...tour, width: 160, height: 96, segments: [{ ...seg, from, to: from + 4, speed: 30, duration_s: undefined }] };
+  await page.fill('#record-tour', JSON.stringify(short));
+  const [video] = await Promise.all([page.waitForEvent('download', { timeout: 2 * DEADLINE_MS }),
+    page.click('#btn-record-start')]);
+  assert.match(video.suggestedFilename(), /\.mp4$/);
+  const videoPath = join(tmp, 'record.mp4');
+  await video.saveAs(videoPath);
+  const bytes = readFileSync(videoPath);
+  assert.equal(bytes.subarray(4, 8).toString('latin1'), 'ftyp', 'an MP4 file');
+  assert.equal(await page.$eval('#record-progress', (el) => el.dataset.state), 'done');
+  assert.match(await page.$eval('#record-status', (el) => el.textContent), /^4 \/ 4 frames · done/);
+  const progress = await page.evaluate(() => window.synopset.videoProgress);
+  assert.ok(progress > 0, 'the job reported over the WebSocket (progress messages of stage video)');
+  await page.screenshot({ path: join(shots, '16-record-done.png') });
+  await page.click('#btn-record-close');
+  assert.equal(await page.$eval('#record', (el) => el.hidden), true);
+  assert.deepEqual(page.errors, []);
+});

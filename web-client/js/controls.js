@@ -150,6 +150,7 @@ export class Controls {
     const t = ev.target;
     if (ev.ctrlKey || ev.metaKey) return;
     if (t instanceof HTMLInputElement && t.type === 'text') return;
+    if (t instanceof HTMLTextAreaElement) return;
     if (t instanceof HTMLSelectElement) return;
     const k = ev.key;
     if (k === '?') return this.consume_(ev, () => this.toggleHelp());

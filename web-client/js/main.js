@@ -10,6 +10,7 @@ import { StrandPanel } from './strands.js';
 import { Controls } from './controls.js';
 import { StatusKey } from './status_key.js';
 import { TypeKeys } from './type_keys.js';
+import { Recorder, VIDEO_DEFAULTS } from './recorder.js';
 
 const $ = (id) => document.getElementById(id);
 const TOAST_MS = 7000;
@@ -43,8 +44,9 @@ function oxviewUrl(pageHref, dataset, frame) {
 }
 
 class App {
-  constructor(dataset, session, palette) {
+  constructor(dataset, session, palette, videoLimits = VIDEO_DEFAULTS) {
     this.dataset = dataset;
+    this.videoLimits = videoLimits; // /api/limits' `video`: the bounds of a tour
     this.palette = palette; // 'default' | 'cvd' | undefined (the server's default), sent in hello
     this.colours = null; // the last `palette` message: status, base and element colours as drawn
     this.strandColours = new Map(); // strand id -> "#rrggbb" (/strands)
@@ -123,6 +125,15 @@ class App {
     $('btn-strands-reset').addEventListener('click', () => {
       this.setStrandOrder(this.figure.lengths.map((_, i) => i + 1));
     });
+    this.recorder = new Recorder({
+      dialog: $('record'), text: $('record-tour'), format: $('record-format'), start: $('btn-record-start'),
+      cancel: $('btn-record-cancel'), close: $('btn-record-close'), saveTour: $('btn-record-save-tour'),
+      progress: $('record-progress'), fill: $('record-fill'), note: $('record-status'),
+    }, {
+      state: () => this.state, viewSize: () => this.view.targetSize(), dataset: this.dataset,
+      limits: () => this.videoLimits, toast: (code, m, info) => this.toast(code, m, info),
+    });
+    $('btn-record').addEventListener('click', () => this.recorder.open());
     $('btn-share').addEventListener('click', () => this.share());
     $('btn-take-control').addEventListener('click', () => this.send(msg.takeControl()));
     document.addEventListener('pointerdown', (e) => {
@@ -363,6 +374,7 @@ class App {
   }
 
   onProgress(p) {
+    if (p.stage === 'video') return this.recorder.onProgress(p);
     const el = p.stage === 'index' ? $('progress-index') : $('progress-bonds');
     const pct = p.total > 0 ? Math.min(100, (100 * p.done) / p.total) : 0;
     const done = p.total > 0 && p.done >= p.total;
@@ -377,6 +389,7 @@ class App {
     el.hidden = done;
     el.dataset.done = String(p.done);
     if (p.stage === 'bonds') $('figure-progress').textContent = done ? '' : `analysis ${text}`;
+    return undefined;
   }
 
   setStrandOrder(order) {
@@ -510,13 +523,15 @@ async function start() {
   }
   const palette = PALETTES.includes(asked) ? asked : undefined;
   // The server's bounds (image size, …) before the first message: the page never asks for more.
+  let limits;
   try {
-    applyLimits(await fetchJson('/api/limits'));
+    limits = await fetchJson('/api/limits');
+    applyLimits(limits);
   } catch (e) {
     pageStatus('failed', `cannot read the server's limits: ${e.message}`);
     return;
   }
-  const app = new App(dataset, session, palette);
+  const app = new App(dataset, session, palette, limits.video ?? VIDEO_DEFAULTS);
   // A small read-only hook for tests and debugging.
   window.synopset = {
     get state() { return app.state; },
@@ -524,6 +539,7 @@ async function start() {
     get drawn() { return app.drawn; },
     get lastScreenshot() { return app.lastScreenshot; },
     get colours() { return app.colours; },
+    get videoProgress() { return app.recorder.messages; },
     pixelStats: () => app.view.pixelStats(),
     shareUrl: () => app.shareUrl(),
     drop: () => app.conn.drop(),

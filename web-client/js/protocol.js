@@ -218,6 +218,9 @@ export const PALETTE_KEYS = Object.freeze({
 /** The fields of a `counts` message: its frame, then the four statuses in legend order. */
 export const STATUS_KEYS = Object.freeze(['frame', 'correct', 'single', 'unbonded', 'incorrect']);
 
+/** The states of a server video job (`progress` with stage `video`, GET /api/videos/{job}). */
+export const VIDEO_STATES = Object.freeze(['queued', 'rendering', 'done', 'failed', 'cancelled']);
+
 const SERVER_CHECKS = {
   state: (m, w) => {
     needBool(m, 'playing', w);
@@ -231,6 +234,12 @@ const SERVER_CHECKS = {
     needNum(m, 'speed', w, { min: 0 });
     needNum(m, 'level', w, { min: LEVEL_MIN, max: LEVEL_MAX });
     needBool(m, 'auto_camera', w);
+    if (m.camera !== undefined) {
+      need(m.camera && typeof m.camera === 'object', `${w}: 'camera' must be an object {yaw, pitch, zoom}`, 'camera');
+      needNum(m.camera, 'yaw', `${w}.camera`);
+      needNum(m.camera, 'pitch', `${w}.camera`, { min: -90, max: 90 });
+      needNum(m.camera, 'zoom', `${w}.camera`, { min: 0 });
+    }
     needBool(m, 'auto_level', w);
     needBool(m, 'follow', w);
     needOneOf(m, 'role', w, ['control', 'watch']);
@@ -264,11 +273,14 @@ const SERVER_CHECKS = {
     });
   },
   progress: (m, w) => {
-    needOneOf(m, 'stage', w, ['index', 'bonds']);
+    needOneOf(m, 'stage', w, ['index', 'bonds', 'video']);
     needNum(m, 'done', w, { min: 0 });
     needNum(m, 'total', w, { min: 0 });
     needNum(m, 'per_second', w, { min: 0 });
     need(isNum(m.eta_s) || m.eta_s === null, `${w}: 'eta_s' must be a number`, 'eta_s');
+    if (m.stage !== 'video') return;
+    needStr(m, 'job', w);
+    needOneOf(m, 'state', w, VIDEO_STATES);
   },
   events: (m, w) => {
     needArray(m, 'events', w).forEach((e, i) => {

@@ -9,7 +9,8 @@ namespace synopset::net {
 
 /// Messages of which only the latest matters while queued: a newer one replaces a queued older one
 /// in place (a client that reads slowly sees fewer, never stale, states).
-enum class Coalesce { none, state, progress };
+/// `video` is a video job's progress (apart from the dataset's, so neither replaces the other).
+enum class Coalesce { none, state, progress, video };
 
 /// A connected client. All members are thread-safe: they post to the client's own strand.
 class ClientLink {

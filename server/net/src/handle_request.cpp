@@ -8,6 +8,7 @@
 #include "rest_dataset.hpp"
 #include "rest_export.hpp"
 #include "rest_pair.hpp"
+#include "rest_video.hpp"
 #include "synopset/protocol/messages.hpp"
 
 namespace synopset::net {
@@ -186,6 +187,7 @@ HttpResponse preflight(const HttpRequest& req, const ApiContext& ctx) {
 std::variant<HttpResponse, ImageRequest> route(const HttpRequest& req, const ApiContext& ctx) {
   try {
     if (req.method == "OPTIONS") return preflight(req, ctx);
+    if (auto video = video_request(req, ctx)) return *video;
     if (req.method != "GET" && req.method != "HEAD") {
       auto r = error_response(405, "method_not_allowed", "only GET is supported");
       r.headers.emplace_back("Allow", "GET, HEAD, OPTIONS");

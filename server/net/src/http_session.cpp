@@ -11,6 +11,15 @@ namespace {
 constexpr auto kAcceptBackoff = std::chrono::milliseconds(100);  ///< after EMFILE/ENFILE
 constexpr auto kOutOfDescriptorsLogEvery = std::chrono::minutes(1);
 
+/// Whether a page at `origin` may open a WebSocket or change state (POST, DELETE): one served under one of
+/// this server's host names (any port), or a configured origin. Non-browser clients send no Origin.
+bool origin_allowed(const std::string& origin, const ServerConfig& cfg) {
+  if (origin.empty()) return true;
+  bool ok = host_allowed(host_name_from_origin(origin), cfg.host, cfg.allowed_hosts);
+  for (const auto& o : cfg.allowed_origins) ok = ok || origin == o || o == "*";
+  return ok;
+}
+
 /// The REST answer for a rendered image or its error.
 HttpResponse image_response(const RenderResult& r, bool png) {
   switch (r.error) {
@@ -68,8 +77,17 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
   state_->metrics().http_requests_total++;
   if (!host_ok(req)) return;
   if (websocket::is_upgrade(req)) return upgrade(std::move(req));
-  const HttpRequest hr{std::string(req.method_string()), std::string(req.target()),
-                       std::string(req[http::field::origin])};
+  HttpRequest hr{std::string(req.method_string()), std::string(req.target()),
+                 std::string(req[http::field::origin])};
+  if (req.method() != http::verb::get && req.method() != http::verb::head &&
+      req.method() != http::verb::options && !origin_allowed(hr.origin, state_->config()))
+    return answer(error_response(403, "bad_origin",
+                                 "origin " + hr.origin.substr(0, 100) + " may not change anything here"),
+                  false, false, req.version());
+  hr.body = std::move(req.body());
+  beast::error_code peer_ec;
+  const auto peer = stream_.socket().remote_endpoint(peer_ec);
+  if (!peer_ec) hr.peer = peer.address().to_string();
   auto outcome = handle_request(hr, state_->api());
   if (auto* ir = std::get_if<ImageRequest>(&outcome))
     return render_image(*ir, req.keep_alive(), req.version());
@@ -103,11 +121,8 @@ void HttpSession::upgrade(http::request<http::string_body> req) {
   // Origin: a page served under one of this server's host names (any port), or a configured origin.
   // Non-browser clients send no Origin.
   const std::string origin(req[http::field::origin]);
-  if (!origin.empty()) {
-    bool ok = host_allowed(host_name_from_origin(origin), cfg.host, cfg.allowed_hosts);
-    for (const auto& o : cfg.allowed_origins) ok = ok || origin == o || o == "*";
-    if (!ok) return refuse(403, "bad_origin", "origin " + origin + " may not open a WebSocket here");
-  }
+  if (!origin_allowed(origin, cfg))
+    return refuse(403, "bad_origin", "origin " + origin + " may not open a WebSocket here");
   std::string id = t.query.count("dataset") ? t.query.at("dataset") : "";
   if (id.empty() && state_->datasets().all().size() == 1) id = state_->datasets().all().front()->id();
   if (!valid_dataset_id(id))
@@ -124,6 +139,7 @@ void HttpSession::upgrade(http::request<http::string_body> req) {
 }
 
 void HttpSession::answer(const HttpResponse& r, bool head, bool keep_alive, unsigned version) {
+  if (!r.file.empty()) return answer_file(r, head, keep_alive, version);
   auto res =
       std::make_shared<http::response<http::string_body>>(static_cast<http::status>(r.status), version);
   res->set(http::field::server, "synopset");
@@ -136,6 +152,27 @@ void HttpSession::answer(const HttpResponse& r, bool head, bool keep_alive, unsi
     res->body() = r.body;
     res->prepare_payload();
   }
+  write(std::move(res), keep_alive);
+}
+
+void HttpSession::answer_file(const HttpResponse& r, bool head, bool keep_alive, unsigned version) {
+  beast::error_code ec;
+  http::file_body::value_type body;
+  body.open(r.file.c_str(), beast::file_mode::scan, ec);
+  if (ec)
+    return answer(error_response(410, "gone", "the file is no longer there"), head, keep_alive, version);
+  auto res = std::make_shared<http::response<http::file_body>>(static_cast<http::status>(r.status), version);
+  res->set(http::field::server, "synopset");
+  res->set(http::field::content_type, r.content_type);
+  for (const auto& [k, v] : r.headers) res->set(k, v);
+  res->keep_alive(keep_alive);
+  res->content_length(body.size());
+  if (!head) res->body() = std::move(body);
+  write(std::move(res), keep_alive);
+}
+
+template <typename Body>
+void HttpSession::write(std::shared_ptr<http::response<Body>> res, bool keep_alive) {
   response_ = res;
   http::async_write(stream_, *res,
                     beast::bind_front_handler(&HttpSession::on_write, shared_from_this(), !keep_alive));

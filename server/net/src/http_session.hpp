@@ -24,6 +24,10 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   /// 403 `bad_host` unless the Host header names this server (see host_allowed).
   bool host_ok(const http::request<http::string_body>& req);
   void answer(const HttpResponse& r, bool head, bool keep_alive, unsigned version);
+  /// An answer whose body is r.file, sent from the file (a video); 410 `gone` when it cannot be opened.
+  void answer_file(const HttpResponse& r, bool head, bool keep_alive, unsigned version);
+  template <typename Body>
+  void write(std::shared_ptr<http::response<Body>> res, bool keep_alive);
   void render_image(const ImageRequest& ir, bool keep_alive, unsigned version);
   void on_write(bool close, beast::error_code ec, std::size_t bytes);
   void do_close();
@@ -32,7 +36,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   beast::flat_buffer buffer_;
   std::shared_ptr<SharedState> state_;
   std::optional<http::request_parser<http::string_body>> parser_;
-  std::shared_ptr<http::response<http::string_body>> response_;
+  std::shared_ptr<void> response_;  ///< the response being written (string or file body)
   std::shared_ptr<void> slot_;
   std::string id_;  ///< owner of this connection's render jobs
 };

@@ -30,6 +30,14 @@ void RenderService::post(Job job) {
   cv_.notify_all();
 }
 
+void RenderService::post_background(Job job) {
+  {
+    std::lock_guard lock(mutex_);
+    background_.push_back(std::move(job));
+  }
+  cv_.notify_all();
+}
+
 bool RenderService::try_post_image(const std::string& owner, Job job) {
   {
     std::lock_guard lock(mutex_);
@@ -48,16 +56,18 @@ bool RenderService::try_post_image(const std::string& owner, Job job) {
 std::size_t RenderService::cancel_waiting() {
   std::deque<Job> jobs;
   std::deque<ImageJob> images;
+  std::deque<Job> background;
   {
     std::lock_guard lock(mutex_);
     jobs.swap(jobs_);
     images.swap(images_);
+    background.swap(background_);
     for (const auto& i : images)
       if (--per_owner_[i.owner] == 0) per_owner_.erase(i.owner);
   }
   cv_.notify_all();
   // Destroyed here, outside the lock: what they captured may post or lock elsewhere.
-  return jobs.size() + images.size();
+  return jobs.size() + images.size() + background.size();
 }
 
 std::string RenderService::wait_started() {
@@ -68,29 +78,57 @@ std::string RenderService::wait_started() {
 
 std::size_t RenderService::queued() const {
   std::lock_guard lock(mutex_);
-  return jobs_.size() + images_.size();
+  return jobs_.size() + images_.size() + background_.size();
 }
 
 void RenderService::drain() {
   std::unique_lock lock(mutex_);
-  cv_.wait(lock, [this] { return jobs_.empty() && images_.empty() && !busy_; });
+  cv_.wait(lock, [this] { return jobs_.empty() && images_.empty() && background_.empty() && !busy_; });
 }
 
-bool RenderService::next(Job& job, std::string& owner) {
+bool RenderService::next(Job& job, std::string& owner, Kind& kind) {
   std::unique_lock lock(mutex_);
-  cv_.wait(lock, [this] { return stopping_ || !jobs_.empty() || !images_.empty(); });
-  if (!jobs_.empty()) {
-    job = std::move(jobs_.front());
-    jobs_.pop_front();
-  } else if (!images_.empty()) {
-    job = std::move(images_.front().job);
-    owner = std::move(images_.front().owner);
-    images_.pop_front();
-  } else {
-    return false;
+  for (;;) {
+    if (!jobs_.empty()) {
+      job = std::move(jobs_.front());
+      jobs_.pop_front();
+      kind = Kind::stream;
+      break;
+    }
+    if (!images_.empty()) {
+      job = std::move(images_.front().job);
+      owner = std::move(images_.front().owner);
+      images_.pop_front();
+      kind = Kind::image;
+      break;
+    }
+    if (!background_.empty() && std::chrono::steady_clock::now() >= background_not_before_) {
+      job = std::move(background_.front());
+      background_.pop_front();
+      kind = Kind::background;
+      break;
+    }
+    if (stopping_ && background_.empty()) return false;
+    if (background_.empty())
+      cv_.wait(lock);
+    else
+      cv_.wait_until(lock, background_not_before_);
   }
   busy_ = true;
   return true;
+}
+
+void RenderService::note_ran(Kind kind, std::chrono::steady_clock::time_point start) {
+  const auto now = std::chrono::steady_clock::now();
+  std::lock_guard lock(mutex_);
+  if (kind == Kind::stream) last_stream_frame_ = now;
+  if (kind != Kind::background) return;
+  // Streams active: the thread is theirs but for kBackgroundShare; idle: background runs back to back.
+  const bool streaming = now - last_stream_frame_ < kStreamActive;
+  const auto took = now - start;
+  background_not_before_ = streaming ? now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 took * (1.0 / kBackgroundShare - 1.0))
+                                     : now;
 }
 
 void RenderService::finish_image(const std::string& owner, RenderContext& ctx) {
@@ -150,12 +188,15 @@ void RenderService::run() {
   if (renderer_) spdlog::info("render thread: {}", description_);
   Job job;
   std::string owner;
-  while (next(job, owner)) {
+  Kind kind = Kind::stream;
+  while (next(job, owner, kind)) {
+    const auto start = std::chrono::steady_clock::now();
     try {
       job(ctx);
     } catch (const std::exception& e) {
       spdlog::error("render job failed: {}", e.what());
     }
+    note_ran(kind, start);
     job = nullptr;  // release what the job captured before reporting idle
     if (!owner.empty()) finish_image(owner, ctx);
     owner.clear();

@@ -34,6 +34,7 @@ struct Server::Impl {
     tick_timer->async_wait([this](beast::error_code ec) {
       if (ec) return;
       for (auto& s : state->streams()) s->tick();
+      state->videos().expire();
       do_tick();
     });
   }
@@ -97,7 +98,9 @@ void Server::stop(const std::string& reason) {
   }
   m.cv.notify_all();
   spdlog::info("stopping: {}", reason);
-  // Queued images and frames are dropped (their clients are going); the running render finishes.
+  // Video jobs stop first, so that none queues its next frame; then queued images and frames are
+  // dropped (their clients are going); the running render finishes.
+  m.state->videos().stop();
   if (const auto dropped = m.render.cancel_waiting())
     spdlog::info("stopping: {} queued renders dropped", dropped);
   m.listener->stop();
@@ -114,6 +117,7 @@ void Server::stop(const std::string& reason) {
   m.threads.clear();
   // Render jobs post their results to our executors: let them finish before the io_context goes.
   m.render.drain();
+  m.state->videos().stop_and_remove_files();
   if (m.refresher.joinable()) m.refresher.join();
 }
 

@@ -26,7 +26,7 @@ std::string limits_json(const ServerConfig& c) {
         {"max_duration_s", l::kMaxVideoDurationS},
         {"max_jobs", l::kMaxVideoJobs},
         {"max_jobs_per_connection", l::kMaxVideoJobsPerConnection},
-        {"keep_files_s", l::kVideoKeepFilesS}}},
+        {"keep_files_s", c.video_keep.count()}}},
   };
   return j.dump();
 }

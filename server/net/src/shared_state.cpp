@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "synopset/protocol/messages.hpp"
+
 namespace synopset::net {
 
 SharedState::SharedState(ServerConfig config, DatasetRegistry& datasets, RenderService& render,
@@ -9,13 +11,35 @@ SharedState::SharedState(ServerConfig config, DatasetRegistry& datasets, RenderS
     : config_(std::move(config)),
       datasets_(datasets),
       render_(render),
+      videos_(std::make_unique<VideoJobs>(render_, VideoJobs::Settings{config_.video_dir, config_.video_keep},
+                                          video_clients())),
       api_{datasets_,
            metrics_,
            config_.web_root,
            std::chrono::steady_clock::now(),
            limits_json(config_),
-           config_.cors_origins},
+           config_.cors_origins,
+           videos_.get()},
       executor_(std::move(executor)) {}
+
+SharedState::~SharedState() {
+  videos_->stop_and_remove_files();
+}
+
+VideoJobs::Clients SharedState::video_clients() {
+  return {[this](const std::string& id) { return find_client(id) != nullptr; },
+          [this](const std::string& id, const protocol::Progress& p) {
+            if (auto c = find_client(id))
+              c->send_text(std::make_shared<const std::string>(protocol::to_json(protocol::ServerMessage{p})),
+                           Coalesce::video);
+          }};
+}
+
+std::shared_ptr<ClientLink> SharedState::find_client(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  const auto it = clients_.find(id);
+  return it == clients_.end() ? nullptr : it->second.lock();
+}
 
 std::string SharedState::next_client_id() {
   return "c" + std::to_string(++next_id_);

@@ -15,6 +15,7 @@
 #include "synopset/net/metrics.hpp"
 #include "synopset/net/render_service.hpp"
 #include "synopset/net/server_config.hpp"
+#include "video_jobs.hpp"
 
 namespace synopset::net {
 
@@ -23,18 +24,23 @@ class SharedState {
  public:
   SharedState(ServerConfig config, DatasetRegistry& datasets, RenderService& render,
               asio::any_io_executor executor);
+  /// Ends the video jobs first (they report to clients through this object).
+  ~SharedState();
 
   const ServerConfig& config() const { return config_; }
   DatasetRegistry& datasets() { return datasets_; }
   RenderService& render() { return render_; }
   Metrics& metrics() { return metrics_; }
   const ApiContext& api() const { return api_; }
+  VideoJobs& videos() { return *videos_; }
 
   /// A fresh client id ("c1", "c2", ...).
   std::string next_client_id();
   /// Registers a client; false when the session limit is reached.
   bool add_client(const std::shared_ptr<ClientLink>& client);
   void remove_client(const std::string& id);
+  /// The connected client with this id, or null.
+  std::shared_ptr<ClientLink> find_client(const std::string& id);
   /// The stream for a new client: the named shared session's (created on first use) or a new private one.
   std::shared_ptr<Stream> stream_for(const std::shared_ptr<Dataset>& dataset, const std::string& session);
   /// Drops streams without members.
@@ -51,12 +57,15 @@ class SharedState {
   std::shared_ptr<void> open_connection();
 
  private:
+  /// How video jobs reach clients: find_client, then send_text with Coalesce::video.
+  VideoJobs::Clients video_clients();
   /// Copies the live clients under the lock (they are called after releasing it).
   std::vector<std::shared_ptr<ClientLink>> live_clients();
   ServerConfig config_;
   DatasetRegistry& datasets_;
   RenderService& render_;
   Metrics metrics_;
+  std::unique_ptr<VideoJobs> videos_;
   ApiContext api_;
   asio::any_io_executor executor_;
   std::mutex mutex_;

@@ -149,6 +149,8 @@ protocol::State PlaybackSession::state(double now_s) const {
   s.speed = clock_.speed();
   s.level = level_.target();
   s.auto_camera = auto_camera_;
+  constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+  s.camera = {camera_.yaw * kDegrees, camera_.pitch * kDegrees, camera_.zoom};
   s.auto_level = auto_level_;
   s.follow = clock_.follow();
   return s;

@@ -21,8 +21,9 @@ constexpr std::size_t kMaxCaptionBytes = 500;
 constexpr std::size_t kMaxSegments = 10000;
 constexpr std::size_t kMaxCameraKeys = 10000;
 
-[[noreturn]] void fail(const std::string& path, const std::string& message) {
-  throw TourError(path + ": " + message);
+[[noreturn]] void fail(const std::string& path, const std::string& message,
+                       TourLimit limit = TourLimit::none) {
+  throw TourError(path + ": " + message, limit);
 }
 
 /// The keys of `object` at `path` must be among `allowed`.
@@ -133,9 +134,20 @@ Segment parse_segment(const json& s, const std::string& path) {
   return seg;
 }
 
+/// A frame side in [16, max]; a number above max is a TourLimit::frame_size error.
+int frame_side(const json& j, const char* key, int fallback, int max) {
+  try {
+    return static_cast<int>(integer(j, "", key, fallback, 16, max));
+  } catch (const TourError& e) {
+    const auto& v = j.at(key);
+    const bool over = v.is_number() && v.get<double>() > max;
+    throw TourError(e.what(), over ? TourLimit::frame_size : TourLimit::none);
+  }
+}
+
 void parse_frame_format(const json& j, Tour& tour) {
-  tour.width = static_cast<int>(integer(j, "", "width", tour.width, 16, l::kMaxVideoWidth));
-  tour.height = static_cast<int>(integer(j, "", "height", tour.height, 16, l::kMaxVideoHeight));
+  tour.width = frame_side(j, "width", tour.width, l::kMaxVideoWidth);
+  tour.height = frame_side(j, "height", tour.height, l::kMaxVideoHeight);
   if (tour.width % 2 != 0) fail("width", "must be even (4:2:0 video), got " + std::to_string(tour.width));
   if (tour.height % 2 != 0) fail("height", "must be even (4:2:0 video), got " + std::to_string(tour.height));
   tour.fps = number(j, "", "fps", tour.fps, 0.0, kMaxFps, true);
@@ -174,7 +186,8 @@ Tour parse_tour(std::string_view json_text) {
     total_s += tour.segments.back().seconds();
     if (total_s > l::kMaxVideoDurationS)
       fail("segments[" + std::to_string(i) + "]",
-           "the video would last more than " + std::to_string(int(l::kMaxVideoDurationS)) + " s");
+           "the video would last more than " + std::to_string(int(l::kMaxVideoDurationS)) + " s",
+           TourLimit::duration);
   }
   return tour;
 }
@@ -187,7 +200,7 @@ Tour read_tour(const std::filesystem::path& file) {
   try {
     return parse_tour(text.str());
   } catch (const TourError& e) {
-    throw TourError(file.string() + ": " + e.what());
+    throw TourError(file.string() + ": " + e.what(), e.limit());
   }
 }
 

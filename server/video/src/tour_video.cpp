@@ -63,6 +63,25 @@ std::size_t TourVideo::frame_count() const {
   return parts_->schedule.frame_count();
 }
 
+bool TourVideo::step(renderer::Renderer& renderer) {
+  if (finished_) return false;
+  if (!started_) started_ = Clock::now();
+  if (done_ < frame_count()) render_next(renderer);
+  if (done_ == frame_count()) finish();
+  return !finished_;
+}
+
+VideoProgress TourVideo::progress() const {
+  VideoProgress p;
+  p.done = done_;
+  p.total = frame_count();
+  const double elapsed_s = started_ ? ms_since(*started_) / 1000.0 : 0.0;
+  if (done_ == 0 || elapsed_s <= 0.0) return p;
+  p.per_second = static_cast<double>(done_) / elapsed_s;
+  p.eta_s = static_cast<double>(p.total - p.done) / p.per_second;
+  return p;
+}
+
 void TourVideo::render_next(renderer::Renderer& renderer) {
   Parts& p = *parts_;
   const VideoFrame f = p.schedule.at(done_);

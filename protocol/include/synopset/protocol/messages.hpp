@@ -112,6 +112,15 @@ using ClientMessage =
 // Server -> client JSON messages.
 
 enum class Role { control, watch };
+/// The session's camera as a tour keyframe gives it (issue 23): relative to the automatic camera (or,
+/// with auto camera off, to the structure's first framing), in degrees and a zoom factor; pan is not
+/// included.
+struct CameraView {
+  double yaw = 0.0;
+  double pitch = 0.0;
+  double zoom = 1.0;
+  bool operator==(const CameraView&) const = default;
+};
 /// `state`: the playback state of the session the client is in.
 struct State {
   bool playing = false;
@@ -127,6 +136,7 @@ struct State {
   double speed = 30.0;
   double level = 1.0;
   bool auto_camera = true;
+  CameraView camera;  ///< `camera` {yaw, pitch, zoom} (beyond SPEC's list: the page's tours need it)
   bool auto_level = false;
   bool follow = false;
   Role role = Role::control;
@@ -147,14 +157,17 @@ struct SynopBond {
   std::vector<int> strand_lengths;
   std::vector<std::vector<double>> bonded;  ///< one row per column, one fraction per strand
 };
-enum class Stage { index, bonds };
-/// `progress` {stage, done, total, per_second, eta_s}
+enum class Stage { index, bonds, video };
+/// `progress` {stage, done, total, per_second, eta_s}; stage `video` (a server video job, sent to the
+/// client that started it) also has {job, state}.
 struct Progress {
   Stage stage = Stage::index;
   double done = 0;
   double total = 0;
   double per_second = 0;
   double eta_s = 0;
+  std::string job;    ///< video only: the job id of `POST /api/datasets/{id}/videos`
+  std::string state;  ///< video only: queued, rendering, done, failed or cancelled
 };
 struct Event {
   std::int64_t frame = 0;

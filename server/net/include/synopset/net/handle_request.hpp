@@ -14,6 +14,8 @@
 
 namespace synopset::net {
 
+class VideoJobs;
+
 /// What a request handler needs; all of it outlives the handler call.
 struct ApiContext {
   const DatasetRegistry& datasets;
@@ -24,6 +26,8 @@ struct ApiContext {
   /// Origins whose pages may read REST answers (`serve --cors-origin`; "*": any); others get no
   /// Access-Control-Allow-Origin, and their preflight is refused.
   std::vector<std::string> cors_origins = {};
+  /// The server's video jobs (`/api/datasets/{id}/videos`, `/api/videos/...`); null: none (404).
+  VideoJobs* videos = nullptr;
 };
 
 /// A request for `/api/datasets/{id}/frames/{n}/image`: the HTTP layer renders it on the render thread.
@@ -40,8 +44,8 @@ struct ImageRequest {
 };
 
 /// Answers one HTTP request: REST (SPEC §5), /metrics, or a static file from the web root, and CORS
-/// preflights (OPTIONS) for GET from `cors_origins`. Pure apart from reading datasets and files; never
-/// throws (errors become JSON with a status code).
+/// preflights (OPTIONS) for GET from `cors_origins`. Pure apart from reading datasets and files and
+/// creating, reading and cancelling video jobs; never throws (errors become JSON with a status code).
 std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& request,
                                                         const ApiContext& context);
 

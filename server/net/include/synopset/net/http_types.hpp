@@ -1,4 +1,5 @@
 #pragma once
+#include <filesystem>
 #include <map>
 #include <string>
 #include <utility>
@@ -13,6 +14,8 @@ struct HttpRequest {
   std::string method;
   std::string target;  ///< path and query as received, e.g. "/api/datasets/x/synopbond?from=0"
   std::string origin;  ///< the Origin header, empty when none (REST CORS, ApiContext::cors_origins)
+  std::string body;    ///< the request body (POST), at most ServerConfig::max_body_bytes
+  std::string peer;    ///< the client's address ("127.0.0.1"), empty when unknown
 };
 
 /// A handler's answer; the HTTP layer adds Server, Content-Length and keep-alive.
@@ -21,6 +24,9 @@ struct HttpResponse {
   std::string content_type = "application/json";
   std::string body;
   std::vector<std::pair<std::string, std::string>> headers;  ///< extra headers
+  /// Set: the body is this file's content (sent from the file, not read into `body`; Content-Type
+  /// is `content_type`).
+  std::filesystem::path file;
 };
 
 /// `{"error": {"code", "message"}}` with the given status.

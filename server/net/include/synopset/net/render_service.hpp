@@ -1,4 +1,5 @@
 #pragma once
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -25,8 +26,9 @@ struct RenderContext {
 
 /// The render thread (SPEC §5): it creates the renderer's EGL context, owns it, and runs posted jobs
 /// one after another. Sessions post jobs and get results back through their own callbacks. Stream
-/// frames go before one-off images (REST images, screenshots), whose queue is bounded. All members
-/// are thread-safe; jobs must not block on other jobs.
+/// frames go before one-off images (REST images, screenshots), whose queue is bounded, and both go
+/// before background work (video frames), which also yields most of the thread to streams while they
+/// play. All members are thread-safe; jobs must not block on other jobs.
 class RenderService {
  public:
   using Job = std::function<void(RenderContext&)>;
@@ -37,6 +39,10 @@ class RenderService {
   /// After a one-off image larger than this (1920 x 1080), the renderer is made anew once no job
   /// waits, so that one big request does not keep hundreds of MB (llvmpipe: ~280 MB at 3840 x 2160).
   static constexpr std::int64_t kReleaseAbovePixels = std::int64_t{1920} * 1080;
+  /// While streams are rendered (a stream frame within kStreamActive), background jobs get at most
+  /// this share of the render thread: after one that took d, the next waits d * (1 / share - 1).
+  static constexpr double kBackgroundShare = 0.1;
+  static constexpr std::chrono::milliseconds kStreamActive{1000};
 
   RenderService(renderer::RendererOptions options = {});
   /// Drops the waiting jobs unrun, lets the running one finish, then stops the thread.
@@ -49,6 +55,10 @@ class RenderService {
   /// A one-off image for `owner`; false (the job is destroyed unrun) when kMaxWaitingImages are
   /// waiting or `owner` already has kMaxImagesPerOwner waiting or rendering.
   bool try_post_image(const std::string& owner, Job job);
+  /// Background work (one frame of a video): runs only when no stream frame or image waits, paced by
+  /// kBackgroundShare while streams are active. Never refused: its callers bound how many they post
+  /// (a video has at most one frame waiting).
+  void post_background(Job job);
   /// Destroys every waiting job unrun (shutdown); returns how many. The running job finishes.
   std::size_t cancel_waiting();
   /// Blocks until the renderer exists or failed; the renderer's description or the error.
@@ -66,8 +76,12 @@ class RenderService {
   void run();
   /// Render thread: creates renderer_ and points `ctx` at it (or sets ctx.error).
   void start_renderer(RenderContext& ctx);
-  /// Waits for the next job (stream frames first); false when stopping with nothing left.
-  bool next(Job& job, std::string& owner);
+  enum class Kind { stream, image, background };
+  /// Waits for the next job (stream frames, then images, then paced background work); false when
+  /// stopping with nothing left.
+  bool next(Job& job, std::string& owner, Kind& kind);
+  /// After a job of `kind` that ran from `start` to now: when the next background job may start.
+  void note_ran(Kind kind, std::chrono::steady_clock::time_point start);
   void finish_image(const std::string& owner, RenderContext& ctx);
   /// After an oversized image, with nothing waiting: frees everything the renderer holds.
   void release_if_idle(RenderContext& ctx);
@@ -75,7 +89,10 @@ class RenderService {
   std::condition_variable cv_;
   std::deque<Job> jobs_;
   std::deque<ImageJob> images_;
-  std::map<std::string, std::size_t> per_owner_;  ///< images waiting or rendering, by owner
+  std::deque<Job> background_;
+  std::chrono::steady_clock::time_point last_stream_frame_{};      ///< when the last stream frame ended
+  std::chrono::steady_clock::time_point background_not_before_{};  ///< pacing of background jobs
+  std::map<std::string, std::size_t> per_owner_;                   ///< images waiting or rendering, by owner
   bool stopping_ = false;
   bool started_ = false;
   bool busy_ = false;

@@ -38,6 +38,11 @@ struct ServerConfig {
   double max_frames_per_second = 60.0;       ///< per stream
   std::chrono::milliseconds refresh_interval{1000};  ///< growing trajectories are re-indexed this often
   std::chrono::milliseconds progress_interval{250};  ///< progress / synopbond updates to clients
+  /// Where video jobs' files go: a fresh directory under it (empty: the system's temp directory),
+  /// removed at shutdown.
+  std::filesystem::path video_dir;
+  /// How long a finished video job and its file are kept.
+  std::chrono::seconds video_keep{protocol::limits::kVideoKeepFilesS};
 };
 
 /// The bounds `config` enforces as JSON with the keys of protocol/fixtures/other/limits.json (equal to

@@ -9,11 +9,20 @@
 
 namespace synopset::video {
 
+/// Which of the video limits (limits.json `video`) a tour is over, if any.
+enum class TourLimit { none, frame_size, duration };
+
 /// A tour that cannot be used. what() starts with the JSON path of the offending value
 /// (`segments[1].speed: must be > 0`), or with the file name and then the path for read_tour.
+/// limit() says when the tour is well formed but over a limit (the server answers those apart).
 class TourError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit TourError(const std::string& what, TourLimit limit = TourLimit::none)
+      : std::runtime_error(what), limit_(limit) {}
+  TourLimit limit() const { return limit_; }
+
+ private:
+  TourLimit limit_;
 };
 
 /// A camera keyframe, relative to the automatic camera.
