@@ -123,8 +123,9 @@ void RenderService::note_ran(Kind kind, std::chrono::steady_clock::time_point st
   std::lock_guard lock(mutex_);
   if (kind == Kind::stream) last_stream_frame_ = now;
   if (kind != Kind::background) return;
-  // Streams active: the thread is theirs but for kBackgroundShare; idle: background runs back to back.
-  const bool streaming = now - last_stream_frame_ < kStreamActive;
+  // Streams active (a frame waits, or one ran shortly before this job began: a video frame may take
+  // longer than kStreamActive): the thread is theirs but for kBackgroundShare; idle: back to back.
+  const bool streaming = !jobs_.empty() || start - last_stream_frame_ < kStreamActive;
   const auto took = now - start;
   background_not_before_ = streaming ? now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                  took * (1.0 / kBackgroundShare - 1.0))

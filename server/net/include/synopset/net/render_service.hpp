@@ -39,7 +39,8 @@ class RenderService {
   /// After a one-off image larger than this (1920 x 1080), the renderer is made anew once no job
   /// waits, so that one big request does not keep hundreds of MB (llvmpipe: ~280 MB at 3840 x 2160).
   static constexpr std::int64_t kReleaseAbovePixels = std::int64_t{1920} * 1080;
-  /// While streams are rendered (a stream frame within kStreamActive), background jobs get at most
+  /// While streams are rendered (a stream frame waiting, or one ended within kStreamActive before the
+  /// background job began), background jobs get at most
   /// this share of the render thread: after one that took d, the next waits d * (1 / share - 1).
   static constexpr double kBackgroundShare = 0.1;
   static constexpr std::chrono::milliseconds kStreamActive{1000};
