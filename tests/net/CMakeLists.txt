@@ -27,8 +27,9 @@ target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boo
                                                 synopset_test_main)
 catch_discover_tests(test_net_sessions PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})
 
-# Video jobs over REST with the real renderer; their files decoded back with libavformat.
-add_executable(test_net_video video_jobs_gl_test.cpp)
+# Video jobs over REST with the real renderer, their files decoded back with libavformat; the render
+# thread's queue order and background pacing.
+add_executable(test_net_video video_jobs_gl_test.cpp render_queue_gl_test.cpp)
 target_link_libraries(test_net_video PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                              synopset_test_video_decode synopset_test_main)
 catch_discover_tests(test_net_video PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})
