@@ -79,6 +79,9 @@ export class Recorder {
     els.cancel.addEventListener('click', () => this.cancel());
     els.close.addEventListener('click', () => this.close());
     els.saveTour.addEventListener('click', () => this.saveTour());
+    els.dialog.addEventListener('keydown', (e) => {
+      if (e.key === 'Escape') this.close();
+    });
   }
 
   /** Opens the dialog with the tour of the view now (a running job keeps its progress). */

@@ -106,28 +106,33 @@ std::variant<std::string, VideoRefusal> VideoJobs::create(const VideoJobRequest&
   job->file = dir_ / (job->id + "." + r.format);
   job->content_type = r.format == "mp4" ? "video/mp4" : "video/webm";
   if (auto refused = reserve(job)) return *refused;
-  video::VideoOptions options;
-  options.palette = r.dataset->options().palette;
-  options.strand_order = r.dataset->files().strand_order;
-  std::unique_lock work(job->work);  // a DELETE meanwhile only marks the job: its first frame ends it
-  try {
-    job->video = std::make_unique<video::TourVideo>(r.dataset->source(), std::move(tour), job->file, options);
-  } catch (const std::exception& e) {
+  if (auto failed = open_video(*job, *r.dataset, std::move(tour))) {
     std::lock_guard lock(mutex_);
     jobs_.erase(job->id);
-    if (const auto* t = dynamic_cast<const video::TourError*>(&e)) return refusal_of(*t);
-    return VideoRefusal{500, "video_failed", e.what()};
+    return *failed;
   }
-  {
-    std::lock_guard lock(job->mutex);
-    job->progress.total = job->video->frame_count();
-  }
-  work.unlock();
   spdlog::info("video {}: {} frames of dataset {} for {}", job->id, job->progress.total, job->dataset,
                job->owner);
   report(*job, true);
   post_frame(job);
   return job->id;
+}
+
+std::optional<VideoRefusal> VideoJobs::open_video(Job& job, const Dataset& dataset, video::Tour tour) {
+  video::VideoOptions options;
+  options.palette = dataset.options().palette;
+  options.strand_order = dataset.files().strand_order;
+  std::lock_guard work(job.work);  // a DELETE meanwhile only marks the job: its first frame ends it
+  try {
+    job.video = std::make_unique<video::TourVideo>(dataset.source(), std::move(tour), job.file, options);
+  } catch (const video::TourError& e) {
+    return refusal_of(e);  // e.g. frames beyond the trajectory
+  } catch (const std::exception& e) {
+    return VideoRefusal{500, "video_failed", e.what()};
+  }
+  std::lock_guard lock(job.mutex);
+  job.progress.total = job.video->frame_count();
+  return std::nullopt;
 }
 
 std::optional<VideoRefusal> VideoJobs::reserve(const std::shared_ptr<Job>& job) {

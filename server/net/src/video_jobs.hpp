@@ -17,6 +17,10 @@
 #include "synopset/net/render_service.hpp"
 #include "synopset/protocol/messages.hpp"
 
+namespace synopset::video {
+struct Tour;
+}
+
 namespace synopset::net {
 
 /// A job that was not created: the REST status and error code, and a message for people.
@@ -94,7 +98,10 @@ class VideoJobs {
 
  private:
   struct Job;
+  /// Counts `job` in (jobs_) unless a limit refuses it.
   std::optional<VideoRefusal> reserve(const std::shared_ptr<Job>& job);
+  /// Opens the job's TourVideo (checks the tour against the trajectory, opens the file).
+  std::optional<VideoRefusal> open_video(Job& job, const Dataset& dataset, video::Tour tour);
   void post_frame(const std::shared_ptr<Job>& job);
   void run_frame(const std::shared_ptr<Job>& job, RenderContext& ctx);
   /// Ends the job (its work lock held): drops the video (an unfinished file is removed) and sets `state`.
