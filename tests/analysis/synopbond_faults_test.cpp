@@ -1,9 +1,12 @@
 // The SynopBond table when its inputs go wrong (issue 14): a trajectory that shrinks or is rewritten
 // under a table, and a damaged cache file.
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <condition_variable>
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <mutex>
 
 #include "synopset/analysis/design.hpp"
 #include "synopset/analysis/synopbond_table.hpp"
@@ -145,4 +148,97 @@ TEST_CASE("a damaged SynopBond cache is rejected with a warning and rebuilt", "[
   SECTION("bytes appended") {
     check_damaged_cache([](std::string& b) { b += "xx"; });
   }
+}
+
+namespace {
+
+/// `text` with the rows of nucleotides [first, last) of frame `frame` in reverse order: the same bytes
+/// in another order, so the file keeps its size, its frame offsets and its steps.
+std::string reverse_rows(const std::string& text, std::size_t frame, std::size_t first, std::size_t last) {
+  std::size_t p = frame_starts(text).at(frame);
+  for (int header = 0; header < 3; ++header) p = text.find('\n', p) + 1;
+  std::vector<std::string> rows;
+  std::size_t begin = p;
+  for (std::size_t i = 0; i < last; ++i) {
+    const std::size_t end = text.find('\n', p) + 1;
+    if (i == first) begin = p;
+    if (i >= first) rows.push_back(text.substr(p, end - p));
+    p = end;
+  }
+  std::string out = text.substr(0, begin);
+  for (auto it = rows.rbegin(); it != rows.rend(); ++it) out += *it;
+  return out + text.substr(p);
+}
+
+/// A one-shot latch for the hook below.
+struct Gate {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool open = false;
+  void release() {
+    std::lock_guard lock(mutex);
+    open = true;
+    cv.notify_all();
+  }
+  void wait() {
+    std::unique_lock lock(mutex);
+    cv.wait(lock, [&] { return open; });
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a cache saved after the file changed keeps the hashes of the frames counted", "[table][faults]") {
+  // The race behind a flaky net test: a table counted frames, the file was rewritten in place (same
+  // size, same steps), then the table saved its cache, hashing the frames as they were at save time, so
+  // the old counts were filed under the new bytes and a new table loaded them.
+  TempDir tmp;
+  const fs::path src = synopset::test::fixtures("oxdna-runs/duplex20-melt");
+  const fs::path traj = tmp.path() / "trajectory.dat";
+  fs::copy_file(src / "trajectory.dat", traj);
+  const std::string text = read_text(traj);
+  const tr::Topology top = tr::read_topology(src / "generated.top");
+  const std::string rewritten = reverse_rows(text, 31, 0, 20);  // strand 1 of frame 31, backwards
+  REQUIRE(rewritten.size() == text.size());
+  auto budget = std::make_shared<synopset::parallel::ThreadBudget>(1);
+  Gate hooked, stopped;
+  std::atomic<bool> once{false};
+  BondTableOptions o;
+  o.cache_dir = tmp.path() / "cache";
+  o.budget = budget;
+  // The first progress report comes after the first batch (frames 0-31): rewrite the file there, and
+  // hold the only worker until the table is stopped, so that no frame is counted after the rewrite.
+  o.progress = [&](const BondProgress&) {
+    if (once.exchange(true)) return;
+    std::ofstream(traj, std::ios::binary | std::ios::trunc) << rewritten;
+    budget->post([&] { stopped.wait(); });
+    hooked.release();
+  };
+  auto store = open_store(traj, top.size(), tmp.path());
+  auto table = std::make_unique<SynopBondTable>(*store, top, Design{}, o);
+  table->start();
+  hooked.wait();
+  table->stop();
+  stopped.release();
+  REQUIRE(table->frames_done() == 32);
+  StrandCounts before;
+  REQUIRE(table->counts(31, before));
+  table.reset();  // saves the counted prefix
+
+  BondTableOptions plain;
+  plain.cache_dir = tmp.path() / "cache";
+  plain.budget = std::make_shared<synopset::parallel::ThreadBudget>(2);
+  auto fresh_store = open_store(traj, top.size(), tmp.path() / "index2");
+  SynopBondTable fresh(*fresh_store, top, Design{}, plain);
+  fresh.run();
+  BondTableOptions uncached = plain;
+  uncached.use_cache = false;
+  SynopBondTable truth(*fresh_store, top, Design{}, uncached);
+  truth.run();
+  StrandCounts got, want;
+  REQUIRE(fresh.counts(31, got));
+  REQUIRE(truth.counts(31, want));
+  REQUIRE(want.bonded != before.bonded);  // the rewrite changed what frame 31 counts
+  INFO("frames taken from the cache: " << fresh.frames_from_cache());
+  CHECK(got.bonded == want.bonded);  // failed: the first 32 frames came from the cache, frame 31 stale
 }

@@ -147,6 +147,8 @@ CacheLoad load_checked(const std::filesystem::path& path, std::uint64_t key,
     } else if (apply_payload(h, raw, store, lengths, counts, r.why)) {
       r.frames = h.frames;
       r.corrupt = false;
+      r.head_hash = h.head_hash;
+      r.last_hash = h.last_hash;
     }
   }
   return r;
@@ -198,18 +200,19 @@ CacheLoad load_bond_cache(const std::filesystem::path& path, std::uint64_t key,
 
 bool save_bond_cache(const std::filesystem::path& path, std::uint64_t key,
                      const trajectory::TrajectoryStore& store, std::uint64_t generation,
-                     const CountStore& counts, std::size_t frames) noexcept {
+                     const CountStore& counts, std::size_t frames, std::uint64_t head_hash,
+                     std::uint64_t last_hash) noexcept {
   if (frames == 0) return true;
   try {
     CacheHeader h;
     h.key = key;
     h.strands = counts.strands();
     h.frames = frames;
-    if (store.generation() != generation || !frame_bytes_hash(store, 0, h.head_hash) ||
-        !frame_bytes_hash(store, frames - 1, h.last_hash))
-      return false;
+    h.head_hash = head_hash;
+    h.last_hash = last_hash;
+    if (store.generation() != generation || frames > store.frame_count()) return false;
     h.steps_hash = steps_hash(store, frames);
-    // Re-indexed while we hashed: the hashes may describe other content than the counts.
+    // Re-indexed while we read the steps: they may describe other content than the counts.
     if (store.generation() != generation) return false;
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);

@@ -27,6 +27,7 @@ struct CacheLoad {
   std::size_t frames = 0;  ///< frames loaded (0: nothing usable)
   std::string why;         ///< why nothing was loaded
   bool corrupt = false;    ///< the file is damaged (checksum, counts, truncation), not merely stale
+  std::uint64_t head_hash = 0, last_hash = 0;  ///< of the first and last frames loaded
 };
 
 /// Hash of the bytes of frame `frame` of the store's file; false when it cannot be read or the store
@@ -42,11 +43,14 @@ CacheLoad load_bond_cache(const std::filesystem::path& path, std::uint64_t key,
                           const trajectory::TrajectoryStore& store,
                           const std::vector<std::uint32_t>& strand_lengths, CountStore& counts);
 
-/// Writes frames [0, frames) (all done) atomically (temporary file + rename). False on I/O failure,
-/// when the store no longer has those frames, or when its generation() is no longer `generation` (the
-/// counts would be filed against other content). Never throws.
+/// Writes frames [0, frames) (all done) atomically (temporary file + rename), labelled with `head_hash`
+/// and `last_hash`: the frame_bytes_hash of frames 0 and frames - 1 taken when they were counted (not
+/// now: the file may have been rewritten since). False on I/O failure, when the store no longer has
+/// those frames, or when its generation() is no longer `generation` (the counts would be filed against
+/// other content). Never throws.
 bool save_bond_cache(const std::filesystem::path& path, std::uint64_t key,
                      const trajectory::TrajectoryStore& store, std::uint64_t generation,
-                     const CountStore& counts, std::size_t frames) noexcept;
+                     const CountStore& counts, std::size_t frames, std::uint64_t head_hash,
+                     std::uint64_t last_hash) noexcept;
 
 }  // namespace synopset::analysis::detail

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <limits>
+#include <map>
 #include <mutex>
 
 #include "bond_cache.hpp"
@@ -20,6 +21,7 @@ constexpr std::size_t kPreviewMinFrames = 8192;  // no preview pass for shorter 
 constexpr std::size_t kPreviewFrames = 1024;
 constexpr auto kReportInterval = std::chrono::milliseconds(200);
 constexpr auto kSaveInterval = std::chrono::seconds(60);
+constexpr std::size_t kHashedEvery = detail::CountStore::kChunkFrames;  // frames whose bytes are hashed
 constexpr std::uint64_t kAlgorithmVersion = 1;  // bump when the counts' meaning changes
 
 std::uint64_t cache_key(const trajectory::Topology& top, const Design& design, const PairingSettings& s) {
@@ -72,11 +74,33 @@ struct SynopBondTable::State {
   Clock::time_point started = Clock::now();
   std::size_t computed_at_start = 0;
 
+  // Hashes of the bytes of frames as they were counted (frame 0, chunk ends, the last frame; those of a
+  // loaded cache): a cache is saved only up to such a frame and labelled with these, never with the
+  // bytes a later rewrite put there.
+  std::mutex hash_mutex;
+  std::map<std::size_t, std::uint64_t> counted_hashes;
+
   std::mutex report_mutex;  // one progress callback / cache save at a time
   Clock::time_point last_report{}, last_save = Clock::now();
   std::size_t saved_frames = 0;
   std::size_t completion_reported = std::numeric_limits<std::size_t>::max();  // total at the last one
 
+  void record_hash(std::size_t frame, std::uint64_t hash) {
+    std::lock_guard lock(hash_mutex);
+    counted_hashes[frame] = hash;
+  }
+  /// The longest cache that can be saved of the prefix [0, prefix): frames [0, result), with the counted
+  /// hashes of its first and last frames; 0 when there is none.
+  std::size_t save_point(std::size_t prefix, std::uint64_t& head, std::uint64_t& last) {
+    std::lock_guard lock(hash_mutex);
+    const auto first = counted_hashes.find(0);
+    auto it = counted_hashes.lower_bound(prefix);
+    if (prefix == 0 || first == counted_hashes.end() || it == counted_hashes.begin()) return 0;
+    --it;
+    head = first->second;
+    last = it->second;
+    return it->first + 1;
+  }
   bool has_work() const { return preview_next < preview.size() || seq_next < total.load(); }
   std::size_t advance_prefix() {
     const std::size_t t = total.load();
@@ -128,6 +152,10 @@ void SynopBondTable::load_cache() {
   if (loaded.corrupt)
     cache_warning_ = cache_path_.string() + ": " + loaded.why + "; recomputing the SynopBond table";
   frames_from_cache_ = loaded.frames;
+  if (loaded.frames > 0) {
+    state_->record_hash(0, loaded.head_hash);
+    state_->record_hash(loaded.frames - 1, loaded.last_hash);
+  }
   state_->done = frames_from_cache_;
   state_->saved_frames = frames_from_cache_;
   state_->seq_next = frames_from_cache_;
@@ -143,9 +171,21 @@ SynopBondTable::~SynopBondTable() {
     std::lock_guard l(state_->mutex);
     prefix = state_->advance_prefix();
   }
-  // Never throws; refuses when the store was re-indexed (or shrank) since this table was made.
-  if (prefix > state_->saved_frames)
-    detail::save_bond_cache(cache_path_, state_->key, store_, generation_, state_->counts, prefix);
+  save(prefix);
+}
+
+// Saves the longest prefix of [0, prefix) whose last frame's counted hash is known, when that is more
+// than the cache holds. With report_mutex held. Never throws; refuses when the store was re-indexed (or
+// shrank) since this table was made.
+bool SynopBondTable::save(std::size_t prefix) {
+  State& st = *state_;
+  std::uint64_t head = 0, last = 0;
+  const std::size_t frames = st.save_point(prefix, head, last);
+  if (frames <= st.saved_frames ||
+      !detail::save_bond_cache(cache_path_, st.key, store_, generation_, st.counts, frames, head, last))
+    return false;
+  st.saved_frames = frames;
+  return true;
 }
 
 void SynopBondTable::start() {
@@ -275,12 +315,18 @@ bool SynopBondTable::compute(const std::vector<std::size_t>& batch, Scratch& s) 
   for (std::size_t f : batch) {
     if (st.counts.done(f)) continue;
     try {
+      const std::size_t total = st.total.load();
+      // The hash of the bytes counted: taken before and after reading, kept only when both agree.
+      std::uint64_t before = 0, after = 0;
+      const bool hashed = (f == 0 || (f + 1) % kHashedEvery == 0 || f + 1 == total) &&
+                          detail::frame_bytes_hash(store_, f, before);
       store_.read_frame(f, s.frame);
       s.finder.find_into(s.frame, s.pairs);
       compute_status_into(topology_, design_, s.pairs, s.status, s.scratch);
       count_strands_into(topology_, s.status, s.pairs, s.counts);
       if (store_.generation() != generation_)  // frame f may have been read from other content
         throw AnalysisError("the trajectory was re-indexed while its SynopBond table was computed");
+      if (hashed && detail::frame_bytes_hash(store_, f, after) && after == before) st.record_hash(f, before);
     } catch (const std::exception& e) {
       std::lock_guard lock(st.mutex);
       if (st.error.empty()) st.error = e.what();
@@ -316,10 +362,7 @@ void SynopBondTable::report(bool force) {
   }
   const bool save_now = options_.use_cache && prefix > st.saved_frames &&
                         (prefix == st.total.load() || now - st.last_save > kSaveInterval);
-  if (save_now && detail::save_bond_cache(cache_path_, st.key, store_, generation_, st.counts, prefix)) {
-    st.saved_frames = prefix;
-    st.last_save = now;
-  }
+  if (save_now && save(prefix)) st.last_save = now;
   if (options_.progress) options_.progress(progress());
 }
 

@@ -139,6 +139,7 @@ class SynopBondTable {
   static void run_task(SynopBondTable* table, State& state, std::uint64_t epoch);
   bool compute(const std::vector<std::size_t>& batch, Scratch& scratch);
   void report(bool force);
+  bool save(std::size_t prefix);
   const trajectory::TrajectoryStore& store_;
   const trajectory::Topology& topology_;
   Design design_;
