@@ -9,6 +9,7 @@ add_library(synopset_analysis
   src/design.cpp
   src/status.cpp
   src/occupancy.cpp
+  src/occupancy_store.cpp
   src/bond_cache.cpp
   src/synopbond_table.cpp
   src/synopbond_rows.cpp

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -16,6 +17,7 @@
 #include "synopset/analysis/design.hpp"
 #include "synopset/analysis/hbond.hpp"
 #include "synopset/analysis/model.hpp"
+#include "synopset/analysis/occupancy.hpp"
 #include "synopset/analysis/synopbond_rows.hpp"
 #include "synopset/analysis/synopbond_table.hpp"
 #include "synopset/trajectory/parse_error.hpp"
@@ -30,7 +32,7 @@ namespace tr = synopset::trajectory;
 
 struct BondsArgs {
   std::string topology, trajectory, design, model, format = "csv", pairs_out, bond_analysis, synopframe,
-                                                   design_out;
+                                                   design_out, occupancy, occupancy_overlay;
   CommonOptions common;
 };
 
@@ -97,6 +99,51 @@ std::vector<std::unique_ptr<FrameSink>> requested_files(const BondsArgs& args,
   return sinks;
 }
 
+// A file of --occupancy / --occupancy-overlay, opened before anything is computed.
+std::unique_ptr<std::ofstream> open_output(const std::string& path) {
+  if (path.empty()) return nullptr;
+  auto out = std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc);
+  if (!*out) throw an::AnalysisError(path + ":0: cannot write file");
+  return out;
+}
+
+void finish_output(std::ofstream& out, const std::string& path) {
+  out << "\n";
+  if (!out.flush()) throw an::AnalysisError(path + ":0: write failed");
+}
+
+// --occupancy (all frames; the wrong partners need one more pass over the trajectory) and
+// --occupancy-overlay (from the table's per-nucleotide store).
+void write_occupancy_files(const BondsArgs& args, const tr::TrajectoryStore& store, const tr::Topology& top,
+                           const an::SynopBondTable& table, std::ofstream* full, std::ofstream* overlay) {
+  const std::size_t frames = table.frames_total();
+  if (frames == 0) return;
+  if (overlay) {
+    an::write_occupancy_overlay(an::occupancy_fractions(*table.occupancy(0, frames, frames)), *overlay);
+    finish_output(*overlay, args.occupancy_overlay);
+  }
+  if (!full) return;
+  an::WrongPartners wrong(top.size());
+  an::Occupancy o = an::occupancy_fractions(an::count_occupancy(store, top, table.design(), table.settings(),
+                                                                0, frames, *args.common.budget(), &wrong));
+  o.wrong_partner = wrong.most_frequent();
+  if (std::filesystem::path(args.occupancy).extension() == ".csv") {
+    an::write_occupancy_csv(o, *full);
+    if (!full->flush()) throw an::AnalysisError(args.occupancy + ":0: write failed");
+    return;
+  }
+  const nlohmann::json meta = {{"dataset", args.trajectory},
+                               {"topology", args.topology},
+                               {"from", 0},
+                               {"to", frames},
+                               {"steps", {store.step(0), store.step(frames - 1)}},
+                               {"model", std::string(an::to_string(table.settings().model))},
+                               {"design_source", table.design().source},
+                               {"units", "fraction of frames in [from, to)"}};
+  an::write_occupancy_json(o, *full, meta.dump());
+  finish_output(*full, args.occupancy);
+}
+
 int run_bonds(const BondsArgs& args) {
   try {
     const tr::Topology top = tr::read_topology(args.topology);
@@ -116,6 +163,7 @@ int run_bonds(const BondsArgs& args) {
     an::SynopBondTable table(*store, top, std::move(design), options);
     if (!table.cache_warning().empty()) std::cerr << "warning: " << table.cache_warning() << "\n";
     const auto files = requested_files(args, *store, top, table);
+    const auto occupancy = open_output(args.occupancy), overlay = open_output(args.occupancy_overlay);
     table.run();
     std::ios::sync_with_stdio(false);
     if (args.format == "json")
@@ -128,6 +176,7 @@ int run_bonds(const BondsArgs& args) {
       write_frame_files(*store, top, settings, *args.common.budget(), files,
                         [&files_printer](const an::BondProgress& p) { files_printer(p); });
     }
+    write_occupancy_files(args, *store, top, table, occupancy.get(), overlay.get());
     return std::cout ? 0 : 1;
   } catch (const tr::ParseError& e) {
     std::cerr << e.what() << "\n";
@@ -165,6 +214,15 @@ void add_bonds_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--synopframe", args->synopframe,
                   "Also write SynopFrame's status trajectory: per frame 't = STEP', then per nucleotide "
                   "'2 PARTNER' correct, -2 incorrect, -1 single_bonded, 1 single, 0 unbonded");
+  cmd->add_option(
+      "--occupancy", args->occupancy,
+      "Also write per nucleotide the fractions of frames correct, incorrect (incorrect or "
+      "single_bonded) and bonded, and the most frequent wrong partner (-1 if none), as REST "
+      "/occupancy?wrong_partner=true over all frames: JSON, or CSV for a .csv name (one more pass "
+      "over the trajectory for the partners)");
+  cmd->add_option("--occupancy-overlay", args->occupancy_overlay,
+                  "Also write oxView's overlay {\"occupancy\": [...]}: per nucleotide the fraction of frames "
+                  "bonded to its design partner");
   add_common_options(*cmd, args->common);
   cmd->callback([args, &exit_code] { exit_code = run_bonds(*args); });
 }

@@ -11,6 +11,7 @@ add_library(synopset_net
   src/metrics.cpp
   src/rest_dataset.cpp
   src/rest_export.cpp
+  src/rest_occupancy.cpp
   src/rest_pair.cpp
   src/handle_request.cpp
   src/render_service.cpp

@@ -124,10 +124,19 @@ void check_damaged_cache(const std::function<void(std::string&)>& damage) {
 }  // namespace
 
 TEST_CASE("a damaged SynopBond cache is rejected with a warning and rebuilt", "[table][faults][cache]") {
+  // Version 4 (bond_cache.hpp): a 96-byte header, the checksum of the per-strand payload at 64, the
+  // payload (3 x 10 frames x 13 strands, u16 on this sample) at 96, then the per-nucleotide chunk.
+  constexpr std::size_t kChecksumAt = 64, kPayloadAt = 96, kPayloadEnd = kPayloadAt + 3 * 10 * 13 * 2;
   SECTION("a 2-byte edit of one count") {
     // Counts are u16 on this sample (narrow): 999 bonded on a 32-nt strand, at the last frame.
     check_damaged_cache([](std::string& b) {
       const std::uint16_t v = 999;
+      std::memcpy(b.data() + kPayloadEnd - 2, &v, 2);
+    });
+  }
+  SECTION("a 2-byte edit in the per-nucleotide store") {
+    check_damaged_cache([](std::string& b) {
+      const std::uint16_t v = 3;
       std::memcpy(b.data() + b.size() - 2, &v, 2);
     });
   }
@@ -137,10 +146,9 @@ TEST_CASE("a damaged SynopBond cache is rejected with a warning and rebuilt", "[
   SECTION("a count above its strand's length, the checksum made to match") {
     check_damaged_cache([](std::string& b) {
       const std::uint16_t v = 999;
-      std::memcpy(b.data() + b.size() - 2, &v, 2);
-      constexpr std::size_t kChecksumAt = 64, kPayloadAt = 72;  // bond_cache.hpp, version 3
+      std::memcpy(b.data() + kPayloadEnd - 2, &v, 2);
       synopset::trajectory::Hasher h;
-      h.bytes(b.data() + kPayloadAt, b.size() - kPayloadAt);
+      h.bytes(b.data() + kPayloadAt, kPayloadEnd - kPayloadAt);
       const std::uint64_t sum = h.value();
       std::memcpy(b.data() + kChecksumAt, &sum, 8);
     });
@@ -206,6 +214,7 @@ TEST_CASE("a cache saved after the file changed keeps the hashes of the frames c
   BondTableOptions o;
   o.cache_dir = tmp.path() / "cache";
   o.budget = budget;
+  o.occupancy_chunk_frames = 16;  // so that the first batch ends a chunk: a cache of 32 frames can be saved
   // The first progress report comes after the first batch (frames 0-31): rewrite the file there, and
   // hold the only worker until the table is stopped, so that no frame is counted after the rewrite.
   o.progress = [&](const BondProgress&) {

@@ -93,7 +93,9 @@ TEST_CASE("the SynopBond rows writer: CSV and JSON rows of the same frames, step
   const auto json_row = [&](std::size_t f, const StrandCounts& c) {
     return "{\"frame\":" + std::to_string(f) + ",\"step\":" + std::to_string(store->step(f)) +
            ",\"bonded\":[" + std::to_string(c.bonded[0]) + "," + std::to_string(c.bonded[1]) +
-           "],\"correct\":[" + std::to_string(c.correct[0]) + "," + std::to_string(c.correct[1]) + "]}";
+           "],\"correct\":[" + std::to_string(c.correct[0]) + "," + std::to_string(c.correct[1]) +
+           "],\"incorrect\":[" + std::to_string(c.bonded[0] - c.correct[0]) + "," +
+           std::to_string(c.bonded[1] - c.correct[1]) + "]}";
   };
   CHECK(rows.str() == "[\n" + json_row(2, c2) + ",\n" + json_row(3, c3) + "\n]");
   std::ostringstream empty;

@@ -7,6 +7,7 @@ add_executable(test_net
   export_test.cpp
   progressive_dataset_test.cpp
   pair_test.cpp
+  occupancy_test.cpp
 )
 target_link_libraries(test_net PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                        spdlog::spdlog PkgConfig::ZSTD synopset_test_main)

@@ -193,13 +193,16 @@ TEST_CASE("status and occupancy overlays agree with the frames' bonds", "[net][e
   const auto occ = json::parse(r.body);
   CHECK(occ.at("meta").at("from") == 1);
   CHECK(occ.at("meta").at("to") == 4);
-  REQUIRE(occ.at("occupancy").size() == 40);
+  REQUIRE(occ.at("correct").size() == 40);
   for (std::size_t i = 0; i < 40; ++i) {
-    CHECK(occ["occupancy"][i].get<double>() == Approx(correct[i] / 3));
+    CHECK(occ["correct"][i].get<double>() == Approx(correct[i] / 3));
     CHECK(occ["bonded"][i].get<double>() == Approx(bonded[i] / 3));
   }
-  CHECK(s.get(s.base + "/occupancy?from=4&to=4").status == 400);
-  CHECK(s.get(s.base + "/occupancy?from=x").status == 400);
+  const auto overlay = s.get_json(s.base + "/occupancy?from=1&to=4&format=oxview");
+  CHECK(overlay.size() == 1);
+  CHECK(overlay.at("occupancy") == occ.at("correct"));
+  CHECK(json::parse(s.get(s.base + "/occupancy?from=4&to=4").body)["error"]["code"] == "bad_range");
+  CHECK(json::parse(s.get(s.base + "/occupancy?from=x").body)["error"]["code"] == "bad_query");
 }
 
 TEST_CASE("REST CORS: listed origins only, preflight for GET", "[net][export][cors]") {
@@ -264,7 +267,7 @@ TEST_CASE("structure: the frame's atoms as PDB and mmCIF with provenance headers
   CHECK(header(one, "X-Synopset-Bfactor") == "occupancy");
   CHECK(header(one, "X-Synopset-From") == "0");
   CHECK(header(one, "X-Synopset-To") == "10");
-  const auto occ = s.get_json(s.base + "/occupancy?from=0&to=10").at("occupancy");
+  const auto occ = s.get_json(s.base + "/occupancy?from=0&to=10").at("correct");
   const std::int32_t first = top.strands[1].five_to_three.front();
   CHECK(p2.atoms.front().bfactor == Approx(occ[std::size_t(first)].get<double>()).margin(5e-3));
 }
@@ -282,7 +285,7 @@ TEST_CASE("structure: bad queries are 400 with the error shape and a frame past 
   };
   CHECK(error_of("?format=xyz", 400) == "bad_query");
   CHECK(error_of("?bfactor=rainbow", 400) == "bad_query");
-  CHECK(error_of("?bfactor=occupancy&from=9&to=3", 400) == "bad_query");
+  CHECK(error_of("?bfactor=occupancy&from=9&to=3", 400) == "bad_range");
   CHECK(error_of("?bfactor=occupancy&from=x", 400) == "bad_query");
   CHECK(error_of("?from=0&to=5", 400) == "bad_query");  // a range without bfactor=occupancy
   CHECK(error_of("?strands=9", 400) == "bad_query");

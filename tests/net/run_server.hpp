@@ -41,6 +41,8 @@ struct RunServer {
   net::HttpResponse get(const std::string& target, const std::string& method = "GET",
                         const std::string& origin = "") {
     auto r = net::handle_request({method, target, origin}, ctx);
+    // Background work (/occupancy) runs here, on the test's thread.
+    if (auto* b = std::get_if<net::BackgroundRequest>(&r)) return b->work();
     REQUIRE(std::holds_alternative<net::HttpResponse>(r));
     return std::get<net::HttpResponse>(r);
   }

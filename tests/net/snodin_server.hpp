@@ -34,6 +34,8 @@ struct SnodinServer {
   }
   net::HttpResponse get(const std::string& target) {
     auto r = net::handle_request({"GET", target}, ctx);
+    // Background work (/occupancy) runs here, on the test's thread.
+    if (auto* b = std::get_if<net::BackgroundRequest>(&r)) return b->work();
     REQUIRE(std::holds_alternative<net::HttpResponse>(r));
     return std::get<net::HttpResponse>(r);
   }

@@ -83,10 +83,13 @@ class Client:
         """One frame's pairs, per-nucleotide statuses and per-strand counts (a dict)."""
         return self._json(f"{self._dataset(dataset_id)}/frames/{int(frame)}/bonds")
 
-    def occupancy(self, dataset_id, start, stop):
+    def occupancy(self, dataset_id, start, stop, wrong_partner=False):
         """Per nucleotide, the fraction of frames in [start, stop) bonded to its design partner
-        (`occupancy`) and bonded at all (`bonded`), with `meta` (a dict)."""
-        return self._json(self._dataset(dataset_id) + "/occupancy", **{"from": start, "to": stop})
+        (`correct`), bonded otherwise (`incorrect`) and bonded at all (`bonded`), with `meta` (a dict);
+        with `wrong_partner=True` also each one's most frequent wrong partner (-1 if none), which reads
+        every frame of the range on the server."""
+        return self._json(self._dataset(dataset_id) + "/occupancy", **{"from": start, "to": stop},
+                          wrong_partner="true" if wrong_partner else "false")
 
     def image(self, dataset_id, frame, level, width, height, fmt="png"):
         """A rendered image of the frame at SynoPoint level 1..7: the PNG or JPEG bytes."""

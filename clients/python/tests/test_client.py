@@ -79,8 +79,11 @@ def test_bonds_and_occupancy(client):
     occ = client.occupancy(DATASET, 0, 4)
     assert occ["meta"]["dataset"] == DATASET
     assert (occ["from"], occ["to"]) == (0, 4)
-    assert len(occ["occupancy"]) == 40
-    assert all(0.0 <= x <= 1.0 for x in occ["occupancy"])
+    assert len(occ["correct"]) == 40
+    assert all(0.0 <= x <= 1.0 for x in occ["correct"])
+    assert all(abs(c + i - b) < 1e-12 for c, i, b in zip(occ["correct"], occ["incorrect"], occ["bonded"]))
+    assert "wrong_partner" not in occ
+    assert len(client.occupancy(DATASET, 0, 4, wrong_partner=True)["wrong_partner"]) == 40
 
 
 def test_image_is_png(client):

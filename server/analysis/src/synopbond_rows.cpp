@@ -45,6 +45,9 @@ void write_synopbond_json_rows(const SynopBondTable& table, std::size_t from, st
     write_list(c.bonded, out);
     out << ",\"correct\":";
     write_list(c.correct, out);
+    for (std::size_t s = 0; s < c.bonded.size(); ++s) c.bonded[s] -= c.correct[s];
+    out << ",\"incorrect\":";  // bonded, not to the design partner: incorrect or single_bonded
+    write_list(c.bonded, out);
     out << "}";
     first = false;
   }

@@ -6,9 +6,11 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <stdexcept>
 
 #include "bond_cache.hpp"
 #include "count_store.hpp"
+#include "occupancy_store.hpp"
 #include "synopset/trajectory/hash.hpp"
 
 namespace synopset::analysis {
@@ -21,7 +23,6 @@ constexpr std::size_t kPreviewMinFrames = 8192;  // no preview pass for shorter 
 constexpr std::size_t kPreviewFrames = 1024;
 constexpr auto kReportInterval = std::chrono::milliseconds(200);
 constexpr auto kSaveInterval = std::chrono::seconds(60);
-constexpr std::size_t kHashedEvery = detail::CountStore::kChunkFrames;  // frames whose bytes are hashed
 constexpr std::uint64_t kAlgorithmVersion = 1;  // bump when the counts' meaning changes
 
 std::uint64_t cache_key(const trajectory::Topology& top, const Design& design, const PairingSettings& s) {
@@ -51,8 +52,10 @@ struct SynopBondTable::Scratch {
 };
 
 struct SynopBondTable::State {
-  State(std::size_t strands, bool narrow) : counts(strands, narrow) {}
+  State(std::size_t strands, bool narrow, std::size_t nucleotides, std::size_t chunk_frames)
+      : counts(strands, narrow), occupancy(nucleotides, chunk_frames) {}
   detail::CountStore counts;
+  detail::OccupancyStore occupancy;
   std::uint64_t key = 0;
 
   std::mutex mutex;  // scheduling, lifecycle, error
@@ -71,6 +74,7 @@ struct SynopBondTable::State {
   std::string error;
 
   std::atomic<std::size_t> total{0}, done{0}, computed{0};
+  std::atomic<std::size_t> settled{0};  // frames counted in the per-nucleotide store too
   Clock::time_point started = Clock::now();
   std::size_t computed_at_start = 0;
 
@@ -84,22 +88,30 @@ struct SynopBondTable::State {
   Clock::time_point last_report{}, last_save = Clock::now();
   std::size_t saved_frames = 0;
   std::size_t completion_reported = std::numeric_limits<std::size_t>::max();  // total at the last one
+  // Under `mutex`: the total whose completion was reported (cache saved, progress called); wait() returns
+  // only then, so that a table made next finds the cache.
+  std::size_t completion_done = std::numeric_limits<std::size_t>::max();
 
   void record_hash(std::size_t frame, std::uint64_t hash) {
     std::lock_guard lock(hash_mutex);
     counted_hashes[frame] = hash;
   }
-  /// The longest cache that can be saved of the prefix [0, prefix): frames [0, result), with the counted
-  /// hashes of its first and last frames; 0 when there is none.
-  std::size_t save_point(std::size_t prefix, std::uint64_t& head, std::uint64_t& last) {
+  /// The longest cache that can be saved of [0, bound): frames [0, result) ending at a chunk's end or
+  /// at `total`, with the counted hashes of its first and last frames; 0 when there is none.
+  std::size_t save_point(std::size_t bound, std::size_t total, std::uint64_t& head, std::uint64_t& last) {
     std::lock_guard lock(hash_mutex);
+    const std::size_t chunk = occupancy.chunk_frames();
     const auto first = counted_hashes.find(0);
-    auto it = counted_hashes.lower_bound(prefix);
-    if (prefix == 0 || first == counted_hashes.end() || it == counted_hashes.begin()) return 0;
-    --it;
-    head = first->second;
-    last = it->second;
-    return it->first + 1;
+    if (first == counted_hashes.end()) return 0;
+    for (auto it = counted_hashes.lower_bound(bound); it != counted_hashes.begin();) {
+      --it;
+      const std::size_t end = it->first + 1;
+      if (end % chunk != 0 && end != total) continue;
+      head = first->second;
+      last = it->second;
+      return end;
+    }
+    return 0;
   }
   bool has_work() const { return preview_next < preview.size() || seq_next < total.load(); }
   std::size_t advance_prefix() {
@@ -131,13 +143,15 @@ SynopBondTable::SynopBondTable(const trajectory::TrajectoryStore& store, const t
   }
   designed_ = design_.designed_per_strand(topology);
   state_ =
-      std::make_shared<State>(strand_lengths_.size(), longest <= std::numeric_limits<std::uint16_t>::max());
+      std::make_shared<State>(strand_lengths_.size(), longest <= std::numeric_limits<std::uint16_t>::max(),
+                              topology.size(), options_.occupancy_chunk_frames);
   state_->key = cache_key(topology, design_, options_.settings);
   const std::size_t frames = store.frame_count();
   if (!state_->counts.grow(frames))
     throw AnalysisError("trajectory has too many frames for the SynopBond table");
   state_->total = frames;
   if (options_.use_cache) load_cache();
+  if (state_->settled.load() >= frames) state_->completion_done = frames;  // nothing to compute
 }
 
 void SynopBondTable::load_cache() {
@@ -147,8 +161,8 @@ void SynopBondTable::load_cache() {
   base.replace_extension("");
   cache_path_ = base;
   cache_path_ += "-" + trajectory::hex64(state_->key) + ".synopset-bonds";
-  const detail::CacheLoad loaded =
-      detail::load_bond_cache(cache_path_, state_->key, store_, strand_lengths_, state_->counts);
+  const detail::CacheLoad loaded = detail::load_bond_cache(cache_path_, state_->key, store_, strand_lengths_,
+                                                           state_->counts, state_->occupancy);
   if (loaded.corrupt)
     cache_warning_ = cache_path_.string() + ": " + loaded.why + "; recomputing the SynopBond table";
   frames_from_cache_ = loaded.frames;
@@ -157,6 +171,7 @@ void SynopBondTable::load_cache() {
     state_->record_hash(loaded.frames - 1, loaded.last_hash);
   }
   state_->done = frames_from_cache_;
+  state_->settled = frames_from_cache_;
   state_->saved_frames = frames_from_cache_;
   state_->seq_next = frames_from_cache_;
   state_->prefix = frames_from_cache_;
@@ -180,9 +195,11 @@ SynopBondTable::~SynopBondTable() {
 bool SynopBondTable::save(std::size_t prefix) {
   State& st = *state_;
   std::uint64_t head = 0, last = 0;
-  const std::size_t frames = st.save_point(prefix, head, last);
-  if (frames <= st.saved_frames ||
-      !detail::save_bond_cache(cache_path_, st.key, store_, generation_, st.counts, frames, head, last))
+  const std::size_t total = st.total.load();
+  const std::size_t bound = std::min(prefix, st.occupancy.exact_prefix(total));
+  const std::size_t frames = st.save_point(bound, total, head, last);
+  if (frames <= st.saved_frames || !detail::save_bond_cache(cache_path_, st.key, store_, generation_,
+                                                            st.counts, st.occupancy, frames, head, last))
     return false;
   st.saved_frames = frames;
   return true;
@@ -249,13 +266,15 @@ void SynopBondTable::update() {
 bool SynopBondTable::wait(std::chrono::milliseconds timeout) {
   std::unique_lock lock(state_->mutex);
   const auto ready = [&] {
-    return state_->done.load() >= state_->total.load() || !state_->error.empty() || !state_->running;
+    const std::size_t total = state_->total.load();
+    return (state_->settled.load() >= total && state_->completion_done == total) || !state_->error.empty() ||
+           !state_->running;
   };
   if (timeout == std::chrono::milliseconds::max())
     state_->done_cv.wait(lock, ready);
   else
     state_->done_cv.wait_for(lock, timeout, ready);
-  return state_->done.load() >= state_->total.load();
+  return state_->settled.load() >= state_->total.load();
 }
 
 void SynopBondTable::run() {
@@ -274,6 +293,7 @@ void SynopBondTable::run() {
 // before a stop() may run after the table is gone.
 void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t epoch) {
   std::vector<std::size_t> batch;
+  bool in_order = false;
   std::unique_ptr<Scratch> scratch;
   {
     std::lock_guard lock(st.mutex);
@@ -286,6 +306,7 @@ void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t ep
       while (batch.size() < kPreviewBatch && st.preview_next < st.preview.size())
         batch.push_back(st.preview[st.preview_next++]);
     } else {
+      in_order = true;
       const std::size_t end = std::min(st.total.load(), st.seq_next + kBatchFrames);
       for (; st.seq_next < end; ++st.seq_next) batch.push_back(st.seq_next);
     }
@@ -296,8 +317,8 @@ void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t ep
     }
   }
   if (!scratch) scratch = std::make_unique<Scratch>(table->topology_, table->options_.settings);
-  const bool ok = table->compute(batch, *scratch);
-  const bool finished = st.done.load() >= st.total.load();
+  const bool ok = table->compute(batch, in_order, *scratch);
+  const bool finished = st.settled.load() >= st.total.load();
   table->report(finished || !ok);
   std::lock_guard lock(st.mutex);
   st.scratch.push_back(std::move(scratch));
@@ -309,16 +330,19 @@ void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t ep
   st.done_cv.notify_all();
 }
 
-// Computes the frames of `batch` not done yet; false when one failed (the error is recorded, work stops).
-bool SynopBondTable::compute(const std::vector<std::size_t>& batch, Scratch& s) {
+// Computes the frames of `batch` not done yet, and in order (`in_order`) counts every frame of it in the
+// per-nucleotide store (reading again a frame the preview computed); false when one failed (the error is
+// recorded, work stops).
+bool SynopBondTable::compute(const std::vector<std::size_t>& batch, bool in_order, Scratch& s) {
   State& st = *state_;
   for (std::size_t f : batch) {
-    if (st.counts.done(f)) continue;
+    const bool done = st.counts.done(f);
+    if (done && !in_order) continue;
     try {
       const std::size_t total = st.total.load();
       // The hash of the bytes counted: taken before and after reading, kept only when both agree.
       std::uint64_t before = 0, after = 0;
-      const bool hashed = (f == 0 || (f + 1) % kHashedEvery == 0 || f + 1 == total) &&
+      const bool hashed = (f == 0 || (f + 1) % st.occupancy.chunk_frames() == 0 || f + 1 == total) &&
                           detail::frame_bytes_hash(store_, f, before);
       store_.read_frame(f, s.frame);
       s.finder.find_into(s.frame, s.pairs);
@@ -333,11 +357,13 @@ bool SynopBondTable::compute(const std::vector<std::size_t>& batch, Scratch& s) 
       st.stopping = true;
       return false;
     }
-    if (st.counts.write(f, s.frame.step, s.counts.bonded.data(), s.counts.correct.data(),
-                        s.counts.inter.data())) {
+    if (in_order) st.occupancy.add(f, s.status);
+    if (!done && st.counts.write(f, s.frame.step, s.counts.bonded.data(), s.counts.correct.data(),
+                                 s.counts.inter.data())) {
       ++st.done;
       ++st.computed;
     }
+    if (in_order) ++st.settled;
   }
   return true;
 }
@@ -350,9 +376,11 @@ void SynopBondTable::report(bool force) {
   if (!lock.owns_lock()) lock.lock();
   const auto now = Clock::now();
   if (!force && now - st.last_report < kReportInterval) return;
-  if (force && st.done.load() >= st.total.load()) {
-    if (st.completion_reported == st.total.load()) return;
-    st.completion_reported = st.total.load();
+  const bool completion = force && st.settled.load() >= st.total.load();
+  const std::size_t completed = st.total.load();
+  if (completion) {
+    if (st.completion_reported == completed) return;
+    st.completion_reported = completed;
   }
   st.last_report = now;
   std::size_t prefix;
@@ -360,10 +388,15 @@ void SynopBondTable::report(bool force) {
     std::lock_guard l(st.mutex);
     prefix = st.advance_prefix();
   }
+  const std::size_t total = st.total.load();
   const bool save_now = options_.use_cache && prefix > st.saved_frames &&
-                        (prefix == st.total.load() || now - st.last_save > kSaveInterval);
+                        (st.settled.load() >= total || now - st.last_save > kSaveInterval);
   if (save_now && save(prefix)) st.last_save = now;
   if (options_.progress) options_.progress(progress());
+  if (!completion) return;
+  std::lock_guard l(st.mutex);
+  st.completion_done = completed;
+  st.done_cv.notify_all();
 }
 
 BondProgress SynopBondTable::progress() const {
@@ -372,7 +405,7 @@ BondProgress SynopBondTable::progress() const {
   p.done = st.done.load();
   p.total = st.total.load();
   p.fraction = p.total ? static_cast<double>(p.done) / static_cast<double>(p.total) : 1.0;
-  p.complete = p.done >= p.total;
+  p.complete = st.settled.load() >= p.total;
   {
     std::lock_guard lock(st.mutex);
     p.error = st.error;
@@ -393,7 +426,7 @@ std::size_t SynopBondTable::frames_done() const {
   return state_->done.load();
 }
 bool SynopBondTable::complete() const {
-  return state_->done.load() >= state_->total.load();
+  return state_->settled.load() >= state_->total.load();
 }
 
 bool SynopBondTable::frame_done(std::size_t frame) const {
@@ -497,6 +530,18 @@ std::vector<StrandStats> SynopBondTable::stats(std::size_t from, std::size_t to)
     st.mean_correct_fraction /= static_cast<double>(st.frames_counted);
   }
   return out;
+}
+
+std::optional<OccupancyCounts> SynopBondTable::occupancy(std::size_t from, std::size_t to,
+                                                         std::size_t max_read) const {
+  const std::size_t total = frames_total();
+  if (from >= to || to > total)
+    throw std::out_of_range("occupancy: frames [" + std::to_string(from) + ", " + std::to_string(to) +
+                            ") are empty or beyond the " + std::to_string(total) + " frames");
+  return detail::range_occupancy(
+      state_->occupancy, total, from, to, max_read, [&](std::size_t a, std::size_t b) {
+        return count_occupancy(store_, topology_, design_, options_.settings, a, b, *options_.budget);
+      });
 }
 
 BondCounts SynopBondTable::snapshot() const {

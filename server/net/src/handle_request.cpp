@@ -7,6 +7,7 @@
 
 #include "rest_dataset.hpp"
 #include "rest_export.hpp"
+#include "rest_occupancy.hpp"
 #include "rest_pair.hpp"
 #include "synopset/protocol/messages.hpp"
 
@@ -79,7 +80,7 @@ std::variant<HttpResponse, ImageRequest> image_request(const std::shared_ptr<Dat
   return r;
 }
 
-std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const ApiContext& ctx) {
+RequestOutcome dataset_route(const Target& t, const ApiContext& ctx) {
   const auto& seg = t.segments;  // api datasets {id} ...
   auto d = ctx.datasets.find(seg[2]);
   if (!d) return not_found("no dataset '" + seg[2] + "'");
@@ -98,7 +99,7 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
     if (what == "stats") return stats(*d, t.query);
     if (what == "events") return events(*d);
     if (what == "topology") return topology_file(*d);
-    if (what == "occupancy") return occupancy(*d, t.query);
+    if (what == "occupancy") return occupancy(d, t.query);
   }
   if (seg.size() == 6 && what == "frames") {
     std::size_t frame = 0;
@@ -106,11 +107,15 @@ std::variant<HttpResponse, ImageRequest> dataset_route(const Target& t, const Ap
     if (!parse_size({{"frame", seg[4]}}, "frame", frame, err))
       return error_response(400, "bad_frame", "frame index must be a non-negative integer");
     if (seg[5] == "bonds") return frame_bonds(*d, frame);
-    if (seg[5] == "image") return image_request(d, frame, t.query);
+    if (seg[5] == "image") {
+      auto r = image_request(d, frame, t.query);
+      if (auto* ir = std::get_if<ImageRequest>(&r)) return std::move(*ir);
+      return std::get<HttpResponse>(std::move(r));
+    }
     if (seg[5] == "conf") return frame_conf(*d, frame);
     if (seg[5] == "oxview") return frame_oxview(*d, frame, t.query);
     if (seg[5] == "status") return frame_status(*d, frame);
-    if (seg[5] == "structure") return frame_structure(*d, frame, t.query);
+    if (seg[5] == "structure") return frame_structure(d, frame, t.query);
     if (seg[5] == "pair") return frame_pair(*d, frame, t.query);
   }
   return not_found("no endpoint " + t.segments.back() + " for datasets");
@@ -183,7 +188,7 @@ HttpResponse preflight(const HttpRequest& req, const ApiContext& ctx) {
   return r;
 }
 
-std::variant<HttpResponse, ImageRequest> route(const HttpRequest& req, const ApiContext& ctx) {
+RequestOutcome route(const HttpRequest& req, const ApiContext& ctx) {
   try {
     if (req.method == "OPTIONS") return preflight(req, ctx);
     if (req.method != "GET" && req.method != "HEAD") {
@@ -221,17 +226,24 @@ std::variant<HttpResponse, ImageRequest> route(const HttpRequest& req, const Api
 
 }  // namespace
 
-std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& req, const ApiContext& ctx) {
+RequestOutcome handle_request(const HttpRequest& req, const ApiContext& ctx) {
   auto out = route(req, ctx);
-  auto* r = std::get_if<HttpResponse>(&out);
-  if (r == nullptr || ctx.cors_origins.empty()) return out;
-  r->headers.emplace_back("Vary", "Origin");
+  if (ctx.cors_origins.empty() || std::holds_alternative<ImageRequest>(out)) return out;
+  std::vector<std::pair<std::string, std::string>> cors = {{"Vary", "Origin"}};
   if (cors_allowed(req.origin, ctx)) {
-    r->headers.emplace_back("Access-Control-Allow-Origin", req.origin);
-    r->headers.emplace_back(
-        "Access-Control-Expose-Headers",
-        "Content-Disposition, X-Synopset-Dataset, X-Synopset-Frame, X-Synopset-Step, "
-        "X-Synopset-Model, X-Synopset-Units, X-Synopset-From, X-Synopset-To, X-Synopset-Steps");
+    cors.emplace_back("Access-Control-Allow-Origin", req.origin);
+    cors.emplace_back("Access-Control-Expose-Headers",
+                      "Content-Disposition, X-Synopset-Dataset, X-Synopset-Frame, X-Synopset-Step, "
+                      "X-Synopset-Model, X-Synopset-Units, X-Synopset-From, X-Synopset-To, X-Synopset-Steps");
+  }
+  if (auto* r = std::get_if<HttpResponse>(&out)) {
+    r->headers.insert(r->headers.end(), cors.begin(), cors.end());
+  } else if (auto* b = std::get_if<BackgroundRequest>(&out)) {
+    b->work = [work = std::move(b->work), cors] {
+      HttpResponse r = work();
+      r.headers.insert(r.headers.end(), cors.begin(), cors.end());
+      return r;
+    };
   }
   return out;
 }

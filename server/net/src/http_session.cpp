@@ -73,6 +73,8 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
   auto outcome = handle_request(hr, state_->api());
   if (auto* ir = std::get_if<ImageRequest>(&outcome))
     return render_image(*ir, req.keep_alive(), req.version());
+  if (auto* br = std::get_if<BackgroundRequest>(&outcome))
+    return run_background(std::move(*br), req.method() == http::verb::head, req.keep_alive(), req.version());
   answer(std::get<HttpResponse>(outcome), req.method() == http::verb::head, req.keep_alive(), req.version());
 }
 
@@ -160,6 +162,27 @@ void HttpSession::render_image(const ImageRequest& ir, bool keep_alive, unsigned
                    self->answer(res, false, keep_alive, version);
                  });
                });
+}
+
+void HttpSession::run_background(BackgroundRequest br, bool head, bool keep_alive, unsigned version) {
+  if (!state_->begin_background()) {
+    auto r = error_response(503, "busy", "too many queries are being computed; ask again");
+    r.headers.emplace_back("Retry-After", "1");
+    return answer(r, head, keep_alive, version);
+  }
+  // The task holds this session; Server::stop waits for it (drain_background) before the executor goes.
+  br.budget->post([self = shared_from_this(), work = std::move(br.work), head, keep_alive, version] {
+    HttpResponse r;
+    try {
+      r = work();
+    } catch (const std::exception& e) {
+      r = error_response(500, "internal", e.what());
+    }
+    asio::post(self->stream_.get_executor(), [self, r = std::move(r), head, keep_alive, version] {
+      self->answer(r, head, keep_alive, version);
+    });
+    self->state_->end_background();
+  });
 }
 
 void HttpSession::on_write(bool close, beast::error_code ec, std::size_t) {

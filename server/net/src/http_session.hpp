@@ -9,8 +9,8 @@
 namespace synopset::net {
 
 /// Reads requests with header and body limits, answers them through handle_request (images through
-/// the render thread), and hands WebSocket upgrades to a WebsocketSession after checking the Origin,
-/// the dataset and the session limit.
+/// the render thread, heavy queries through the background workers), and hands WebSocket upgrades to a
+/// WebsocketSession after checking the Origin, the dataset and the session limit.
 class HttpSession : public std::enable_shared_from_this<HttpSession> {
  public:
   /// `slot` counts this connection against max_connections while it is open.
@@ -25,6 +25,8 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   bool host_ok(const http::request<http::string_body>& req);
   void answer(const HttpResponse& r, bool head, bool keep_alive, unsigned version);
   void render_image(const ImageRequest& ir, bool keep_alive, unsigned version);
+  /// Runs the request's work on its budget and answers on this session's strand.
+  void run_background(BackgroundRequest br, bool head, bool keep_alive, unsigned version);
   void on_write(bool close, beast::error_code ec, std::size_t bytes);
   void do_close();
 

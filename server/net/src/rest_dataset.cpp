@@ -182,6 +182,13 @@ HttpResponse synopbond_rows(const analysis::SynopBondTable& t, std::size_t from,
   return r;
 }
 
+/// Per strand, mean bonded less mean correct: nucleotides bonded, not to their design partner.
+std::vector<double> mean_incorrect(const analysis::BondBucket& b) {
+  std::vector<double> out(b.mean_bonded.size());
+  for (std::size_t s = 0; s < out.size(); ++s) out[s] = b.mean_bonded[s] - b.mean_correct[s];
+  return out;
+}
+
 HttpResponse synopbond_buckets(const analysis::SynopBondTable& t, std::size_t from, std::size_t to,
                                std::size_t stride, bool csv) {
   const auto buckets = t.range(from, to, stride);
@@ -210,7 +217,8 @@ HttpResponse synopbond_buckets(const analysis::SynopBondTable& t, std::size_t fr
                     {"mean", b.mean_bonded},
                     {"min", b.min_bonded},
                     {"max", b.max_bonded},
-                    {"mean_correct", b.mean_correct}});
+                    {"mean_correct", b.mean_correct},
+                    {"mean_incorrect", mean_incorrect(b)}});
   }
   json lengths = t.strand_lengths();
   r.body = json{

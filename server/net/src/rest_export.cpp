@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rest_dataset.hpp"
-#include "synopset/analysis/occupancy.hpp"
+#include "rest_occupancy.hpp"
 #include "synopset/renderer/colours.hpp"
 #include "synopset/structure/frame_structure.hpp"
 #include "synopset/structure/writers.hpp"
@@ -30,7 +30,8 @@ json frame_meta(const Dataset& d, std::size_t frame) {
           {"units", kUnits}};
 }
 
-/// meta's fields as `X-Synopset-Key` headers (strings as they are, numbers and arrays as JSON).
+}  // namespace
+
 void add_provenance_headers(HttpResponse& r, const json& meta) {
   for (const auto& [key, value] : meta.items()) {
     std::string name = "X-Synopset-" + key;
@@ -47,6 +48,8 @@ HttpResponse json_export(json body, const json& meta) {
   return r;
 }
 
+namespace {
+
 HttpResponse attachment(std::string body, const std::string& filename, const json& meta) {
   HttpResponse r;
   r.content_type = "text/plain; charset=utf-8";
@@ -56,10 +59,14 @@ HttpResponse attachment(std::string body, const std::string& filename, const jso
   return r;
 }
 
+}  // namespace
+
 HttpResponse parse_failed(const Dataset& d, const trajectory::ParseError& e) {
   spdlog::warn("dataset {}: {}", d.id(), e.what());
   return error_response(500, "parse_error", public_error(e.what()));
 }
+
+namespace {
 
 json vec(const glm::dvec3& v) {
   return json::array({v.x, v.y, v.z});
@@ -108,23 +115,6 @@ json oxview_strands(const Dataset& d, const trajectory::Frame& f, const analysis
                        {"monomers", monomers}});
   }
   return strands;
-}
-
-/// The frames [from, to) of an occupancy query (default: all), at most kMaxOccupancyFrames; else the
-/// error answer.
-std::optional<HttpResponse> occupancy_range(const Dataset& d, const std::map<std::string, std::string>& query,
-                                            std::size_t& from, std::size_t& to) {
-  from = 0;
-  to = d.frame_count();
-  std::string err;
-  if (!parse_size(query, "from", from, err) || !parse_size(query, "to", to, err))
-    return error_response(400, "bad_query", err);
-  to = std::min(to, d.frame_count());
-  if (from >= to) return error_response(400, "bad_query", "'from' must be below 'to' (and the frame count)");
-  if (to - from > kMaxOccupancyFrames)
-    return error_response(400, "range_too_large",
-                          "at most " + std::to_string(kMaxOccupancyFrames) + " frames per occupancy request");
-  return std::nullopt;
 }
 
 /// The parts of a structure query (format, bfactor, from/to, strands) as a request; else the error answer.
@@ -226,31 +216,11 @@ HttpResponse frame_status(const Dataset& d, std::size_t frame) {
   return json_export({{"status", codes}}, frame_meta(d, frame));
 }
 
-HttpResponse occupancy(const Dataset& d, const std::map<std::string, std::string>& query) {
-  std::size_t from = 0, to = 0;
-  if (auto bad = occupancy_range(d, query, from, to)) return *bad;
-  analysis::Occupancy occ;
-  try {
-    occ = analysis::occupancy(*d.store(), d.topology(), d.design(), d.settings(), from, to);
-  } catch (const trajectory::ParseError& e) {
-    return parse_failed(d, e);
-  }
-  json meta = {{"dataset", d.id()},
-               {"from", from},
-               {"to", to},
-               {"steps", {d.step(from), d.step(to - 1)}},
-               {"model", std::string(analysis::to_string(d.settings().model))},
-               {"units", "fraction of frames in [from, to)"}};
-  return json_export({{"from", from}, {"to", to}, {"occupancy", occ.correct}, {"bonded", occ.bonded}}, meta);
-}
+namespace {
 
-HttpResponse frame_structure(const Dataset& d, std::size_t frame,
-                             const std::map<std::string, std::string>& query) {
-  if (auto missing = frame_missing(d, frame)) return *missing;
-  structure::Format format = structure::Format::pdb;
-  auto request = structure_request(d, frame, query, format);
-  if (auto* bad = std::get_if<HttpResponse>(&request)) return *bad;
-  const auto& r = std::get<structure::StructureRequest>(request);
+/// The structure of a checked request (occupancy B-factors already in it when asked for).
+HttpResponse structure_answer(const Dataset& d, const structure::StructureRequest& r,
+                              structure::Format format) {
   std::string text;
   try {
     text = structure::write_structure(structure::frame_structure(d.source(), r), format);
@@ -264,8 +234,27 @@ HttpResponse frame_structure(const Dataset& d, std::size_t frame,
     return error_response(404, "no_such_frame", e.what());  // the trajectory shrank meanwhile
   }
   return attachment(std::move(text),
-                    d.id() + "-frame" + std::to_string(frame) + "." + structure::to_string(format),
+                    d.id() + "-frame" + std::to_string(r.frame) + "." + structure::to_string(format),
                     structure_meta(d, r));
+}
+
+}  // namespace
+
+RequestOutcome frame_structure(const std::shared_ptr<Dataset>& d, std::size_t frame,
+                               const std::map<std::string, std::string>& query) {
+  if (auto missing = frame_missing(*d, frame)) return *missing;
+  structure::Format format = structure::Format::pdb;
+  auto request = structure_request(*d, frame, query, format);
+  if (auto* bad = std::get_if<HttpResponse>(&request)) return *bad;
+  auto r = std::get<structure::StructureRequest>(request);
+  if (r.bfactor != structure::BFactor::occupancy) return structure_answer(*d, r, format);
+  // The occupancy comes from the SynopBond table, on the background workers.
+  return BackgroundRequest{d->options().budget, [d, r, format]() mutable {
+                             auto occ = dataset_occupancy(*d, r.from, r.to, false);
+                             if (auto* bad = std::get_if<HttpResponse>(&occ)) return *bad;
+                             r.occupancy = std::get<analysis::Occupancy>(occ).correct;
+                             return structure_answer(*d, r, format);
+                           }};
 }
 
 }  // namespace synopset::net

@@ -114,6 +114,7 @@ void Server::stop(const std::string& reason) {
   m.threads.clear();
   // Render jobs post their results to our executors: let them finish before the io_context goes.
   m.render.drain();
+  m.state->drain_background();  // their answers are posted to our executors too
   if (m.refresher.joinable()) m.refresher.join();
 }
 

@@ -102,4 +102,22 @@ void SharedState::abort_all() {
   for (auto& c : live_clients()) c->abort();
 }
 
+bool SharedState::begin_background() {
+  std::lock_guard lock(background_mutex_);
+  if (background_ >= kMaxBackgroundRequests) return false;
+  ++background_;
+  return true;
+}
+
+void SharedState::end_background() {
+  std::lock_guard lock(background_mutex_);
+  --background_;
+  background_cv_.notify_all();
+}
+
+void SharedState::drain_background() {
+  std::unique_lock lock(background_mutex_);
+  background_cv_.wait(lock, [&] { return background_ == 0; });
+}
+
 }  // namespace synopset::net

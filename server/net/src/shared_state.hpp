@@ -1,6 +1,7 @@
 #pragma once
 // Private: what every session shares — datasets, render thread, metrics, config, live streams.
 #include <atomic>
+#include <condition_variable>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -17,6 +18,9 @@
 #include "synopset/net/server_config.hpp"
 
 namespace synopset::net {
+
+/// Requests on the background workers at once, server-wide (`/occupancy`); more are answered `503 busy`.
+inline constexpr int kMaxBackgroundRequests = 8;
 
 /// Shared by listener and sessions (the chat-multi example's shared_state). Thread-safe.
 class SharedState {
@@ -49,6 +53,13 @@ class SharedState {
   /// A slot for one open connection, or null when config().max_connections are open. The slot is
   /// given back when its last copy goes (the HTTP session hands it on to its WebSocket session).
   std::shared_ptr<void> open_connection();
+  /// Counts a request handed to the background workers (BackgroundRequest); false, not counted, when
+  /// kMaxBackgroundRequests already run server-wide.
+  bool begin_background();
+  /// Its answer is on its way to its session.
+  void end_background();
+  /// Waits until no background request runs (Server::stop: their answers are posted to executors).
+  void drain_background();
 
  private:
   /// Copies the live clients under the lock (they are called after releasing it).
@@ -67,6 +78,9 @@ class SharedState {
   std::uint64_t next_private_ = 0;  ///< under mutex_
   std::atomic<bool> stopping_{false};
   std::shared_ptr<std::atomic<std::size_t>> connections_ = std::make_shared<std::atomic<std::size_t>>(0);
+  std::mutex background_mutex_;
+  std::condition_variable background_cv_;
+  int background_ = 0;  ///< under background_mutex_
 };
 
 }  // namespace synopset::net

@@ -58,14 +58,16 @@ std::vector<double> bfactors(const std::shared_ptr<const scene::Source>& source,
                              const StructureRequest& r) {
   std::vector<double> out;
   if (r.bfactor == BFactor::occupancy) {
+    if (!r.occupancy.empty()) return r.occupancy;
     const std::size_t frames = source->store()->frame_count();
     const std::size_t to = r.to == 0 ? frames : r.to;
     if (r.from >= to || to > frames)
       throw std::invalid_argument("occupancy frames [" + std::to_string(r.from) + ", " + std::to_string(to) +
                                   ") must be a non-empty range within the " + std::to_string(frames) +
                                   " frames");
-    return analysis::occupancy(*source->store(), source->topology(), source->design(), source->settings(),
-                               r.from, to)
+    return analysis::occupancy_fractions(analysis::count_occupancy(*source->store(), source->topology(),
+                                                                   source->design(), source->settings(),
+                                                                   r.from, to, *parallel::default_budget()))
         .correct;
   }
   for (const renderer::Status s : scene.status)

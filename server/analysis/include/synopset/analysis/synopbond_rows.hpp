@@ -12,8 +12,9 @@ namespace synopset::analysis {
 /// `frame,step,bonded...` per computed frame (frames not computed yet are left out).
 void write_synopbond_csv(const SynopBondTable& table, std::size_t from, std::size_t to, std::ostream& out);
 
-/// The same rows as a JSON array, one object per line: `[{"frame","step","bonded":[...],"correct":[...]},
-/// ...]`. Streamed (a run can have 10^6 frames); numbers only, so callers add the rest of the document.
+/// The same rows as a JSON array, one object per line: `[{"frame","step","bonded":[...],"correct":[...],
+/// "incorrect":[...]}, ...]` (incorrect = bonded - correct, per strand). Streamed (a run can have 10^6
+/// frames); numbers only, so callers add the rest of the document.
 void write_synopbond_json_rows(const SynopBondTable& table, std::size_t from, std::size_t to,
                                std::ostream& out);
 

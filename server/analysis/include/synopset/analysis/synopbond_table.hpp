@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "synopset/analysis/bond_counts.hpp"
 #include "synopset/analysis/design.hpp"
 #include "synopset/analysis/model.hpp"
+#include "synopset/analysis/occupancy.hpp"
 #include "synopset/analysis/status.hpp"
 #include "synopset/parallel/thread_budget.hpp"
 #include "synopset/trajectory/topology.hpp"
@@ -39,6 +41,8 @@ struct BondTableOptions {
   /// (default ~/.cache/synopset).
   std::filesystem::path cache_dir;
   bool use_cache = true;
+  /// Frames per chunk of the per-nucleotide store (1 to 65535; tests use small ones). Part of the cache.
+  std::size_t occupancy_chunk_frames = 4096;
   /// Called from a background thread about 5 times a second while computing and once on completion
   /// or error. Must not call back into the table's start/stop/update.
   std::function<void(const BondProgress&)> progress;
@@ -67,11 +71,13 @@ struct StrandStats {
 };
 
 /// The SynopBond table (SPEC §3): for every frame, per strand, bonded, correct and inter-strand-bonded
-/// nucleotide counts. Computed in the background on the options' budget (a coarse evenly spaced preview
-/// pass first, then the rest in order), cached in a file keyed by a hash of topology, design and
-/// settings, validated against the trajectory (head checksum, steps, last cached frame), and extended
-/// when the trajectory grows (update()). All const queries are thread-safe and may run while computing;
-/// they see only computed frames. The store and topology must outlive the table.
+/// nucleotide counts, and per nucleotide the frames correct and incorrect in each chunk of
+/// `occupancy_chunk_frames` frames (occupancy()). Computed in the background on the options' budget (a
+/// coarse evenly spaced preview pass first, then every frame in order; the in-order pass reads the
+/// preview's frames again for the per-nucleotide store), cached in a file keyed by a hash of topology,
+/// design and settings, validated against the trajectory (head checksum, steps, last cached frame), and
+/// extended when the trajectory grows (update()). All const queries are thread-safe and may run while
+/// computing; they see only computed frames. The store and topology must outlive the table.
 class SynopBondTable {
  public:
   /// Loads a valid cache (no computing yet). Throws AnalysisError when the design does not fit.
@@ -130,6 +136,14 @@ class SynopBondTable {
   std::vector<StrandStats> stats(std::size_t from, std::size_t to) const;
   /// Copy of the computed prefix (frames 0 .. n-1 where all are computed), for find_events.
   BondCounts snapshot() const;
+  /// Per nucleotide, the frames of [from, to) (from < to <= frames_total()) correct and incorrect: whole
+  /// chunks from the per-nucleotide store (memory or the cache file), exact for any range by reading
+  /// the frames of at most two partial chunks (at most half a chunk each: a chunk that is mostly inside
+  /// the range is taken less the frames outside it) and of chunks not computed yet, on the calling
+  /// thread and the options' budget. nullopt when that would read more than `max_read` frames. Throws
+  /// std::out_of_range for a bad range, trajectory::ParseError for a frame that cannot be read and
+  /// AnalysisError when the cache file cannot be read.
+  std::optional<OccupancyCounts> occupancy(std::size_t from, std::size_t to, std::size_t max_read) const;
 
  private:
   struct State;
@@ -137,7 +151,7 @@ class SynopBondTable {
   struct Scratch;
   void post_tasks();
   static void run_task(SynopBondTable* table, State& state, std::uint64_t epoch);
-  bool compute(const std::vector<std::size_t>& batch, Scratch& scratch);
+  bool compute(const std::vector<std::size_t>& batch, bool in_order, Scratch& scratch);
   void report(bool force);
   bool save(std::size_t prefix);
   const trajectory::TrajectoryStore& store_;

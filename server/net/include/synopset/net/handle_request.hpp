@@ -1,6 +1,7 @@
 #pragma once
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <variant>
@@ -39,11 +40,22 @@ struct ImageRequest {
   analysis::PbcMode pbc = analysis::PbcMode::center;    ///< `pbc=center|box|none`, as `render --pbc`
 };
 
+/// A request whose answer is too much work for the I/O thread (e.g. `/occupancy`): the HTTP layer runs
+/// `work` as one task on `budget` (the dataset's background workers, shared with its loading and
+/// SynopBond table) and sends what it returns. `work` never throws; it may run after the connection
+/// closed and keeps what it reads alive itself.
+struct BackgroundRequest {
+  std::shared_ptr<parallel::ThreadBudget> budget;
+  std::function<HttpResponse()> work;
+};
+
+/// What handle_request answers: a response, an image to render, or work for the background workers.
+using RequestOutcome = std::variant<HttpResponse, ImageRequest, BackgroundRequest>;
+
 /// Answers one HTTP request: REST (SPEC §5), /metrics, or a static file from the web root, and CORS
 /// preflights (OPTIONS) for GET from `cors_origins`. Pure apart from reading datasets and files; never
 /// throws (errors become JSON with a status code).
-std::variant<HttpResponse, ImageRequest> handle_request(const HttpRequest& request,
-                                                        const ApiContext& context);
+RequestOutcome handle_request(const HttpRequest& request, const ApiContext& context);
 
 /// A static file below `web_root` for the decoded path segments ("" or a directory: index.html).
 /// Only regular files inside the root are served (symlinks leaving it are refused).

@@ -18,7 +18,7 @@ namespace synopset::structure {
 /// What the B-factor column holds.
 enum class BFactor {
   status,     ///< status_bfactor of the frame's status
-  occupancy,  ///< fraction of frames in [from, to) bonded to the design partner (analysis::occupancy)
+  occupancy,  ///< fraction of frames in [from, to) bonded to the design partner (analysis::count_occupancy)
 };
 
 /// B-factor of a status: 1.00 correct, 0.75 single (no design partner, unpaired: as designed), 0.50
@@ -40,7 +40,10 @@ struct StructureRequest {
   BFactor bfactor = BFactor::status;
   std::size_t from = 0;  ///< occupancy frames [from, to)
   std::size_t to = 0;    ///< 0: the frame count
-  std::string dataset;   ///< the provenance's name for the dataset
+  /// The occupancy B-factors when the caller has them (the server: from its SynopBond table), one per
+  /// nucleotide; empty: counted here by reading frames [from, to).
+  std::vector<double> occupancy;
+  std::string dataset;  ///< the provenance's name for the dataset
 };
 
 /// The scene pipeline's level-7 scene of `frame` (a fresh SceneBuilder, the default one-shot view: pbc
