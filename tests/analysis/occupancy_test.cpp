@@ -120,6 +120,9 @@ TEST_CASE("duplex20-melt: occupancy over any range equals a count over oxDNA's p
       check_range(*got, truth, from, to);
       most_read = std::max(most_read, got->frames_read);
     }
+    // Saved chunks are read from the cache file: only the last one (frames 448-499, to be filled on
+    // when the run grows) stays in memory.
+    CHECK(table.occupancy_chunks_in_memory() == 1);
     CHECK_FALSE(table.occupancy(1, 500, 0));  // would read frame 0, to take it from chunk 0
     CHECK(table.occupancy(0, 500, 0));        // whole chunks only: 7 of 64 frames and the last of 52
     CHECK(table.occupancy(64, 448, 0));
@@ -139,6 +142,14 @@ TEST_CASE("duplex20-melt: occupancy over any range equals a count over oxDNA's p
   CHECK(again.frames_from_cache() == 500);
   CHECK(again.complete());
   for (const auto& [from, to] : ranges) check_range(*again.occupancy(from, to, kAll), truth, from, to);
+  CHECK(again.occupancy_chunks_in_memory() == 1);
+  // Without a cache every chunk stays in memory.
+  BondTableOptions uncached = chunked(tmp.path(), 64);
+  uncached.use_cache = false;
+  SynopBondTable memory(*store, top, design, uncached);
+  memory.run();
+  CHECK(memory.occupancy_chunks_in_memory() == 8);
+  check_range(*memory.occupancy(60, 200, kAll), truth, 60, 200);
   // A cache of another chunk size is not read.
   SynopBondTable other(*store, top, design, chunked(tmp.path(), 100));
   CHECK(other.frames_from_cache() == 0);

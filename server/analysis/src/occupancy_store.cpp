@@ -29,6 +29,11 @@ OccupancyStore::~OccupancyStore() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+std::size_t OccupancyStore::chunks_in_memory() const {
+  std::lock_guard lock(mutex_);
+  return memory_.size();
+}
+
 void OccupancyStore::add(std::size_t frame, const std::vector<Status>& status) {
   std::lock_guard lock(mutex_);
   ChunkCounts& c = memory_[frame / chunk_frames_];

@@ -41,6 +41,8 @@ class OccupancyStore {
   /// Bytes of one chunk in the cache file.
   std::size_t chunk_bytes() const { return 4 * nucleotides_; }
 
+  /// Chunks held in memory now (being filled, or not saved to the cache file yet).
+  std::size_t chunks_in_memory() const;
   /// Adds frame `frame`'s statuses (each frame once). Thread-safe.
   void add(std::size_t frame, const std::vector<Status>& status);
   /// Frames [0, result) the store holds exactly: its leading complete chunks, and all of [0, total)

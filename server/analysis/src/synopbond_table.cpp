@@ -544,6 +544,10 @@ std::optional<OccupancyCounts> SynopBondTable::occupancy(std::size_t from, std::
       });
 }
 
+std::size_t SynopBondTable::occupancy_chunks_in_memory() const {
+  return state_->occupancy.chunks_in_memory();
+}
+
 BondCounts SynopBondTable::snapshot() const {
   std::size_t prefix;
   {

@@ -144,6 +144,9 @@ class SynopBondTable {
   /// std::out_of_range for a bad range, trajectory::ParseError for a frame that cannot be read and
   /// AnalysisError when the cache file cannot be read.
   std::optional<OccupancyCounts> occupancy(std::size_t from, std::size_t to, std::size_t max_read) const;
+  /// Chunks of the per-nucleotide store in memory (4 bytes per nucleotide each): those being filled and
+  /// those not in the cache file yet; saved chunks are read from the file.
+  std::size_t occupancy_chunks_in_memory() const;
 
  private:
   struct State;
