@@ -12,6 +12,7 @@ add_library(synopset_net
   src/rest_dataset.cpp
   src/rest_compare.cpp
   src/rest_export.cpp
+  src/rest_occupancy.cpp
   src/rest_pair.cpp
   src/rest_video.cpp
   src/video_jobs.cpp

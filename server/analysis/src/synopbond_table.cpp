@@ -4,10 +4,13 @@
 #include <atomic>
 #include <condition_variable>
 #include <limits>
+#include <map>
 #include <mutex>
+#include <stdexcept>
 
 #include "bond_cache.hpp"
 #include "count_store.hpp"
+#include "occupancy_store.hpp"
 #include "synopset/trajectory/hash.hpp"
 
 namespace synopset::analysis {
@@ -49,8 +52,10 @@ struct SynopBondTable::Scratch {
 };
 
 struct SynopBondTable::State {
-  State(std::size_t strands, bool narrow) : counts(strands, narrow) {}
+  State(std::size_t strands, bool narrow, std::size_t nucleotides, std::size_t chunk_frames)
+      : counts(strands, narrow), occupancy(nucleotides, chunk_frames) {}
   detail::CountStore counts;
+  detail::OccupancyStore occupancy;
   std::uint64_t key = 0;
 
   std::mutex mutex;  // scheduling, lifecycle, error
@@ -69,14 +74,45 @@ struct SynopBondTable::State {
   std::string error;
 
   std::atomic<std::size_t> total{0}, done{0}, computed{0};
+  std::atomic<std::size_t> settled{0};  // frames counted in the per-nucleotide store too
   Clock::time_point started = Clock::now();
   std::size_t computed_at_start = 0;
+
+  // Hashes of the bytes of frames as they were counted (frame 0, chunk ends, the last frame; those of a
+  // loaded cache): a cache is saved only up to such a frame and labelled with these, never with the
+  // bytes a later rewrite put there.
+  std::mutex hash_mutex;
+  std::map<std::size_t, std::uint64_t> counted_hashes;
 
   std::mutex report_mutex;  // one progress callback / cache save at a time
   Clock::time_point last_report{}, last_save = Clock::now();
   std::size_t saved_frames = 0;
   std::size_t completion_reported = std::numeric_limits<std::size_t>::max();  // total at the last one
+  // Under `mutex`: the total whose completion was reported (cache saved, progress called); wait() returns
+  // only then, so that a table made next finds the cache.
+  std::size_t completion_done = std::numeric_limits<std::size_t>::max();
 
+  void record_hash(std::size_t frame, std::uint64_t hash) {
+    std::lock_guard lock(hash_mutex);
+    counted_hashes[frame] = hash;
+  }
+  /// The longest cache that can be saved of [0, bound): frames [0, result) ending at a chunk's end or
+  /// at `total`, with the counted hashes of its first and last frames; 0 when there is none.
+  std::size_t save_point(std::size_t bound, std::size_t total, std::uint64_t& head, std::uint64_t& last) {
+    std::lock_guard lock(hash_mutex);
+    const std::size_t chunk = occupancy.chunk_frames();
+    const auto first = counted_hashes.find(0);
+    if (first == counted_hashes.end()) return 0;
+    for (auto it = counted_hashes.lower_bound(bound); it != counted_hashes.begin();) {
+      --it;
+      const std::size_t end = it->first + 1;
+      if (end % chunk != 0 && end != total) continue;
+      head = first->second;
+      last = it->second;
+      return end;
+    }
+    return 0;
+  }
   bool has_work() const { return preview_next < preview.size() || seq_next < total.load(); }
   std::size_t advance_prefix() {
     const std::size_t t = total.load();
@@ -107,13 +143,15 @@ SynopBondTable::SynopBondTable(const trajectory::TrajectoryStore& store, const t
   }
   designed_ = design_.designed_per_strand(topology);
   state_ =
-      std::make_shared<State>(strand_lengths_.size(), longest <= std::numeric_limits<std::uint16_t>::max());
+      std::make_shared<State>(strand_lengths_.size(), longest <= std::numeric_limits<std::uint16_t>::max(),
+                              topology.size(), options_.occupancy_chunk_frames);
   state_->key = cache_key(topology, design_, options_.settings);
   const std::size_t frames = store.frame_count();
   if (!state_->counts.grow(frames))
     throw AnalysisError("trajectory has too many frames for the SynopBond table");
   state_->total = frames;
   if (options_.use_cache) load_cache();
+  if (state_->settled.load() >= frames) state_->completion_done = frames;  // nothing to compute
 }
 
 void SynopBondTable::load_cache() {
@@ -123,12 +161,17 @@ void SynopBondTable::load_cache() {
   base.replace_extension("");
   cache_path_ = base;
   cache_path_ += "-" + trajectory::hex64(state_->key) + ".synopset-bonds";
-  const detail::CacheLoad loaded =
-      detail::load_bond_cache(cache_path_, state_->key, store_, strand_lengths_, state_->counts);
+  const detail::CacheLoad loaded = detail::load_bond_cache(cache_path_, state_->key, store_, strand_lengths_,
+                                                           state_->counts, state_->occupancy);
   if (loaded.corrupt)
     cache_warning_ = cache_path_.string() + ": " + loaded.why + "; recomputing the SynopBond table";
   frames_from_cache_ = loaded.frames;
+  if (loaded.frames > 0) {
+    state_->record_hash(0, loaded.head_hash);
+    state_->record_hash(loaded.frames - 1, loaded.last_hash);
+  }
   state_->done = frames_from_cache_;
+  state_->settled = frames_from_cache_;
   state_->saved_frames = frames_from_cache_;
   state_->seq_next = frames_from_cache_;
   state_->prefix = frames_from_cache_;
@@ -143,9 +186,23 @@ SynopBondTable::~SynopBondTable() {
     std::lock_guard l(state_->mutex);
     prefix = state_->advance_prefix();
   }
-  // Never throws; refuses when the store was re-indexed (or shrank) since this table was made.
-  if (prefix > state_->saved_frames)
-    detail::save_bond_cache(cache_path_, state_->key, store_, generation_, state_->counts, prefix);
+  save(prefix);
+}
+
+// Saves the longest prefix of [0, prefix) whose last frame's counted hash is known, when that is more
+// than the cache holds. With report_mutex held. Never throws; refuses when the store was re-indexed (or
+// shrank) since this table was made.
+bool SynopBondTable::save(std::size_t prefix) {
+  State& st = *state_;
+  std::uint64_t head = 0, last = 0;
+  const std::size_t total = st.total.load();
+  const std::size_t bound = std::min(prefix, st.occupancy.exact_prefix(total));
+  const std::size_t frames = st.save_point(bound, total, head, last);
+  if (frames <= st.saved_frames || !detail::save_bond_cache(cache_path_, st.key, store_, generation_,
+                                                            st.counts, st.occupancy, frames, head, last))
+    return false;
+  st.saved_frames = frames;
+  return true;
 }
 
 void SynopBondTable::start() {
@@ -209,13 +266,15 @@ void SynopBondTable::update() {
 bool SynopBondTable::wait(std::chrono::milliseconds timeout) {
   std::unique_lock lock(state_->mutex);
   const auto ready = [&] {
-    return state_->done.load() >= state_->total.load() || !state_->error.empty() || !state_->running;
+    const std::size_t total = state_->total.load();
+    return (state_->settled.load() >= total && state_->completion_done == total) || !state_->error.empty() ||
+           !state_->running;
   };
   if (timeout == std::chrono::milliseconds::max())
     state_->done_cv.wait(lock, ready);
   else
     state_->done_cv.wait_for(lock, timeout, ready);
-  return state_->done.load() >= state_->total.load();
+  return state_->settled.load() >= state_->total.load();
 }
 
 void SynopBondTable::run() {
@@ -234,6 +293,7 @@ void SynopBondTable::run() {
 // before a stop() may run after the table is gone.
 void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t epoch) {
   std::vector<std::size_t> batch;
+  bool in_order = false;
   std::unique_ptr<Scratch> scratch;
   {
     std::lock_guard lock(st.mutex);
@@ -246,6 +306,7 @@ void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t ep
       while (batch.size() < kPreviewBatch && st.preview_next < st.preview.size())
         batch.push_back(st.preview[st.preview_next++]);
     } else {
+      in_order = true;
       const std::size_t end = std::min(st.total.load(), st.seq_next + kBatchFrames);
       for (; st.seq_next < end; ++st.seq_next) batch.push_back(st.seq_next);
     }
@@ -256,8 +317,8 @@ void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t ep
     }
   }
   if (!scratch) scratch = std::make_unique<Scratch>(table->topology_, table->options_.settings);
-  const bool ok = table->compute(batch, *scratch);
-  const bool finished = st.done.load() >= st.total.load();
+  const bool ok = table->compute(batch, in_order, *scratch);
+  const bool finished = st.settled.load() >= st.total.load();
   table->report(finished || !ok);
   std::lock_guard lock(st.mutex);
   st.scratch.push_back(std::move(scratch));
@@ -269,29 +330,40 @@ void SynopBondTable::run_task(SynopBondTable* table, State& st, std::uint64_t ep
   st.done_cv.notify_all();
 }
 
-// Computes the frames of `batch` not done yet; false when one failed (the error is recorded, work stops).
-bool SynopBondTable::compute(const std::vector<std::size_t>& batch, Scratch& s) {
+// Computes the frames of `batch` not done yet, and in order (`in_order`) counts every frame of it in the
+// per-nucleotide store (reading again a frame the preview computed); false when one failed (the error is
+// recorded, work stops).
+bool SynopBondTable::compute(const std::vector<std::size_t>& batch, bool in_order, Scratch& s) {
   State& st = *state_;
   for (std::size_t f : batch) {
-    if (st.counts.done(f)) continue;
+    const bool done = st.counts.done(f);
+    if (done && !in_order) continue;
     try {
+      const std::size_t total = st.total.load();
+      // The hash of the bytes counted: taken before and after reading, kept only when both agree.
+      std::uint64_t before = 0, after = 0;
+      const bool hashed = (f == 0 || (f + 1) % st.occupancy.chunk_frames() == 0 || f + 1 == total) &&
+                          detail::frame_bytes_hash(store_, f, before);
       store_.read_frame(f, s.frame);
       s.finder.find_into(s.frame, s.pairs);
       compute_status_into(topology_, design_, s.pairs, s.status, s.scratch);
       count_strands_into(topology_, s.status, s.pairs, s.counts);
       if (store_.generation() != generation_)  // frame f may have been read from other content
         throw AnalysisError("the trajectory was re-indexed while its SynopBond table was computed");
+      if (hashed && detail::frame_bytes_hash(store_, f, after) && after == before) st.record_hash(f, before);
     } catch (const std::exception& e) {
       std::lock_guard lock(st.mutex);
       if (st.error.empty()) st.error = e.what();
       st.stopping = true;
       return false;
     }
-    if (st.counts.write(f, s.frame.step, s.counts.bonded.data(), s.counts.correct.data(),
-                        s.counts.inter.data())) {
+    if (in_order) st.occupancy.add(f, s.status);
+    if (!done && st.counts.write(f, s.frame.step, s.counts.bonded.data(), s.counts.correct.data(),
+                                 s.counts.inter.data())) {
       ++st.done;
       ++st.computed;
     }
+    if (in_order) ++st.settled;
   }
   return true;
 }
@@ -304,9 +376,11 @@ void SynopBondTable::report(bool force) {
   if (!lock.owns_lock()) lock.lock();
   const auto now = Clock::now();
   if (!force && now - st.last_report < kReportInterval) return;
-  if (force && st.done.load() >= st.total.load()) {
-    if (st.completion_reported == st.total.load()) return;
-    st.completion_reported = st.total.load();
+  const bool completion = force && st.settled.load() >= st.total.load();
+  const std::size_t completed = st.total.load();
+  if (completion) {
+    if (st.completion_reported == completed) return;
+    st.completion_reported = completed;
   }
   st.last_report = now;
   std::size_t prefix;
@@ -314,13 +388,15 @@ void SynopBondTable::report(bool force) {
     std::lock_guard l(st.mutex);
     prefix = st.advance_prefix();
   }
+  const std::size_t total = st.total.load();
   const bool save_now = options_.use_cache && prefix > st.saved_frames &&
-                        (prefix == st.total.load() || now - st.last_save > kSaveInterval);
-  if (save_now && detail::save_bond_cache(cache_path_, st.key, store_, generation_, st.counts, prefix)) {
-    st.saved_frames = prefix;
-    st.last_save = now;
-  }
+                        (st.settled.load() >= total || now - st.last_save > kSaveInterval);
+  if (save_now && save(prefix)) st.last_save = now;
   if (options_.progress) options_.progress(progress());
+  if (!completion) return;
+  std::lock_guard l(st.mutex);
+  st.completion_done = completed;
+  st.done_cv.notify_all();
 }
 
 BondProgress SynopBondTable::progress() const {
@@ -329,7 +405,7 @@ BondProgress SynopBondTable::progress() const {
   p.done = st.done.load();
   p.total = st.total.load();
   p.fraction = p.total ? static_cast<double>(p.done) / static_cast<double>(p.total) : 1.0;
-  p.complete = p.done >= p.total;
+  p.complete = st.settled.load() >= p.total;
   {
     std::lock_guard lock(st.mutex);
     p.error = st.error;
@@ -350,7 +426,7 @@ std::size_t SynopBondTable::frames_done() const {
   return state_->done.load();
 }
 bool SynopBondTable::complete() const {
-  return state_->done.load() >= state_->total.load();
+  return state_->settled.load() >= state_->total.load();
 }
 
 bool SynopBondTable::frame_done(std::size_t frame) const {
@@ -454,6 +530,22 @@ std::vector<StrandStats> SynopBondTable::stats(std::size_t from, std::size_t to)
     st.mean_correct_fraction /= static_cast<double>(st.frames_counted);
   }
   return out;
+}
+
+std::optional<OccupancyCounts> SynopBondTable::occupancy(std::size_t from, std::size_t to,
+                                                         std::size_t max_read) const {
+  const std::size_t total = frames_total();
+  if (from >= to || to > total)
+    throw std::out_of_range("occupancy: frames [" + std::to_string(from) + ", " + std::to_string(to) +
+                            ") are empty or beyond the " + std::to_string(total) + " frames");
+  return detail::range_occupancy(
+      state_->occupancy, total, from, to, max_read, [&](std::size_t a, std::size_t b) {
+        return count_occupancy(store_, topology_, design_, options_.settings, a, b, *options_.budget);
+      });
+}
+
+std::size_t SynopBondTable::occupancy_chunks_in_memory() const {
+  return state_->occupancy.chunks_in_memory();
 }
 
 BondCounts SynopBondTable::snapshot() const {
