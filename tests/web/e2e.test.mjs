@@ -70,9 +70,15 @@ async function openPage(url) {
   p.on('pageerror', (e) => { p.errors.push(String(e)); });
   p.errors = [];
   p.sent = []; // every JSON message the page sends on its WebSockets
-  p.on('websocket', (ws) => ws.on('framesent', (f) => {
-    if (typeof f.payload === 'string') p.sent.push(JSON.parse(f.payload));
-  }));
+  p.received = []; // and every JSON message it receives
+  p.on('websocket', (ws) => {
+    ws.on('framesent', (f) => {
+      if (typeof f.payload === 'string') p.sent.push(JSON.parse(f.payload));
+    });
+    ws.on('framereceived', (f) => {
+      if (typeof f.payload === 'string') p.received.push(JSON.parse(f.payload));
+    });
+  });
   await p.goto(url);
   return p;
 }
@@ -415,16 +421,31 @@ test('mouse drag orbits, wheel zooms and a touch pinch zooms the camera', async 
 test('a click on the view shows what is drawn there: strand, base, status, partner, 1-based frame', async () => {
   await page.keyboard.press('6');
   await until('level 6', () => page.evaluate(() => Math.abs((window.synopset.lastFrame?.level ?? 0) - 6) < 1e-3));
-  const box = await page.$eval('#view', (el) => {
-    const r = el.getBoundingClientRect();
-    return { x: r.left, y: r.top, w: r.width, h: r.height };
+  // Click where the canvas shows something other than the background (its corner's colour), at up to
+  // 25 such places spread over the picture, until a click lands on a nucleotide.
+  const spots = await page.evaluate(() => {
+    const c = document.getElementById('view-canvas');
+    const r = c.getBoundingClientRect();
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const at = (x, y) => 4 * (y * c.width + x);
+    const bg = [d[at(2, 2)], d[at(2, 2) + 1], d[at(2, 2) + 2]];
+    const out = [];
+    for (let y = 4; y < c.height - 4; y += Math.max(1, Math.floor(c.height / 60)))
+      for (let x = 4; x < c.width - 4; x += Math.max(1, Math.floor(c.width / 80))) {
+        const i = at(x, y);
+        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) <= 90) continue;
+        const p = { x: r.left + ((x + 0.5) * r.width) / c.width, y: r.top + ((y + 0.5) * r.height) / c.height };
+        if (document.elementFromPoint(p.x, p.y) === c) out.push(p); // not under a key or a label
+      }
+    const step = Math.max(1, Math.floor(out.length / 25));
+    return out.filter((_, k) => k % step === 0).slice(0, 25);
   });
-  // The structure fills the middle of the view; scan it until a click lands on a nucleotide.
+  assert.ok(spots.length > 0, 'the view shows nothing but background at level 6');
   let text = null;
-  for (let i = 0; i < 25 && !text; ++i) {
-    const mark = page.sent.length;
+  for (let i = 0; i < spots.length && !text; ++i) {
+    const mark = page.sent.length, heard = page.received.length;
     const shownBefore = await page.evaluate(() => window.synopset.lastFrame.seq);
-    await page.mouse.click(box.x + box.w * (0.3 + 0.1 * (i % 5)), box.y + box.h * (0.3 + 0.1 * Math.floor(i / 5)));
+    await page.mouse.click(spots[i].x, spots[i].y);
     const picks = await until('the click to send pick', async () => {
       const sent = page.sent.slice(mark).filter((m) => m.type === 'pick');
       return sent.length > 0 ? sent : false;
@@ -433,7 +454,11 @@ test('a click on the view shows what is drawn there: strand, base, status, partn
     const shownAfter = await page.evaluate(() => window.synopset.lastFrame.seq);
     assert.ok(picks[0].seq >= shownBefore && picks[0].seq <= shownAfter,
       `pick names image ${picks[0].seq}, not one shown around the click (${shownBefore} to ${shownAfter})`);
-    await new Promise((r) => setTimeout(r, 300));
+    // The answer to this pick (or a refusal), however long the render thread takes under load.
+    const answer = await until('the answer to the pick', async () => page.received.slice(heard).find((m) =>
+      (m.type === 'picked' && m.seq === picks[0].seq) || (m.type === 'error' && /^(no_image|pick_failed)$/.test(m.code))));
+    if (answer.type === 'error') continue;
+    await new Promise((r) => setTimeout(r, 100));
     const tip = await page.$eval('#tooltip', (el) => (el.hidden ? null : el.textContent));
     if (tip && /strand \d+/.test(tip)) text = tip;
   }
@@ -444,6 +469,8 @@ test('a click on the view shows what is drawn there: strand, base, status, partn
   assert.match(text, /(paired with #\d+, E_HB -?\d|no hydrogen bond)/);
   await page.screenshot({ path: join(shots, '7d-pick.png') });
   assert.deepEqual(page.errors, []);
+  // The tooltip stays until the next press: clear it so it covers nothing the next tests sample.
+  await page.evaluate(() => { document.getElementById('tooltip').hidden = true; });
 });
 
 test('the view follows the window size and device pixel ratio (resize)', async () => {
