@@ -433,8 +433,10 @@ int main(int argc, char** argv) {
     viewer_fps_during_video(a, served);
     server.stop("benchmark done");
     if (!a.data_dir.empty() && fs::is_regular_file(a.data_dir / "demo-100k" / "dataset.json")) {
-      large_levels(a, dopt, render);
+      // RSS first: large_levels renders 10^5 nt at levels 6 and 7, whose freed buffers stay in malloc's
+      // arenas and would be counted as serving memory.
       serving_rss(a, dopt, render);
+      large_levels(a, dopt, render);
     }
     const double calib1 = bench::calibration_ms();
     bench::Figure c;

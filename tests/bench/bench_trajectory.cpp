@@ -302,7 +302,6 @@ int main(int argc, char** argv) {
       auto bs = trajectory::TrajectoryStore::open(dir / "big" / demo::kTrajectoryFile, r.nucleotides, bo);
       bench_parse(*bs, "1e5nt");
     }
-    bench_zstd(dir / "zstd-vs-text", o, a);
     Figure rss{"bench_peak_rss", "MB", "", "", "", hwm, NAN, {}};
     rss.note = "VmHWM before the mmap comparison (mapped pages count in VmHWM), incl. generator buffers";
     print_figure(rss);
@@ -314,8 +313,11 @@ int main(int argc, char** argv) {
                 bench::proc_status_mb("RssAnon"),
                 NAN,
                 {}};
-    anon.note = "RssAnon at the end, store of " + std::to_string(store->frame_count()) + " frames open";
+    anon.note = "RssAnon after the seeks and the 10^5-nt parse, store of " +
+                std::to_string(store->frame_count()) +
+                " frames open (before the zstd comparison, whose generator buffers would count)";
     print_figure(anon);
+    bench_zstd(dir / "zstd-vs-text", o, a);
     store.reset();
     fs::remove_all(dir);
     const double cal1 = bench::calibration_ms();

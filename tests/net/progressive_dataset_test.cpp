@@ -64,11 +64,12 @@ struct Demo {
     written = demo::write_demo(dir, d);
     frame_bytes = written.trajectory_bytes / kFrames;
   }
-  /// Served from its first few frames on, in steps of about two frames, by one worker.
+  /// Served from its first few frames on, in steps of about two frames, by one worker and one reader.
   net::DatasetOptions progressive(const std::string& cache) const {
     net::DatasetOptions o;
     o.cache_dir = tmp.path() / cache;
     o.budget = std::make_shared<parallel::ThreadBudget>(1);
+    o.reader = std::make_shared<parallel::ThreadBudget>(1);
     o.initial_index_bytes = 3 * frame_bytes;
     o.index_step_bytes = 2 * frame_bytes;
     return o;
@@ -144,7 +145,7 @@ TEST_CASE("a trajectory larger than its first index pass is served before it is 
   const std::string last = std::to_string(kFrames - 1);
   analysis::SynopBondTable* table = nullptr;
   {
-    Gate gate(*options.budget);
+    Gate reading(*options.reader), gate(*options.budget);
     const auto p = d->progress();
     CHECK(p.phase == net::DatasetProgress::Phase::ready);
     CHECK(p.indexing);
@@ -200,11 +201,12 @@ TEST_CASE("a trajectory that grows while it is indexed ends with every frame", "
     }
   });
   {
-    Gate gate(*options.budget);
+    Gate reading(*options.reader), gate(*options.budget);
     CHECK(d->progress().indexing);
     CHECK(d->refresh() == 0);  // the index steps take in what is appended meanwhile
     const std::size_t half = text.find("t = ", cut + (text.size() - cut) / 2);
     std::ofstream(traj, std::ios::binary | std::ios::app) << text.substr(cut, half - cut);
+    reading.release();
     gate.release();
     std::this_thread::sleep_for(20ms);
     std::ofstream(traj, std::ios::binary | std::ios::app) << text.substr(half);
@@ -230,7 +232,7 @@ TEST_CASE("a design inferred from the first frames is provisional until every fr
   d->start();
   REQUIRE(d->wait_ready(120s));
   {
-    Gate gate(*options.budget);
+    Gate reading(*options.reader), gate(*options.budget);
     CHECK(d->progress().indexing);
     CHECK(d->design_source().find("(provisional") != std::string::npos);
   }
@@ -241,4 +243,28 @@ TEST_CASE("a design inferred from the first frames is provisional until every fr
   CHECK(d->source()->scene_template().design_positions == whole->source()->scene_template().design_positions);
   REQUIRE(d->table()->wait(120s));
   check_same(*d, *whole);
+}
+
+// Issue 20 item 2: a cold file is read once. The steps that index the rest of the file wait on the disk on
+// the reader, never on the budget's workers, which meanwhile compute the table of the frames indexed so
+// far (from the page cache). With the budget's only worker held, the index still reaches the end.
+TEST_CASE("the rest of a file is indexed on the reader while every worker of the budget is busy",
+          "[net][progressive]") {
+  Demo demo;
+  const auto options = demo.progressive("cache");
+  auto d = std::make_shared<net::Dataset>(net::discover_dataset(demo.dir), options);
+  d->start();
+  REQUIRE(d->wait_ready(120s));
+  REQUIRE(d->frame_count() < kFrames);
+  {
+    Gate gate(*options.budget);
+    const auto until = std::chrono::steady_clock::now() + 60s;
+    while (d->frame_count() < kFrames && std::chrono::steady_clock::now() < until)
+      std::this_thread::sleep_for(5ms);
+    CHECK(d->frame_count() == kFrames);
+    CHECK(options.budget->busy() == 1);  // only the gate ran on the budget meanwhile
+  }
+  wait_indexed(*d);
+  REQUIRE(d->table()->wait(120s));
+  check_same(*d, *demo.whole(net::discover_dataset(demo.dir)));
 }

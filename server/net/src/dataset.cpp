@@ -112,15 +112,18 @@ void Dataset::load() {
   ready_cv_.notify_all();
 }
 
-// One index step per budget task, each queuing the next behind the tasks posted meanwhile (the table's
-// batches, other datasets' work), so a large file's indexing takes turns with everything else.
+// One index step per task of the reader (or, without one, of the budget, where each step queues the next
+// behind the tasks posted meanwhile: the table's batches, other datasets' work). On the reader a step
+// scans serially and its cold reads hold no worker of the budget: the table computes the frames indexed
+// so far, from the page cache, while the next step waits on the disk.
 void Dataset::post_index_step() {
   {
     std::lock_guard lock(tasks_mutex_);
     if (stopping_) return;
     ++index_tasks_;
   }
-  options_.budget->post([this] {
+  auto& runner = options_.reader ? *options_.reader : *options_.budget;
+  runner.post([this] {
     index_step();
     std::lock_guard lock(tasks_mutex_);
     --index_tasks_;
@@ -132,7 +135,7 @@ void Dataset::index_step() {
   if (stopping_) return;
   std::lock_guard index_lock(index_mutex_);
   try {
-    if (const auto n = take_in_changes(options_.index_step_bytes); n > 0)
+    if (const auto n = take_in_changes(options_.index_step_bytes, options_.reader.get()); n > 0)
       spdlog::debug("dataset {}: {} more frames indexed", id(), n);
     if (!store()->index_complete()) return post_index_step();
     finish_source();
@@ -207,7 +210,7 @@ std::size_t Dataset::refresh() {
 }
 
 // The store's refresh (at most max_bytes more indexed; 0: to the end), the table following it.
-std::size_t Dataset::take_in_changes(std::uint64_t max_bytes) {
+std::size_t Dataset::take_in_changes(std::uint64_t max_bytes, parallel::ThreadBudget* scan) {
   auto st = store();
   const std::size_t before = st->frame_count();
   // The old table must not read or file frames through the new index: it stops first.
@@ -215,7 +218,7 @@ std::size_t Dataset::take_in_changes(std::uint64_t max_bytes) {
       [this] {
         if (auto t = table()) t->stop();
       },
-      max_bytes);
+      max_bytes, scan);
   note_index(*st);
   set_phase(DatasetProgress::Phase::ready, "");
   if (!refresh_error_.empty() && !result.reindexed) {  // indexable again as it was: count it again

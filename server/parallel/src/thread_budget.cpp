@@ -94,4 +94,9 @@ std::shared_ptr<ThreadBudget> default_budget() {
   return budget;
 }
 
+std::shared_ptr<ThreadBudget> default_reader() {
+  static const auto reader = std::make_shared<ThreadBudget>(1, kBackgroundNice);
+  return reader;
+}
+
 }  // namespace synopset::parallel

@@ -108,7 +108,8 @@ std::shared_ptr<TrajectoryStore::File> TrajectoryStore::file() const {
 // Brings the index up to date with the file: reopens a replaced file, starts over when indexed content
 // changed or the file shrank, loads the cache on first use, then indexes the tail.
 void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
-                            const std::function<void()>& before_reindex, std::uint64_t max_bytes) {
+                            const std::function<void()>& before_reindex, std::uint64_t max_bytes,
+                            parallel::ThreadBudget* scan) {
   const double t0 = now_s();
   IndexStats stats;
   const std::string name = path_.string();
@@ -171,7 +172,8 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
   for (std::uint64_t step = max_bytes;; step *= 2) {
     limit = step > 0 && size - std::min(size, base.end()) > step ? base.end() + step : size;
     try {
-      tail = index_tail(f->fd, name, base, limit, nucleotides_, *options_.budget, options_.progress);
+      tail = index_tail(f->fd, name, base, limit, nucleotides_, scan ? *scan : *options_.budget,
+                        options_.progress);
     } catch (const ParseError&) {
       if (limit == size) throw;
       continue;
@@ -219,9 +221,10 @@ void TrajectoryStore::build(bool allow_cache, RefreshResult& result,
   stats_ = stats;
 }
 
-RefreshResult TrajectoryStore::refresh(const std::function<void()>& before_reindex, std::uint64_t max_bytes) {
+RefreshResult TrajectoryStore::refresh(const std::function<void()>& before_reindex, std::uint64_t max_bytes,
+                                       parallel::ThreadBudget* scan) {
   RefreshResult r;
-  build(false, r, before_reindex, max_bytes);
+  build(false, r, before_reindex, max_bytes, scan);
   return r;
 }
 

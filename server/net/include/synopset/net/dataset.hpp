@@ -40,6 +40,10 @@ struct DatasetOptions {
   /// at a time) while the frames indexed so far are served.
   std::uint64_t initial_index_bytes = std::uint64_t{256} << 20;
   std::uint64_t index_step_bytes = std::uint64_t{256} << 20;
+  /// Where those steps run, each scanning its bytes serially: a cold file's reads wait on the disk there,
+  /// while `budget`'s workers compute the SynopBond table of the frames just indexed (still in the page
+  /// cache), so the file is read from the disk once. Null: on `budget`, scanning in parallel.
+  std::shared_ptr<parallel::ThreadBudget> reader = parallel::default_reader();
 };
 
 /// Where a dataset's background work stands. `gone`: the trajectory was deleted while served; the frames
@@ -130,7 +134,7 @@ class Dataset {
   void note_index(const trajectory::TrajectoryStore& store);
   void finish_source();
   bool check_gone();
-  std::size_t take_in_changes(std::uint64_t max_bytes);
+  std::size_t take_in_changes(std::uint64_t max_bytes, parallel::ThreadBudget* scan = nullptr);
   void replace_table();
   void on_refresh_error(const std::string& what);
   void set_phase(DatasetProgress::Phase phase, const std::string& warning);

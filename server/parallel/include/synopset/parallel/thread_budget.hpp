@@ -56,6 +56,11 @@ inline constexpr int kBackgroundNice = 10;
 /// The budget used where a caller names none: one per process, one worker per core.
 std::shared_ptr<ThreadBudget> default_budget();
 
+/// The budget of reading that waits on the disk more than it computes (a server indexing the rest of a
+/// large file, step by step): one worker per process at kBackgroundNice, apart from the budgets that
+/// compute, so that a cold read never holds a worker of the SynopBond table (issue 20 item 2).
+std::shared_ptr<ThreadBudget> default_reader();
+
 /// Calls fn(begin, end) once for each chunk [k·grain, min(n, (k+1)·grain)) of [0, n) (grain 0 counts as
 /// 1), on up to budget.threads() of the budget's workers, and returns when they are done. What fn writes
 /// per index therefore does not depend on the number of threads. Chunks are taken in increasing order;

@@ -86,8 +86,11 @@ class TrajectoryStore {
   /// thread just before a new index replaces the old one (after everything that can throw), so users
   /// of the old frames can stop first.
   /// `max_bytes` > 0 indexes at most that many bytes beyond the indexed end (at least one frame, unless
-  /// the file ends first); the frame cut by the limit is not yet indexed, not incomplete.
-  RefreshResult refresh(const std::function<void()>& before_reindex = {}, std::uint64_t max_bytes = 0);
+  /// the file ends first); the frame cut by the limit is not yet indexed, not incomplete. `scan`, when set,
+  /// is the budget the new bytes are scanned on instead of the store's (called on its worker: serially
+  /// there, so a step of a cold file waits on the disk without holding the store's workers).
+  RefreshResult refresh(const std::function<void()>& before_reindex = {}, std::uint64_t max_bytes = 0,
+                        parallel::ThreadBudget* scan = nullptr);
   /// True when the last open() or refresh() indexed up to the end of the file (false while a limited
   /// pass stopped short of it).
   bool index_complete() const;
@@ -128,7 +131,7 @@ class TrajectoryStore {
   /// Reads frame i's text; returns its span (line 0 for a compressed file).
   FrameSpan read_text(std::size_t frame, std::string& text) const;
   void build(bool allow_cache, RefreshResult& result, const std::function<void()>& before_reindex = {},
-             std::uint64_t max_bytes = 0);
+             std::uint64_t max_bytes = 0, parallel::ThreadBudget* scan = nullptr);
   std::filesystem::path path_;
   std::size_t nucleotides_;
   StoreOptions options_;
