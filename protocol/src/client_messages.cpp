@@ -1,4 +1,6 @@
 // Client -> server messages: JSON parsing with validation, and serialisation.
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +23,41 @@ void check_area(int width, int height) {
                         std::to_string(kMaxImagePixels) + " pixels");
 }
 
+/// A comparison name or dataset id: 1..max characters of [A-Za-z0-9._-] (never a path).
+std::string read_name(const std::string& what, const nlohmann::json& v, std::size_t max_length) {
+  if (!v.is_string()) throw FieldError(what + ": expected a string");
+  const auto s = v.get<std::string>();
+  if (s.empty() || s.size() > max_length)
+    throw FieldError(what + ": must be 1 to " + std::to_string(max_length) + " characters");
+  for (const char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-'))
+      throw FieldError(what + ": only [A-Za-z0-9._-] are allowed");
+  return s;
+}
+
+/// `hello.compare` {name, datasets, index, clock?}: bounds in limits.json `compare`.
+CompareJoin read_compare(const json& object) {
+  if (!object.is_object()) throw FieldError("compare: expected an object {name, datasets, index}");
+  const FieldReader r(object);
+  CompareJoin c;
+  const auto* name = r.find("name");
+  if (!name) throw FieldError("compare.name: missing");
+  c.name = read_name("compare.name", *name, limits::kMaxCompareNameLength);
+  const json& ids = r.array("datasets", limits::kMaxCompareDatasets);
+  if (ids.size() < limits::kMinCompareDatasets)
+    throw FieldError("compare.datasets: name " + std::to_string(limits::kMinCompareDatasets) + " to " +
+                     std::to_string(limits::kMaxCompareDatasets) + " datasets");
+  for (const auto& id : ids) {
+    c.datasets.push_back(read_name("compare.datasets", id, 256));
+    if (std::count(c.datasets.begin(), c.datasets.end(), c.datasets.back()) > 1)
+      throw FieldError("compare.datasets: '" + c.datasets.back() + "' is named twice");
+  }
+  c.index = r.integer("index", 0, static_cast<int>(c.datasets.size()) - 1);
+  if (r.find("clock"))
+    c.clock = r.choice("clock", {"step", "fraction"}) == "step" ? CompareClock::step : CompareClock::fraction;
+  return c;
+}
+
 ClientMessage read_hello(FieldReader& r) {
   Hello m;
   m.width = r.integer("width", 1, kMaxPixels, m.width);
@@ -29,6 +66,7 @@ ClientMessage read_hello(FieldReader& r) {
   if (r.find("palette"))
     m.palette =
         r.choice("palette", {"default", "cvd"}) == "cvd" ? ColourPalette::cvd : ColourPalette::standard;
+  if (const auto* compare = r.find("compare")) m.compare = read_compare(*compare);
   check_area(m.width, m.height);
   return m;
 }
@@ -133,6 +171,11 @@ struct ClientJson {
   json operator()(const Hello& m) const {
     json j = {{"width", m.width}, {"height", m.height}, {"quality", m.quality}};
     if (m.palette) j["palette"] = palette_name(*m.palette);
+    if (m.compare) {
+      j["compare"] = {
+          {"name", m.compare->name}, {"datasets", m.compare->datasets}, {"index", m.compare->index}};
+      if (m.compare->clock) j["compare"]["clock"] = compare_clock_name(*m.compare->clock);
+    }
     return j;
   }
   json operator()(const Play& m) const {
@@ -178,6 +221,10 @@ static_assert(std::size(kClientTypes) == std::variant_size_v<ClientMessage>);
 
 const char* palette_name(ColourPalette palette) {
   return palette == ColourPalette::cvd ? "cvd" : "default";
+}
+
+const char* compare_clock_name(CompareClock clock) {
+  return clock == CompareClock::fraction ? "fraction" : "step";
 }
 
 ParseResult<ClientMessage> parse_client_message(std::string_view text) {

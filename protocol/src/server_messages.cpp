@@ -1,4 +1,5 @@
 // Server -> client JSON messages: serialisation, and parsing for clients, tests and benchmarks.
+#include <algorithm>
 #include <cctype>
 
 #include <nlohmann/json.hpp>
@@ -20,25 +21,35 @@ constexpr std::initializer_list<const char*> kVideoStates = {"queued", "renderin
 
 struct ServerJson {
   json operator()(const State& m) const {
-    return {{"playing", m.playing},
-            {"frame", m.frame},
-            {"step", m.step},
-            {"frames", m.frames},
-            {"frames_estimated", m.frames_estimated},
-            {"indexing", m.indexing},
-            {"pending_seek", m.pending_seek ? json(*m.pending_seek) : json(nullptr)},
-            {"speed", m.speed},
-            {"level", m.level},
-            {"auto_camera", m.auto_camera},
-            {"camera", {{"yaw", m.camera.yaw}, {"pitch", m.camera.pitch}, {"zoom", m.camera.zoom}}},
-            {"auto_level", m.auto_level},
-            {"follow", m.follow},
-            {"between_events", m.between_events},
-            {"role", m.role == Role::control ? "control" : "watch"},
-            {"session", m.session},
-            {"controller", m.controller},
-            {"client", m.client},
-            {"dataset", m.dataset}};
+    json j = {{"playing", m.playing},
+              {"frame", m.frame},
+              {"step", m.step},
+              {"frames", m.frames},
+              {"frames_estimated", m.frames_estimated},
+              {"indexing", m.indexing},
+              {"pending_seek", m.pending_seek ? json(*m.pending_seek) : json(nullptr)},
+              {"speed", m.speed},
+              {"level", m.level},
+              {"auto_camera", m.auto_camera},
+              {"camera", {{"yaw", m.camera.yaw}, {"pitch", m.camera.pitch}, {"zoom", m.camera.zoom}}},
+              {"auto_level", m.auto_level},
+              {"follow", m.follow},
+              {"between_events", m.between_events},
+              {"role", m.role == Role::control ? "control" : "watch"},
+              {"session", m.session},
+              {"controller", m.controller},
+              {"client", m.client},
+              {"dataset", m.dataset}};
+    if (m.compare) j["compare"] = compare_json(*m.compare);  // only in a comparison
+    return j;
+  }
+  static json compare_json(const CompareState& c) {
+    return {{"name", c.name},
+            {"index", c.index},
+            {"datasets", c.datasets},
+            {"clock", compare_clock_name(c.clock)},
+            {"master_frame", c.master_frame},
+            {"master_step", c.master_step}};
   }
   json operator()(const SynopBond& m) const {
     json ranges = json::array();
@@ -101,6 +112,23 @@ constexpr const char* kServerTypes[] = {"state",   "synopbond", "progress", "eve
                                         "palette", "error",     "counts",   "picked"};
 static_assert(std::size(kServerTypes) == std::variant_size_v<ServerMessage>);
 
+CompareState read_compare_state(const json& object) {
+  if (!object.is_object()) throw FieldError("compare: expected an object or null");
+  const FieldReader r(object);
+  CompareState c;
+  c.name = r.string("name", 256);
+  const json& ids = r.array("datasets", 64);
+  for (const auto& id : ids) {
+    if (!id.is_string()) throw FieldError("compare.datasets: expected strings");
+    c.datasets.push_back(id.get<std::string>());
+  }
+  c.index = r.integer("index", 0, std::max(0, static_cast<int>(c.datasets.size()) - 1));
+  c.clock = r.choice("clock", {"step", "fraction"}) == "step" ? CompareClock::step : CompareClock::fraction;
+  c.master_frame = r.integer64("master_frame", 0, kMaxFrame);
+  c.master_step = r.integer64("master_step", std::numeric_limits<std::int64_t>::min() / 2, kMaxFrame * 1024);
+  return c;
+}
+
 State read_state(FieldReader& r) {
   State m;
   m.playing = r.boolean("playing");
@@ -126,6 +154,7 @@ State read_state(FieldReader& r) {
   m.controller = r.string("controller", 256);
   m.client = r.string("client", 256, "");
   m.dataset = r.string("dataset", 256, "");
+  if (const auto* compare = r.find("compare")) m.compare = read_compare_state(*compare);
   return m;
 }
 

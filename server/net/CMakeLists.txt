@@ -22,6 +22,10 @@ add_library(synopset_net
   src/stream.cpp
   src/stream_policy.cpp
   src/stream_policy_pick.cpp
+  src/stream_policy_lockstep.cpp
+  src/lockstep.cpp
+  src/comparisons.cpp
+  src/stream_lockstep.cpp
   src/pick_job.cpp
   src/stream_updates.cpp
   src/wire_events.cpp
@@ -41,5 +45,5 @@ target_precompile_headers(synopset_net PRIVATE src/beast.hpp <nlohmann/json.hpp>
 # Beast-free by design: compiled without the precompiled header, so that an include of Beast, asio or
 # nlohmann there fails to compile here rather than hiding behind it.
 set_source_files_properties(src/stream_policy.cpp src/stream_policy_pick.cpp src/pick_job.cpp src/render_job.cpp
-  src/wire_events.cpp
+  src/wire_events.cpp src/stream_policy_lockstep.cpp src/lockstep.cpp
   PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

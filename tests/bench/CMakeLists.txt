@@ -22,7 +22,7 @@ set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_
 # server: delivered frames/s and seek -> changed frame latency per level with 1, 4 and 16 clients on
 # loopback; resident memory while serving the 10^5-nt dataset; a viewer's frames/s while a video job runs
 # (--only-video: that alone).
-add_executable(bench_server bench_server.cpp)
+add_executable(bench_server bench_server.cpp bench_compare.cpp)
 target_link_libraries(bench_server PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json)
 set_target_properties(bench_server PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bench")
 

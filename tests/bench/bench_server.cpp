@@ -11,6 +11,7 @@
 
 #include "../net/temp_dir.hpp"
 #include "../net/ws_client.hpp"
+#include "bench_compare.hpp"
 #include "bench_util.hpp"
 #include "synopset/demo/demo_writer.hpp"
 #include "synopset/net/dataset_files.hpp"
@@ -26,9 +27,10 @@ namespace {
 struct Args {
   fs::path data_dir, tmp_dir = "/tmp";
   bool quick = false;
-  bool only_100k = false;   ///< `--only-100k`: only the 10^5-nt cases
-  bool only_video = false;  ///< `--only-video`: only a viewer's frame rate while a video job runs
-  std::vector<int> levels;  ///< `--level N` (repeatable): only these levels of the 10^5-nt cases
+  bool only_100k = false;     ///< `--only-100k`: only the 10^5-nt cases
+  bool only_video = false;    ///< `--only-video`: only a viewer's frame rate while a video job runs
+  bool only_compare = false;  ///< `--only-compare`: only two lockstep views against one and two views
+  std::vector<int> levels;    ///< `--level N` (repeatable): only these levels of the 10^5-nt cases
   int width = 1280, height = 720;
 };
 
@@ -47,6 +49,8 @@ Args parse_args(int argc, char** argv) {
       a.only_100k = true;
     else if (s == "--only-video")
       a.only_video = true;
+    else if (s == "--only-compare")
+      a.only_compare = true;
     else if (s == "--level")
       a.levels.push_back(std::stoi(value()));
     else if (s == "--size") {
@@ -379,6 +383,11 @@ int main(int argc, char** argv) {
       large_levels(a, dopt, render);
       return 0;
     }
+    if (a.only_compare) {
+      bench::compare_views({a.quick, a.width, a.height, a.levels.empty() ? 4 : a.levels.front()}, dopt,
+                           render);
+      return 0;
+    }
     net::ServerConfig cfg;
     cfg.max_frames_per_second = 1000.0;  // measure the pipeline, not the cap
     Served served(dataset_dir(a, tmp), dopt, render, cfg);
@@ -432,6 +441,7 @@ int main(int argc, char** argv) {
     seek_during_bonds(a, served, dopt);
     viewer_fps_during_video(a, served);
     server.stop("benchmark done");
+    bench::compare_views({a.quick, a.width, a.height, 4}, dopt, render);
     if (!a.data_dir.empty() && fs::is_regular_file(a.data_dir / "demo-100k" / "dataset.json")) {
       large_levels(a, dopt, render);
       serving_rss(a, dopt, render);

@@ -18,14 +18,15 @@ catch_discover_tests(test_net PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 # Pure (no sockets, no GL): the stream's decisions, the events mapping and the render path's checks,
 # through the module's private headers.
-add_executable(test_net_policy stream_policy_test.cpp wire_events_test.cpp render_job_test.cpp)
+add_executable(test_net_policy stream_policy_test.cpp wire_events_test.cpp render_job_test.cpp lockstep_test.cpp)
 target_include_directories(test_net_policy PRIVATE ${PROJECT_SOURCE_DIR}/server/net/src)
 target_link_libraries(test_net_policy PRIVATE synopset::net synopset_test_main)
 target_compile_definitions(test_net_policy PRIVATE SYNOPSET_PROTOCOL_FIXTURES="${SYNOPSET_PROTOCOL_FIXTURES}")
 catch_discover_tests(test_net_policy PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 # Sessions over loopback with the real renderer (llvmpipe).
-add_executable(test_net_sessions session_gl_test.cpp hostile_client_gl_test.cpp pick_session_gl_test.cpp)
+add_executable(test_net_sessions session_gl_test.cpp hostile_client_gl_test.cpp pick_session_gl_test.cpp
+                                 lockstep_session_gl_test.cpp)
 target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                                 synopset_test_main)
 catch_discover_tests(test_net_sessions PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})

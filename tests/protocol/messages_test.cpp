@@ -1,4 +1,5 @@
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include <catch2/catch.hpp>
@@ -290,4 +291,70 @@ TEST_CASE("a video job's progress carries its job and state, other stages do not
   const auto bonds = json::parse(to_json(ServerMessage{Progress{Stage::bonds, 1, 2, 3, 4, "v1", "done"}}));
   CHECK_FALSE(bonds.contains("job"));
   CHECK_FALSE(bonds.contains("state"));
+}
+
+TEST_CASE("hello.compare and state.compare: the fixtures parse with their values and serialise back",
+          "[protocol][compare]") {
+  const json hello_fixture = json::parse(read_fixture("other/hello_compare.json"));
+  auto hello = parse_client_message(hello_fixture.dump());
+  INFO(hello.error.message);
+  REQUIRE(hello);
+  const auto& join = std::get<Hello>(*hello.message).compare;
+  REQUIRE(join);
+  CHECK(join->name == hello_fixture["compare"]["name"]);
+  CHECK(join->datasets == hello_fixture["compare"]["datasets"].get<std::vector<std::string>>());
+  CHECK(join->index == hello_fixture["compare"]["index"]);
+  CHECK(join->clock == CompareClock::fraction);
+  CHECK(json::parse(to_json(*hello.message)) == hello_fixture);
+  // Without a clock the field stays absent (the master's choice, else step, applies).
+  json no_clock = hello_fixture;
+  no_clock["compare"].erase("clock");
+  auto plain = parse_client_message(no_clock.dump());
+  REQUIRE(plain);
+  CHECK_FALSE(std::get<Hello>(*plain.message).compare->clock);
+  CHECK(json::parse(to_json(*plain.message)) == no_clock);
+  // A hello without compare has none and writes none.
+  auto bare = parse_client_message(read_fixture("hello.json"));
+  REQUIRE(bare);
+  CHECK_FALSE(std::get<Hello>(*bare.message).compare);
+  CHECK(json::parse(to_json(*bare.message)).count("compare") == 0);
+
+  const json state_fixture = json::parse(read_fixture("other/state_compare.json"));
+  auto st = parse_server_message(state_fixture.dump());
+  INFO(st.error.message);
+  REQUIRE(st);
+  const auto& c = std::get<State>(*st.message).compare;
+  REQUIRE(c);
+  CHECK(c->name == state_fixture["compare"]["name"]);
+  CHECK(c->index == 1);
+  CHECK(c->clock == CompareClock::fraction);
+  CHECK(c->master_frame == state_fixture["compare"]["master_frame"]);
+  CHECK(c->master_step == state_fixture["compare"]["master_step"]);
+  CHECK(json::parse(to_json(*st.message)) == state_fixture);
+  auto plain_state = parse_server_message(read_fixture("state.json"));
+  REQUIRE(plain_state);
+  CHECK_FALSE(std::get<State>(*plain_state.message).compare);
+  CHECK(json::parse(to_json(*plain_state.message)).count("compare") == 0);
+}
+
+TEST_CASE("hello.compare takes limits.json's bounds on datasets and the name", "[protocol][compare]") {
+  std::ifstream in(std::filesystem::path(SYNOPSET_PROTOCOL_FIXTURES) / "other" / "limits.json");
+  const json limits = json::parse(in).at("compare");
+  auto hello_with = [](std::size_t datasets, std::size_t name_length) {
+    json ids = json::array();
+    for (std::size_t k = 0; k < datasets; ++k) ids.push_back("run" + std::to_string(k));
+    return json{{"type", "hello"},
+                {"width", 64},
+                {"height", 64},
+                {"compare", {{"name", std::string(name_length, 'n')}, {"datasets", ids}, {"index", 0}}}}
+        .dump();
+  };
+  const auto lo = limits.at("min_datasets").get<std::size_t>(),
+             hi = limits.at("max_datasets").get<std::size_t>();
+  const auto name = limits.at("max_name_length").get<std::size_t>();
+  CHECK(parse_client_message(hello_with(lo, name)));
+  CHECK(parse_client_message(hello_with(hi, 1)));
+  CHECK(parse_client_message(hello_with(lo - 1, 1)).error.code == "bad_message");
+  CHECK(parse_client_message(hello_with(hi + 1, 1)).error.code == "bad_message");
+  CHECK(parse_client_message(hello_with(lo, name + 1)).error.code == "bad_message");
 }

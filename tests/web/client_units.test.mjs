@@ -12,6 +12,7 @@ import { CountsByFrame, STATUSES } from '../../web-client/js/status_key.js';
 import { eventAfter, eventBefore, eventLine } from '../../web-client/js/events_nav.js';
 import { bucketAt, bucketsFor, cellColor, compareRows, cursorText, eventBucket, milestoneX } from '../../web-client/js/compare.js';
 import { imagePixel, pickedLines } from '../../web-client/js/pick.js';
+import { clockOf, compareName, masterBucket, seekFrame, viewLabel, viewSession } from '../../web-client/js/lockstep.js';
 import { formatIndexFile, parseIndexFile } from '../../web-client/js/index_file.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS, validateServerMessage } from '../../web-client/js/protocol.js';
 import { VIDEO_DEFAULTS, tourFromView, videoProgressText, videoSize } from '../../web-client/js/recorder.js';
@@ -333,4 +334,33 @@ test('video progress: messages of stage video validate, the dialog text says the
   assert.equal(videoProgressText({ ...p, eta_s: 150 }), '30 / 120 frames · 6.0 frames/s · 2.5 min left');
   assert.equal(videoProgressText({ ...p, done: 120, state: 'done' }), '120 / 120 frames · done');
   assert.equal(videoProgressText({ ...p, state: 'failed', error: 'no renderer' }), 'failed: no renderer');
+});
+
+test('lockstep views: the master clock\'s bucket, the frame a click on the figure seeks to, names and labels', () => {
+  // Master "hot": steps 1000..3000 over frames 0..20; by step the clock spans its steps.
+  const answer = {
+    clock: 'step', clock_from: 1000, clock_to: 3000,
+    runs: [{ dataset: 'hot', first_step: 1000, last_step: 3000 }, { dataset: 'cold', first_step: 0, last_step: 900 }],
+    buckets: [{ clock_from: 1000, clock_to: 1500, frames: [[0, 5], [0, 9]] },
+      { clock_from: 1500, clock_to: 2000, frames: [[5, 10], null] },
+      { clock_from: 2000, clock_to: 2500, frames: [null, null] },
+      { clock_from: 2500, clock_to: 3000, frames: [[15, 21], null] }],
+  };
+  assert.deepEqual([1000, 1499, 1500, 2999, 3000, 999, 3001].map((s) => masterBucket(answer, s)), [0, 0, 1, 3, 3, -1, -1]);
+  // A click seeks to the master's first frame in the bucket, else the nearest bucket's (later first).
+  assert.deepEqual([0, 1, 2, 3].map((k) => seekFrame(answer, k)), [0, 5, 15, 15]);
+  assert.equal(seekFrame({ ...answer, buckets: [{ frames: [null, [0, 1]] }] }, 0), -1);
+  // By fraction the master's step is first turned into the fraction of its run played.
+  assert.equal(clockOf('fraction', 2000, 1000, 3000), 0.5);
+  assert.equal(clockOf('fraction', 7, 7, 7), 0);
+  assert.equal(clockOf('step', 2000, 1000, 3000), 2000);
+  const byFraction = { ...answer, clock: 'fraction', clock_from: 0, clock_to: 1,
+    buckets: answer.buckets.map((b, k) => ({ ...b, clock_from: k / 4, clock_to: (k + 1) / 4 })) };
+  assert.deepEqual([1000, 1600, 2500, 3000].map((s) => masterBucket(byFraction, s)), [0, 1, 3, 3]);
+  // Each view has its own shared session; a fresh comparison name is a valid protocol name.
+  assert.equal(viewSession('cmp-00ff', 1), 'cmp-00ff-1');
+  assert.match(compareName(), /^cmp-[0-9a-f]{8}$/);
+  assert.notEqual(compareName(), compareName());
+  assert.equal(viewLabel('hot', 0, null, null), 'hot · master');
+  assert.equal(viewLabel('cold', 1, 9, 10000), 'cold · in lockstep · frame 10 · step 10000');
 });

@@ -279,3 +279,22 @@ test('palette messages carry every status, base and element colour as #rrggbb', 
   bad((m) => { delete m.base.T; });
   bad((m) => { m.element.X = '#000000'; });
 });
+
+test('hello.compare and state.compare: the fixtures pass, the builder writes compare, the bounds are limits.json\'s', () => {
+  const hello = JSON.parse(readFileSync(join(fixtureDir, 'other', 'hello_compare.json'), 'utf8'));
+  const { type, ...fields } = hello;
+  assert.deepEqual(JSON.parse(P.encodeClient(type, fields)), hello);
+  assert.deepEqual(JSON.parse(P.msg.hello(hello.width, hello.height, hello.quality, undefined, hello.compare)), hello);
+  const state = JSON.parse(readFileSync(join(fixtureDir, 'other', 'state_compare.json'), 'utf8'));
+  assert.deepEqual(P.decodeServerText(JSON.stringify(state)), state);
+  assert.throws(() => P.decodeServerText(JSON.stringify({ ...state, compare: { ...state.compare, clock: 'time' } })), P.ProtocolError);
+  assert.throws(() => P.decodeServerText(JSON.stringify({ ...state, compare: { ...state.compare, master_frame: -1 } })), P.ProtocolError);
+  const limits = JSON.parse(readFileSync(join(fixtureDir, 'other', 'limits.json'), 'utf8')).compare;
+  assert.deepEqual({ ...P.COMPARE_LIMITS }, limits);
+  const ids = (n) => [...Array(n).keys()].map((k) => `run${k}`);
+  const join = (n, name = 'c') => ({ name, datasets: ids(n), index: 0 });
+  assert.doesNotThrow(() => P.msg.hello(64, 64, 80, undefined, join(limits.max_datasets, 'n'.repeat(limits.max_name_length))));
+  assert.throws(() => P.msg.hello(64, 64, 80, undefined, join(limits.max_datasets + 1)), P.ProtocolError);
+  assert.throws(() => P.msg.hello(64, 64, 80, undefined, join(limits.min_datasets - 1)), P.ProtocolError);
+  assert.throws(() => P.msg.hello(64, 64, 80, undefined, join(2, 'n'.repeat(limits.max_name_length + 1))), P.ProtocolError);
+});

@@ -1,9 +1,11 @@
 // The comparison page (?compare=A,B[&clock=fraction]): the runs' SynopBond figures stacked on one clock
 // (GET /api/compare), then per run after the first a difference lane per strand (its bonded fraction
 // minus the first run's, on diffColor's diverging scale), with each run's 25/50/75 % milestones and its
-// events marked, and one cursor across all of them (hover) that names each run's frames under it.
-// The lockstep views of a comparison session (issue 25 item 2) are not built yet: this page has no views.
+// events marked, and one cursor across all of them that names each run's frames under it. Above the
+// figure, one live view per run in lockstep (lockstep.js); the cursor shows the master's clock (a hover
+// previews another bucket), and a click or drag on the figure seeks the comparison there.
 import { CURSOR, diffColor, plotBackground, rampColor } from './synopbond.js';
+import { Lockstep, compareName, masterBucket, seekFrame } from './lockstep.js';
 
 /** Width of the row labels left of the plot, CSS pixels. */
 export const COMPARE_GUTTER_CSS = 150;
@@ -176,7 +178,25 @@ async function fetchCompare(ids, clock, plotPx, shown, say) {
   }
 }
 
-/** Shows the comparison of `ids` in the page's figure section instead of the one-run view. */
+/** Hovering the figure previews a bucket under the cursor; a click or drag seeks the comparison there. */
+function seekOnFigure(canvas, shown, seek, paint) {
+  const at = (e) => bucketAt(shown.answer, e.offsetX, shown.layout.x0, shown.layout.plotW);
+  canvas.addEventListener('pointerdown', (e) => {
+    if (e.button !== 0 || at(e) < 0) return;
+    canvas.setPointerCapture(e.pointerId);
+    seek(seekFrame(shown.answer, at(e)));
+  });
+  canvas.addEventListener('pointermove', (e) => {
+    const k = at(e);
+    if (k >= 0 && (e.buttons & 1) && k !== shown.hover) seek(seekFrame(shown.answer, k));
+    if (k !== shown.hover) (shown.hover = k), paint();
+  });
+  canvas.addEventListener('pointerleave', () => {
+    if (shown.hover !== -1) (shown.hover = -1), paint();
+  });
+}
+
+/** Shows the comparison of `ids`: a live view per run in lockstep above the stacked figures. */
 export async function startCompare(ids, clock, palette, $) {
   document.body.classList.add('comparing');
   $('dataset-name').textContent = ids.join(' vs ');
@@ -187,27 +207,39 @@ export async function startCompare(ids, clock, palette, $) {
     $('conn-text').textContent = state === 'loading' ? 'loading the comparison…' : state === 'idle' ? 'comparison' : 'cannot compare';
   };
   const canvas = $('figure-canvas');
-  const shown = { url: null, answer: null, layout: null, marks: null, cursor: -1, error: null };
+  // cursor: the bucket drawn (the hovered one, else the master clock's); clock: the master clock's bucket.
+  const shown = { url: null, answer: null, layout: null, marks: null, cursor: -1, hover: -1, clock: -1,
+    master: null, toasts: [], error: null };
+  let paint = () => {};
+  const lockstep = new Lockstep($('lockstep'), ids, {
+    name: compareName(), clock, palette,
+    toast: (code, message) => shown.toasts.push({ code, message }),
+    onMasterFrame: (frame, step) => {
+      shown.master = { frame, step };
+      const k = shown.answer ? masterBucket(shown.answer, step) : -1;
+      if (k !== shown.clock) (shown.clock = k), paint();
+    },
+  });
+  shown.lockstep = () => lockstep.snapshot();
   window.synopset = { compare: shown };
   try {
     shown.answer = await fetchCompare(ids, clock, canvas.parentElement.clientWidth - COMPARE_GUTTER_CSS, shown, say);
     // The events of every run (best effort: a run whose events cannot be read shows none).
     const events = await Promise.all(ids.map((id) => fetch(new URL(`api/datasets/${encodeURIComponent(id)}/events`, location.href))
       .then((r) => r.json()).then((b) => b.events ?? []).catch(() => [])));
-    const paint = () => {
+    paint = () => {
+      shown.cursor = shown.hover >= 0 ? shown.hover : shown.clock;
       shown.layout = draw(canvas, shown.answer, palette);
       shown.marks = drawEvents(canvas.getContext('2d'), shown.answer, events, shown.layout);
       if (shown.cursor >= 0) drawCursor(canvas.getContext('2d'), shown.layout, shown.cursor, canvas.clientHeight);
       say(shown.cursor >= 0 ? cursorText(shown.answer, shown.cursor) : '', 'idle');
     };
-    shown.cursor = -1;
-    canvas.addEventListener('pointermove', (e) => {
-      const k = bucketAt(shown.answer, e.offsetX, shown.layout.x0, shown.layout.plotW);
-      if (k !== shown.cursor) (shown.cursor = k), paint();
-    });
+    if (shown.master) shown.clock = masterBucket(shown.answer, shown.master.step);
+    seekOnFigure(canvas, shown, (f) => lockstep.seek(f), () => paint());
     paint();
   } catch (e) {
     shown.error = e.message;
+    lockstep.stop(`cannot compare: ${e.message}`);
     say(`cannot compare: ${e.message}`, 'failed');
   }
 }

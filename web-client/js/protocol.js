@@ -20,6 +20,8 @@ export const LEVEL_MAX = 7;
  */
 export let MAX_IMAGE_SIDE = 0;
 export let MAX_IMAGE_PIXELS = 0;
+/** A comparison's bounds (limits.json `compare`): datasets in `hello.compare`, length of its name. */
+export const COMPARE_LIMITS = { min_datasets: 2, max_datasets: 4, max_name_length: 64 };
 
 /** Takes the bounds the server enforces (the body of /api/limits); throws ProtocolError if malformed. */
 export function applyLimits(limits) {
@@ -29,6 +31,10 @@ export function applyLimits(limits) {
   const pixels = needNum(limits, 'max_image_pixels', where, { int: true, min: 1 });
   MAX_IMAGE_SIDE = side;
   MAX_IMAGE_PIXELS = pixels;
+  if (limits.compare !== undefined) {
+    for (const key of Object.keys(COMPARE_LIMITS))
+      COMPARE_LIMITS[key] = needNum(limits.compare, key, `${where}.compare`, { int: true, min: 1 });
+  }
 }
 
 /** The seven SynoPoints by level (SPEC §4). */
@@ -84,6 +90,25 @@ function needArray(obj, key, where) {
 // Client → server
 
 const CAMERA_OPS = ['orbit', 'zoom', 'pan', 'reset'];
+/** How a comparison's views line up (hello.compare.clock, state.compare.clock). */
+export const COMPARE_CLOCKS = Object.freeze(['step', 'fraction']);
+const NAME = /^[A-Za-z0-9._-]+$/;
+
+/** `hello.compare` {name, datasets, index, clock?}: the bounds of COMPARE_LIMITS, names of [A-Za-z0-9._-]. */
+function needCompareJoin(c, w) {
+  need(c && typeof c === 'object' && !Array.isArray(c), `${w}: 'compare' must be an object {name, datasets, index}`, 'compare');
+  const where = `${w}.compare`;
+  const name = needStr(c, 'name', where);
+  need(NAME.test(name) && name.length <= COMPARE_LIMITS.max_name_length,
+    `${where}: 'name' must be 1 to ${COMPARE_LIMITS.max_name_length} characters of [A-Za-z0-9._-]`, 'compare');
+  const ids = needArray(c, 'datasets', where);
+  need(ids.length >= COMPARE_LIMITS.min_datasets && ids.length <= COMPARE_LIMITS.max_datasets,
+    `${where}: 'datasets' must name ${COMPARE_LIMITS.min_datasets} to ${COMPARE_LIMITS.max_datasets} datasets`, 'compare');
+  need(ids.every((id) => typeof id === 'string' && NAME.test(id)) && new Set(ids).size === ids.length,
+    `${where}: 'datasets' must be distinct dataset ids`, 'compare');
+  needNum(c, 'index', where, { int: true, min: 0, max: ids.length - 1 });
+  if (c.clock !== undefined) needOneOf(c, 'clock', where, COMPARE_CLOCKS);
+}
 const EASINGS = ['linear', 'smooth'];
 const SHOT_FORMATS = ['png', 'jpeg'];
 /** Status colour palettes: the default one and the colour-blind-safe one. */
@@ -98,6 +123,7 @@ const CLIENT_CHECKS = {
     needImageSize(m, w, 1);
     needNum(m, 'quality', w, { int: true, min: 1, max: 100 });
     if (m.palette !== undefined) needOneOf(m, 'palette', w, PALETTES);
+    if (m.compare !== undefined) needCompareJoin(m.compare, w);
   },
   play: (m, w) => {
     if (m.between_events !== undefined) needBool(m, 'between_events', w);
@@ -188,8 +214,9 @@ export function encodeClient(type, fields = {}) {
 // Convenience builders; each returns the JSON text to send.
 export const msg = Object.freeze({
   /** `palette` ('default' | 'cvd') is left out when undefined: the server's default applies. */
-  hello: (width, height, quality, palette) =>
-    encodeClient('hello', palette === undefined ? { width, height, quality } : { width, height, quality, palette }),
+  /** `compare` ({name, datasets, index, clock?}) joins this view to a comparison; left out when undefined. */
+  hello: (width, height, quality, palette, compare) =>
+    encodeClient('hello', { width, height, quality, ...(palette === undefined ? {} : { palette }), ...(compare === undefined ? {} : { compare }) }),
   /** With `betweenEvents`, the server plays at the set speed near events and 20× faster elsewhere. */
   play: (betweenEvents = false) => encodeClient('play', betweenEvents ? { between_events: true } : {}),
   pause: () => encodeClient('pause'),
@@ -259,6 +286,17 @@ const SERVER_CHECKS = {
     needStr(m, 'session', w);
     need(typeof m.controller === 'string' || m.controller === null, `${w}: 'controller' must be a string`,
       'controller');
+    if (m.compare !== undefined && m.compare !== null) {
+      const c = m.compare;
+      const where = `${w}.compare`;
+      need(c && typeof c === 'object', `${where} must be an object`, 'compare');
+      needStr(c, 'name', where);
+      needArray(c, 'datasets', where);
+      needNum(c, 'index', where, { int: true, min: 0, max: Math.max(0, c.datasets.length - 1) });
+      needOneOf(c, 'clock', where, COMPARE_CLOCKS);
+      needNum(c, 'master_frame', where, { int: true, min: 0 });
+      needNum(c, 'master_step', where, { int: true });
+    }
   },
   synopbond: (m, w) => {
     const total = needNum(m, 'frames_total', w, { int: true, min: 0 });

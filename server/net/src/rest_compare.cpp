@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "lockstep.hpp"
 #include "rest_dataset.hpp"
 #include "synopset/analysis/comparison.hpp"
 
@@ -91,10 +92,9 @@ std::variant<HttpResponse, std::vector<an::BondCounts>> load_runs(const DatasetR
     if (auto incomplete = table_unavailable(*d, *t)) return *incomplete;
     runs.push_back(t->snapshot());
     if (runs.back().strands != runs.front().strands)
-      return error_response(400, "not_comparable",
-                            "'" + ids.front() + "' has " + std::to_string(runs.front().strands) +
-                                " strands, '" + id + "' has " + std::to_string(runs.back().strands) +
-                                " strands: runs are compared strand by strand");
+      return error_response(
+          400, "not_comparable",
+          not_comparable_message(ids.front(), runs.front().strands, id, runs.back().strands));
   }
   return runs;
 }

@@ -6,11 +6,13 @@
 
 #include "synopset/net/dataset_registry.hpp"
 #include "synopset/net/http_types.hpp"
+#include "synopset/protocol/limits.hpp"
 
 namespace synopset::net {
 
-/// Datasets one comparison takes.
-inline constexpr std::size_t kMinCompared = 2, kMaxCompared = 4;
+/// Datasets one comparison takes (limits.json `compare`, as `hello.compare`).
+inline constexpr std::size_t kMinCompared = protocol::limits::kMinCompareDatasets,
+                             kMaxCompared = protocol::limits::kMaxCompareDatasets;
 /// Most buckets one comparison answers.
 inline constexpr std::size_t kMaxCompareBuckets = 10000;
 

@@ -27,6 +27,10 @@ std::string limits_json(const ServerConfig& c) {
         {"max_jobs", l::kMaxVideoJobs},
         {"max_jobs_per_connection", l::kMaxVideoJobsPerConnection},
         {"keep_files_s", c.video_keep.count()}}},
+      {"compare",
+       {{"min_datasets", l::kMinCompareDatasets},
+        {"max_datasets", l::kMaxCompareDatasets},
+        {"max_name_length", l::kMaxCompareNameLength}}},
   };
   return j.dump();
 }

@@ -77,7 +77,7 @@ std::shared_ptr<Stream> SharedState::stream_for(const std::shared_ptr<Dataset>& 
   std::lock_guard lock(mutex_);
   if (session.empty()) {
     auto s = std::make_shared<Stream>(executor_, dataset, render_, metrics_, config_,
-                                      "private-" + std::to_string(++next_private_), false);
+                                      "private-" + std::to_string(++next_private_), false, comparisons_);
     private_streams_.erase(std::remove_if(private_streams_.begin(), private_streams_.end(),
                                           [](const auto& w) { return w.expired(); }),
                            private_streams_.end());
@@ -86,7 +86,9 @@ std::shared_ptr<Stream> SharedState::stream_for(const std::shared_ptr<Dataset>& 
   }
   const std::string key = dataset->id() + "/" + session;
   auto& slot = shared_streams_[key];
-  if (!slot) slot = std::make_shared<Stream>(executor_, dataset, render_, metrics_, config_, session, true);
+  if (!slot)
+    slot =
+        std::make_shared<Stream>(executor_, dataset, render_, metrics_, config_, session, true, comparisons_);
   return slot;
 }
 

@@ -10,6 +10,7 @@
 
 #include "beast.hpp"
 #include "client_link.hpp"
+#include "comparisons.hpp"
 #include "stream.hpp"
 #include "synopset/net/dataset_registry.hpp"
 #include "synopset/net/handle_request.hpp"
@@ -83,6 +84,7 @@ class SharedState {
   std::map<std::string, std::weak_ptr<ClientLink>> clients_;
   std::map<std::string, std::shared_ptr<Stream>> shared_streams_;  // by dataset/session name
   std::vector<std::weak_ptr<Stream>> private_streams_;
+  Comparisons comparisons_{datasets_};  ///< the live comparisons' views (issue 25)
   std::atomic<std::uint64_t> next_id_{0};
   std::uint64_t next_private_ = 0;  ///< under mutex_
   std::atomic<bool> stopping_{false};

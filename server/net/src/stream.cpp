@@ -9,7 +9,8 @@
 namespace synopset::net {
 
 Stream::Stream(asio::any_io_executor executor, std::shared_ptr<Dataset> dataset, RenderService& render,
-               Metrics& metrics, const ServerConfig& config, std::string name, bool shared)
+               Metrics& metrics, const ServerConfig& config, std::string name, bool shared,
+               Comparisons& comparisons)
     : strand_(asio::make_strand(executor)),
       timer_(strand_),
       dataset_(std::move(dataset)),
@@ -17,6 +18,7 @@ Stream::Stream(asio::any_io_executor executor, std::shared_ptr<Dataset> dataset,
       metrics_(metrics),
       name_(std::move(name)),
       shared_(shared),
+      comparisons_(comparisons),
       policy_({name_, dataset_->id(), config.max_frames_per_second, dataset_->options().palette},
               [d = dataset_.get()](std::size_t frame) { return d->step(frame); }) {}
 

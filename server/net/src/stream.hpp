@@ -8,6 +8,7 @@
 
 #include "beast.hpp"
 #include "client_link.hpp"
+#include "comparisons.hpp"
 #include "stream_policy.hpp"
 #include "synopset/net/dataset.hpp"
 #include "synopset/net/metrics.hpp"
@@ -26,13 +27,18 @@ namespace synopset::net {
 class Stream : public std::enable_shared_from_this<Stream> {
  public:
   Stream(asio::any_io_executor executor, std::shared_ptr<Dataset> dataset, RenderService& render,
-         Metrics& metrics, const ServerConfig& config, std::string name, bool shared);
+         Metrics& metrics, const ServerConfig& config, std::string name, bool shared,
+         Comparisons& comparisons);
 
   void join(std::shared_ptr<ClientLink> client);
   void leave(const std::string& client_id);
   void on_message(const std::string& client_id, protocol::ClientMessage message);
   /// Periodic: new frames, progress, SynopBond refinements, events.
   void tick();
+  /// A follower of a comparison: its master's snapshot (Comparisons::publish; stream_lockstep.cpp).
+  void follow_master(std::shared_ptr<const MasterSnapshot> snapshot);
+  /// The master of a comparison: a follower's command (Comparisons::to_master).
+  void from_follower(protocol::ClientMessage message);
   const std::string& name() const { return name_; }
   bool shared() const { return shared_; }
 
@@ -51,6 +57,12 @@ class Stream : public std::enable_shared_from_this<Stream> {
   void run(const action::Screenshot& a);
   void run(const action::ArmTimer& a);
   void run(const action::Pick& a);
+  void run(const action::JoinCompare& a);
+  void run(const action::PublishMaster& a);
+  void run(const action::ToMaster& a);
+  /// One time base for every stream, so that a comparison's followers evaluate their master's playback
+  /// session at their own times.
+  static Clock::time_point shared_epoch();
   /// Queues `text` for member `to` (empty: every member); counts error messages.
   void send_text(const std::string& to, std::shared_ptr<const std::string> text, Coalesce kind, bool error);
   std::shared_ptr<ClientLink> link(const std::string& id) const;
@@ -66,7 +78,8 @@ class Stream : public std::enable_shared_from_this<Stream> {
   Metrics& metrics_;
   std::string name_;
   bool shared_;
-  Clock::time_point epoch_ = Clock::now();
+  Comparisons& comparisons_;
+  Clock::time_point epoch_ = shared_epoch();
   std::vector<std::pair<std::string, std::weak_ptr<ClientLink>>> links_;  ///< members by id
   StreamPolicy policy_;
   std::shared_ptr<scene::SceneBuilder> builder_;  ///< made on first use; used on the render thread only

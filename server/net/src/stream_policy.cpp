@@ -99,6 +99,8 @@ void StreamPolicy::hello(Member& m, const p::ClientMessage& message, double now)
   m.columns = std::clamp(std::get<p::Hello>(message).width, 1, kMaxColumns);
   const renderer::Palette before = palette(now);
   if (m.id == controller_) playback_.apply(message, now);
+  if (const auto& join = std::get<p::Hello>(message).compare; join && m.id == controller_)
+    request_compare(m.id, *join, now);
   broadcast_state(now);
   // The colours the pictures use: to this member now, to everyone when the controller changed them.
   const renderer::Palette after = palette(now);
@@ -117,12 +119,23 @@ renderer::Palette StreamPolicy::palette(double now) const {
 }
 
 void StreamPolicy::control_message(Member& m, const p::ClientMessage& message, double now) {
-  if (!ready_ && needs_ready(message))
-    return send(m.id, p::Error{"not_ready", "the dataset is still being indexed"});
+  if (forward_to_master(message)) return;
+  apply_control(m.id, message, now);
+}
+
+void StreamPolicy::apply_control(const std::string& to, const p::ClientMessage& message, double now) {
+  if (!ready_ && needs_ready(message)) {
+    if (!to.empty()) send(to, p::Error{"not_ready", "the dataset is still being indexed"});
+    return;
+  }
   const auto applied = playback_.apply(message, now);
-  if (applied.error) return send(m.id, *applied.error);
+  if (applied.error) {
+    if (!to.empty()) send(to, *applied.error);
+    return;
+  }
   if (applied.state_changed) broadcast_state(now);
   if (applied.view_changed) maybe_render(now);
+  publish_master();
 }
 
 void StreamPolicy::send(const std::string& to, p::ServerMessage message) {
@@ -131,7 +144,7 @@ void StreamPolicy::send(const std::string& to, p::ServerMessage message) {
 }
 
 p::State StreamPolicy::state_for(const Member& m, double now) const {
-  p::State s = playback_.state(now);
+  p::State s = shown_state(now);
   if (ready_) s.step = step_of_(static_cast<std::size_t>(s.frame));
   s.role = m.id == controller_ ? p::Role::control : p::Role::watch;
   s.session = settings_.name;
@@ -142,8 +155,9 @@ p::State StreamPolicy::state_for(const Member& m, double now) const {
 }
 
 p::State StreamPolicy::state_key(double now) const {
-  p::State key = playback_.state(now);
+  p::State key = shown_state(now);
   key.frame = 0;  // the frame alone changes with every image while playing
+  if (key.compare) key.compare->master_frame = key.compare->master_step = 0;
   key.controller = controller_;
   return key;
 }
@@ -155,7 +169,7 @@ void StreamPolicy::broadcast_state(double now) {
 }
 
 playback::ViewState StreamPolicy::view_at(double now) const {
-  playback::ViewState view = playback_.view(now);
+  playback::ViewState view = shown_view(now);
   view.step = step_of_(static_cast<std::size_t>(view.frame));
   return view;
 }
@@ -174,14 +188,13 @@ Actions StreamPolicy::timer(double now_s) {
 
 void StreamPolicy::maybe_render(double now) {
   if (!ready_ || render_in_flight_ || members_.empty()) return;
-  playback_.update(now);
+  update_playback(now);
   // A `state` when more than the frame changed (e.g. playback stopped at the end), and now and then
   // while playing so readouts stay right.
-  if (state_key(now) != last_state_key_ ||
-      (playback_.clock().playing() && now - last_state_s_ > kStateWhilePlayingS))
+  if (state_key(now) != last_state_key_ || (shown_playing() && now - last_state_s_ > kStateWhilePlayingS))
     broadcast_state(now);
   const playback::ViewState view = view_at(now);
-  const bool moving = playback_.moving(now);
+  const bool moving = shown_moving(now);
   const double min_interval = 1.0 / settings_.max_frames_per_second;
   // Changes answer fast at interactive quality (only the very first image, with nothing to replace,
   // waits for full quality); a view that then stays still is refined once at full quality.
@@ -250,6 +263,7 @@ void StreamPolicy::screenshot(const Member& m, const p::Screenshot& shot, double
 
 Actions StreamPolicy::tick(const DatasetFacts& facts, double now) {
   facts_ = facts;
+  retry_compare();
   if (!facts.ready) {
     send_progress();
     return take();
@@ -257,6 +271,7 @@ Actions StreamPolicy::tick(const DatasetFacts& facts, double now) {
   if (!ready_) {
     ready_ = true;
     playback_.set_frame_count(facts.frames, now, facts.frames_expected);
+    publish_master();
     broadcast_state(now);
     for (auto& m : members_)
       if (m.greeted) send_synopbond(m);
@@ -267,6 +282,7 @@ Actions StreamPolicy::tick(const DatasetFacts& facts, double now) {
   if (facts.frames != playback_.clock().frame_count() ||
       facts.frames_expected != playback_.clock().expected_frames()) {
     playback_.set_frame_count(facts.frames, now, facts.frames_expected);
+    publish_master();
     broadcast_state(now);
     maybe_render(now);
   }
@@ -300,6 +316,7 @@ void StreamPolicy::send_synopbond(Member& m) {
 
 void StreamPolicy::events_sent(const std::vector<std::int64_t>& frames, double now_s) {
   playback_.set_events(frames, now_s);
+  publish_master();
 }
 
 void StreamPolicy::send_events(const std::string& to, double now) {

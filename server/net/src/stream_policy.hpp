@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "client_link.hpp"
+#include "lockstep.hpp"
 #include "synopset/playback/playback_session.hpp"
 #include "synopset/protocol/messages.hpp"
 #include "synopset/renderer/scene.hpp"
@@ -83,11 +84,27 @@ struct Pick {
   std::int64_t step = 0;
   std::shared_ptr<const renderer::Scene> scene;
 };
+/// Join comparison `join` (member `to`'s hello.compare); answer with StreamPolicy::compare_joined.
+struct JoinCompare {
+  std::string to;
+  protocol::CompareJoin join;
+};
+/// The master of comparison `name`: hand `snapshot` to its followers (StreamPolicy::master_changed).
+struct PublishMaster {
+  std::string name;
+  std::shared_ptr<const MasterSnapshot> snapshot;
+};
+/// A follower of comparison `name`: hand `message` (in the master's frames) to its master
+/// (StreamPolicy::compare_message).
+struct ToMaster {
+  std::string name;
+  protocol::ClientMessage message;
+};
 }  // namespace action
 
-using Action =
-    std::variant<action::Send, action::SendSynopBond, action::SendEvents, action::SendFrame,
-                 action::SkipFrame, action::Render, action::Screenshot, action::ArmTimer, action::Pick>;
+using Action = std::variant<action::Send, action::SendSynopBond, action::SendEvents, action::SendFrame,
+                            action::SkipFrame, action::Render, action::Screenshot, action::ArmTimer,
+                            action::Pick, action::JoinCompare, action::PublishMaster, action::ToMaster>;
 using Actions = std::vector<Action>;
 
 /// The decisions of one stream as a pure state machine: time (seconds since the stream began) and
@@ -144,6 +161,18 @@ class StreamPolicy {
   /// Member `id`'s Pick was answered: its newest pick that waited, if any, goes out now.
   Actions pick_done(const std::string& id);
 
+  // A comparison (issue 25; stream_policy_lockstep.cpp). A stream whose controller's hello has `compare`
+  // is view `index` of that comparison: view 0, the master, plays as any stream and publishes its
+  // playback session after every change; every other view (a follower) draws the master's view state
+  // at its own frame in lockstep (lockstep.hpp) and sends its controller's playback commands on to the
+  // master.
+  /// The registry's answer to JoinCompare.
+  Actions compare_joined(const CompareJoined& joined, double now_s);
+  /// A follower: its master published `master`.
+  Actions master_changed(std::shared_ptr<const MasterSnapshot> master, double now_s);
+  /// The master: a follower's controller's command (frames are the master's), applied as the controller's.
+  Actions compare_message(const protocol::ClientMessage& message, double now_s);
+
   const std::string& controller() const { return controller_; }
   std::size_t members() const { return members_.size(); }
 
@@ -165,6 +194,8 @@ class StreamPolicy {
   /// The session's palette: the controller's hello choice, else Settings::default_palette.
   renderer::Palette palette(double now) const;
   void control_message(Member& m, const protocol::ClientMessage& message, double now);
+  /// Applies a playback command; errors go to `to` (empty: nobody).
+  void apply_control(const std::string& to, const protocol::ClientMessage& message, double now);
   void send(const std::string& to, protocol::ServerMessage message);
   protocol::State state_for(const Member& m, double now) const;
   /// The fields of `state` whose change is worth a message before the next periodic one.
@@ -181,6 +212,35 @@ class StreamPolicy {
   void send_events(const std::string& to, double now);
   void send_progress();
   playback::ViewState view_at(double now) const;
+
+  // The comparison (stream_policy_lockstep.cpp).
+  struct Compare {
+    protocol::CompareJoin join;
+    std::string asked_by;  ///< the member whose hello joined
+    bool joined = false;   ///< the registry took it (else: its answer is awaited)
+    bool retry = false;    ///< a dataset was still loading: JoinCompare again at the next tick
+    protocol::CompareClock clock =
+        protocol::CompareClock::step;  ///< master: its hello's; follower: the snapshot's
+    std::function<std::int64_t(std::size_t)> master_step_of;  ///< followers
+    std::optional<playback::PlaybackSession> master;          ///< followers: the master's, as last published
+    std::int64_t stated = -1;  ///< followers: the master frame of the last `state` sent on a snapshot
+  };
+  void request_compare(const std::string& member, const protocol::CompareJoin& join, double now);
+  void retry_compare();
+  /// A joined follower that has its master's session: it draws that in lockstep.
+  bool following() const;
+  /// The follower's controller's playback command goes to the master instead (true: sent on).
+  bool forward_to_master(const protocol::ClientMessage& message);
+  /// The master: its session to the followers.
+  void publish_master();
+  /// What this stream shows: its own playback, or a follower's view of its master's.
+  protocol::State shown_state(double now) const;
+  playback::ViewState shown_view(double now) const;
+  bool shown_moving(double now) const;
+  bool shown_playing() const;
+  void update_playback(double now);
+  RunFrames own_frames() const;
+  RunFrames master_frames() const;
 
   Settings settings_;
   StepOf step_of_;
@@ -211,6 +271,7 @@ class StreamPolicy {
     std::shared_ptr<const renderer::Scene> scene;
   };
   std::vector<Pickable> pickable_;
+  std::optional<Compare> compare_;   ///< in a comparison (or joining one)
   bool render_error_sent_ = false;   ///< render_failed was sent; cleared by the next good frame
   bool dataset_error_sent_ = false;  ///< dataset_failed was sent (once per stream)
 };

@@ -25,13 +25,28 @@ constexpr bool image_size_allowed(std::int64_t width, std::int64_t height) {
 /// Status colours: "default" (green, light green, grey, red) or the colour-blind-safe "cvd".
 enum class ColourPalette { standard, cvd };
 
-/// `hello` {width, height, quality, palette}: the first message; the viewport in device pixels, JPEG
-/// quality 1..100; `palette` "default" | "cvd" (absent: the server's default, `serve --palette`).
+/// How the views of a comparison line up: by simulation step, or by the fraction of each run played.
+enum class CompareClock { step, fraction };
+/// `hello.compare` {name, datasets, index, clock?} (issue 25): this view is view `index` of comparison
+/// `name` of `datasets` (limits::kMinCompareDatasets..kMaxCompareDatasets dataset ids, each once; the
+/// first is the master, whose clock every view follows); `clock` "step" | "fraction" (absent: step), the
+/// master view's choice counts.
+struct CompareJoin {
+  std::string name;
+  std::vector<std::string> datasets;
+  int index = 0;
+  std::optional<CompareClock> clock;
+  bool operator==(const CompareJoin&) const = default;
+};
+/// `hello` {width, height, quality, palette, compare?}: the first message; the viewport in device pixels,
+/// JPEG quality 1..100; `palette` "default" | "cvd" (absent: the server's default, `serve --palette`);
+/// `compare`: the view joins a comparison (CompareJoin).
 struct Hello {
   int width = 1280;
   int height = 720;
   int quality = 80;
   std::optional<ColourPalette> palette;
+  std::optional<CompareJoin> compare{};  // (an initializer: Hello{w, h, q, palette} stays warning-free)
 };
 /// `play` {between_events?}: with between_events, playback runs at the set speed within 50 frames of an
 /// event and 20 times faster (at most 10^4 frames/s) elsewhere.
@@ -134,6 +149,17 @@ struct CameraView {
   double zoom = 1.0;
   bool operator==(const CameraView&) const = default;
 };
+/// `state.compare`: the comparison this view belongs to, and where its master clock stands (the master's
+/// frame and step at the moment of this state; `frame` is this view's frame in lockstep with it).
+struct CompareState {
+  std::string name;
+  int index = 0;
+  std::vector<std::string> datasets;
+  CompareClock clock = CompareClock::step;
+  std::int64_t master_frame = 0;
+  std::int64_t master_step = 0;
+  bool operator==(const CompareState&) const = default;
+};
 /// `state`: the playback state of the session the client is in.
 struct State {
   bool playing = false;
@@ -154,10 +180,11 @@ struct State {
   bool follow = false;
   bool between_events = false;  ///< the current (or last) play runs between events
   Role role = Role::control;
-  std::string session;     ///< session name (shared) or the private session's id
-  std::string controller;  ///< client id of the controlling client
-  std::string client;      ///< this client's id (beyond SPEC's list: needed for give_control)
-  std::string dataset;     ///< dataset id (beyond SPEC's list)
+  std::string session;                    ///< session name (shared) or the private session's id
+  std::string controller;                 ///< client id of the controlling client
+  std::string client;                     ///< this client's id (beyond SPEC's list: needed for give_control)
+  std::string dataset;                    ///< dataset id (beyond SPEC's list)
+  std::optional<CompareState> compare{};  ///< only in a comparison (issue 25)
   bool operator==(const State&) const = default;
 };
 /// `synopbond`: the SynopBond figure aggregated to `columns` columns; this message carries columns
@@ -269,6 +296,8 @@ std::string to_json(const ServerMessage& message);
 
 /// "default" or "cvd".
 const char* palette_name(ColourPalette palette);
+/// "step" or "fraction".
+const char* compare_clock_name(CompareClock clock);
 
 /// The `type` string of a message.
 const char* type_name(const ClientMessage& message);

@@ -1,0 +1,18 @@
+#pragma once
+// bench_server --only-compare (bench_compare.cpp): the cost of a comparison's two lockstep views.
+#include "synopset/net/dataset.hpp"
+#include "synopset/net/render_service.hpp"
+
+namespace synopset::bench {
+
+struct CompareArgs {
+  bool quick = false;
+  int width = 1280, height = 720;
+  int level = 4;
+};
+
+/// Serves two 768-nt demo runs (seeds 1 and 2) and prints, interleaved over rounds, the delivered frames/s
+/// of one view alone, of two independent views and of two views of one comparison in lockstep (BENCH lines).
+void compare_views(const CompareArgs& a, const net::DatasetOptions& dopt, net::RenderService& render);
+
+}  // namespace synopset::bench
