@@ -209,7 +209,11 @@ test('?compare=A,B shows a live view per run in lockstep; a click or drag on the
   // One set of controls: Play on the page plays both views (the follower through the master's clock).
   await page.mouse.click(at(0).x, at(0).y);
   await inLockstep('the start', seekFrame(answer, 0));
-  await page.locator('#speed').fill('400'); // 10 frames/s on the slider's log scale
+  await page.evaluate(() => { // 10 frames/s on the speed slider's log scale
+    const speed = document.getElementById('speed');
+    speed.value = '400';
+    speed.dispatchEvent(new Event('input'));
+  });
   await page.click('#btn-play');
   await until('both views playing on', async () => {
     const [a, b] = await views();
