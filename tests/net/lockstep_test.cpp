@@ -279,6 +279,7 @@ TEST_CASE(
 
   // The follower's controller drives the master: its seek to its frame 20 (step 305) is the master's 31;
   // level and play go on unchanged; its own size stays its own.
+  now = 21.0;
   a = follower.policy.message("c", p::Seek{20}, now);
   auto sent_on = all<action::ToMaster>(a);
   REQUIRE(sent_on.size() == 1);
@@ -291,6 +292,7 @@ TEST_CASE(
   CHECK(all<action::ToMaster>(a).empty());
   rendered(follower, a, now);
   // The master applies what comes from the follower as its controller's command, and publishes.
+  now = 22.0;
   a = master.policy.compare_message(p::Level{3.0, 0.0, p::Easing::linear}, now);
   rendered(master, a, now);
   snapshot = published(a);
