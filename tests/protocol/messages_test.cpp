@@ -236,6 +236,11 @@ TEST_CASE("limits.json holds the bounds the C++ validators use", "[protocol]") {
   CHECK(video.at("max_jobs_per_connection") == l::kMaxVideoJobsPerConnection);
   CHECK(video.at("keep_files_s") == l::kVideoKeepFilesS);
   CHECK(video.size() == 6);
+  const json& compare = limits.at("compare");
+  CHECK(compare.at("min_datasets") == l::kMinCompareDatasets);
+  CHECK(compare.at("max_datasets") == l::kMaxCompareDatasets);
+  CHECK(compare.at("max_name_length") == l::kMaxCompareNameLength);
+  CHECK(compare.size() == 3);
   const std::map<std::string, std::size_t> defaults = {
       {"max_connections", l::kMaxConnections},
       {"max_sessions", l::kMaxSessions},
@@ -247,7 +252,7 @@ TEST_CASE("limits.json holds the bounds the C++ validators use", "[protocol]") {
     INFO(key);
     CHECK(limits.at(key) == value);
   }
-  CHECK(limits.size() == defaults.size() + 4);  // + image side, image pixels, render_queue, video
+  CHECK(limits.size() == defaults.size() + 5);  // + image side, image pixels, render_queue, video, compare
   const int side = kMaxImageSide;
   CHECK(image_size_allowed(3840, 2160));
   CHECK_FALSE(image_size_allowed(3841, 2160));
