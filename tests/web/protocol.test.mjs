@@ -292,9 +292,9 @@ test('hello.compare and state.compare: the fixtures pass, the builder writes com
   const limits = JSON.parse(readFileSync(join(fixtureDir, 'other', 'limits.json'), 'utf8')).compare;
   assert.deepEqual({ ...P.COMPARE_LIMITS }, limits);
   const ids = (n) => [...Array(n).keys()].map((k) => `run${k}`);
-  const join = (n, name = 'c') => ({ name, datasets: ids(n), index: 0 });
-  assert.doesNotThrow(() => P.msg.hello(64, 64, 80, undefined, join(limits.max_datasets, 'n'.repeat(limits.max_name_length))));
-  assert.throws(() => P.msg.hello(64, 64, 80, undefined, join(limits.max_datasets + 1)), P.ProtocolError);
-  assert.throws(() => P.msg.hello(64, 64, 80, undefined, join(limits.min_datasets - 1)), P.ProtocolError);
-  assert.throws(() => P.msg.hello(64, 64, 80, undefined, join(2, 'n'.repeat(limits.max_name_length + 1))), P.ProtocolError);
+  const joinOf = (n, name = 'c') => ({ name, datasets: ids(n), index: 0 });
+  assert.doesNotThrow(() => P.msg.hello(64, 64, 80, undefined, joinOf(limits.max_datasets, 'n'.repeat(limits.max_name_length))));
+  assert.throws(() => P.msg.hello(64, 64, 80, undefined, joinOf(limits.max_datasets + 1)), P.ProtocolError);
+  assert.throws(() => P.msg.hello(64, 64, 80, undefined, joinOf(limits.min_datasets - 1)), P.ProtocolError);
+  assert.throws(() => P.msg.hello(64, 64, 80, undefined, joinOf(2, 'n'.repeat(limits.max_name_length + 1))), P.ProtocolError);
 });
