@@ -83,8 +83,13 @@ std::optional<p::FrameHeader> frame_showing(WsClient& c, std::int64_t frame) {
   return std::nullopt;
 }
 
-/// Reads until a `state` with a comparison whose master frame is `master_frame`.
+/// The `state` with a comparison whose master frame is `master_frame` (not playing): the last one read
+/// (it comes before the frame it goes with), else the next.
 std::optional<p::State> state_at(WsClient& c, std::int64_t master_frame) {
+  const auto at = [&](const p::State& st) {
+    return st.compare && st.compare->master_frame == master_frame && !st.playing;
+  };
+  if (c.last_state && at(*c.last_state)) return c.last_state;
   auto r = c.read_until(
       [&](const Received& m) {
         auto s = m.message();
@@ -92,8 +97,7 @@ std::optional<p::State> state_at(WsClient& c, std::int64_t master_frame) {
           if (auto h = m.header(); h && h->kind == p::FrameKind::stream_jpeg) c.send(p::Ack{h->sequence});
           return false;
         }
-        const auto& st = std::get<p::State>(*s);
-        return st.compare && st.compare->master_frame == master_frame && !st.playing;
+        return at(std::get<p::State>(*s));
       },
       kDeadline);
   if (!r) return std::nullopt;
@@ -105,9 +109,10 @@ std::optional<p::State> state_at(WsClient& c, std::int64_t master_frame) {
 TEST_CASE("two assembly runs in lockstep by step: the follower shows its frame at the master's step",
           "[net][session][gl][compare]") {
   Runs runs;
-  // A: 120 frames at steps 1000, 2000, ...; B: 80 frames from step 1500 every 2000 (it ends first).
+  // A: 120 frames at steps 1000, 2000, ..., 120000; B: 40 frames from step 1500 every 2000, to 79500 (it
+  // ends first).
   runs.add("a", demo::Kind::kAssembly, 1, 120, 1000, 1000);
-  runs.add("b", demo::Kind::kAssembly, 2, 80, 1500, 2000);
+  runs.add("b", demo::Kind::kAssembly, 2, 40, 1500, 2000);
   runs.start();
   const std::vector<std::string> ids{"a", "b"};
   auto master = runs.view("lock", ids, 0);
@@ -131,7 +136,7 @@ TEST_CASE("two assembly runs in lockstep by step: the follower shows its frame a
     CHECK(s->compare->master_step == runs.registry.find("a")->step(static_cast<std::size_t>(target)));
   }
   // The master ends after the follower: at its last frame the follower holds its own last frame.
-  CHECK(runs.lockstep("a", 119, "b", analysis::CompareClock::step) == 79);
+  CHECK(runs.lockstep("a", 119, "b", analysis::CompareClock::step) == 39);
 
   // The follower's controller drives the comparison: its seek to its frame 20 moves the master to its first
   // frame at or after that step, and the level it sets shows in both views.
