@@ -6,6 +6,7 @@
 // previews another bucket), and a click or drag on the figure seeks the comparison there.
 import { CURSOR, diffColor, plotBackground, rampColor } from './synopbond.js';
 import { Lockstep, compareName, masterBucket, seekFrame } from './lockstep.js';
+import { applyLimits } from './protocol.js';
 
 /** Width of the row labels left of the plot, CSS pixels. */
 export const COMPARE_GUTTER_CSS = 150;
@@ -211,6 +212,13 @@ export async function startCompare(ids, clock, palette, $) {
   const shown = { url: null, answer: null, layout: null, marks: null, cursor: -1, hover: -1, clock: -1,
     master: null, toasts: [], error: null };
   let paint = () => {};
+  window.synopset = { compare: shown };
+  try { // the server's bounds (image size, comparisons) before the views' first messages
+    applyLimits(await (await fetch(new URL('api/limits', location.href))).json());
+  } catch (e) {
+    shown.error = e.message;
+    return say(`cannot read the server's limits: ${e.message}`, 'failed');
+  }
   const lockstep = new Lockstep($('lockstep'), ids, {
     name: compareName(), clock, palette,
     toast: (code, message) => shown.toasts.push({ code, message }),
@@ -221,7 +229,6 @@ export async function startCompare(ids, clock, palette, $) {
     },
   });
   shown.lockstep = () => lockstep.snapshot();
-  window.synopset = { compare: shown };
   try {
     shown.answer = await fetchCompare(ids, clock, canvas.parentElement.clientWidth - COMPARE_GUTTER_CSS, shown, say);
     // The events of every run (best effort: a run whose events cannot be read shows none).

@@ -22,9 +22,12 @@ void Stream::from_follower(protocol::ClientMessage message) {
 }
 
 void Stream::run(const action::JoinCompare& a) {
-  CompareJoined joined = comparisons_.join(a.join, shared_from_this());
-  joined.to = a.to;
-  execute(policy_.compare_joined(joined, now_s()));
+  // After the rest of this batch: its messages were decided before the join and go out first.
+  asio::post(strand_, [self = shared_from_this(), a] {
+    CompareJoined joined = self->comparisons_.join(a.join, self);
+    joined.to = a.to;
+    self->execute(self->policy_.compare_joined(joined, self->now_s()));
+  });
 }
 
 void Stream::run(const action::PublishMaster& a) {
