@@ -20,32 +20,6 @@ namespace p = synopset::protocol;
 using namespace std::chrono_literals;
 using Clients = std::vector<std::unique_ptr<testing::WsClient>>;
 
-/// Plays every client at a speed where each render shows a new frame for `seconds`; frames/s per client.
-std::vector<double> per_client_fps(Clients& clients, double seconds) {
-  for (auto& c : clients) {
-    c->send(p::Speed{500.0});
-    c->send(p::Play{});
-  }
-  std::atomic<bool> stop{false};
-  std::vector<std::size_t> counts(clients.size(), 0);
-  std::vector<std::thread> readers;
-  for (std::size_t i = 0; i < clients.size(); ++i)
-    readers.emplace_back([&, i] {
-      while (!stop)
-        if (clients[i]->next_frame(2s)) ++counts[i];
-    });
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-  stop = true;
-  for (auto& t : readers) t.join();
-  for (auto& c : clients) c->send(p::Pause{});
-  for (auto& c : clients)
-    while (c->next_frame(300ms)) {
-    }
-  std::vector<double> fps;
-  for (auto n : counts) fps.push_back(static_cast<double>(n) / seconds);
-  return fps;
-}
-
 /// A client on `dataset` at `level` (its first frame there read), joined to comparison `compare` when given.
 std::unique_ptr<testing::WsClient> viewer(unsigned short port, const std::string& dataset, int width,
                                           int height, int level, std::optional<p::CompareJoin> compare) {
@@ -76,6 +50,31 @@ void print(const std::string& figure, const Stats& s, const std::string& goal, c
 }
 
 }  // namespace
+
+std::vector<double> per_client_fps(Clients& clients, double seconds) {
+  for (auto& c : clients) {
+    c->send(p::Speed{500.0});
+    c->send(p::Play{});
+  }
+  std::atomic<bool> stop{false};
+  std::vector<std::size_t> counts(clients.size(), 0);
+  std::vector<std::thread> readers;
+  for (std::size_t i = 0; i < clients.size(); ++i)
+    readers.emplace_back([&, i] {
+      while (!stop)
+        if (clients[i]->next_frame(2s)) ++counts[i];
+    });
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+  stop = true;
+  for (auto& t : readers) t.join();
+  for (auto& c : clients) c->send(p::Pause{});
+  for (auto& c : clients)
+    while (c->next_frame(300ms)) {
+    }
+  std::vector<double> fps;
+  for (auto n : counts) fps.push_back(static_cast<double>(n) / seconds);
+  return fps;
+}
 
 void compare_views(const CompareArgs& a, const net::DatasetOptions& dopt, net::RenderService& render) {
   testing::TempDir tmp;

@@ -1,9 +1,17 @@
 #pragma once
 // bench_server --only-compare (bench_compare.cpp): the cost of a comparison's two lockstep views.
+#include <memory>
+#include <vector>
+
+#include "../net/ws_client.hpp"
 #include "synopset/net/dataset.hpp"
 #include "synopset/net/render_service.hpp"
 
 namespace synopset::bench {
+
+/// Plays every client at a speed where each render shows a new frame for `seconds` (each reads and acks in
+/// its own thread), then pauses them; frames delivered per second, per client.
+std::vector<double> per_client_fps(std::vector<std::unique_ptr<testing::WsClient>>& clients, double seconds);
 
 struct CompareArgs {
   bool quick = false;

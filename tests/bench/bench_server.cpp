@@ -64,29 +64,9 @@ Args parse_args(int argc, char** argv) {
 /// Plays for `seconds` at a speed where every render shows a new frame; returns frames delivered per
 /// second summed over clients (each client reads and acks in its own thread).
 double delivered_fps(std::vector<std::unique_ptr<testing::WsClient>>& clients, double seconds) {
-  for (auto& c : clients) {
-    c->send(p::Speed{500.0});
-    c->send(p::Play{});
-  }
-  std::atomic<bool> stop{false};
-  std::vector<std::size_t> counts(clients.size(), 0);
-  std::vector<std::thread> readers;
-  for (std::size_t i = 0; i < clients.size(); ++i)
-    readers.emplace_back([&, i] {
-      while (!stop)
-        if (clients[i]->next_frame(2s)) ++counts[i];
-    });
-  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-  stop = true;
-  for (auto& t : readers) t.join();
-  std::size_t total = 0;
-  for (auto n : counts) total += n;
-  for (auto& c : clients) c->send(p::Pause{});
-  // Drain what is still in flight.
-  for (auto& c : clients)
-    while (c->next_frame(300ms)) {
-    }
-  return static_cast<double>(total) / seconds;
+  double total = 0;
+  for (double fps : bench::per_client_fps(clients, seconds)) total += fps;
+  return total;
 }
 
 /// Command -> first frame showing its result, on client 0 while the others idle; milliseconds. Seek k

@@ -3,12 +3,15 @@
 #include <catch2/catch.hpp>
 
 #include "lockstep.hpp"
+#include "policy_actions.hpp"
 #include "stream_policy.hpp"
 #include "synopset/protocol/frame_header.hpp"
 
 using namespace synopset;
 using namespace synopset::net;
 namespace p = synopset::protocol;
+using synopset::net::test_support::all;
+using synopset::net::test_support::frame_bytes;
 
 namespace {
 
@@ -34,23 +37,6 @@ std::int64_t scan(p::CompareClock clock, std::int64_t master_frame, const RunFra
   std::int64_t out = 0;
   for (std::size_t k = 0; k < f.frames; ++k)
     if (value(f, k) <= c) out = static_cast<std::int64_t>(k);
-  return out;
-}
-
-template <typename T>
-std::vector<T> all(const Actions& actions) {
-  std::vector<T> out;
-  for (const auto& a : actions)
-    if (const auto* x = std::get_if<T>(&a)) out.push_back(*x);
-  return out;
-}
-
-std::shared_ptr<std::vector<std::uint8_t>> frame_bytes() {
-  p::FrameHeader h;
-  h.payload_length = 1;
-  const auto head = p::encode_header(h);
-  auto out = std::make_shared<std::vector<std::uint8_t>>(head.begin(), head.end());
-  out->push_back(0xFF);
   return out;
 }
 

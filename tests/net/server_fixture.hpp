@@ -45,7 +45,8 @@ struct ServerFixture {
   /// Connects and says hello (small images keep llvmpipe quick).
   std::unique_ptr<WsClient> connect(const std::string& session = "", int width = 320, int height = 200) {
     auto c = std::make_unique<WsClient>(port(), ws_target(session));
-    c->send(protocol::Hello{width, height, 70, std::nullopt});
+    const protocol::ClientMessage hello = protocol::Hello{width, height, 70, std::nullopt};
+    c->send(hello);
     return c;
   }
 };

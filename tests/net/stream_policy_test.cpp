@@ -1,22 +1,17 @@
 // StreamPolicy alone: messages and time in, actions out. No sockets, no GL, no dataset.
 #include <catch2/catch.hpp>
 
+#include "policy_actions.hpp"
 #include "stream_policy.hpp"
 #include "synopset/protocol/frame_header.hpp"
 
 using namespace synopset;
 using namespace synopset::net;
 namespace p = synopset::protocol;
+using synopset::net::test_support::all;
+using synopset::net::test_support::frame_bytes;
 
 namespace {
-
-template <typename T>
-std::vector<T> all(const Actions& actions) {
-  std::vector<T> out;
-  for (const auto& a : actions)
-    if (const auto* x = std::get_if<T>(&a)) out.push_back(*x);
-  return out;
-}
 
 template <typename T>
 std::vector<T> to(const Actions& actions, const std::string& member) {
@@ -39,17 +34,6 @@ std::vector<std::string> error_codes(const Actions& actions, const std::string& 
   std::vector<std::string> out;
   for (const auto& [who, e] : sent<p::Error>(actions))
     if (who == member || who.empty()) out.push_back(e.code);
-  return out;
-}
-
-/// A rendered frame as the render path hands it back: a header with sequence 0 and a payload.
-std::shared_ptr<std::vector<std::uint8_t>> frame_bytes() {
-  p::FrameHeader h;
-  h.payload_length = 2;
-  const auto head = p::encode_header(h);
-  auto out = std::make_shared<std::vector<std::uint8_t>>(head.begin(), head.end());
-  out->push_back(0xFF);
-  out->push_back(0xD8);
   return out;
 }
 

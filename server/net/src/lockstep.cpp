@@ -19,12 +19,10 @@ double value_of(analysis::CompareClock c, const RunFrames& run, std::size_t f) {
   return analysis::clock_value(c, run.step_of(f), run.step_of(0), run.step_of(run.frames - 1));
 }
 
-template <class... F>
-struct Overloaded : F... {
-  using F::operator()...;
-};
-template <class... F>
-Overloaded(F...) -> Overloaded<F...>;
+template <class... M>
+bool holds_any(const p::ClientMessage& message) {
+  return (std::holds_alternative<M>(message) || ...);
+}
 
 }  // namespace
 
@@ -72,18 +70,9 @@ p::State followed_state(p::State master, const p::State& own, std::int64_t frame
 }
 
 bool drives_master(const p::ClientMessage& message) {
-  return std::visit(Overloaded{
-                        [](const p::Resize&) { return false; },
-                        [](const p::Quality&) { return false; },
-                        [](const p::Hello&) { return false; },
-                        [](const p::Ack&) { return false; },
-                        [](const p::Pick&) { return false; },
-                        [](const p::Screenshot&) { return false; },
-                        [](const p::TakeControl&) { return false; },
-                        [](const p::GiveControl&) { return false; },
-                        [](const auto&) { return true; },
-                    },
-                    message);
+  // The view's own size and quality, and what is not a command (greeting, acks, picks, control hand-over).
+  return !holds_any<p::Resize, p::Quality, p::Hello, p::Ack, p::Pick, p::Screenshot, p::TakeControl,
+                    p::GiveControl>(message);
 }
 
 std::string not_comparable_message(const std::string& first, std::size_t first_strands,
