@@ -104,6 +104,23 @@ std::optional<p::State> state_at(WsClient& c, std::int64_t master_frame) {
   return std::get<p::State>(*r->message());
 }
 
+/// The master seeks to `target`: it shows that frame, and the follower its frame in lockstep with it, in its
+/// frame header and its `state` (returned).
+p::State seek_in_lockstep(const Runs& runs, WsClient& master, WsClient& follower,
+                          const std::vector<std::string>& ids, std::int64_t target,
+                          analysis::CompareClock clock) {
+  master.send(p::Seek{target});
+  const auto expected = runs.lockstep(ids[0], target, ids[1], clock);
+  REQUIRE(frame_showing(master, target));
+  const auto shown = frame_showing(follower, expected);
+  REQUIRE(shown);
+  CHECK(shown->step == runs.registry.find(ids[1])->step(static_cast<std::size_t>(expected)));
+  const auto s = state_at(follower, target);
+  REQUIRE(s);
+  CHECK(s->frame == expected);
+  return *s;
+}
+
 }  // namespace
 
 TEST_CASE("two assembly runs in lockstep by step: the follower shows its frame at the master's step",
@@ -122,18 +139,10 @@ TEST_CASE("two assembly runs in lockstep by step: the follower shows its frame a
 
   for (std::int64_t target : {60, 0, 119, 33}) {
     INFO("master frame " << target);
-    master->send(p::Seek{target});
-    const auto expected = runs.lockstep("a", target, "b", analysis::CompareClock::step);
-    REQUIRE(frame_showing(*master, target));
-    const auto shown = frame_showing(*follower, expected);
-    REQUIRE(shown);
-    CHECK(shown->step == runs.registry.find("b")->step(static_cast<std::size_t>(expected)));
-    const auto s = state_at(*follower, target);
-    REQUIRE(s);
-    CHECK(s->frame == expected);
-    CHECK(s->compare->index == 1);
-    CHECK(s->compare->name == "lock");
-    CHECK(s->compare->master_step == runs.registry.find("a")->step(static_cast<std::size_t>(target)));
+    const auto s = seek_in_lockstep(runs, *master, *follower, ids, target, analysis::CompareClock::step);
+    CHECK(s.compare->index == 1);
+    CHECK(s.compare->name == "lock");
+    CHECK(s.compare->master_step == runs.registry.find("a")->step(static_cast<std::size_t>(target)));
   }
   // The master ends after the follower: at its last frame the follower holds its own last frame.
   CHECK(runs.lockstep("a", 119, "b", analysis::CompareClock::step) == 39);
@@ -195,14 +204,8 @@ TEST_CASE(
   REQUIRE(follower->next_frame(kDeadline));
   for (std::int64_t target : {50, 99, 25, 0}) {
     INFO("master frame " << target);
-    master->send(p::Seek{target});
-    const auto expected = runs.lockstep("up", target, "down", analysis::CompareClock::fraction);
-    REQUIRE(frame_showing(*master, target));
-    REQUIRE(frame_showing(*follower, expected));
-    const auto s = state_at(*follower, target);
-    REQUIRE(s);
-    CHECK(s->frame == expected);
-    CHECK(s->compare->clock == p::CompareClock::fraction);
+    const auto s = seek_in_lockstep(runs, *master, *follower, ids, target, analysis::CompareClock::fraction);
+    CHECK(s.compare->clock == p::CompareClock::fraction);
   }
   CHECK(runs.lockstep("up", 99, "down", analysis::CompareClock::fraction) == 63);  // both end together
 
