@@ -268,3 +268,31 @@ TEST_CASE("the rest of a file is indexed on the reader while every worker of the
   REQUIRE(d->table()->wait(120s));
   check_same(*d, *demo.whole(net::discover_dataset(demo.dir)));
 }
+
+// While the rest of the file is indexed, a table that has counted every frame indexed so far is not the
+// complete SynopBond table: progress, the stream's facts and REST say `complete: false` until the end.
+TEST_CASE("the SynopBond table is not complete while the rest of the file is indexed", "[net][progressive]") {
+  Demo demo;
+  const auto options = demo.progressive("cache");
+  auto d = std::make_shared<net::Dataset>(net::discover_dataset(demo.dir), options);
+  net::DatasetRegistry registry;
+  registry.add(d);
+  registry.start_all();
+  REQUIRE(d->wait_ready(120s));
+  {
+    Gate reading(*options.reader);  // no index step runs meanwhile
+    REQUIRE(d->frame_count() < kFrames);
+    REQUIRE(d->table()->wait(120s));  // every frame indexed so far is counted
+    CHECK(d->table()->complete());
+    CHECK(d->progress().indexing);
+    CHECK_FALSE(d->progress().bonds.complete);
+    CHECK_FALSE(d->bonds_complete());
+    const std::string api = "/api/datasets/" + d->id();
+    CHECK(get(registry, api + "/synopbond").body.find("\"complete\":false") != std::string::npos);
+    CHECK(get(registry, api + "/events").body.find("\"complete\":false") != std::string::npos);
+  }
+  wait_indexed(*d);
+  REQUIRE(d->table()->wait(120s));
+  CHECK(d->progress().bonds.complete);
+  CHECK(d->bonds_complete());
+}

@@ -331,8 +331,14 @@ DatasetProgress Dataset::progress() const {
     t = table_;
   }
   if (t) p.bonds = t->progress();
+  if (p.indexing) p.bonds.complete = false;  // more frames to come
   if (!p.bonds.error.empty()) p.bonds.error = public_error(p.bonds.error);
   return p;
+}
+
+bool Dataset::bonds_complete() const {
+  const auto t = table();
+  return t && t->complete() && !progress().indexing;
 }
 
 std::shared_ptr<trajectory::TrajectoryStore> Dataset::store() const {

@@ -164,7 +164,8 @@ HttpResponse frame_bonds(const Dataset& d, std::size_t frame) {
 
 namespace {
 
-HttpResponse synopbond_rows(const analysis::SynopBondTable& t, std::size_t from, std::size_t to, bool csv) {
+HttpResponse synopbond_rows(const analysis::SynopBondTable& t, bool complete, std::size_t from,
+                            std::size_t to, bool csv) {
   std::ostringstream out;
   HttpResponse r;
   if (csv) {
@@ -179,7 +180,7 @@ HttpResponse synopbond_rows(const analysis::SynopBondTable& t, std::size_t from,
         {"from", from},
         {"to", to},
         {"stride", 1},
-        {"complete", t.complete()},
+        {"complete", complete},
         {"frames_done",
          t.frames_done()}}.dump();
     head.pop_back();  // the closing brace: the rows follow, streamed by the one writer
@@ -198,8 +199,8 @@ std::vector<double> mean_incorrect(const analysis::BondBucket& b) {
   return out;
 }
 
-HttpResponse synopbond_buckets(const analysis::SynopBondTable& t, std::size_t from, std::size_t to,
-                               std::size_t stride, bool csv) {
+HttpResponse synopbond_buckets(const analysis::SynopBondTable& t, bool complete, std::size_t from,
+                               std::size_t to, std::size_t stride, bool csv) {
   const auto buckets = t.range(from, to, stride);
   HttpResponse r;
   if (csv) {
@@ -237,7 +238,7 @@ HttpResponse synopbond_buckets(const analysis::SynopBondTable& t, std::size_t fr
       {"from", from},
       {"to", to},
       {"stride", stride},
-      {"complete", t.complete()},
+      {"complete", complete},
       {"buckets",
        rows}}.dump();
   return r;
@@ -257,8 +258,8 @@ HttpResponse synopbond(const Dataset& d, const std::map<std::string, std::string
   if (from > to) return error_response(400, "bad_query", "'from' must not exceed 'to'");
   const auto fmt = query.count("format") ? query.at("format") : "json";
   if (fmt != "json" && fmt != "csv") return error_response(400, "bad_query", "'format' must be json or csv");
-  if (stride == 1) return synopbond_rows(*t, from, to, fmt == "csv");
-  return synopbond_buckets(*t, from, to, stride, fmt == "csv");
+  if (stride == 1) return synopbond_rows(*t, d.bonds_complete(), from, to, fmt == "csv");
+  return synopbond_buckets(*t, d.bonds_complete(), from, to, stride, fmt == "csv");
 }
 
 HttpResponse stats(const Dataset& d, const std::map<std::string, std::string>& query) {
@@ -281,7 +282,7 @@ HttpResponse stats(const Dataset& d, const std::map<std::string, std::string>& q
                      st[s].first_fully_detached < 0 ? json(nullptr) : json(st[s].first_fully_detached)},
                     {"frames_counted", st[s].frames_counted}});
   }
-  return json_response({{"from", from}, {"to", to}, {"complete", t->complete()}, {"strands", list}});
+  return json_response({{"from", from}, {"to", to}, {"complete", d.bonds_complete()}, {"strands", list}});
 }
 
 json events_json(const Dataset& d) {
@@ -303,7 +304,7 @@ json events_json(const Dataset& d) {
 HttpResponse events(const Dataset& d) {
   auto t = d.table();
   return json_response(
-      {{"complete", t->complete()}, {"frames_done", t->frames_done()}, {"events", events_json(d)}});
+      {{"complete", d.bonds_complete()}, {"frames_done", t->frames_done()}, {"events", events_json(d)}});
 }
 
 }  // namespace synopset::net

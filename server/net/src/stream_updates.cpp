@@ -41,7 +41,7 @@ DatasetFacts Stream::facts() const {
     const auto bp = table->progress();
     f.has_table = true;
     f.bonds_done = bp.done;
-    f.bonds_complete = bp.complete;
+    f.bonds_complete = bp.complete && !p.indexing;
   }
   return f;
 }

@@ -1,5 +1,6 @@
 #include "frame_scan.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@ namespace synopset::trajectory {
 namespace {
 
 constexpr std::size_t kChunk = std::size_t{4} << 20;  // bytes per pread
+constexpr std::size_t kReadAhead = 4 * kChunk;        // bytes asked for ahead of the chunk being read
 constexpr std::size_t kLook = 256;                    // bytes read past a chunk to see a header line whole
 
 // One part of the range: [begin, end) of the file, line starts at newlines inside it.
@@ -57,6 +59,12 @@ void scan_part(int fd, std::uint64_t file_end, bool first_is_line_start, Part& p
     const std::uint64_t ce = std::min<std::uint64_t>(cs + kChunk, part.end);
     const std::uint64_t re = std::min<std::uint64_t>(ce + 1 + kLook, file_end);
     const auto n = static_cast<std::size_t>(re - cs);
+    // Ask for the part's next chunks while this one is read and scanned: a cold file then streams from
+    // the disk even when one thread scans it (the index reader), instead of waiting on each read in turn.
+    if (ce < part.end)
+      ::posix_fadvise(fd, static_cast<off_t>(ce),
+                      static_cast<off_t>(std::min<std::uint64_t>(kReadAhead, part.end - ce)),
+                      POSIX_FADV_WILLNEED);
     if (!read_exact(fd, cs, buf.get(), n))
       throw std::system_error(errno ? errno : EIO, std::generic_category(), "reading the trajectory");
     const char* base = buf.get();

@@ -125,6 +125,10 @@ class Dataset {
   std::vector<analysis::Event> events() const;
   /// Strand ids (1-based) and lengths.
   std::vector<int> strand_lengths() const;
+  /// The SynopBond table holds every frame of the file: its table is complete and the index reached the
+  /// end of the file (while the rest of a large file is indexed, the table can catch up with the frames
+  /// indexed so far and still has more to count).
+  bool bonds_complete() const;
 
  private:
   void load();
