@@ -15,6 +15,7 @@ add_library(synopset_renderer STATIC
   src/level3_schematic2d.cpp
   src/level4_schematic3d.cpp
   src/dispatch.cpp
+  src/emphasis.cpp
   src/image_codec.cpp
   src/renderer.cpp
   src/gl/egl_context.cpp

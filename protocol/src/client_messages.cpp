@@ -84,6 +84,42 @@ ClientMessage read_pick(FieldReader& r) {
   return m;
 }
 
+/// The integers of an optional array field `key`, each in [lo, hi].
+std::vector<std::int64_t> integers(FieldReader& r, const char* key, std::int64_t lo, std::int64_t hi) {
+  std::vector<std::int64_t> out;
+  if (!r.find(key)) return out;
+  const json& list = r.array(key, limits::kMaxSelectItems);
+  out.reserve(list.size());
+  for (const auto& v : list) {
+    if (!v.is_number_integer() || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi ||
+        (v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi)))
+      throw FieldError(std::string(key) + ": expected integers in [" + std::to_string(lo) + ", " +
+                       std::to_string(hi) + "]");
+    out.push_back(v.get<std::int64_t>());
+  }
+  return out;
+}
+
+ClientMessage read_select(FieldReader& r) {
+  Select m;
+  const std::string mode = r.choice("mode", {"set", "add", "remove"}, "set");
+  m.mode = mode == "add" ? SelectMode::add : mode == "remove" ? SelectMode::remove : SelectMode::set;
+  for (const auto id : integers(r, "strands", 1, std::int64_t{1} << 30)) m.strands.push_back(static_cast<int>(id));
+  m.nucleotides = integers(r, "nucleotides", 0, std::numeric_limits<std::int32_t>::max());
+  if (m.strands.size() + m.nucleotides.size() > limits::kMaxSelectItems)
+    throw FieldError("more than " + std::to_string(limits::kMaxSelectItems) +
+                     " strands and nucleotides in one select");
+  return m;
+}
+
+ClientMessage read_filter(FieldReader& r) {
+  return Filter{read_status_names(r.array("statuses", 16), "statuses", 16)};
+}
+
+const char* select_mode_name(SelectMode mode) {
+  return mode == SelectMode::add ? "add" : mode == SelectMode::remove ? "remove" : "set";
+}
+
 ClientMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "hello") return read_hello(r);
   if (type == "play") return Play{r.boolean("between_events", false)};
@@ -109,6 +145,8 @@ ClientMessage read_by_type(const std::string& type, FieldReader& r) {
   if (type == "ack")
     return Ack{static_cast<std::uint32_t>(r.integer64("seq", 0, std::numeric_limits<std::uint32_t>::max()))};
   if (type == "pick") return read_pick(r);
+  if (type == "select") return read_select(r);
+  if (type == "filter") return read_filter(r);
   throw UnknownType("unknown message type '" + type.substr(0, 64) + "'");
 }
 
@@ -166,12 +204,16 @@ struct ClientJson {
     if (m.seq) j["seq"] = *m.seq;
     return j;
   }
+  json operator()(const Select& m) const {
+    return {{"strands", m.strands}, {"nucleotides", m.nucleotides}, {"mode", select_mode_name(m.mode)}};
+  }
+  json operator()(const Filter& m) const { return {{"statuses", m.statuses}}; }
 };
 
 constexpr const char* kClientTypes[] = {
     "hello",      "play",         "pause",        "seek",   "step",   "speed",   "level",
     "camera",     "auto_camera",  "auto_level",   "follow", "resize", "quality", "strand_order",
-    "screenshot", "take_control", "give_control", "ack",    "pick"};
+    "screenshot", "take_control", "give_control", "ack",    "pick",   "select", "filter"};
 static_assert(std::size(kClientTypes) == std::variant_size_v<ClientMessage>);
 
 }  // namespace

@@ -1,5 +1,6 @@
 #pragma once
 // Private: validated access to the fields of one JSON message object.
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -7,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -124,6 +126,27 @@ class FieldReader {
   }
   const nlohmann::json& object_;
 };
+
+/// A list of status names (kStatusNames, at most `max_entries` entries, repeats allowed) as each name
+/// once in kStatusNames order. Throws FieldError naming `key`.
+inline std::vector<std::string> read_status_names(const nlohmann::json& list, const char* key,
+                                                  std::size_t max_entries) {
+  if (!list.is_array()) throw FieldError(std::string(key) + ": expected an array of status names");
+  if (list.size() > max_entries) throw FieldError(std::string(key) + ": too many entries");
+  std::array<bool, kStatusNames.size()> named{};
+  for (const auto& v : list) {
+    std::size_t k = 0;
+    while (k < kStatusNames.size() && !(v.is_string() && v.get<std::string>() == kStatusNames[k])) ++k;
+    if (k == kStatusNames.size())
+      throw FieldError(std::string(key) +
+                       ": expected status names (correct, incorrect, unbonded, single, single_bonded)");
+    named[k] = true;
+  }
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < named.size(); ++k)
+    if (named[k]) out.emplace_back(kStatusNames[k]);
+  return out;
+}
 
 /// Parses `text` as one JSON object with a string "type" and calls read(type, reader). Turns every
 /// failure into a ParseResult error; never throws.

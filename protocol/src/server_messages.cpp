@@ -18,6 +18,12 @@ constexpr const char* kStages[] = {"index", "bonds", "video"};
 constexpr std::initializer_list<const char*> kVideoStates = {"queued", "rendering", "done", "failed",
                                                              "cancelled"};
 
+json selection_json(const SelectionState& s) {
+  json runs = json::array();
+  for (const auto& r : s.nucleotides) runs.push_back({r.from, r.to});
+  return {{"count", s.count}, {"strands", s.strands}, {"nucleotides", runs}};
+}
+
 struct ServerJson {
   json operator()(const State& m) const {
     return {{"playing", m.playing},
@@ -34,6 +40,8 @@ struct ServerJson {
             {"auto_level", m.auto_level},
             {"follow", m.follow},
             {"between_events", m.between_events},
+            {"selection", selection_json(m.selection)},
+            {"filter", m.filter},
             {"role", m.role == Role::control ? "control" : "watch"},
             {"session", m.session},
             {"controller", m.controller},
@@ -101,6 +109,33 @@ constexpr const char* kServerTypes[] = {"state",   "synopbond", "progress", "eve
                                         "palette", "error",     "counts",   "picked"};
 static_assert(std::size(kServerTypes) == std::variant_size_v<ServerMessage>);
 
+/// `state.selection`: canonical runs (ascending, disjoint, not touching), at most kMaxSelectionRanges,
+/// whose lengths add up to `count`.
+SelectionState read_selection(const json& object) {
+  if (!object.is_object()) throw FieldError("selection: expected an object {count, strands, nucleotides}");
+  const FieldReader r(object);
+  SelectionState s;
+  s.count = r.integer64("count", 0, kMaxFrame);
+  for (const auto& id : r.array("strands", kMaxItems)) {
+    if (!id.is_number_integer() || id.get<std::int64_t>() < 1 || id.get<std::int64_t>() > 1 << 30)
+      throw FieldError("selection.strands: expected strand ids");
+    s.strands.push_back(id.get<int>());
+  }
+  std::int64_t total = 0, end = -1;
+  for (const auto& run : r.array("nucleotides", limits::kMaxSelectionRanges)) {
+    if (!run.is_array() || run.size() != 2 || !run[0].is_number_integer() || !run[1].is_number_integer())
+      throw FieldError("selection.nucleotides: expected [from, to] runs");
+    const NucleotideRange n{run[0].get<std::int64_t>(), run[1].get<std::int64_t>()};
+    if (n.from <= end || n.to <= n.from || n.to > kMaxFrame)
+      throw FieldError("selection.nucleotides: runs must be ascending, disjoint and not empty");
+    s.nucleotides.push_back(n);
+    total += n.to - n.from;
+    end = n.to;
+  }
+  if (total != s.count) throw FieldError("selection: count disagrees with the runs");
+  return s;
+}
+
 State read_state(FieldReader& r) {
   State m;
   m.playing = r.boolean("playing");
@@ -121,6 +156,8 @@ State read_state(FieldReader& r) {
   m.auto_level = r.boolean("auto_level");
   m.follow = r.boolean("follow");
   m.between_events = r.boolean("between_events", false);
+  if (const auto* selection = r.find("selection")) m.selection = read_selection(*selection);
+  if (const auto* filter = r.find("filter")) m.filter = read_status_names(*filter, "filter", 16);
   m.role = r.choice("role", {"control", "watch"}) == "control" ? Role::control : Role::watch;
   m.session = r.string("session", 256);
   m.controller = r.string("controller", 256);

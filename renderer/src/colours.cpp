@@ -207,6 +207,13 @@ glm::vec3 mix_oklab(glm::vec3 x, glm::vec3 y, float t) {
   return glm::vec3(oklab_to_srgb({l, c * std::cos(h), c * std::sin(h)}));
 }
 
+glm::vec3 faded_colour(glm::vec3 colour, glm::vec3 background) {
+  const OkLab p = srgb_to_oklab(glm::dvec3(colour)), q = srgb_to_oklab(glm::dvec3(background));
+  // a and b scale toward the background's together: the hue stays (exactly so over a grey background).
+  return glm::vec3(oklab_to_srgb({p.l + (q.l - p.l) * kFadeLightness, p.a + (q.a - p.a) * kFadeChroma,
+                                  p.b + (q.b - p.b) * kFadeChroma}));
+}
+
 double oklab_chroma(glm::vec3 srgb) {
   const OkLab c = srgb_to_oklab(glm::dvec3(srgb));
   return std::hypot(c.a, c.b);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "emphasis.hpp"
 #include "levels.hpp"
 #include "representation.hpp"
 #include "synopset/renderer/layout.hpp"
@@ -97,23 +98,31 @@ View scene_view(const Scene& scene) {
   return make_view(scene.camera, scene.width, scene.height, scene_radius(scene));
 }
 
-DrawList build_draw_list(const Scene& scene) {
-  DrawList out;
-  out.view = scene_view(scene);
-  out.background = scene.background;
+namespace {
+
+/// The level's or the transition's draw list, before any fading.
+void build_representation(const Scene& scene, DrawList& out) {
   const int k = int(std::floor(scene.level));
   const float t = scene.level - float(k);
   if (t > 1e-4f && k < 7) {
-    if (TransitionBuilder tb = transition_table(k)) {
-      tb(k, t, scene, out.view, out);
-      return out;
-    }
+    if (TransitionBuilder tb = transition_table(k)) return tb(k, t, scene, out.view, out);
   }
   const int shown = int(std::lround(scene.level));
   const Representation* rep = level_table(shown);
   if (rep == nullptr)
     throw std::invalid_argument("level " + std::to_string(shown) + " is not available in this build");
   rep->build(scene, out.view, out);
+}
+
+}  // namespace
+
+DrawList build_draw_list(const Scene& scene) {
+  DrawList out;
+  out.view = scene_view(scene);
+  out.background = scene.background;
+  build_representation(scene, out);
+  // Outside the selection or the status filter: faded, whatever the level (issue 22).
+  detail::fade_draw_list(detail::faded_nucleotides(scene), out);
   return out;
 }
 

@@ -131,7 +131,10 @@ std::array<int, 4> bar_columns(const std::array<int, 4>& counts, int width) {
 }
 
 glm::vec4 sequential_edges(const Scene& scene, int length_px) {
-  const auto c = status_counts(scene);
+  return sequential_edges(status_counts(scene), length_px);
+}
+
+glm::vec4 sequential_edges(const std::array<int, 5>& c, int length_px) {
   // Bar order: correct, single, unbonded, incorrect (+ single_bonded).
   const auto cols = bar_columns({c[0], c[3], c[2], c[1] + c[4]}, length_px);
   const float len = float(std::max(length_px, 1));

@@ -25,6 +25,9 @@ std::vector<glm::vec3> polyline_points(const StrandLayout& layout, int nucleotid
 /// kTubeHaloBand).
 void add_heatbar_layer(const Scene& scene, const View& view, const std::vector<StrandChain>& chains,
                        float shade3d, DrawList& out);
+/// The Progress Bar of the selected nucleotides alone (kSelectionBarOffset below the whole), as one
+/// more layer of `opacity`; nothing without a selection.
+void append_selection_bar(const Scene& scene, const View& view, float opacity, DrawList& out);
 /// Pixel diameter of heatbars for a screen of this height.
 float heatbar_diameter_px(int height);
 

@@ -63,6 +63,8 @@ void progress_to_heatbars(float t, const Scene& scene, const View& view, DrawLis
   layer.halo_depth_threshold = 0.5f * chain.radius;
   layer.ao_radius = lerp_exact(bar.radius, 2.0f * chain.radius, t);
   out.layers.push_back(std::move(layer));
+  // The selection's own bar (issue 22) fades out in the first half.
+  append_selection_bar(scene, view, std::clamp(1.0f - 2.0f * t, 0.0f, 1.0f), out);
 }
 
 void lerp_levels(const std::vector<StrandChain>& a, const std::vector<StrandChain>& b, float t,

@@ -2,13 +2,16 @@
 // pipeline (server/scene), as REST images are.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "commands.hpp"
 #include "dataset_inputs.hpp"
 #include "synopset/analysis/display.hpp"
+#include "synopset/playback/selection.hpp"
 #include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/image.hpp"
 #include "synopset/renderer/renderer.hpp"
@@ -25,6 +28,8 @@ struct RenderArgs {
   FileOverrides overrides;
   std::string output, size = "1280x720";
   std::string quality = "full", camera = "auto", pbc = "center", egl = "auto", palette = "default";
+  std::string select;               ///< index file of the selection (issue 22); empty: none
+  std::vector<std::string> filter;  ///< statuses drawn unfaded; empty: no filter
   long long frame = 0;
   float level = 1.0f;
   int jpeg_quality = 90;
@@ -42,6 +47,22 @@ Size parse_size(const std::string& s) {
       out.w < 16 || out.h < 16 || out.w > 8192 || out.h > 8192)
     throw std::invalid_argument("--size must be WxH with 16 <= W, H <= 8192, got '" + s + "'");
   return out;
+}
+
+/// The nucleotides of an index file in the analysis tools' `-i` format (blank-separated 0-based
+/// indices) as runs. Throws naming the file and its first entry that is no index below `nucleotides`.
+std::vector<protocol::NucleotideRange> read_index_file(const std::string& path, std::size_t nucleotides) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("--select " + path + ": cannot be read");
+  std::vector<std::int64_t> indices;
+  for (std::string token; in >> token;) {
+    const bool digits = token.find_first_not_of("0123456789") == std::string::npos && token.size() < 12;
+    if (!digits || std::stoll(token) >= static_cast<long long>(nucleotides))
+      throw std::runtime_error("--select " + path + ": '" + token.substr(0, 32) +
+                               "' is not a nucleotide index (0 to " + std::to_string(nucleotides - 1) + ")");
+    indices.push_back(std::stoll(token));
+  }
+  return playback::runs_of(std::move(indices));
 }
 
 /// The pipeline's scene for the arguments: a fresh builder, so the camera is the deterministic initial
@@ -62,6 +83,8 @@ rd::Scene build_scene(const RenderArgs& args, Size size) {
   view.quality = args.quality == "interactive" ? rd::Quality::interactive : rd::Quality::full;
   view.palette = *rd::parse_palette(args.palette);  // CLI checks the choices
   view.pbc = *an::parse_pbc_mode(args.pbc);
+  if (!args.select.empty()) view.selection = read_index_file(args.select, source->topology().size());
+  view.filter = args.filter;  // CLI checks the names
   rd::Scene scene;
   scene::SceneBuilder(source).build(view, scene);
   return scene;
@@ -107,6 +130,11 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"center", "centre", "box", "none"}));
   cmd->add_option("--palette", args->palette, "Status colours: default or cvd (colour-blind safe)")
       ->check(CLI::IsMember({"default", "cvd"}));
+  cmd->add_option("--select", args->select,
+                  "Index file of nucleotides to emphasise (oxDNA analysis tools' -i format); the rest is faded");
+  cmd->add_option("--filter", args->filter, "Statuses drawn unfaded, comma-separated (the rest is faded)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"correct", "incorrect", "unbonded", "single", "single_bonded"}));
   cmd->add_option("--jpeg-quality", args->jpeg_quality, "JPEG quality 1-100")->check(CLI::Range(1, 100));
   cmd->add_option("--egl", args->egl, "EGL platform: auto, device or surfaceless")
       ->check(CLI::IsMember({"auto", "device", "surfaceless"}));

@@ -3,6 +3,7 @@ add_library(synopset_playback
   src/playback_clock.cpp
   src/level_animation.cpp
   src/playback_session.cpp
+  src/selection.cpp
 )
 add_library(synopset::playback ALIAS synopset_playback)
 target_include_directories(synopset_playback PUBLIC include PRIVATE src)

@@ -20,7 +20,7 @@ catch_discover_tests(test_app PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 # two giving the same pixels (one scene pipeline).
 # `synopset video`: its files decoded back (tests/video/video_decode).
 add_executable(test_app_gl status_image_gl_process_test.cpp render_parity_gl_process_test.cpp
-                           video_command_gl_process_test.cpp)
+                           video_command_gl_process_test.cpp render_select_gl_process_test.cpp)
 target_include_directories(test_app_gl PRIVATE ${PROJECT_SOURCE_DIR}/tests/net)
 target_link_libraries(test_app_gl PRIVATE synopset::net synopset::demo synopset::analysis Boost::headers
                                           nlohmann_json::nlohmann_json synopset_test_video_decode

@@ -25,7 +25,8 @@ target_compile_definitions(test_net_policy PRIVATE SYNOPSET_PROTOCOL_FIXTURES="$
 catch_discover_tests(test_net_policy PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 
 # Sessions over loopback with the real renderer (llvmpipe).
-add_executable(test_net_sessions session_gl_test.cpp hostile_client_gl_test.cpp pick_session_gl_test.cpp)
+add_executable(test_net_sessions session_gl_test.cpp hostile_client_gl_test.cpp pick_session_gl_test.cpp
+  select_session_gl_test.cpp)
 target_link_libraries(test_net_sessions PRIVATE synopset::net synopset::demo Boost::headers nlohmann_json::nlohmann_json
                                                 synopset_test_main)
 catch_discover_tests(test_net_sessions PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})

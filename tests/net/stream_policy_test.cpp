@@ -693,3 +693,60 @@ TEST_CASE("one pick per member is in flight: one that comes meanwhile waits, rep
   CHECK(all<action::Pick>(f.msg("a", p::Pick{4, 4, std::nullopt})).size() == 1);
   CHECK(f.policy.pick_done("nobody").empty());
 }
+
+TEST_CASE("select and filter: only the controller changes them and each change is drawn and sent to every member",
+          "[net][policy][select]") {
+  Fixture f;
+  DatasetFacts facts = ready_facts();
+  // Strand 1 = [0, 10), strand 2 = [10, 30).
+  facts.strands = std::make_shared<const playback::StrandMap>(playback::StrandMap{30, {{{0, 10}}, {{10, 30}}}});
+  f.join("a");
+  f.tick(facts);
+  f.msg("a", p::Hello{320, 200, 80, std::nullopt});
+  f.join("b");
+  f.msg("b", p::Hello{320, 200, 80, std::nullopt});
+  f.done();
+  f.now = 1.0;
+  // A watcher gets the refusal of every control message, and nothing changes.
+  for (const p::ClientMessage& m : {p::ClientMessage{p::Select{{1}, {}, p::SelectMode::set}},
+                                    p::ClientMessage{p::Filter{{"correct"}}}}) {
+    const auto refused = f.msg("b", m);
+    CHECK(error_codes(refused, "b") == std::vector<std::string>{"not_controller"});
+    CHECK(sent<p::State>(refused).empty());
+    CHECK(all<action::Render>(refused).empty());
+  }
+  const auto selected = f.msg("a", p::Select{{2}, {}, p::SelectMode::set});
+  const auto states = sent<p::State>(selected);
+  REQUIRE(states.size() == 2);
+  for (const auto& [who, s] : states) {
+    INFO(who);
+    CHECK(s.selection.count == 20);
+    CHECK(s.selection.strands == std::vector<int>{2});
+    CHECK(s.selection.nucleotides == std::vector<p::NucleotideRange>{{10, 30}});
+  }
+  // The image changes: a render of the selection.
+  const auto renders = all<action::Render>(selected);
+  REQUIRE(renders.size() == 1);
+  CHECK(renders[0].view.selection == std::vector<p::NucleotideRange>{{10, 30}});
+  // Drawn and acknowledged, then refined at full quality and acknowledged: the stream is still.
+  f.now = 2.0;
+  f.done();
+  f.msg("a", p::Ack{2});
+  f.msg("b", p::Ack{2});
+  f.now = 2.5;
+  f.done();
+  f.msg("a", p::Ack{3});
+  f.msg("b", p::Ack{3});
+  f.now = 3.0;
+  const auto filtered = f.msg("a", p::Filter{{"incorrect"}});
+  REQUIRE(sent<p::State>(filtered).size() == 2);
+  for (const auto& [who, s] : sent<p::State>(filtered)) CHECK(s.filter == std::vector<std::string>{"incorrect"});
+  REQUIRE(all<action::Render>(filtered).size() == 1);
+  CHECK(all<action::Render>(filtered)[0].view.filter == std::vector<std::string>{"incorrect"});
+  CHECK(all<action::Render>(filtered)[0].view.selection == std::vector<p::NucleotideRange>{{10, 30}});
+  // A strand the dataset does not have: the sender alone hears why; no state, no image.
+  const auto bad = f.msg("a", p::Select{{3}, {}, p::SelectMode::add});
+  CHECK(error_codes(bad, "a") == std::vector<std::string>{"bad_selection"});
+  CHECK(sent<p::State>(bad).empty());
+  CHECK(all<action::Render>(bad).empty());
+}

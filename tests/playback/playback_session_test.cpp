@@ -105,3 +105,38 @@ TEST_CASE("play between events reaches the clock and the state", "[playback]") {
   s.apply(p::Play{}, 1.0);
   CHECK_FALSE(s.state(1.0).between_events);
 }
+
+TEST_CASE("select and filter reach the view and the state and a refused select changes nothing", "[playback]") {
+  PlaybackSession s(10, 0.0);
+  // Before the strands are known a select cannot be resolved.
+  auto early = s.apply(p::Select{{1}, {}, p::SelectMode::set}, 0.0);
+  REQUIRE(early.error);
+  CHECK(early.error->code == "not_ready");
+  // Strand 1 = [0, 4), strand 2 = [4, 10).
+  s.set_strands(std::make_shared<const StrandMap>(StrandMap{10, {{{0, 4}}, {{4, 10}}}}));
+  const ViewState before = s.view(1.0);
+  auto a = s.apply(p::Select{{2}, {1}, p::SelectMode::set}, 1.0);
+  CHECK_FALSE(a.error);
+  CHECK(a.state_changed);
+  CHECK(a.view_changed);
+  CHECK(s.view(1.0) != before);
+  CHECK(s.view(1.0).selection == NucleotideRuns{{1, 2}, {4, 10}});
+  const p::State st = s.state(1.0);
+  CHECK(st.selection.count == 7);
+  CHECK(st.selection.strands == std::vector<int>{2});
+  CHECK(st.selection.nucleotides == NucleotideRuns{{1, 2}, {4, 10}});
+  auto bad = s.apply(p::Select{{3}, {}, p::SelectMode::add}, 2.0);
+  REQUIRE(bad.error);
+  CHECK(bad.error->code == "bad_selection");
+  CHECK_FALSE(bad.view_changed);
+  CHECK(s.state(2.0).selection == st.selection);
+  auto f = s.apply(p::Filter{{"correct", "single"}}, 3.0);
+  CHECK(f.state_changed);
+  CHECK(f.view_changed);
+  CHECK(s.view(3.0).filter == std::vector<std::string>{"correct", "single"});
+  CHECK(s.state(3.0).filter == std::vector<std::string>{"correct", "single"});
+  // Fewer nucleotides (another topology): the selection keeps what still exists.
+  s.set_strands(std::make_shared<const StrandMap>(StrandMap{6, {{{0, 6}}}}));
+  CHECK(s.view(4.0).selection == NucleotideRuns{{1, 2}, {4, 6}});
+  CHECK(s.state(4.0).selection.strands.empty());
+}

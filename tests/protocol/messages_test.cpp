@@ -174,6 +174,98 @@ TEST_CASE("pick's seq is optional, picked carries nulls where nothing is picked"
   CHECK_FALSE(parse_server_message(bad.dump()));
 }
 
+TEST_CASE("select takes strands and nucleotides with a mode and refuses what is out of bounds",
+          "[protocol]") {
+  auto fixture = parse_client_message(read_fixture("select.json"));
+  REQUIRE(fixture);
+  const auto& sel = std::get<Select>(*fixture.message);
+  CHECK(sel.strands == std::vector<int>{2});
+  CHECK(sel.nucleotides == std::vector<std::int64_t>{5, 6, 7});
+  CHECK(sel.mode == SelectMode::add);
+  // Both lists and the mode are optional: a bare select sets the empty selection.
+  auto bare = parse_client_message(R"({"type":"select"})");
+  REQUIRE(bare);
+  CHECK(std::get<Select>(*bare.message).strands.empty());
+  CHECK(std::get<Select>(*bare.message).nucleotides.empty());
+  CHECK(std::get<Select>(*bare.message).mode == SelectMode::set);
+  auto remove = parse_client_message(R"({"type":"select","nucleotides":[3],"mode":"remove"})");
+  REQUIRE(remove);
+  CHECK(std::get<Select>(*remove.message).mode == SelectMode::remove);
+  for (const char* bad : {R"({"type":"select","strands":[-2]})", R"({"type":"select","strands":["1"]})",
+                          R"({"type":"select","nucleotides":[18446744073709551615]})",
+                          R"({"type":"select","nucleotides":[4294967296]})",
+                          R"({"type":"select","nucleotides":{"0":1}})", R"({"type":"select","mode":"SET"})"}) {
+    INFO(bad);
+    CHECK(parse_client_message(bad).error.code == "bad_message");
+  }
+  // At most kMaxSelectItems entries in one message, strands and nucleotides together.
+  json many = {{"type", "select"}, {"strands", {1}}, {"nucleotides", json::array()}};
+  for (std::size_t i = 0; i + 1 < limits::kMaxSelectItems; ++i) many["nucleotides"].push_back(i);
+  CHECK(parse_client_message(many.dump()));
+  many["nucleotides"].push_back(0);
+  CHECK(parse_client_message(many.dump()).error.code == "bad_message");
+}
+
+TEST_CASE("filter names statuses once each in the protocol's order", "[protocol]") {
+  auto fixture = parse_client_message(read_fixture("filter.json"));
+  REQUIRE(fixture);
+  CHECK(std::get<Filter>(*fixture.message).statuses == std::vector<std::string>{"correct", "single"});
+  auto shuffled =
+      parse_client_message(R"({"type":"filter","statuses":["single_bonded","correct","single_bonded"]})");
+  REQUIRE(shuffled);
+  CHECK(std::get<Filter>(*shuffled.message).statuses == std::vector<std::string>{"correct", "single_bonded"});
+  auto none = parse_client_message(R"({"type":"filter","statuses":[]})");
+  REQUIRE(none);
+  CHECK(std::get<Filter>(*none.message).statuses.empty());
+  for (const char* bad : {R"({"type":"filter","statuses":"correct"})", R"({"type":"filter","statuses":[1]})",
+                          R"({"type":"filter","statuses":["Correct"]})"}) {
+    INFO(bad);
+    CHECK(parse_client_message(bad).error.code == "bad_message");
+  }
+  json long_list = {{"type", "filter"}, {"statuses", json::array()}};
+  for (int i = 0; i < 17; ++i) long_list["statuses"].push_back("correct");
+  CHECK_FALSE(parse_client_message(long_list.dump()));
+}
+
+TEST_CASE("state carries the selection as runs and the filter and both are checked", "[protocol]") {
+  const json fixture = json::parse(read_fixture("state.json"));
+  auto r = parse_server_message(fixture.dump());
+  REQUIRE(r);
+  const auto& s = std::get<State>(*r.message);
+  CHECK(s.selection.count == 30);
+  CHECK(s.selection.strands == std::vector<int>{2});
+  CHECK(s.selection.nucleotides == std::vector<NucleotideRange>{{5, 8}, {12, 39}});
+  CHECK(s.filter == std::vector<std::string>{"correct", "single"});
+  // A state without them (an older server) has no selection and no filter.
+  json old = fixture;
+  old.erase("selection");
+  old.erase("filter");
+  auto plain = parse_server_message(old.dump());
+  REQUIRE(plain);
+  CHECK(std::get<State>(*plain.message).selection == SelectionState{});
+  CHECK(std::get<State>(*plain.message).filter.empty());
+  // Runs out of order, touching, empty or disagreeing with the count are refused.
+  for (const char* runs : {"[[12, 39], [5, 8]]", "[[5, 12], [12, 35]]", "[[5, 5], [12, 42]]", "[[5, 8], [12, 40]]",
+                           "[[-1, 2], [12, 40]]", "[[5, 8, 9], [12, 39]]"}) {
+    INFO(runs);
+    json bad = fixture;
+    bad["selection"]["nucleotides"] = json::parse(runs);
+    CHECK_FALSE(parse_server_message(bad.dump()));
+  }
+  json too_many = fixture;
+  too_many["selection"]["nucleotides"] = json::array();
+  for (std::size_t i = 0; i <= limits::kMaxSelectionRanges; ++i)
+    too_many["selection"]["nucleotides"].push_back({2 * i, 2 * i + 1});
+  too_many["selection"]["count"] = limits::kMaxSelectionRanges + 1;
+  CHECK_FALSE(parse_server_message(too_many.dump()));
+  too_many["selection"]["nucleotides"].erase(too_many["selection"]["nucleotides"].size() - 1);
+  too_many["selection"]["count"] = limits::kMaxSelectionRanges;
+  CHECK(parse_server_message(too_many.dump()));
+  json bad_filter = fixture;
+  bad_filter["filter"] = {"green"};
+  CHECK_FALSE(parse_server_message(bad_filter.dump()));
+}
+
 TEST_CASE("malformed client messages give the listed error code", "[protocol]") {
   const json cases = json::parse(read_fixture("other/invalid_client_messages.json"));
   REQUIRE(cases.size() >= 10);
@@ -246,7 +338,11 @@ TEST_CASE("limits.json holds the bounds the C++ validators use", "[protocol]") {
     INFO(key);
     CHECK(limits.at(key) == value);
   }
-  CHECK(limits.size() == defaults.size() + 4);  // + image side, image pixels, render_queue, video
+  const json& selection = limits.at("selection");
+  CHECK(selection.at("max_items") == l::kMaxSelectItems);
+  CHECK(selection.at("max_ranges") == l::kMaxSelectionRanges);
+  CHECK(selection.size() == 2);
+  CHECK(limits.size() == defaults.size() + 5);  // + image side, image pixels, render_queue, video, selection
   const int side = kMaxImageSide;
   CHECK(image_size_allowed(3840, 2160));
   CHECK_FALSE(image_size_allowed(3841, 2160));
@@ -268,7 +364,8 @@ TEST_CASE("every error code the server sends has an example that parses", "[prot
     REQUIRE(std::holds_alternative<Error>(*r.message));
     codes.insert(std::get<Error>(*r.message).code);
   }
-  for (const char* code : {"busy", "image_too_large", "bad_message", "not_controller"})
+  for (const char* code :
+       {"busy", "image_too_large", "bad_message", "not_controller", "bad_selection", "selection_too_large"})
     CHECK(codes.count(code));
 }
 

@@ -19,6 +19,7 @@ add_executable(test_renderer
   orientation_test.cpp
   layout_fit_test.cpp
   transition_math_test.cpp
+  emphasis_test.cpp
 )
 target_link_libraries(test_renderer PRIVATE synopset_renderer_test_scenes synopset::analysis synopset::demo synopset_test_main)
 catch_discover_tests(test_renderer PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
@@ -43,7 +44,7 @@ add_executable(test_renderer_levels
 target_link_libraries(test_renderer_levels PRIVATE synopset_renderer_test_scenes synopset::analysis synopset_test_main)
 catch_discover_tests(test_renderer_levels PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})
 add_executable(test_renderer_levels_gl transition_gl_test.cpp level6_all_nt_gl_test.cpp level7_atomistic_gl_test.cpp
-  pick_gl_test.cpp)
+  pick_gl_test.cpp selection_gl_test.cpp)
 target_link_libraries(test_renderer_levels_gl PRIVATE synopset_renderer_test_scenes synopset::analysis synopset_test_main)
 catch_discover_tests(test_renderer_levels_gl PROPERTIES LABELS gl ${SYNOPSET_SKIP_PROPERTIES})
 # Benchmark of levels 5-7 and transitions (a program, not a test; see tests/bench/README.md).

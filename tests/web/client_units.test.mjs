@@ -13,6 +13,7 @@ import { eventAfter, eventBefore, eventLine } from '../../web-client/js/events_n
 import { bucketAt, bucketsFor, cellColor, compareRows, cursorText, eventBucket, milestoneX } from '../../web-client/js/compare.js';
 import { imagePixel, pickedLines } from '../../web-client/js/pick.js';
 import { formatIndexFile, parseIndexFile } from '../../web-client/js/index_file.js';
+import { FILTER_STATUSES, clickSelection, filterStatuses, indexSelections, selectionIndices, selectionSummary } from '../../web-client/js/selection.js';
 import { PALETTES, PALETTE_KEYS, STATUS_KEYS, validateServerMessage } from '../../web-client/js/protocol.js';
 import { VIDEO_DEFAULTS, tourFromView, videoProgressText, videoSize } from '../../web-client/js/recorder.js';
 
@@ -294,6 +295,39 @@ test('index files (analysis tools -i): blanks of any kind separate 0-based indic
   assert.throws(() => parseIndexFile('1.5', 10), /'1.5'/);
   assert.equal(formatIndexFile([5, 1, 3, 1]), '1 3 5\n');
   assert.deepEqual(parseIndexFile(formatIndexFile([9, 0, 4]), 10), [0, 4, 9]);
+});
+
+test('selection: a click selects the strand drawn there, shift adds or removes it, the background clears', () => {
+  const fx = JSON.parse(readFileSync(new URL('../../protocol/fixtures/picked.json', import.meta.url), 'utf8'));
+  const none = { count: 0, strands: [], nucleotides: [] };
+  const whole = { count: 20, strands: [fx.strand], nucleotides: [[0, 20]] };
+  assert.deepEqual(clickSelection(fx, false, whole), { strands: [fx.strand], nucleotides: [], mode: 'set' });
+  assert.deepEqual(clickSelection(fx, true, none), { strands: [fx.strand], nucleotides: [], mode: 'add' });
+  assert.deepEqual(clickSelection(fx, true, whole), { strands: [fx.strand], nucleotides: [], mode: 'remove' });
+  const background = { ...fx, nucleotide: null, strand: null, base: null, from_5p: null, status: null, partner: null,
+    design_partner: null, e_hb: null };
+  assert.deepEqual(clickSelection(background, false, whole), { strands: [], nucleotides: [], mode: 'set' });
+  assert.equal(clickSelection(background, true, whole), null); // shift keeps the selection
+  assert.equal(clickSelection(background, false, none), null); // nothing to clear
+  assert.equal(clickSelection({ ...background, status: 'correct' }, false, whole), null); // the Progress Bar
+});
+
+test('selection: runs expand for export, index files load in chunks, the summary says what is selected', () => {
+  assert.deepEqual(selectionIndices({ count: 4, strands: [], nucleotides: [[0, 1], [2, 3], [4, 6]] }), [0, 2, 4, 5]);
+  assert.deepEqual(selectionIndices(null), []);
+  assert.equal(formatIndexFile(selectionIndices({ count: 3, strands: [], nucleotides: [[7, 10]] })), '7 8 9\n');
+  const indices = parseIndexFile('9 3 1 4', 10);
+  assert.deepEqual(indexSelections(indices, 3), [
+    { strands: [], nucleotides: [1, 3, 4], mode: 'set' }, { strands: [], nucleotides: [9], mode: 'add' }]);
+  assert.deepEqual(indexSelections([]), [{ strands: [], nucleotides: [], mode: 'set' }]);
+  assert.equal(selectionSummary(null), 'nothing selected');
+  assert.equal(selectionSummary({ count: 17, strands: [], nucleotides: [[0, 17]] }), '17 nt selected');
+  assert.equal(selectionSummary({ count: 20, strands: [2], nucleotides: [[20, 40]] }), '20 nt selected · strand 2');
+  assert.equal(selectionSummary({ count: 1200, strands: [1, 2, 3, 4, 5], nucleotides: [[0, 1200]] }),
+    '1,200 nt selected · strands 1, 2, 3 and 2 more');
+  assert.deepEqual(filterStatuses(['incorrect', 'correct']), ['correct', 'incorrect']);
+  assert.deepEqual(filterStatuses([]), []);
+  assert.deepEqual(FILTER_STATUSES, STATUSES.map((s) => s.key));
 });
 
 const viewState = (extra = {}) => ({ frame: 10, frames: 400, speed: 30, level: 4.5, auto_camera: true,

@@ -418,28 +418,30 @@ test('mouse drag orbits, wheel zooms and a touch pinch zooms the camera', async 
   await until('auto camera on', () => page.evaluate(() => window.synopset.state.auto_camera === true));
 });
 
+/** Up to 25 places (page coordinates) spread over the view where the canvas shows something other than the background (its corner's colour). */
+const drawnSpots = (p) => p.evaluate(() => {
+  const c = document.getElementById('view-canvas');
+  const r = c.getBoundingClientRect();
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  const at = (x, y) => 4 * (y * c.width + x);
+  const bg = [d[at(2, 2)], d[at(2, 2) + 1], d[at(2, 2) + 2]];
+  const out = [];
+  for (let y = 4; y < c.height - 4; y += Math.max(1, Math.floor(c.height / 60)))
+    for (let x = 4; x < c.width - 4; x += Math.max(1, Math.floor(c.width / 80))) {
+      const i = at(x, y);
+      if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) <= 90) continue;
+      const p = { x: r.left + ((x + 0.5) * r.width) / c.width, y: r.top + ((y + 0.5) * r.height) / c.height };
+      if (document.elementFromPoint(p.x, p.y) === c) out.push(p); // not under a key or a label
+    }
+  const step = Math.max(1, Math.floor(out.length / 25));
+  return out.filter((_, k) => k % step === 0).slice(0, 25);
+});
+
 test('a click on the view shows what is drawn there: strand, base, status, partner, 1-based frame', async () => {
   await page.keyboard.press('6');
   await until('level 6', () => page.evaluate(() => Math.abs((window.synopset.lastFrame?.level ?? 0) - 6) < 1e-3));
-  // Click where the canvas shows something other than the background (its corner's colour), at up to
-  // 25 such places spread over the picture, until a click lands on a nucleotide.
-  const spots = await page.evaluate(() => {
-    const c = document.getElementById('view-canvas');
-    const r = c.getBoundingClientRect();
-    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-    const at = (x, y) => 4 * (y * c.width + x);
-    const bg = [d[at(2, 2)], d[at(2, 2) + 1], d[at(2, 2) + 2]];
-    const out = [];
-    for (let y = 4; y < c.height - 4; y += Math.max(1, Math.floor(c.height / 60)))
-      for (let x = 4; x < c.width - 4; x += Math.max(1, Math.floor(c.width / 80))) {
-        const i = at(x, y);
-        if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) <= 90) continue;
-        const p = { x: r.left + ((x + 0.5) * r.width) / c.width, y: r.top + ((y + 0.5) * r.height) / c.height };
-        if (document.elementFromPoint(p.x, p.y) === c) out.push(p); // not under a key or a label
-      }
-    const step = Math.max(1, Math.floor(out.length / 25));
-    return out.filter((_, k) => k % step === 0).slice(0, 25);
-  });
+  // Click at up to 25 drawn places until a click lands on a nucleotide.
+  const spots = await drawnSpots(page);
   assert.ok(spots.length > 0, 'the view shows nothing but background at level 6');
   let text = null;
   for (let i = 0; i < spots.length && !text; ++i) {
@@ -469,8 +471,11 @@ test('a click on the view shows what is drawn there: strand, base, status, partn
   assert.match(text, /(paired with #\d+, E_HB -?\d|no hydrogen bond)/);
   await page.screenshot({ path: join(shots, '7d-pick.png') });
   assert.deepEqual(page.errors, []);
-  // The tooltip stays until the next press: clear it so it covers nothing the next tests sample.
+  // The tooltip stays until the next press: clear it so it covers nothing the next tests sample; the
+  // clicks selected strands: clear that too.
   await page.evaluate(() => { document.getElementById('tooltip').hidden = true; });
+  await page.click('#btn-select-clear');
+  await until('nothing selected', () => page.evaluate(() => (window.synopset.selection?.count ?? 0) === 0));
 });
 
 test('the view follows the window size and device pixel ratio (resize)', async () => {
@@ -904,6 +909,88 @@ test('the palette toggle recolours the view, the keys and the figure, for watche
   }
   await page.selectOption('#palette', start);
   await until(`the palette back at '${start}'`, () => page.evaluate((n) => window.synopset.colours.name === n, start));
+  assert.deepEqual(page.errors, []);
+});
+
+test('selection: click and shift-click on the view, the strand list, an index file and its export, the status filter; watchers see it', async () => {
+  const strands = (await (await fetch(`${base}api/datasets/${encodeURIComponent(datasetId)}/strands`)).json()).strands;
+  const first = strands[0].length; // strand 1: nucleotides 0 .. first - 1 (strands lie end to end)
+  const selection = () => page.evaluate(() => window.synopset.selection);
+  const sentSince = (mark, type) => page.sent.slice(mark).filter((m) => m.type === type);
+  await pressLevel(page, 6);
+  await new Promise((r) => setTimeout(r, 500));
+  const plain = await signature(page);
+  // A click on a nucleotide selects its strand; a shift-click on it removes the strand again.
+  const spots = await drawnSpots(page);
+  let picked = null;
+  let spot = null;
+  for (let i = 0; i < spots.length && !picked; ++i) {
+    const heard = page.received.length;
+    await page.mouse.click(spots[i].x, spots[i].y);
+    const answer = await until('the answer to the click', async () => page.received.slice(heard).find((m) =>
+      m.type === 'picked' || (m.type === 'error' && /^(no_image|pick_failed)$/.test(m.code))));
+    if (answer.type === 'picked' && answer.strand !== null) [picked, spot] = [answer, spots[i]];
+  }
+  assert.ok(picked, 'no click landed on a strand');
+  const chosen = strands.find((x) => x.id === picked.strand);
+  await until(`strand ${picked.strand} selected`, async () => {
+    const sel = await selection();
+    return sel?.count === chosen.length && sel.strands.length === 1 && sel.strands[0] === picked.strand;
+  });
+  assert.match(await page.$eval('#selection-count', (el) => el.textContent), new RegExp(`^${chosen.length} nt selected · strand ${picked.strand}$`));
+  await until('the unselected strands faded', async () => meanAbsDiff(plain, await signature(page)) > 0.5);
+  await page.screenshot({ path: join(shots, '16-selected-strand.png') });
+  let mark = page.sent.length;
+  await page.keyboard.down('Shift');
+  await page.mouse.click(spot.x, spot.y);
+  await page.keyboard.up('Shift');
+  await until('shift-click removes the strand', async () => (await selection())?.count === 0);
+  assert.deepEqual(sentSince(mark, 'select').map((m) => m.mode), ['remove']);
+  await page.evaluate(() => { document.getElementById('tooltip').hidden = true; });
+  // The strand list: tick strand 1.
+  await page.click('#btn-strands');
+  mark = page.sent.length;
+  await page.check('#strand-list input.strand-select[data-strand="1"]');
+  assert.deepEqual(sentSince(mark, 'select'), [{ type: 'select', strands: [1], nucleotides: [], mode: 'add' }]);
+  await until('strand 1 selected', async () => (await selection())?.count === first);
+  assert.deepEqual((await selection()).nucleotides, [[0, first]]);
+  await page.click('#btn-strands-close');
+  // Export: the selection as an index file.
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: DEADLINE_MS }), page.click('#btn-select-export')]);
+  assert.match(download.suggestedFilename(), /selection\.txt$/);
+  const saved = join(tmp, 'selection.txt');
+  await download.saveAs(saved);
+  assert.equal(readFileSync(saved, 'utf8'), `${Array.from({ length: first }, (_, k) => k).join(' ')}\n`);
+  // Load an index file (blanks of any kind, 0-based): it becomes the selection.
+  mark = page.sent.length;
+  await page.setInputFiles('#select-file', { name: 'picked.txt', mimeType: 'text/plain', buffer: Buffer.from('0 2\t4\n5\n') });
+  await until('the index file selected', async () => (await selection())?.count === 4);
+  assert.deepEqual(sentSince(mark, 'select'), [{ type: 'select', strands: [], nucleotides: [0, 2, 4, 5], mode: 'set' }]);
+  assert.deepEqual((await selection()).nucleotides, [[0, 1], [2, 3], [4, 6]]);
+  // A bad index file is refused with a message naming its line; the selection stays.
+  await page.setInputFiles('#select-file', { name: 'bad.txt', mimeType: 'text/plain', buffer: Buffer.from('1 2\nx\n') });
+  await until('a toast about the bad file', () => page.$eval('#toasts', (el) => /bad\.txt: line 2/.test(el.textContent)));
+  assert.equal((await selection()).count, 4);
+  // The status filter: only correct nucleotides drawn as usual.
+  mark = page.sent.length;
+  await page.check('#status-filter input[data-status="correct"]');
+  assert.deepEqual(sentSince(mark, 'filter'), [{ type: 'filter', statuses: ['correct'] }]);
+  await until('state.filter', () => page.evaluate(() => window.synopset.state.filter?.join() === 'correct'));
+  await page.screenshot({ path: join(shots, '16-selection-filter.png') });
+  // A watcher sees the controller's selection and filter but cannot change them.
+  const viewer = await openPage(page.url());
+  try {
+    await until('the viewer\'s state', () => viewer.evaluate(() => window.synopset?.state?.selection?.count === 4));
+    assert.equal(await viewer.$eval('#status-filter input[data-status="correct"]', (el) => el.checked && el.disabled), true);
+    assert.equal(await viewer.$eval('#btn-select-clear', (el) => el.disabled), true);
+    assert.match(await viewer.$eval('#selection-count', (el) => el.textContent), /^4 nt selected$/);
+  } finally {
+    await viewer.close();
+  }
+  await page.uncheck('#status-filter input[data-status="correct"]');
+  await page.click('#btn-select-clear');
+  await until('no selection and no filter', () => page.evaluate(() =>
+    window.synopset.state.selection.count === 0 && window.synopset.state.filter.length === 0));
   assert.deepEqual(page.errors, []);
 });
 

@@ -71,7 +71,7 @@ function png(w, h, pixel) {
 function renderImage(s, w, h) {
   const filled = (0.3 + (0.7 * s.frame) / Math.max(1, FRAMES - 1)) * w;
   const hue = (s.level - 1) / 6;
-  const first = s.order ? s.order[0] * 40 : 0; // strand order shows as a tint
+  const first = (s.order ? s.order[0] * 40 : 0) + Math.min(40, s.selected.size) + s.filter.length * 5; // strand order, selection and filter tint it
   const cam = s.cam ?? { x: 0, zoom: 1 };
   const barY = h * 0.5 + ((cam.x % 200) / 200) * h * 0.3; // orbit and pan move the bar
   const half = h * 0.05 * cam.zoom;
@@ -89,6 +89,7 @@ function session(name) {
     sessions.set(name, {
       name, clients: new Set(), controller: null, playing: false, frame: 0, speed: 10, level: 1,
       auto_camera: true, auto_level: false, follow: false, between_events: false, timer: null, width: 320, height: 200, palette: 'default',
+      selected: new Set(), filter: [],
     });
   }
   return sessions.get(name);
@@ -97,8 +98,35 @@ function stateOf(s, c) {
   return {
     type: 'state', playing: s.playing, frame: s.frame, step: (s.frame + 1) * 1000, frames: FRAMES, frames_estimated: FRAMES, indexing: false, pending_seek: null, speed: s.speed,
     level: s.level, auto_camera: s.auto_camera, auto_level: s.auto_level, follow: s.follow, between_events: s.between_events,
+    selection: selectionOf(s.selected), filter: s.filter,
     role: s.controller === c ? 'control' : 'watch', session: s.name, controller: s.controller?.id ?? '',
   };
+}
+/** The nucleotides of strand `id` (1-based): strands lie end to end. */
+function strandIndices(id) {
+  const from = STRANDS.slice(0, id - 1).reduce((a, b) => a + b, 0);
+  return Array.from({ length: STRANDS[id - 1] }, (_, k) => from + k);
+}
+/** state.selection of a set of nucleotide indices, as the server writes it. */
+function selectionOf(selected) {
+  const sorted = [...selected].sort((a, b) => a - b);
+  const runs = [];
+  for (const i of sorted) {
+    if (runs.length && runs[runs.length - 1][1] === i) runs[runs.length - 1][1] = i + 1;
+    else runs.push([i, i + 1]);
+  }
+  const strands = STRANDS.map((_, k) => k + 1).filter((id) => strandIndices(id).every((i) => selected.has(i)));
+  return { count: sorted.length, strands: sorted.length ? strands : [], nucleotides: runs };
+}
+/** A `select` as the server applies it; an error message for ids or indices it does not have. */
+function applySelect(s, m) {
+  const total = STRANDS.reduce((a, b) => a + b, 0);
+  const bad = (m.strands ?? []).find((id) => id > STRANDS.length) ?? (m.nucleotides ?? []).find((i) => i >= total);
+  if (bad !== undefined) return { type: 'error', code: 'bad_selection', message: `select: no strand or nucleotide ${bad}` };
+  const named = [...(m.strands ?? []).flatMap(strandIndices), ...(m.nucleotides ?? [])];
+  if ((m.mode ?? 'set') === 'set') s.selected = new Set(named);
+  else for (const i of named) s.selected[m.mode === 'add' ? 'add' : 'delete'](i);
+  return null;
 }
 function broadcast(s) {
   for (const c of s.clients) {
@@ -193,6 +221,12 @@ function handle(s, c, m) {
     case 'auto_level': s.auto_level = m.enabled; break;
     case 'follow': s.follow = m.enabled; break;
     case 'strand_order': s.order = m.order; break;
+    case 'select': {
+      const refused = applySelect(s, m);
+      if (refused) { c.ws.send(JSON.stringify(refused)); return; }
+      break;
+    }
+    case 'filter': s.filter = m.statuses; break;
     case 'camera': {
       s.cam = s.cam ?? { x: 0, zoom: 1 };
       if (m.op === 'orbit' || m.op === 'pan') s.cam.x += m.dx + m.dy;

@@ -266,6 +266,27 @@ test('the client refuses images over the bounds the server gives it (limits.json
   P.applyLimits(limits);
 });
 
+test('select and filter: builders, the bound of limits.json, and state.selection checked as runs', () => {
+  const limits = JSON.parse(readFileSync(join(fixtureDir, 'other', 'limits.json'), 'utf8'));
+  assert.equal(P.MAX_SELECT_ITEMS, limits.selection.max_items);
+  assert.deepEqual(JSON.parse(P.msg.select({ strands: [2], mode: 'remove' })), { type: 'select', strands: [2], mode: 'remove' });
+  assert.deepEqual(JSON.parse(P.msg.filter(['correct', 'single'])), { type: 'filter', statuses: ['correct', 'single'] });
+  assert.throws(() => P.msg.filter(['correct', 'correct']), P.ProtocolError);
+  assert.throws(() => P.msg.select({ nucleotides: [1, 2], mode: 'toggle' }), P.ProtocolError);
+  const many = Array.from({ length: limits.selection.max_items }, (_, i) => i);
+  assert.doesNotThrow(() => P.msg.select({ nucleotides: many }));
+  assert.throws(() => P.msg.select({ strands: [1], nucleotides: many }), P.ProtocolError);
+  const state = JSON.parse(readFileSync(join(fixtureDir, 'state.json'), 'utf8'));
+  for (const runs of [[[12, 39], [5, 8]], [[5, 12], [12, 35]], [[5, 8], [12, 40]], [[5, 8, 9], [12, 39]]]) {
+    assert.throws(() => P.validateServerMessage({ ...state, selection: { ...state.selection, nucleotides: runs } }),
+      P.ProtocolError, JSON.stringify(runs));
+  }
+  assert.throws(() => P.validateServerMessage({ ...state, filter: ['green'] }), P.ProtocolError);
+  const { selection, filter, ...older } = state; // a server before selections
+  assert.doesNotThrow(() => P.validateServerMessage(older));
+  assert.ok(selection && filter);
+});
+
 test('palette messages carry every status, base and element colour as #rrggbb', () => {
   const good = JSON.parse(readFileSync(join(fixtureDir, 'palette.json'), 'utf8'));
   assert.equal(P.decodeServerText(JSON.stringify(good)).status.incorrect, '#d55e00');

@@ -13,6 +13,7 @@ import { TypeKeys } from './type_keys.js';
 import { EventsNav } from './events_nav.js';
 import { startCompare } from './compare.js';
 import { pickedLines } from './pick.js';
+import { SelectionControls } from './selection.js';
 import { Recorder, VIDEO_DEFAULTS } from './recorder.js';
 
 const $ = (id) => document.getElementById(id);
@@ -86,7 +87,7 @@ class App {
       onDecodeError: (f, e) => this.toast('image', `frame ${f.frame + 1} could not be decoded: ${e.message}`),
       onCamera: (op, a, b) => this.camera(op, a, b),
       canSteer: () => this.canSteer(),
-      onPick: (x, y, cx, cy) => this.pick(x, y, cx, cy),
+      onPick: (x, y, cx, cy, shift) => this.pick(x, y, cx, cy, shift),
       onPointerDown: () => this.tooltip(''),
     });
     $('legend-ramp').style.background = rampGradientCss();
@@ -108,7 +109,12 @@ class App {
     $('between-events').addEventListener('change', () => {
       if (this.state?.playing && this.canSteer()) this.send(msg.play(this.eventsNav.betweenEvents));
     });
-    this.strands = new StrandPanel($('strand-list'), (order) => this.setStrandOrder(order));
+    this.selection = new SelectionControls({
+      send: (t) => this.send(t), canSteer: () => this.canSteer(), dataset: this.dataset,
+      nucleotides: () => this.figure.lengths.reduce((a, b) => a + b, 0), toast: (c, m) => this.toast(c, m),
+    });
+    this.strands = new StrandPanel($('strand-list'), (order) => this.setStrandOrder(order),
+      (id, on) => this.selection.toggleStrand(id, on));
     this.controls = new Controls({
       play: () => this.send(msg.play(this.eventsNav.betweenEvents)),
       pause: () => this.send(msg.pause()),
@@ -308,6 +314,8 @@ class App {
     if (s.role === 'control') this.lastOwnState = { ...s };
     this.controls.show(s, this.drawn > 0);
     this.eventsNav.showState(s, s.role === 'control');
+    this.selection.showState(s, s.role === 'control');
+    this.strands.setSelected(s.selection?.strands ?? []);
     this.figure.setFramesTotal(s.frames);
     if (this.drawn === 0) this.figure.setFrame(s.frame);
     this.showRole(s);
@@ -467,9 +475,9 @@ class App {
   }
 
   /** Asks what the image on screen shows at image pixel (x, y); the answer appears at (clientX, clientY). */
-  pick(x, y, clientX, clientY) {
+  pick(x, y, clientX, clientY, shift = false) {
     if (!this.lastFrame) return;
-    this.pickAt = { seq: this.lastFrame.seq, x: clientX, y: clientY };
+    this.pickAt = { seq: this.lastFrame.seq, x: clientX, y: clientY, shift };
     this.send(msg.pick(Math.floor(x), Math.floor(y), this.lastFrame.seq));
   }
 
@@ -477,6 +485,7 @@ class App {
     if (!this.pickAt || m.seq !== this.pickAt.seq) return;
     const lines = pickedLines(m);
     this.tooltip(lines ? lines.join('\n') : '', this.pickAt.x, this.pickAt.y);
+    this.selection.onPicked(m, this.pickAt.shift); // a click selects what it shows
   }
 
   tooltip(text, x, y) {
@@ -579,6 +588,7 @@ async function start() {
     get lastScreenshot() { return app.lastScreenshot; },
     get colours() { return app.colours; },
     get events() { return app.eventsNav.events; },
+    get selection() { return app.state?.selection ?? null; },
     get videoProgress() { return app.recorder.messages; },
     pixelStats: () => app.view.pixelStats(),
     shareUrl: () => app.shareUrl(),

@@ -20,6 +20,8 @@ export const LEVEL_MAX = 7;
  */
 export let MAX_IMAGE_SIDE = 0;
 export let MAX_IMAGE_PIXELS = 0;
+/** Strand ids and nucleotide indices one `select` may list together (limits.json selection.max_items). */
+export let MAX_SELECT_ITEMS = 0;
 
 /** Takes the bounds the server enforces (the body of /api/limits); throws ProtocolError if malformed. */
 export function applyLimits(limits) {
@@ -27,8 +29,14 @@ export function applyLimits(limits) {
   need(limits !== null && typeof limits === 'object', `${where}: not an object`, '');
   const side = needNum(limits, 'max_image_side', where, { int: true, min: 1 });
   const pixels = needNum(limits, 'max_image_pixels', where, { int: true, min: 1 });
+  // Older servers say nothing of selections: the page then sends what the protocol allows in one message.
+  need(limits.selection === undefined || (limits.selection !== null && typeof limits.selection === 'object'),
+    `${where}: 'selection' is not an object`, 'selection');
+  const selectItems = limits.selection === undefined ? 131072
+    : needNum(limits.selection, 'max_items', `${where}.selection`, { int: true, min: 1 });
   MAX_IMAGE_SIDE = side;
   MAX_IMAGE_PIXELS = pixels;
+  MAX_SELECT_ITEMS = selectItems;
 }
 
 /** The seven SynoPoints by level (SPEC §4). */
@@ -86,6 +94,13 @@ function needArray(obj, key, where) {
 const CAMERA_OPS = ['orbit', 'zoom', 'pan', 'reset'];
 const EASINGS = ['linear', 'smooth'];
 const SHOT_FORMATS = ['png', 'jpeg'];
+const SELECT_MODES = ['set', 'add', 'remove'];
+/** A list of the five statuses' names (NUCLEOTIDE_STATUSES), each once. */
+function needStatuses(obj, key, where) {
+  const list = needArray(obj, key, where);
+  need(list.every((v) => NUCLEOTIDE_STATUSES.includes(v)) && new Set(list).size === list.length,
+    `${where}: '${key}' must list statuses (${NUCLEOTIDE_STATUSES.join(', ')}) once each`, key);
+}
 /** Status colour palettes: the default one and the colour-blind-safe one. */
 export const PALETTES = Object.freeze(['default', 'cvd']);
 
@@ -143,6 +158,18 @@ const CLIENT_CHECKS = {
     needNum(m, 'y', w, { min: 0, max: MAX_IMAGE_SIDE });
     if (m.seq !== undefined) needNum(m, 'seq', w, { int: true, min: 0, max: 0xffffffff });
   },
+  // Strands (1-based ids) and nucleotides (0-based indices) set, added to or removed from the selection.
+  select: (m, w) => {
+    for (const [key, min] of [['strands', 1], ['nucleotides', 0]]) {
+      if (m[key] === undefined) continue;
+      need(needArray(m, key, w).every((v) => isInt(v) && v >= min && v <= 0x7fffffff),
+        `${w}: '${key}' must list integers >= ${min}`, key);
+    }
+    need((m.strands?.length ?? 0) + (m.nucleotides?.length ?? 0) <= MAX_SELECT_ITEMS,
+      `${w}: more than ${MAX_SELECT_ITEMS} strands and nucleotides`, 'nucleotides');
+    if (m.mode !== undefined) needOneOf(m, 'mode', w, SELECT_MODES);
+  },
+  filter: (m, w) => needStatuses(m, 'statuses', w),
 };
 
 /** Names of all client → server message types. */
@@ -213,6 +240,9 @@ export const msg = Object.freeze({
   giveControl: (to) => encodeClient('give_control', { to }),
   ack: (seq) => encodeClient('ack', { seq }),
   pick: (x, y, seq) => encodeClient('pick', seq === undefined ? { x, y } : { x, y, seq }),
+  /** {strands, nucleotides, mode}: 'set' (default), 'add' or 'remove'. */
+  select: (fields) => encodeClient('select', fields),
+  filter: (statuses) => encodeClient('filter', { statuses }),
 });
 
 // ---------------------------------------------------------------------------------------------
@@ -232,6 +262,23 @@ export const STATUS_KEYS = Object.freeze(['frame', 'correct', 'single', 'unbonde
 
 /** The states of a server video job (`progress` with stage `video`, GET /api/videos/{job}). */
 export const VIDEO_STATES = Object.freeze(['queued', 'rendering', 'done', 'failed', 'cancelled']);
+
+/** state.selection: {count, strands, nucleotides: ascending disjoint runs [from, to) adding up to count}. */
+function needSelection(sel, where) {
+  need(sel && typeof sel === 'object', `${where} must be an object {count, strands, nucleotides}`, 'selection');
+  const count = needNum(sel, 'count', where, { int: true, min: 0 });
+  need(needArray(sel, 'strands', where).every((v) => isInt(v) && v >= 1), `${where}: 'strands' must be strand ids`,
+    'selection');
+  let end = -1;
+  let total = 0;
+  for (const r of needArray(sel, 'nucleotides', where)) {
+    need(Array.isArray(r) && r.length === 2 && isInt(r[0]) && isInt(r[1]) && r[0] > end && r[1] > r[0],
+      `${where}: 'nucleotides' must be ascending runs [from, to]`, 'selection');
+    total += r[1] - r[0];
+    [, end] = r;
+  }
+  need(total === count, `${where}: 'count' ${count} disagrees with the runs (${total})`, 'selection');
+}
 
 const SERVER_CHECKS = {
   state: (m, w) => {
@@ -255,6 +302,8 @@ const SERVER_CHECKS = {
     needBool(m, 'auto_level', w);
     needBool(m, 'follow', w);
     if (m.between_events !== undefined) needBool(m, 'between_events', w);
+    if (m.selection !== undefined) needSelection(m.selection, `${w}.selection`);
+    if (m.filter !== undefined) needStatuses(m, 'filter', w);
     needOneOf(m, 'role', w, ['control', 'watch']);
     needStr(m, 'session', w);
     need(typeof m.controller === 'string' || m.controller === null, `${w}: 'controller' must be a string`,

@@ -1,6 +1,6 @@
 // Strand order panel: a drag-to-reorder list of strands (HTML5 drag and drop, plus Alt+↑/↓ on a
-// focused row), each with a swatch of its identity colour; each change reports the new order of 1-based
-// strand ids.
+// focused row), each with a swatch of its identity colour and a checkbox that selects it; each change
+// reports the new order of 1-based strand ids.
 
 /** Moves the item at index `from` to index `to` (returns a new array). */
 export function moveItem(list, from, to) {
@@ -11,10 +11,15 @@ export function moveItem(list, from, to) {
 }
 
 export class StrandPanel {
-  /** @param {HTMLOListElement} listEl @param {(order:number[]) => void} onChange */
-  constructor(listEl, onChange) {
+  /**
+   * @param {HTMLOListElement} listEl @param {(order:number[]) => void} onChange
+   * @param {(id:number, on:boolean) => void} [onSelect] a strand's checkbox: select it or not (issue 22)
+   */
+  constructor(listEl, onChange, onSelect = null) {
     this.list = listEl;
     this.onChange = onChange;
+    this.onSelect = onSelect;
+    this.selected = new Set(); // strands wholly selected (state.selection.strands)
     this.order = [];
     this.lengths = [];
     this.names = new Map();
@@ -38,6 +43,14 @@ export class StrandPanel {
     if (!same || this.list.children.length !== ids.length) this.render_();
   }
 
+  /** Ticks the checkboxes of the strands wholly selected (state.selection.strands). */
+  setSelected(ids) {
+    this.selected = new Set(ids);
+    for (const box of this.list.querySelectorAll('input.strand-select')) {
+      box.checked = this.selected.has(Number(box.dataset.strand));
+    }
+  }
+
   setEnabled(enabled) {
     this.enabled = enabled;
     this.render_();
@@ -47,6 +60,19 @@ export class StrandPanel {
     this.order = order;
     this.render_();
     this.onChange(order.slice());
+  }
+
+  checkbox_(id) {
+    const box = document.createElement('input');
+    box.type = 'checkbox';
+    box.className = 'strand-select';
+    box.dataset.strand = String(id);
+    box.checked = this.selected.has(id);
+    box.disabled = !this.enabled;
+    box.title = 'Select this strand';
+    box.setAttribute('aria-label', `select strand ${id}`);
+    box.addEventListener('change', () => this.onSelect(id, box.checked));
+    return box;
   }
 
   render_() {
@@ -73,6 +99,7 @@ export class StrandPanel {
       len.className = 'len';
       len.textContent = `${this.lengths[id - 1]} nt`;
       li.append(grip, swatch, name, len);
+      if (this.onSelect) li.append(this.checkbox_(id));
       li.title = this.enabled ? 'Drag to reorder (or Alt+↑/↓)' : 'Only the controlling client can reorder';
       li.addEventListener('dragstart', (e) => {
         this.dragFrom = index;

@@ -11,7 +11,7 @@ export class View {
   /**
    * @param {HTMLElement} el container; @param {HTMLCanvasElement} canvas
    * @param {object} h onResize(w, h), onDrawn(frame), onCamera(op, args), canSteer(),
-   *   onPick(x, y, clientX, clientY) (a click: x, y in pixels of the image shown), onPointerDown()
+   *   onPick(x, y, clientX, clientY, shift) (a click: x, y in pixels of the image shown), onPointerDown()
    */
   constructor(el, canvas, h) {
     this.el = el;
@@ -175,7 +175,7 @@ export class View {
       const cy = (e.clientY - r.top) * (this.canvas.height / r.height);
       const { width, height } = shown();
       const px = imagePixel(cx, cy, this.canvas.width, this.canvas.height, width, height);
-      if (px) this.h.onPick?.(px.x, px.y, e.clientX, e.clientY);
+      if (px) this.h.onPick?.(px.x, px.y, e.clientX, e.clientY, e.shiftKey);
     });
   }
 

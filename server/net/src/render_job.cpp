@@ -86,6 +86,8 @@ scene::View scene_view(const RenderJob& job) {
   out.width = v.width;
   out.height = v.height;
   out.strand_order = v.strand_order;
+  out.selection = v.selection;
+  out.filter = v.filter;
   out.palette = session_palette(v, *job.dataset);
   out.quality = job.quality;
   out.pbc = job.pbc;

@@ -27,6 +27,7 @@ std::string limits_json(const ServerConfig& c) {
         {"max_jobs", l::kMaxVideoJobs},
         {"max_jobs_per_connection", l::kMaxVideoJobsPerConnection},
         {"keep_files_s", c.video_keep.count()}}},
+      {"selection", {{"max_items", l::kMaxSelectItems}, {"max_ranges", l::kMaxSelectionRanges}}},
   };
   return j.dump();
 }

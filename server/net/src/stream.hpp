@@ -70,6 +70,8 @@ class Stream : public std::enable_shared_from_this<Stream> {
   std::vector<std::pair<std::string, std::weak_ptr<ClientLink>>> links_;  ///< members by id
   StreamPolicy policy_;
   std::shared_ptr<scene::SceneBuilder> builder_;  ///< made on first use; used on the render thread only
+  /// The topology's strands for `select`, made at the first tick that finds the dataset ready.
+  mutable std::shared_ptr<const playback::StrandMap> strands_;
 };
 
 }  // namespace synopset::net

@@ -254,6 +254,7 @@ Actions StreamPolicy::tick(const DatasetFacts& facts, double now) {
     send_progress();
     return take();
   }
+  if (facts.strands != playback_.strands()) playback_.set_strands(facts.strands);
   if (!ready_) {
     ready_ = true;
     playback_.set_frame_count(facts.frames, now, facts.frames_expected);

@@ -29,6 +29,9 @@ struct DatasetFacts {
   std::size_t bonds_done = 0;   ///< frames the table has analysed
   bool bonds_complete = false;  ///< the table is complete
   protocol::Progress progress;  ///< the `progress` message as of now
+  /// The topology's strands (`select` resolves against them); null until ready. The same pointer while
+  /// the topology stays.
+  std::shared_ptr<const playback::StrandMap> strands;
 };
 
 /// One thing the caller must do, in the order given.

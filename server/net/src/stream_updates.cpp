@@ -25,6 +25,14 @@ protocol::Progress progress_message(const DatasetProgress& p) {
   return msg;
 }
 
+playback::StrandMap strand_map(const trajectory::Topology& topology) {
+  playback::StrandMap map;
+  map.nucleotides = static_cast<std::int64_t>(topology.size());
+  for (const auto& strand : topology.strands)
+    map.strands.push_back(playback::runs_of(std::vector<std::int64_t>(strand.nucleotides.begin(), strand.nucleotides.end())));
+  return map;
+}
+
 }  // namespace
 
 DatasetFacts Stream::facts() const {
@@ -37,6 +45,8 @@ DatasetFacts Stream::facts() const {
   if (!f.ready) return f;
   f.frames = dataset_->frame_count();
   f.frames_expected = p.frames_expected;
+  if (!strands_) strands_ = std::make_shared<const playback::StrandMap>(strand_map(dataset_->topology()));
+  f.strands = strands_;
   if (const auto table = dataset_->table()) {
     const auto bp = table->progress();
     f.has_table = true;

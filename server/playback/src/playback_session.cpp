@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace synopset::playback {
 namespace {
@@ -30,6 +31,22 @@ void PlaybackSession::set_frame_count(std::size_t frames, double now_s, std::siz
 
 void PlaybackSession::set_events(const std::vector<std::int64_t>& frames, double now_s) {
   clock_.set_events(frames, now_s);
+}
+
+void PlaybackSession::set_strands(std::shared_ptr<const StrandMap> strands) {
+  strands_ = std::move(strands);
+  if (!strands_) return;
+  selection_ = subtract(selection_, {{strands_->nucleotides, std::numeric_limits<std::int64_t>::max()}});
+  selection_strands_ = whole_strands(selection_, *strands_);
+}
+
+Applied PlaybackSession::apply_select(const protocol::Select& m) {
+  if (!strands_) return {false, false, {}, protocol::Error{"not_ready", "the strands are not known yet"}};
+  auto outcome = playback::apply_select(selection_, m, *strands_, protocol::limits::kMaxSelectionRanges);
+  if (outcome.error) return {false, false, {}, std::move(outcome.error)};
+  selection_ = std::move(outcome.runs);
+  selection_strands_ = whole_strands(selection_, *strands_);
+  return {true, true, {}, {}};
 }
 
 void PlaybackSession::update(double now_s) {
@@ -105,6 +122,8 @@ Applied PlaybackSession::apply(const protocol::ClientMessage& message, double no
                      [&](const p::StrandOrder& m) {
                        return strand_order_ = m.order, Applied{false, true, {}, {}};
                      },
+                     [&](const p::Select& m) { return apply_select(m); },
+                     [&](const p::Filter& m) { return filter_ = m.statuses, both; },
                      [&](const p::Screenshot& m) {
                        return Applied{false, false, m, {}};
                      },
@@ -139,6 +158,8 @@ ViewState PlaybackSession::view(double now_s) const {
   v.jpeg_quality = jpeg_quality_;
   v.strand_order = strand_order_;
   v.palette = palette_;
+  v.selection = selection_;
+  v.filter = filter_;
   return v;
 }
 
@@ -158,6 +179,8 @@ protocol::State PlaybackSession::state(double now_s) const {
   s.auto_level = auto_level_;
   s.follow = clock_.follow();
   s.between_events = clock_.between_events();
+  s.selection = {count(selection_), selection_strands_, selection_};
+  s.filter = filter_;
   return s;
 }
 

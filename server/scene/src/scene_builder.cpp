@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include <glm/geometric.hpp>
 
@@ -34,6 +35,27 @@ void backbone_sites(analysis::Model model, const trajectory::Frame& f, glm::dvec
   out.resize(f.size());
   for (std::size_t i = 0; i < f.size(); ++i)
     out[i] = glm::vec3(analysis::backbone_site(model, f.r[i], f.a1[i], f.a3[i]) - origin);
+}
+
+// The protocol names the statuses in the renderer's order (View::filter -> Scene::status_filter).
+static_assert(std::string_view(protocol::kStatusNames[int(renderer::Status::correct)]) == "correct" &&
+              std::string_view(protocol::kStatusNames[int(renderer::Status::incorrect)]) == "incorrect" &&
+              std::string_view(protocol::kStatusNames[int(renderer::Status::unbonded)]) == "unbonded" &&
+              std::string_view(protocol::kStatusNames[int(renderer::Status::single)]) == "single" &&
+              std::string_view(protocol::kStatusNames[int(renderer::Status::single_bonded)]) == "single_bonded");
+
+/// The selection's per-nucleotide flags (empty: nothing selected) and the status filter's bits.
+void apply_emphasis(const View& view, renderer::Scene& scene) {
+  scene.selected.clear();
+  const auto n = static_cast<std::int64_t>(scene.status.size());
+  if (!view.selection.empty()) scene.selected.assign(scene.status.size(), 0);
+  for (const auto& run : view.selection)
+    for (std::int64_t i = std::max<std::int64_t>(run.from, 0); i < std::min(run.to, n); ++i)
+      scene.selected[static_cast<std::size_t>(i)] = 1;
+  scene.status_filter = 0;
+  for (const std::string& name : view.filter)
+    for (std::size_t k = 0; k < protocol::kStatusNames.size(); ++k)
+      if (name == protocol::kStatusNames[k]) scene.status_filter |= renderer::status_bit(renderer::Status(k));
 }
 
 }  // namespace
@@ -109,6 +131,7 @@ void SceneBuilder::build(const View& view, renderer::Scene& scene) {
   scene.palette = view.palette;
   scene.width = view.width;
   scene.height = view.height;
+  apply_emphasis(view, scene);
   apply_camera(view, scene);
 }
 

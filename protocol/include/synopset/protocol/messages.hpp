@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -118,9 +119,31 @@ struct Pick {
   std::optional<std::uint32_t> seq;
 };
 
+/// The five statuses as `picked.status` and `filter` spell them, in this order everywhere a list of them
+/// is written (the renderer's Status order).
+inline constexpr std::array<const char*, 5> kStatusNames = {"correct", "incorrect", "unbonded", "single",
+                                                             "single_bonded"};
+
+enum class SelectMode { set, add, remove };
+/// `select` {strands, nucleotides, mode} (issue 22): the nucleotides of the strands named (1-based ids
+/// of `/strands`) and the nucleotides named (0-based global indices) become the selection (`set`, the
+/// default), join it (`add`) or leave it (`remove`). Both lists may be absent (empty); `set` with
+/// nothing clears the selection. Together at most limits::kMaxSelectItems entries.
+struct Select {
+  std::vector<int> strands;
+  std::vector<std::int64_t> nucleotides;
+  SelectMode mode = SelectMode::set;
+};
+/// `filter` {statuses}: nucleotides whose status is listed are drawn as usual, the rest faded; empty:
+/// no filter. Names of kStatusNames, each once, in that order (`incorrect` also shows single_bonded,
+/// which is drawn as incorrect).
+struct Filter {
+  std::vector<std::string> statuses;
+};
+
 using ClientMessage =
     std::variant<Hello, Play, Pause, Seek, Step, Speed, Level, Camera, AutoCamera, AutoLevel, Follow, Resize,
-                 Quality, StrandOrder, Screenshot, TakeControl, GiveControl, Ack, Pick>;
+                 Quality, StrandOrder, Screenshot, TakeControl, GiveControl, Ack, Pick, Select, Filter>;
 
 // Server -> client JSON messages.
 
@@ -133,6 +156,21 @@ struct CameraView {
   double pitch = 0.0;
   double zoom = 1.0;
   bool operator==(const CameraView&) const = default;
+};
+/// A run of consecutive global nucleotide indices [from, to).
+struct NucleotideRange {
+  std::int64_t from = 0;
+  std::int64_t to = 0;
+  bool operator==(const NucleotideRange&) const = default;
+};
+/// `state.selection`: the selected nucleotides as runs [from, to), ascending, disjoint and not touching
+/// (at most limits::kMaxSelectionRanges), their `count`, and the `strands` (1-based ids) whose every
+/// nucleotide is selected. Empty: nothing is selected (nothing is faded).
+struct SelectionState {
+  std::int64_t count = 0;
+  std::vector<int> strands;
+  std::vector<NucleotideRange> nucleotides;
+  bool operator==(const SelectionState&) const = default;
 };
 /// `state`: the playback state of the session the client is in.
 struct State {
@@ -153,6 +191,8 @@ struct State {
   bool auto_level = false;
   bool follow = false;
   bool between_events = false;  ///< the current (or last) play runs between events
+  SelectionState selection;     ///< `selection` (issue 22; absent from older servers: empty)
+  std::vector<std::string> filter;  ///< `filter`: the statuses drawn unfaded (Filter); empty: no filter
   Role role = Role::control;
   std::string session;     ///< session name (shared) or the private session's id
   std::string controller;  ///< client id of the controlling client

@@ -68,6 +68,18 @@ glm::vec3 status_colour(Status status, Palette palette);
 /// The four status colours in the order of the sequential bar: correct, single, unbonded, incorrect.
 std::array<glm::vec3, 4> sequential_colours(Palette palette);
 
+/// Fading (issue 22: what lies outside the selection or the status filter): the share of the way to
+/// the background a faded colour goes in OKLab lightness, and in chroma (a, b). Chroma goes further
+/// so that a faded status colour keeps its hue but reads as no status colour (a faded green is not the
+/// light green of `single`).
+constexpr float kFadeLightness = 0.65f;
+constexpr float kFadeChroma = 0.85f;
+/// Least CIEDE2000 between a faded status, identity, base or element colour and any status colour.
+constexpr double kMinDeltaEFadedFromStatus = 10.0;
+/// `colour` faded toward `background` (kFadeLightness, kFadeChroma in OKLab): nearer the background,
+/// hue kept.
+glm::vec3 faded_colour(glm::vec3 colour, glm::vec3 background);
+
 /// The renderer's default clear colour (Scene::background) and the web page's backgrounds (body and
 /// view, web-client/css/app.css).
 constexpr std::uint32_t kRendererBackground = 0xffffff;

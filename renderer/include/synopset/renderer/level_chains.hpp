@@ -20,8 +20,14 @@ struct StrandChain {
 
 /// Progress Bar (level 1): the whole bar as one chain over all nucleotides (strands end to end in
 /// heatbar order), centred on screen at the view's target plane; drawn with square ends, its centre
-/// line spans progress_bar_length_px(view) whole pixels. `view` must be the front view.
-StrandChain progress_bar_chain(const Scene& scene, const View& view);
+/// line spans progress_bar_length_px(view) whole pixels. `view` must be the front view. With
+/// `offset_diameters`, the bar lies that many bar diameters above (> 0) or below the centre.
+StrandChain progress_bar_chain(const Scene& scene, const View& view, float offset_diameters = 0.0f);
+/// Where the selection's own bar lies at level 1 (issue 22): this many bar diameters from the whole
+/// bar's centre line (below it).
+inline constexpr float kSelectionBarOffset = -1.6f;
+/// The Progress Bar's diameter in pixels for a view `height` pixels high.
+float progress_bar_diameter_px(int height);
 /// Length of the Progress Bar in whole pixels (84 % of the width).
 int progress_bar_length_px(const View& view);
 /// Pixel columns of the Progress Bar's parts, in bar order (correct, single, unbonded, incorrect),
@@ -47,6 +53,8 @@ std::array<int, 5> status_counts(const Scene& scene);
 /// Sequential progress-bar edges (fractions of the bar) from the counts (single_bonded counts as
 /// incorrect), on whole pixel columns of a bar `length_px` long (bar_columns).
 glm::vec4 sequential_edges(const Scene& scene, int length_px);
+/// The same for any status counts (status_counts' order).
+glm::vec4 sequential_edges(const std::array<int, 5>& counts, int length_px);
 
 /// Makes a Ballchain input from a strand chain and colours.
 ChainSpec chain_spec(const StrandChain& chain, std::vector<Rgba8> inside, std::vector<Rgba8> contour,

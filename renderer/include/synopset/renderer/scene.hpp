@@ -10,6 +10,10 @@ namespace synopset::renderer {
 
 /// A nucleotide's bonding status (mirrors the analysis statuses, SPEC §3).
 enum class Status : std::uint8_t { correct = 0, incorrect = 1, unbonded = 2, single = 3, single_bonded = 4 };
+/// The bit of a status in Scene::status_filter.
+constexpr std::uint8_t status_bit(Status s) {
+  return static_cast<std::uint8_t>(1u << static_cast<unsigned>(s));
+}
 
 /// Which status colours are drawn (colours.hpp): `standard` ("default": green, light green, grey,
 /// red) or the colour-blind-safe `cvd` palette.
@@ -88,6 +92,13 @@ struct Scene {
   int height = 720;
   glm::vec3 background{1.0f};           ///< clear colour (colours.hpp: kRendererBackground)
   Palette palette = Palette::standard;  ///< status colours at every level
+  /// The selection (issue 22): per nucleotide 1 = selected, drawn as usual; every other nucleotide is
+  /// drawn faded (colours.hpp: faded_colour), at every level and transition. The Progress Bar adds the
+  /// selection's own bar beside the whole. Empty (or nothing set): no selection, nothing faded by it.
+  std::vector<std::uint8_t> selected;
+  /// The status filter: status_bit(s) set = nucleotides of status s are drawn as usual, the others
+  /// faded; 0: no filter. `incorrect` passes single_bonded too (drawn as incorrect).
+  std::uint8_t status_filter = 0;
 
   std::size_t size() const { return positions.size(); }
 };

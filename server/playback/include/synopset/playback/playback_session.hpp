@@ -1,9 +1,11 @@
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "synopset/playback/level_animation.hpp"
 #include "synopset/playback/playback_clock.hpp"
+#include "synopset/playback/selection.hpp"
 #include "synopset/playback/view_state.hpp"
 #include "synopset/protocol/messages.hpp"
 
@@ -28,7 +30,7 @@ struct FramePosition {
 FramePosition playing_position(double position, double frames_per_second);
 
 /// The playback state of one stream (a private session or a shared one): clock, level animation,
-/// camera, auto camera / auto level, size and quality, strand order. Pure: time comes in as seconds.
+/// camera, auto camera / auto level, size and quality, strand order, selection and status filter. Pure: time comes in as seconds.
 /// Control commands (play, seek, level, camera, ...) are applied here; session membership, `hello`,
 /// `ack` and control hand-over are the network layer's business. Not thread-safe.
 class PlaybackSession {
@@ -44,6 +46,10 @@ class PlaybackSession {
   void set_frame_count(std::size_t frames, double now_s, std::size_t expected = 0);
   /// The frames of the dataset's events, for playing between them (PlaybackClock::set_events).
   void set_events(const std::vector<std::int64_t>& frames, double now_s);
+  /// The dataset's strands, which `select` resolves against (until set, `select` is refused as
+  /// `not_ready`). A selection beyond the map's nucleotides loses them.
+  void set_strands(std::shared_ptr<const StrandMap> strands);
+  const std::shared_ptr<const StrandMap>& strands() const { return strands_; }
   /// Brings the clock to now (stops at the end, auto level follows speed).
   void update(double now_s);
 
@@ -59,6 +65,7 @@ class PlaybackSession {
 
  private:
   Applied apply_camera(const protocol::Camera& c);
+  Applied apply_select(const protocol::Select& m);
   PlaybackClock clock_;
   LevelAnimation level_;
   CameraControl camera_;
@@ -69,6 +76,10 @@ class PlaybackSession {
   int jpeg_quality_ = 80;
   std::vector<int> strand_order_;
   std::optional<protocol::ColourPalette> palette_;
+  std::shared_ptr<const StrandMap> strands_;
+  NucleotideRuns selection_;
+  std::vector<int> selection_strands_;  ///< whole_strands(selection_), kept for `state`
+  std::vector<std::string> filter_;
 };
 
 }  // namespace synopset::playback

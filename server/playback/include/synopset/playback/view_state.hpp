@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "synopset/protocol/messages.hpp"
@@ -33,6 +34,11 @@ struct ViewState {
   std::vector<int> strand_order;  ///< 1-based strand ids; empty = topology order
   /// Status colours from the controller's hello; empty: the server's default (`serve --palette`).
   std::optional<protocol::ColourPalette> palette;
+  /// The selection (issue 22): canonical runs of global nucleotide indices (selection.hpp); everything
+  /// else is drawn faded. Empty: nothing selected, nothing faded.
+  std::vector<protocol::NucleotideRange> selection;
+  /// The status filter: statuses drawn unfaded (protocol::Filter names); empty: no filter.
+  std::vector<std::string> filter;
   std::uint64_t data_version = 0;  ///< bumped by the caller when the data behind a frame changes
   bool operator==(const ViewState&) const = default;
 };

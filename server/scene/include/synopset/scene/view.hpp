@@ -1,6 +1,7 @@
 #pragma once
 // What one scene is asked for: frame and time, level, camera, size, colours, quality, periodic wrapping.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "synopset/analysis/display.hpp"
@@ -23,6 +24,11 @@ struct View {
   int height = 720;
   std::vector<int> strand_order;  ///< 1-based strand ids; empty (or not a permutation) = topology order
   renderer::Palette palette = renderer::Palette::standard;
+  /// The selection (issue 22): runs [from, to) of global nucleotide indices drawn as usual, the rest
+  /// faded; empty: nothing selected. Indices beyond the dataset are ignored.
+  std::vector<protocol::NucleotideRange> selection;
+  /// The status filter: statuses drawn unfaded (protocol::kStatusNames); empty: no filter.
+  std::vector<std::string> filter;
   renderer::Quality quality = renderer::Quality::full;
   analysis::PbcMode pbc = analysis::PbcMode::center;  ///< display wrapping of simulated positions
   /// The sequence's own clock in seconds (a video's frame time), or negative: the automatic camera's
