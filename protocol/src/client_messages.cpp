@@ -104,7 +104,8 @@ ClientMessage read_select(FieldReader& r) {
   Select m;
   const std::string mode = r.choice("mode", {"set", "add", "remove"}, "set");
   m.mode = mode == "add" ? SelectMode::add : mode == "remove" ? SelectMode::remove : SelectMode::set;
-  for (const auto id : integers(r, "strands", 1, std::int64_t{1} << 30)) m.strands.push_back(static_cast<int>(id));
+  for (const auto id : integers(r, "strands", 1, std::int64_t{1} << 30))
+    m.strands.push_back(static_cast<int>(id));
   m.nucleotides = integers(r, "nucleotides", 0, std::numeric_limits<std::int32_t>::max());
   if (m.strands.size() + m.nucleotides.size() > limits::kMaxSelectItems)
     throw FieldError("more than " + std::to_string(limits::kMaxSelectItems) +
@@ -213,7 +214,7 @@ struct ClientJson {
 constexpr const char* kClientTypes[] = {
     "hello",      "play",         "pause",        "seek",   "step",   "speed",   "level",
     "camera",     "auto_camera",  "auto_level",   "follow", "resize", "quality", "strand_order",
-    "screenshot", "take_control", "give_control", "ack",    "pick",   "select", "filter"};
+    "screenshot", "take_control", "give_control", "ack",    "pick",   "select",  "filter"};
 static_assert(std::size(kClientTypes) == std::variant_size_v<ClientMessage>);
 
 }  // namespace

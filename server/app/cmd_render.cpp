@@ -130,8 +130,9 @@ void add_render_command(CLI::App& app, int& exit_code) {
       ->check(CLI::IsMember({"center", "centre", "box", "none"}));
   cmd->add_option("--palette", args->palette, "Status colours: default or cvd (colour-blind safe)")
       ->check(CLI::IsMember({"default", "cvd"}));
-  cmd->add_option("--select", args->select,
-                  "Index file of nucleotides to emphasise (oxDNA analysis tools' -i format); the rest is faded");
+  cmd->add_option(
+      "--select", args->select,
+      "Index file of nucleotides to emphasise (oxDNA analysis tools' -i format); the rest is faded");
   cmd->add_option("--filter", args->filter, "Statuses drawn unfaded, comma-separated (the rest is faded)")
       ->delimiter(',')
       ->check(CLI::IsMember({"correct", "incorrect", "unbonded", "single", "single_bonded"}));

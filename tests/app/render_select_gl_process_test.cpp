@@ -17,8 +17,8 @@ namespace {
 
 renderer::Image render(const fs::path& dir, const fs::path& work, const std::string& extra) {
   const fs::path png = work / "out.png";
-  const auto r = run_synopset("render '" + dir.string() + "' --frame 3 --level 6 --size 320x200 " + extra + " -o '" +
-                                  png.string() + "'",
+  const auto r = run_synopset("render '" + dir.string() + "' --frame 3 --level 6 --size 320x200 " + extra +
+                                  " -o '" + png.string() + "'",
                               work);
   INFO(r.err);
   REQUIRE(r.status == 0);
@@ -61,12 +61,13 @@ TEST_CASE("render --select and --filter fade what lies outside them and a bad in
     std::ofstream some(tmp.path() / "some.txt");
     for (int i = 0; i < 100; ++i) some << i << " ";
   }
-  const auto [changed, lighter] =
-      changed_and_lighter(plain, render(dir, tmp.path(), "--select '" + (tmp.path() / "some.txt").string() + "'"));
+  const auto [changed, lighter] = changed_and_lighter(
+      plain, render(dir, tmp.path(), "--select '" + (tmp.path() / "some.txt").string() + "'"));
   INFO(changed << " pixels changed, " << lighter << " lighter");
   CHECK(changed > 1000);
   CHECK(lighter >= changed * 9 / 10);
-  const auto [filtered, filtered_lighter] = changed_and_lighter(plain, render(dir, tmp.path(), "--filter correct,single"));
+  const auto [filtered, filtered_lighter] =
+      changed_and_lighter(plain, render(dir, tmp.path(), "--filter correct,single"));
   CHECK(filtered > 100);
   CHECK(filtered_lighter >= filtered * 9 / 10);
   // An index beyond the nucleotides, or no index at all: refused, naming the file and the entry.
@@ -74,10 +75,10 @@ TEST_CASE("render --select and --filter fade what lies outside them and a bad in
     std::ofstream bad(tmp.path() / "bad.txt");
     bad << "1 2\n768\n";
   }
-  const auto refused = run_synopset("render '" + dir.string() + "' --frame 3 --level 6 --select '" +
-                                        (tmp.path() / "bad.txt").string() + "' -o '" + (tmp.path() / "x.png").string() +
-                                        "'",
-                                    tmp.path());
+  const auto refused =
+      run_synopset("render '" + dir.string() + "' --frame 3 --level 6 --select '" +
+                       (tmp.path() / "bad.txt").string() + "' -o '" + (tmp.path() / "x.png").string() + "'",
+                   tmp.path());
   CHECK(refused.status == 1);
   CHECK(refused.err.find("bad.txt: '768' is not a nucleotide index (0 to 767)") != std::string::npos);
   CHECK_FALSE(fs::exists(tmp.path() / "x.png"));

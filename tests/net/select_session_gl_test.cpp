@@ -35,14 +35,17 @@ std::string error_code(WsClient& c) {
 
 }  // namespace
 
-TEST_CASE("select and filter over a WebSocket: every member hears them and watchers and hostile selections are refused",
-          "[net][session][gl][select]") {
+TEST_CASE(
+    "select and filter over a WebSocket: every member hears them and watchers and hostile selections are "
+    "refused",
+    "[net][session][gl][select]") {
   ServerFixture f;
   auto a = f.connect("lab");
   REQUIRE(a->next_frame(kDeadline));
   auto b = f.connect("lab");
   REQUIRE(b->next_frame(kDeadline));
-  const auto strands = nlohmann::json::parse(http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/strands").body);
+  const auto strands =
+      nlohmann::json::parse(http_get(f.port(), "/api/datasets/" + f.dataset->id() + "/strands").body);
   const auto first = strands.at("strands").at(0).at("length").get<std::int64_t>();
 
   a->send(p::Select{{1}, {}, p::SelectMode::set});

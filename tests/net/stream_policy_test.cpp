@@ -694,12 +694,14 @@ TEST_CASE("one pick per member is in flight: one that comes meanwhile waits, rep
   CHECK(f.policy.pick_done("nobody").empty());
 }
 
-TEST_CASE("select and filter: only the controller changes them and each change is drawn and sent to every member",
-          "[net][policy][select]") {
+TEST_CASE(
+    "select and filter: only the controller changes them and each change is drawn and sent to every member",
+    "[net][policy][select]") {
   Fixture f;
   DatasetFacts facts = ready_facts();
   // Strand 1 = [0, 10), strand 2 = [10, 30).
-  facts.strands = std::make_shared<const playback::StrandMap>(playback::StrandMap{30, {{{0, 10}}, {{10, 30}}}});
+  facts.strands =
+      std::make_shared<const playback::StrandMap>(playback::StrandMap{30, {{{0, 10}}, {{10, 30}}}});
   f.join("a");
   f.tick(facts);
   f.msg("a", p::Hello{320, 200, 80, std::nullopt});
@@ -708,8 +710,8 @@ TEST_CASE("select and filter: only the controller changes them and each change i
   f.done();
   f.now = 1.0;
   // A watcher gets the refusal of every control message, and nothing changes.
-  for (const p::ClientMessage& m : {p::ClientMessage{p::Select{{1}, {}, p::SelectMode::set}},
-                                    p::ClientMessage{p::Filter{{"correct"}}}}) {
+  for (const p::ClientMessage& m :
+       {p::ClientMessage{p::Select{{1}, {}, p::SelectMode::set}}, p::ClientMessage{p::Filter{{"correct"}}}}) {
     const auto refused = f.msg("b", m);
     CHECK(error_codes(refused, "b") == std::vector<std::string>{"not_controller"});
     CHECK(sent<p::State>(refused).empty());
@@ -740,7 +742,8 @@ TEST_CASE("select and filter: only the controller changes them and each change i
   f.now = 3.0;
   const auto filtered = f.msg("a", p::Filter{{"incorrect"}});
   REQUIRE(sent<p::State>(filtered).size() == 2);
-  for (const auto& [who, s] : sent<p::State>(filtered)) CHECK(s.filter == std::vector<std::string>{"incorrect"});
+  for (const auto& [who, s] : sent<p::State>(filtered))
+    CHECK(s.filter == std::vector<std::string>{"incorrect"});
   REQUIRE(all<action::Render>(filtered).size() == 1);
   CHECK(all<action::Render>(filtered)[0].view.filter == std::vector<std::string>{"incorrect"});
   CHECK(all<action::Render>(filtered)[0].view.selection == std::vector<p::NucleotideRange>{{10, 30}});

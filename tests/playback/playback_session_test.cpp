@@ -106,7 +106,8 @@ TEST_CASE("play between events reaches the clock and the state", "[playback]") {
   CHECK_FALSE(s.state(1.0).between_events);
 }
 
-TEST_CASE("select and filter reach the view and the state and a refused select changes nothing", "[playback]") {
+TEST_CASE("select and filter reach the view and the state and a refused select changes nothing",
+          "[playback]") {
   PlaybackSession s(10, 0.0);
   // Before the strands are known a select cannot be resolved.
   auto early = s.apply(p::Select{{1}, {}, p::SelectMode::set}, 0.0);

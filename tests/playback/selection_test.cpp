@@ -40,7 +40,8 @@ StrandMap three_strands() {
 
 }  // namespace
 
-TEST_CASE("runs of indices and their union and difference agree with a brute-force set", "[playback][selection]") {
+TEST_CASE("runs of indices and their union and difference agree with a brute-force set",
+          "[playback][selection]") {
   std::mt19937 rng(22);
   for (int trial = 0; trial < 200; ++trial) {
     const auto xs = random_indices(rng, trial % 40, 60);
@@ -94,11 +95,13 @@ TEST_CASE("select sets and adds and removes strands and nucleotides", "[playback
   CHECK(whole_strands({}, map).empty());
 }
 
-TEST_CASE("select refuses unknown strands and indices out of range and too many runs", "[playback][selection]") {
+TEST_CASE("select refuses unknown strands and indices out of range and too many runs",
+          "[playback][selection]") {
   const StrandMap map = three_strands();
   const NucleotideRuns current{{0, 2}};
-  for (const p::Select& bad : {p::Select{{4}, {}, p::SelectMode::add}, p::Select{{0}, {}, p::SelectMode::set},
-                               p::Select{{}, {25}, p::SelectMode::add}, p::Select{{1}, {-1}, p::SelectMode::add}}) {
+  for (const p::Select& bad :
+       {p::Select{{4}, {}, p::SelectMode::add}, p::Select{{0}, {}, p::SelectMode::set},
+        p::Select{{}, {25}, p::SelectMode::add}, p::Select{{1}, {-1}, p::SelectMode::add}}) {
     const auto out = apply_select(current, bad, map, 100);
     REQUIRE(out.error);
     CHECK(out.error->code == "bad_selection");

@@ -191,10 +191,11 @@ TEST_CASE("select takes strands and nucleotides with a mode and refuses what is 
   auto remove = parse_client_message(R"({"type":"select","nucleotides":[3],"mode":"remove"})");
   REQUIRE(remove);
   CHECK(std::get<Select>(*remove.message).mode == SelectMode::remove);
-  for (const char* bad : {R"({"type":"select","strands":[-2]})", R"({"type":"select","strands":["1"]})",
-                          R"({"type":"select","nucleotides":[18446744073709551615]})",
-                          R"({"type":"select","nucleotides":[4294967296]})",
-                          R"({"type":"select","nucleotides":{"0":1}})", R"({"type":"select","mode":"SET"})"}) {
+  for (const char* bad :
+       {R"({"type":"select","strands":[-2]})", R"({"type":"select","strands":["1"]})",
+        R"({"type":"select","nucleotides":[18446744073709551615]})",
+        R"({"type":"select","nucleotides":[4294967296]})", R"({"type":"select","nucleotides":{"0":1}})",
+        R"({"type":"select","mode":"SET"})"}) {
     INFO(bad);
     CHECK(parse_client_message(bad).error.code == "bad_message");
   }
@@ -245,8 +246,8 @@ TEST_CASE("state carries the selection as runs and the filter and both are check
   CHECK(std::get<State>(*plain.message).selection == SelectionState{});
   CHECK(std::get<State>(*plain.message).filter.empty());
   // Runs out of order, touching, empty or disagreeing with the count are refused.
-  for (const char* runs : {"[[12, 39], [5, 8]]", "[[5, 12], [12, 35]]", "[[5, 5], [12, 42]]", "[[5, 8], [12, 40]]",
-                           "[[-1, 2], [12, 40]]", "[[5, 8, 9], [12, 39]]"}) {
+  for (const char* runs : {"[[12, 39], [5, 8]]", "[[5, 12], [12, 35]]", "[[5, 5], [12, 42]]",
+                           "[[5, 8], [12, 40]]", "[[-1, 2], [12, 40]]", "[[5, 8, 9], [12, 39]]"}) {
     INFO(runs);
     json bad = fixture;
     bad["selection"]["nucleotides"] = json::parse(runs);

@@ -33,7 +33,8 @@ std::vector<glm::vec3> drawn_colours() {
 
 }  // namespace
 
-TEST_CASE("a faded colour is nearer the background and keeps its hue and is no status colour", "[colours][select]") {
+TEST_CASE("a faded colour is nearer the background and keeps its hue and is no status colour",
+          "[colours][select]") {
   const glm::vec3 white = from_rgb24(kRendererBackground);
   for (const glm::vec3 c : drawn_colours()) {
     const glm::vec3 f = faded_colour(c, white);
@@ -48,8 +49,7 @@ TEST_CASE("a faded colour is nearer the background and keeps its hue and is no s
         delta_e(status_colour(Status::correct, Palette::standard), dark));
 }
 
-TEST_CASE("what fades: outside the selection or the status filter and nothing without either",
-          "[select]") {
+TEST_CASE("what fades: outside the selection or the status filter and nothing without either", "[select]") {
   Scene scene = test::small_scene(400, 300);  // statuses: test::pattern_status
   CHECK(detail::faded_nucleotides(scene).empty());
   scene.selected.assign(scene.size(), 0);
@@ -117,7 +117,8 @@ TEST_CASE("fading changes only the colour entries and mesh instances of faded nu
   }
 }
 
-TEST_CASE("the Progress Bar adds the selection's bar below the whole with the selection's edges", "[select]") {
+TEST_CASE("the Progress Bar adds the selection's bar below the whole with the selection's edges",
+          "[select]") {
   Scene scene = test::small_scene(800, 300);
   scene.level = 1.0f;
   CHECK(build_draw_list(scene).layers.size() == 1);
@@ -135,6 +136,7 @@ TEST_CASE("the Progress Bar adds the selection's bar below the whole with the se
   const auto colours = sequential_colours(scene.palette);
   for (const DrawLayer& layer : filtered.layers) {
     CHECK(layer.sequential_colours[0] == colours[0]);
-    for (int k = 1; k < 4; ++k) CHECK(layer.sequential_colours[k] == faded_colour(colours[k], scene.background));
+    for (int k = 1; k < 4; ++k)
+      CHECK(layer.sequential_colours[k] == faded_colour(colours[k], scene.background));
   }
 }

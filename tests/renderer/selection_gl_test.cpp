@@ -48,6 +48,12 @@ Scene three_strands() {
       scene.base.push_back(Base((next - 1) % 4));
     }
     scene.strands.push_back(strand);
+    // Straight schematics where the strands lie (levels 3 and 4 and the morphs between them).
+    const glm::vec3 first = scene.positions[std::size_t(strand.nucleotides.front())];
+    const glm::vec3 last = scene.positions[std::size_t(strand.nucleotides.back())];
+    scene.layout2d.strands.push_back(
+        {{{0, {-0.8f, 0.5f * float(1 - s), 0.0f}}, {9, {0.8f, 0.5f * float(1 - s), 0.0f}}}});
+    scene.layout3d.strands.push_back({{{0, first}, {9, last}}});
   }
   scene.structure_radius = bounding_radius(scene.positions);
   scene.camera = fit_camera(Camera{}, scene.positions, float(kW) / float(kH));
@@ -59,44 +65,67 @@ glm::vec3 colour_at(const Image& img, int x, int y_top) {
   return glm::vec3(p[0], p[1], p[2]);
 }
 
-/// What the image shows at a pixel: -1 background, 0 a nucleotide drawn as usual, 1 a faded one, 2 a
-/// primitive of no nucleotide.
-int class_at(const DrawList& list, const std::vector<std::uint8_t>& faded, int x, int y) {
-  const PickResult r = pick_draw_list(list, double(x) + 0.5, double(y) + 0.5);
-  if (!r.hit) return -1;
-  if (r.nucleotide < 0) return 2;
-  return faded[std::size_t(r.nucleotide)] ? 1 : 0;
-}
+/// What the image shows on a grid of every kStep-th pixel: -1 background, 0 a nucleotide drawn as usual,
+/// 1 a faded one, 2 a primitive of no nucleotide; with box counts of each class (a summed-area table).
+constexpr int kStep = 2;
+struct ClassGrid {
+  int w = kW / kStep, h = kH / kStep;
+  std::vector<int> cls;
+  std::array<std::vector<int>, 4> sums;  ///< per class + 1, (w + 1) x (h + 1)
+
+  ClassGrid(const DrawList& list, const std::vector<std::uint8_t>& faded) : cls(std::size_t(w * h)) {
+    for (auto& s : sums) s.assign(std::size_t((w + 1) * (h + 1)), 0);
+    for (int gy = 0; gy < h; ++gy)
+      for (int gx = 0; gx < w; ++gx) {
+        const PickResult r = pick_draw_list(list, double(gx * kStep) + 0.5, double(gy * kStep) + 0.5);
+        const int k = !r.hit ? -1 : r.nucleotide < 0 ? 2 : faded[std::size_t(r.nucleotide)] ? 1 : 0;
+        cls[std::size_t(gy * w + gx)] = k;
+        for (int c = 0; c < 4; ++c)
+          sums[std::size_t(c)][std::size_t((gy + 1) * (w + 1) + gx + 1)] =
+              (k + 1 == c) + sum_at(c, gx, gy + 1) + sum_at(c, gx + 1, gy) - sum_at(c, gx, gy);
+      }
+  }
+  int sum_at(int c, int x, int y) const { return sums[std::size_t(c)][std::size_t(y * (w + 1) + x)]; }
+  /// Cells of class k within r cells of (gx, gy), the box clipped to the grid.
+  int around(int k, int gx, int gy, int r) const {
+    const int x0 = std::max(gx - r, 0), y0 = std::max(gy - r, 0);
+    const int x1 = std::min(gx + r + 1, w), y1 = std::min(gy + r + 1, h);
+    return sum_at(k + 1, x1, y1) - sum_at(k + 1, x0, y1) - sum_at(k + 1, x1, y0) + sum_at(k + 1, x0, y0);
+  }
+};
 
 struct Comparison {
   int kept = 0, kept_same = 0, faded = 0, faded_closer = 0, background = 0, background_same = 0;
   float kept_max_diff = 0.0f;
 };
 
-/// Compares `plain` (nothing faded) with `emphasised` over pixels whose neighbourhood (3 px each way)
-/// shows one class, so edges and anti-aliasing across classes are left out.
+/// Compares `plain` (nothing faded) with `emphasised`: what is drawn as usual and lies more than kReach
+/// pixels from anything else drawn must be the same (nearer, the anti-aliasing filter's reach along an
+/// edge may blend in a faded neighbour); what is faded, with only faded pixels within kStep, must be
+/// nearer the background; the background away from anything drawn must stay.
 Comparison compare(const Scene& emphasised_scene, const Image& plain, const Image& emphasised) {
-  const DrawList list = build_draw_list(emphasised_scene);
+  constexpr int kReach = 5;  // grid cells (10 px)
   const auto faded = detail::faded_nucleotides(emphasised_scene);
   REQUIRE(faded.size() == emphasised_scene.size());
+  const ClassGrid grid(build_draw_list(emphasised_scene), faded);
   const glm::vec3 bg = emphasised_scene.background * 255.0f;
   Comparison c;
-  for (int y = 4; y < kH - 4; y += 4)
-    for (int x = 4; x < kW - 4; x += 4) {
-      const int k = class_at(list, faded, x, y);
-      if (k == 2 || class_at(list, faded, x - 3, y - 3) != k || class_at(list, faded, x + 3, y - 3) != k ||
-          class_at(list, faded, x - 3, y + 3) != k || class_at(list, faded, x + 3, y + 3) != k)
-        continue;
-      const glm::vec3 a = colour_at(plain, x, y), b = colour_at(emphasised, x, y);
+  for (int gy = 0; gy < grid.h; ++gy)
+    for (int gx = 0; gx < grid.w; ++gx) {
+      const int k = grid.cls[std::size_t(gy * grid.w + gx)];
+      const glm::vec3 a = colour_at(plain, gx * kStep, gy * kStep),
+                      b = colour_at(emphasised, gx * kStep, gy * kStep);
       const glm::vec3 d = glm::abs(a - b);
-      if (k == -1) {
+      if (k == -1 &&
+          grid.around(0, gx, gy, kReach) + grid.around(1, gx, gy, kReach) + grid.around(2, gx, gy, kReach) ==
+              0) {
         ++c.background;
         c.background_same += a == b;
-      } else if (k == 0) {
+      } else if (k == 0 && grid.around(1, gx, gy, kReach) + grid.around(2, gx, gy, kReach) == 0) {
         ++c.kept;
         c.kept_same += a == b;
         c.kept_max_diff = std::max({c.kept_max_diff, d.r, d.g, d.b});
-      } else {
+      } else if (k == 1 && grid.around(1, gx, gy, 1) == 9) {
         ++c.faded;
         c.faded_closer += glm::distance(b, bg) < glm::distance(a, bg) - 2.0f;
       }
@@ -105,9 +134,9 @@ Comparison compare(const Scene& emphasised_scene, const Image& plain, const Imag
 }
 
 void check_comparison(const Comparison& c, float level) {
-  INFO("level " << level << ": kept " << c.kept << " (same " << c.kept_same << ", max diff " << c.kept_max_diff
-                << "), faded " << c.faded << " (closer " << c.faded_closer << "), background " << c.background
-                << " (same " << c.background_same << ")");
+  INFO("level " << level << ": kept " << c.kept << " (same " << c.kept_same << ", max diff "
+                << c.kept_max_diff << "), faded " << c.faded << " (closer " << c.faded_closer
+                << "), background " << c.background << " (same " << c.background_same << ")");
   CHECK(c.kept >= 20);
   CHECK(c.faded >= 20);
   CHECK(c.kept_same == c.kept);
@@ -140,7 +169,8 @@ TEST_CASE("a status filter fades every nucleotide of another status", "[gl][sele
     plain.level = level;
     Scene filtered = plain;
     filtered.status_filter = status_bit(Status::correct) | status_bit(Status::unbonded);
-    const Comparison c = compare(filtered, shared_renderer().render(plain), shared_renderer().render(filtered));
+    const Comparison c =
+        compare(filtered, shared_renderer().render(plain), shared_renderer().render(filtered));
     check_comparison(c, level);
   }
 }
@@ -198,8 +228,8 @@ TEST_CASE("the Progress Bar shows the selection's own bar with the selection's s
   const int length = progress_bar_length_px(view);
   const auto expected = bar_columns({counts[0], counts[3], counts[2], counts[1] + counts[4]}, length);
   INFO("drawn " << drawn << " of " << length << "; columns " << columns[0] << " " << columns[1] << " "
-                << columns[2] << " " << columns[3] << ", expected " << expected[0] << " " << expected[1] << " "
-                << expected[2] << " " << expected[3]);
+                << columns[2] << " " << columns[3] << ", expected " << expected[0] << " " << expected[1]
+                << " " << expected[2] << " " << expected[3]);
   CHECK(std::abs(drawn - length) <= 1);
   // A column where two parts meet may be blended by the anti-aliasing.
   for (int k = 0; k < 4; ++k) CHECK(std::abs(columns[k] - expected[k]) <= 2);

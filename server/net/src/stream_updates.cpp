@@ -29,7 +29,8 @@ playback::StrandMap strand_map(const trajectory::Topology& topology) {
   playback::StrandMap map;
   map.nucleotides = static_cast<std::int64_t>(topology.size());
   for (const auto& strand : topology.strands)
-    map.strands.push_back(playback::runs_of(std::vector<std::int64_t>(strand.nucleotides.begin(), strand.nucleotides.end())));
+    map.strands.push_back(
+        playback::runs_of(std::vector<std::int64_t>(strand.nucleotides.begin(), strand.nucleotides.end())));
   return map;
 }
 

@@ -79,8 +79,8 @@ SelectOutcome refused(const std::string& code, const std::string& message) {
 
 }  // namespace
 
-SelectOutcome apply_select(const NucleotideRuns& current, const protocol::Select& select, const StrandMap& map,
-                           std::size_t max_runs) {
+SelectOutcome apply_select(const NucleotideRuns& current, const protocol::Select& select,
+                           const StrandMap& map, std::size_t max_runs) {
   NucleotideRuns named;
   const auto strands = static_cast<std::int64_t>(map.strands.size());
   for (const int id : select.strands) {

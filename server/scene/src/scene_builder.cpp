@@ -42,7 +42,8 @@ static_assert(std::string_view(protocol::kStatusNames[int(renderer::Status::corr
               std::string_view(protocol::kStatusNames[int(renderer::Status::incorrect)]) == "incorrect" &&
               std::string_view(protocol::kStatusNames[int(renderer::Status::unbonded)]) == "unbonded" &&
               std::string_view(protocol::kStatusNames[int(renderer::Status::single)]) == "single" &&
-              std::string_view(protocol::kStatusNames[int(renderer::Status::single_bonded)]) == "single_bonded");
+              std::string_view(protocol::kStatusNames[int(renderer::Status::single_bonded)]) ==
+                  "single_bonded");
 
 /// The selection's per-nucleotide flags (empty: nothing selected) and the status filter's bits.
 void apply_emphasis(const View& view, renderer::Scene& scene) {

@@ -122,7 +122,7 @@ struct Pick {
 /// The five statuses as `picked.status` and `filter` spell them, in this order everywhere a list of them
 /// is written (the renderer's Status order).
 inline constexpr std::array<const char*, 5> kStatusNames = {"correct", "incorrect", "unbonded", "single",
-                                                             "single_bonded"};
+                                                            "single_bonded"};
 
 enum class SelectMode { set, add, remove };
 /// `select` {strands, nucleotides, mode} (issue 22): the nucleotides of the strands named (1-based ids
@@ -190,8 +190,8 @@ struct State {
   CameraView camera;  ///< `camera` {yaw, pitch, zoom} (beyond SPEC's list: the page's tours need it)
   bool auto_level = false;
   bool follow = false;
-  bool between_events = false;  ///< the current (or last) play runs between events
-  SelectionState selection;     ///< `selection` (issue 22; absent from older servers: empty)
+  bool between_events = false;      ///< the current (or last) play runs between events
+  SelectionState selection;         ///< `selection` (issue 22; absent from older servers: empty)
   std::vector<std::string> filter;  ///< `filter`: the statuses drawn unfaded (Filter); empty: no filter
   Role role = Role::control;
   std::string session;     ///< session name (shared) or the private session's id

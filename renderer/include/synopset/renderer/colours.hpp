@@ -72,7 +72,7 @@ std::array<glm::vec3, 4> sequential_colours(Palette palette);
 /// the background a faded colour goes in OKLab lightness, and in chroma (a, b). Chroma goes further
 /// so that a faded status colour keeps its hue but reads as no status colour (a faded green is not the
 /// light green of `single`).
-constexpr float kFadeLightness = 0.65f;
+constexpr float kFadeLightness = 0.7f;
 constexpr float kFadeChroma = 0.85f;
 /// Least CIEDE2000 between a faded status, identity, base or element colour and any status colour.
 constexpr double kMinDeltaEFadedFromStatus = 10.0;

@@ -30,9 +30,9 @@ struct FramePosition {
 FramePosition playing_position(double position, double frames_per_second);
 
 /// The playback state of one stream (a private session or a shared one): clock, level animation,
-/// camera, auto camera / auto level, size and quality, strand order, selection and status filter. Pure: time comes in as seconds.
-/// Control commands (play, seek, level, camera, ...) are applied here; session membership, `hello`,
-/// `ack` and control hand-over are the network layer's business. Not thread-safe.
+/// camera, auto camera / auto level, size and quality, strand order, selection and status filter. Pure: time
+/// comes in as seconds. Control commands (play, seek, level, camera, ...) are applied here; session
+/// membership, `hello`, `ack` and control hand-over are the network layer's business. Not thread-safe.
 class PlaybackSession {
  public:
   static constexpr double kMaxSubFrameSpeed = 60.0;  ///< above this, whole frames only

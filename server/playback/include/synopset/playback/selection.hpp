@@ -41,8 +41,8 @@ struct SelectOutcome {
 };
 /// Applies `select` to `current` (canonical): `bad_selection` names the first strand id or nucleotide
 /// index `map` does not have; `selection_too_large` when the result has more than `max_runs` runs.
-SelectOutcome apply_select(const NucleotideRuns& current, const protocol::Select& select, const StrandMap& map,
-                           std::size_t max_runs);
+SelectOutcome apply_select(const NucleotideRuns& current, const protocol::Select& select,
+                           const StrandMap& map, std::size_t max_runs);
 
 /// The ids of the strands whose every nucleotide is in `runs`, ascending.
 std::vector<int> whole_strands(const NucleotideRuns& runs, const StrandMap& map);
