@@ -44,11 +44,7 @@ TEST_CASE("render --select and --filter fade what lies outside them and a bad in
           "[app][gl][select]") {
   TempDir tmp;
   const fs::path dir = tmp.path() / "demo";
-  demo::DemoOptions o;
-  o.nucleotides = 768;
-  o.frames = 8;
-  o.seed = 1;
-  demo::write_demo(dir, o);
+  demo::write_demo(dir, {.nucleotides = 768, .frames = 8});  // 768 nucleotides as index files name them
   const renderer::Image plain = render(dir, tmp.path(), "");
   // Every nucleotide selected: the same image.
   {

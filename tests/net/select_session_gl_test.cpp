@@ -6,13 +6,11 @@
 
 #include "server_fixture.hpp"
 
-using namespace synopset;
 using namespace synopset::testing;
-using namespace std::chrono_literals;
 namespace p = synopset::protocol;
 
 namespace {
-constexpr auto kDeadline = 60s;
+constexpr std::chrono::seconds kDeadline{60};
 
 /// The next `state` that `pred` accepts.
 template <typename Pred>

@@ -22,30 +22,9 @@ namespace {
 
 constexpr int kW = 480, kH = 320;
 
-/// Three straight strands of 10 along x, 3 units apart, every base facing the camera (a1 = +z, the eye
-/// of yaw 0 looks down -z): no nucleotide hides another's site.
+/// Three straight strands 3 units apart, every base facing the camera.
 Scene facing_scene() {
-  Scene scene;
-  scene.width = kW;
-  scene.height = kH;
-  int next = 0;
-  for (int s = 0; s < 3; ++s) {
-    SceneStrand strand;
-    strand.id = s + 1;
-    strand.colour = strand_colour(std::size_t(s));
-    for (int k = 0; k < 10; ++k) {
-      strand.nucleotides.push_back(next++);
-      scene.positions.push_back(glm::vec3(0.8f * float(k) - 3.6f, 3.0f * float(s - 1), 0.0f));
-      scene.a1.push_back(glm::vec3(0, 0, 1));
-      scene.a3.push_back(glm::vec3(1, 0, 0));
-      scene.status.push_back(test::pattern_status(next - 1));
-      scene.base.push_back(Base((next - 1) % 4));
-    }
-    scene.strands.push_back(strand);
-  }
-  scene.structure_radius = bounding_radius(scene.positions);
-  scene.camera = fit_camera(Camera{}, scene.positions, float(kW) / float(kH));
-  return scene;
+  return test::facing_strands(kW, kH, 3.0f);
 }
 
 /// Top-left pixel coordinates of a world point in `view`.

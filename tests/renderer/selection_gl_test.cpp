@@ -11,7 +11,6 @@
 
 #include "emphasis.hpp"
 #include "representation.hpp"
-#include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/level_chains.hpp"
 #include "synopset/renderer/pick.hpp"
@@ -29,34 +28,16 @@ Renderer& shared_renderer() {
   return *r;
 }
 
-/// Three straight strands of 10 nucleotides, 4 units apart, bases facing the camera.
+/// Three straight strands 4 units apart, bases facing the camera, with straight schematics where they lie.
 Scene three_strands() {
-  Scene scene;
-  scene.width = kW;
-  scene.height = kH;
-  int next = 0;
-  for (int s = 0; s < 3; ++s) {
-    SceneStrand strand;
-    strand.id = s + 1;
-    strand.colour = strand_colour(std::size_t(s));
-    for (int k = 0; k < 10; ++k) {
-      strand.nucleotides.push_back(next++);
-      scene.positions.push_back(glm::vec3(0.8f * float(k) - 3.6f, 4.0f * float(s - 1), 0.0f));
-      scene.a1.push_back(glm::vec3(0, 0, 1));
-      scene.a3.push_back(glm::vec3(1, 0, 0));
-      scene.status.push_back(test::pattern_status(next - 1));
-      scene.base.push_back(Base((next - 1) % 4));
-    }
-    scene.strands.push_back(strand);
-    // Straight schematics where the strands lie (levels 3 and 4 and the morphs between them).
-    const glm::vec3 first = scene.positions[std::size_t(strand.nucleotides.front())];
-    const glm::vec3 last = scene.positions[std::size_t(strand.nucleotides.back())];
-    scene.layout2d.strands.push_back(
-        {{{0, {-0.8f, 0.5f * float(1 - s), 0.0f}}, {9, {0.8f, 0.5f * float(1 - s), 0.0f}}}});
-    scene.layout3d.strands.push_back({{{0, first}, {9, last}}});
+  Scene scene = test::facing_strands(kW, kH, 4.0f);
+  for (std::size_t s = 0; s < scene.strands.size(); ++s) {
+    const auto& nts = scene.strands[s].nucleotides;
+    const float y = 0.5f * (1.0f - float(s));
+    scene.layout2d.strands.push_back({{{0, {-0.8f, y, 0.0f}}, {9, {0.8f, y, 0.0f}}}});
+    scene.layout3d.strands.push_back(
+        {{{0, scene.positions[std::size_t(nts.front())]}, {9, scene.positions[std::size_t(nts.back())]}}});
   }
-  scene.structure_radius = bounding_radius(scene.positions);
-  scene.camera = fit_camera(Camera{}, scene.positions, float(kW) / float(kH));
   return scene;
 }
 

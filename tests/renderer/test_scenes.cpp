@@ -1,7 +1,9 @@
 #include "test_scenes.hpp"
 
+#include <array>
 #include <filesystem>
 
+#include "synopset/renderer/camera_auto.hpp"
 #include "synopset/renderer/colours.hpp"
 #include "synopset/renderer/layout.hpp"
 #include "synopset/renderer/level_chains.hpp"
@@ -19,7 +21,10 @@ Status pattern_status(int i) {
   return kPattern[i % 10];
 }
 
-Scene small_scene(int width, int height) {
+namespace {
+
+/// A width x height scene of three strands of these lengths (identity colours, consecutive indices).
+Scene strands_scene(int width, int height, const std::array<int, 3>& lengths) {
   Scene scene;
   scene.width = width;
   scene.height = height;
@@ -28,16 +33,36 @@ Scene small_scene(int width, int height) {
     SceneStrand strand;
     strand.id = s + 1;
     strand.colour = strand_colour(std::size_t(s));
-    const int n = s == 0 ? 12 : s == 1 ? 8 : 20;
-    for (int i = 0; i < n; ++i) strand.nucleotides.push_back(next++);
+    for (int i = 0; i < lengths[std::size_t(s)]; ++i) strand.nucleotides.push_back(next++);
     scene.strands.push_back(strand);
   }
-  for (int i = 0; i < next; ++i) {
+  return scene;
+}
+
+}  // namespace
+
+Scene small_scene(int width, int height) {
+  Scene scene = strands_scene(width, height, {12, 8, 20});
+  for (int i = 0; i < 40; ++i) {
     scene.positions.push_back(glm::vec3(float(i % 12) * 0.4f, float(i / 12) * 2.5f, 0.0f));
     scene.status.push_back(pattern_status(i));
     scene.base.push_back(Base(i % 4));
   }
   scene.structure_radius = 6.0f;
+  return scene;
+}
+
+Scene facing_strands(int width, int height, float spacing) {
+  Scene scene = strands_scene(width, height, {10, 10, 10});
+  for (int i = 0; i < 30; ++i) {
+    scene.positions.push_back(glm::vec3(0.8f * float(i % 10) - 3.6f, spacing * float(i / 10 - 1), 0.0f));
+    scene.a1.push_back(glm::vec3(0, 0, 1));
+    scene.a3.push_back(glm::vec3(1, 0, 0));
+    scene.status.push_back(pattern_status(i));
+    scene.base.push_back(Base(i % 4));
+  }
+  scene.structure_radius = bounding_radius(scene.positions);
+  scene.camera = fit_camera(Camera{}, scene.positions, float(width) / float(height));
   return scene;
 }
 

@@ -15,6 +15,10 @@ Scene snodin_scene(int width, int height);
 /// Snodin's plane as the scene builders make it (issue 18): snodin_scene turned into its world frame
 /// (principal_world_frame), both layouts rigidly fitted to it, the camera at yaw 0.6, pitch 0.3.
 Scene snodin_world_scene(int width, int height);
+/// Three straight strands of 10 along x, `spacing` units apart, every base facing the camera (a1 = +z,
+/// the eye of yaw 0 looks down -z: no nucleotide hides another's site), statuses by pattern_status, the
+/// camera fitted to them.
+Scene facing_strands(int width, int height, float spacing);
 /// Status pattern used by the fixtures: nucleotide i gets pattern_status(i).
 Status pattern_status(int i);
 
