@@ -951,8 +951,8 @@ test('selection: click and shift-click on the view, the strand list, an index fi
   await page.click('#btn-strands');
   mark = page.sent.length;
   await page.check('#strand-list input.strand-select[data-strand="1"]');
-  assert.deepEqual(sentSince(mark, 'select'), [{ type: 'select', strands: [1], nucleotides: [], mode: 'add' }]);
   await until('strand 1 selected', async () => (await selection())?.count === first);
+  assert.deepEqual(sentSince(mark, 'select'), [{ type: 'select', strands: [1], nucleotides: [], mode: 'add' }]);
   assert.deepEqual((await selection()).nucleotides, [[0, first]]);
   await page.click('#btn-strands-close');
   // Export: the selection as an index file.
@@ -974,8 +974,8 @@ test('selection: click and shift-click on the view, the strand list, an index fi
   // The status filter: only correct nucleotides drawn as usual.
   mark = page.sent.length;
   await page.check('#status-filter input[data-status="correct"]');
-  assert.deepEqual(sentSince(mark, 'filter'), [{ type: 'filter', statuses: ['correct'] }]);
   await until('state.filter', () => page.evaluate(() => window.synopset.state.filter?.join() === 'correct'));
+  assert.deepEqual(sentSince(mark, 'filter'), [{ type: 'filter', statuses: ['correct'] }]);
   await page.screenshot({ path: join(shots, '16-selection-filter.png') });
   // A watcher sees the controller's selection and filter but cannot change them.
   const viewer = await openPage(page.url());
