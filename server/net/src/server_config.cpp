@@ -31,6 +31,7 @@ std::string limits_json(const ServerConfig& c) {
        {{"min_datasets", l::kMinCompareDatasets},
         {"max_datasets", l::kMaxCompareDatasets},
         {"max_name_length", l::kMaxCompareNameLength}}},
+      {"selection", {{"max_items", l::kMaxSelectItems}, {"max_ranges", l::kMaxSelectionRanges}}},
   };
   return j.dump();
 }
