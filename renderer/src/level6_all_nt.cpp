@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -71,7 +70,14 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
   sticks.kind = MeshKind::cylinder;
   const float max2 = kSnakeBreakDistance * kSnakeBreakDistance;
   const float near2 = style.base_colour_distance * style.base_colour_distance;
-  float nearest = std::numeric_limits<float>::max();  // depth of the nearest base ellipsoid
+  // Level of detail per nucleotide: an ellipsoid only a few pixels across (at the internal resolution
+  // of the quality preset) looks the same with the coarse unit meshes at a fraction of the triangles;
+  // the nucleotide's sticks follow its ellipsoid.
+  const float semi_px_world = g * style.base_semi_axes.x * quality_settings(scene.quality).resolution_scale;
+  auto fine_at = [&](glm::vec3 p) -> std::uint8_t {
+    return oriented && semi_px_world >= style.coarse_below_px *
+                                            view.world_per_pixel(std::max(view.depth_of(p), view.near_plane));
+  };
   for (std::size_t s = 0; s < scene.strands.size(); ++s) {
     const SceneStrand& strand = scene.strands[s];
     const Rgba8 strand_colour = pack_rgba(strand.colour);
@@ -89,6 +95,7 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
       const auto i = std::size_t(strand.nucleotides[j]);
       if (i >= n) continue;
       const glm::vec3 b = bb[i];
+      const std::uint8_t fine = fine_at(b);
       if (j + 1 < strand.nucleotides.size() || strand.circular) {
         const auto k = std::size_t(strand.nucleotides[(j + 1) % strand.nucleotides.size()]);
         const glm::vec3 d = k < n ? bb[k] - b : glm::vec3(1e9f);
@@ -96,6 +103,7 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
             view.sphere_visible(b + 0.5f * d, 0.5f * glm::length(d))) {
           sticks.instances.push_back(instance(stick(b, bb[k], style.backbone_stick_radius), strand_colour));
           sticks.nucleotides.push_back(std::int32_t(i));
+          sticks.fine.push_back(fine);
           ++counts.backbone_sticks;
         }
       }
@@ -124,11 +132,12 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
       spheres.instances.push_back(
           instance(ellipsoid(centre, a1, a2, a3, g * style.base_semi_axes), base_col));
       spheres.nucleotides.push_back(std::int32_t(i));
-      nearest = std::min(nearest, view.depth_of(centre));
+      spheres.fine.push_back(fine);
       ++counts.base_ellipsoids;
       counts.base_coloured += near ? 1 : 0;
       sticks.instances.push_back(instance(stick(b, centre, g * style.base_stick_radius), status));
       sticks.nucleotides.push_back(std::int32_t(i));
+      sticks.fine.push_back(fine);
       ++counts.base_sticks;
     }
     if (entries == 0) {  // nothing of the strand in view: one unused entry keeps the chain valid
@@ -140,13 +149,12 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
     chain.colour_count = entries;
     layer.chains.push_back(chain);
   }
-  // Level of detail per batch: when even the nearest ellipsoid is only a few pixels across (the usual
-  // overview), the coarse unit meshes look the same at a fraction of the triangles.
-  const float largest_px =
-      spheres.instances.empty()
-          ? 0.0f
-          : g * style.base_semi_axes.x / view.world_per_pixel(std::max(nearest, view.near_plane));
-  spheres.coarse = sticks.coarse = largest_px < style.coarse_below_px;
+  // A batch all of one level of detail needs no per-instance marks.
+  for (MeshBatch* batch : {&spheres, &sticks}) {
+    const auto fine = std::size_t(std::count(batch->fine.begin(), batch->fine.end(), std::uint8_t(1)));
+    batch->coarse = fine < batch->instances.size() || batch->instances.empty();
+    if (fine == 0 || fine == batch->instances.size()) batch->fine.clear();
+  }
   layer.meshes.push_back(std::move(spheres));
   layer.meshes.push_back(std::move(sticks));
   return counts;

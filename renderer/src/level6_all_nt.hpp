@@ -11,8 +11,10 @@ struct AllNtStyle {
   float backbone_stick_radius = 0.09f;
   float base_stick_radius = 0.07f;
   glm::vec3 base_semi_axes{0.30f, 0.18f, 0.08f};  ///< along a1, a2, a3
-  float coarse_below_px = 8.0f;  ///< coarse meshes when the largest ellipsoid's long semi-axis is smaller
-  float base_offset = 0.25f;     ///< base ellipsoid centre = r + base_offset a1
+  /// A nucleotide whose ellipsoid's long semi-axis is smaller, in pixels of the internal resolution
+  /// (the quality preset's), is drawn with the coarse unit meshes.
+  float coarse_below_px = 8.0f;
+  float base_offset = 0.25f;  ///< base ellipsoid centre = r + base_offset a1
   /// Closer to the eye than this, a base ellipsoid shows its base type colour instead of its status.
   float base_colour_distance = 25.0f;
 };

@@ -7,6 +7,10 @@
 #include <cstdlib>
 #include <string>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <glm/glm.hpp>
 
 #include "gl/egl_context.hpp"
@@ -84,6 +88,18 @@ Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() = default;
 
 std::unique_ptr<Renderer> Renderer::create(const RendererOptions& options) {
+#if defined(__GLIBC__)
+  // llvmpipe allocates and frees megabytes per draw (vertex buffers, scene bins). With glibc's dynamic
+  // thresholds a process could fall into returning that memory to the kernel after every frame and
+  // faulting it in again: All-NT at 768 nt took 5 ms of CPU for its meshes in one run and 25 ms in the
+  // next. Fixed thresholds keep blocks up to 16 MiB in the heap and 32 MiB of free heap mapped.
+  static const bool tuned = [] {
+    mallopt(M_MMAP_THRESHOLD, 16 << 20);
+    mallopt(M_TRIM_THRESHOLD, 32 << 20);
+    return true;
+  }();
+  (void)tuned;
+#endif
   auto impl = std::make_unique<Impl>();
   const EglPlatform platform = gl::platform_from_environment(options.platform);
   impl->egl = gl::EglContext::create(platform, options.debug);
@@ -162,6 +178,8 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
   };
   mark("start");
   m.geometry->begin_frame();
+  // Internal pixels any layer drew (x0, y0, x1, y1): outside them accum is the background.
+  glm::ivec4 drawn(iw, ih, 0, 0);
   for (const DrawLayer& layer : list.layers) {
     if (layer.opacity <= 0.0f) continue;
     const glm::ivec4 r = layer_rect(layer, view, 2.0f);
@@ -174,6 +192,7 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
     const int x0 = int(std::floor(float(r.x) * frame.scale)), y0 = int(std::floor(float(r.y) * frame.scale));
     const int x1 = std::min(iw, int(std::ceil(float(r.z) * frame.scale)) + 1);
     const int y1 = std::min(ih, int(std::ceil(float(r.w) * frame.scale)) + 1);
+    drawn = {std::min(drawn.x, x0), std::min(drawn.y, y0), std::max(drawn.z, x1), std::max(drawn.w, y1)};
     glEnable(GL_SCISSOR_TEST);
     glScissor(x0, y0, x1 - x0, y1 - y0);
     if (frame.quality.smoothing_radius_px > 0) {
@@ -193,7 +212,17 @@ void Renderer::render_draw_list(const DrawList& list, Quality quality, Image& ou
     mark("halo");
     glDisable(GL_SCISSOR_TEST);
   }
-  m.anti_alias->run(m.targets, m.empty_vao.get());
+  // FXAA leaves a pixel as it is when it and its diagonal neighbours have one colour: outside the drawn
+  // rectangle grown by a pixel its output is the background, so only that rectangle is filtered.
+  glClearNamedFramebufferfv(m.targets.aa_fbo.get(), GL_COLOR, 0, bg);
+  const glm::ivec4 aa_rect(std::max(drawn.x - 1, 0), std::max(drawn.y - 1, 0), std::min(drawn.z + 1, iw),
+                           std::min(drawn.w + 1, ih));
+  if (aa_rect.z > aa_rect.x && aa_rect.w > aa_rect.y) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(aa_rect.x, aa_rect.y, aa_rect.z - aa_rect.x, aa_rect.w - aa_rect.y);
+    m.anti_alias->run(m.targets, m.empty_vao.get());
+    glDisable(GL_SCISSOR_TEST);
+  }
   mark("aa");
   GLuint read_fbo = m.targets.aa_fbo.get();
   if (m.targets.scaled()) {

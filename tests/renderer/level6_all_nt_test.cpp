@@ -96,3 +96,93 @@ TEST_CASE("All-NT: coarse meshes only while every ellipsoid is a few pixels acro
   // The same instances either way: only the unit mesh changes.
   CHECK(far_layer.meshes[0].instances.size() == near_layer.meshes[0].instances.size());
 }
+
+namespace {
+/// Long semi-axis of a base ellipsoid instance in output pixels (its model matrix's first column).
+float ellipsoid_px(const MeshInstance& inst, const View& view) {
+  const glm::vec3 centre(inst.model[3]);
+  return glm::length(glm::vec3(inst.model[0])) / view.world_per_pixel(view.depth_of(centre));
+}
+
+/// Instances of `batch` drawn with the fine unit mesh.
+std::vector<bool> fine_instances(const MeshBatch& batch) {
+  std::vector<bool> fine(batch.instances.size(), !batch.coarse);
+  if (batch.coarse && batch.fine.size() == batch.instances.size())
+    for (std::size_t i = 0; i < fine.size(); ++i) fine[i] = batch.fine[i] != 0;
+  return fine;
+}
+}  // namespace
+
+TEST_CASE("All-NT: the level of detail counts pixels at the preset's internal resolution", "[allnt]") {
+  test::Dataset ds("oxdna-runs/duplex20-melt", "generated.top", "trajectory.dat");
+  Scene scene = test::scene_of(ds, 0, analysis::PbcMode::center);
+  const AllNtStyle style;
+  // From 35 units every ellipsoid is between 1 and 2 times coarse_below_px across in output pixels:
+  // fine meshes at full resolution, coarse ones at the interactive preset's half resolution.
+  const View view = view_at(scene, 35.0f);
+  DrawLayer full, interactive;
+  scene.quality = Quality::full;
+  append_all_nt(scene, view, 1.0f, full);
+  scene.quality = Quality::interactive;
+  append_all_nt(scene, view, 1.0f, interactive);
+  REQUIRE(full.meshes.size() == 2);
+  REQUIRE(interactive.meshes.size() == 2);
+  for (const MeshInstance& inst : full.meshes[0].instances) {
+    CHECK(ellipsoid_px(inst, view) > style.coarse_below_px);
+    CHECK(ellipsoid_px(inst, view) < 2.0f * style.coarse_below_px);
+  }
+  for (const MeshBatch& batch : full.meshes) CHECK_FALSE(batch.coarse);
+  for (const MeshBatch& batch : interactive.meshes) {
+    CHECK(batch.coarse);
+    CHECK(batch.fine.empty());
+  }
+  CHECK(interactive.meshes[0].instances.size() == full.meshes[0].instances.size());
+}
+
+TEST_CASE("All-NT: near nucleotides get fine meshes and far ones coarse in one view", "[allnt]") {
+  test::Dataset ds("oxdna-runs/duplex20-melt", "generated.top", "trajectory.dat");
+  Scene scene = test::scene_of(ds, 0, analysis::PbcMode::center);
+  scene.quality = Quality::full;
+  const AllNtStyle style;
+  // Look along the duplex (its two farthest nucleotides) from where the ellipsoids at the near end are
+  // wider than coarse_below_px and those at the far end narrower.
+  glm::vec3 a = scene.positions[0], b = scene.positions[0];
+  for (const glm::vec3& p : scene.positions)
+    for (const glm::vec3& q : scene.positions)
+      if (glm::distance(p, q) > glm::distance(a, b)) a = p, b = q;
+  const glm::vec3 axis = glm::normalize(a - b);
+  Camera c;
+  c.target = 0.5f * (a + b);
+  c.pitch = std::asin(axis.y);
+  c.yaw = std::atan2(axis.x, axis.z);
+  c.distance = 403.0f / style.coarse_below_px;  // 8 px at the target: 0.30 / (2 tan 15 deg / 720 px)
+  const View view = make_view(c, 1280, 720, 30.0f);
+  DrawLayer layer;
+  append_all_nt(scene, view, 1.0f, layer);
+  REQUIRE(layer.meshes.size() == 2);
+  const MeshBatch& ellipsoids = layer.meshes[0];
+  const std::vector<bool> fine = fine_instances(ellipsoids);
+  float fine_far = 0.0f, coarse_near = 1e9f;
+  std::size_t fines = 0;
+  for (std::size_t i = 0; i < fine.size(); ++i) {
+    const float depth = view.depth_of(glm::vec3(ellipsoids.instances[i].model[3]));
+    // The decision is taken at the backbone site, a fraction of a unit from the ellipsoid's centre.
+    if (fine[i]) {
+      CHECK(ellipsoid_px(ellipsoids.instances[i], view) > 0.95f * style.coarse_below_px);
+      fine_far = std::max(fine_far, depth), ++fines;
+    } else {
+      CHECK(ellipsoid_px(ellipsoids.instances[i], view) < 1.05f * style.coarse_below_px);
+      coarse_near = std::min(coarse_near, depth);
+    }
+  }
+  CHECK(fines > 0);
+  CHECK(fines < fine.size());
+  CHECK(fine_far < coarse_near + 1.0f);
+  // Each nucleotide's sticks follow its ellipsoid.
+  const std::vector<bool> stick_fine = fine_instances(layer.meshes[1]);
+  REQUIRE(layer.meshes[1].nucleotides.size() == stick_fine.size());
+  std::vector<int> nt_fine(scene.size(), -1);
+  for (std::size_t i = 0; i < fine.size(); ++i) nt_fine[std::size_t(ellipsoids.nucleotides[i])] = fine[i];
+  for (std::size_t i = 0; i < stick_fine.size(); ++i)
+    CHECK(nt_fine[std::size_t(layer.meshes[1].nucleotides[i])] == int(stick_fine[i]));
+}

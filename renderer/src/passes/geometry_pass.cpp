@@ -153,17 +153,32 @@ void GeometryPass::draw_meshes(const DrawLayer& layer, const FrameInfo& frame) {
                             glm::value_ptr(frame.view->view));
   glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_proj"), 1, GL_FALSE,
                             glm::value_ptr(frame.view->proj));
-  for (const MeshBatch& batch : layer.meshes) {
-    if (batch.instances.empty()) continue;
-    gl::upload(instance_buf_, instance_cap_, batch.instances.data(),
-               batch.instances.size() * sizeof(MeshInstance));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, instance_buf_.get());
-    const UnitMesh& m = unit_meshes_[2 * std::size_t(batch.kind) + (batch.coarse ? 1 : 0)];
+  std::size_t draws = 0;
+  // Each draw reads its own instance buffer: rewriting one that a queued draw still reads would make
+  // llvmpipe wait for it.
+  auto draw = [&](MeshKind kind, bool coarse, const MeshInstance* data, std::size_t count) {
+    if (count == 0) return;
+    if (draws == instance_bufs_.size()) instance_bufs_.emplace_back(), instance_caps_.push_back(0);
+    gl::upload(instance_bufs_[draws], instance_caps_[draws], data, count * sizeof(MeshInstance));
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, instance_bufs_[draws].get());
+    ++draws;
+    const UnitMesh& m = unit_meshes_[2 * std::size_t(kind) + (coarse ? 1 : 0)];
     glBindVertexArray(m.vao.get());
     counted(1, [&] {
-      glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr,
-                              GLsizei(batch.instances.size()));
+      glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr, GLsizei(count));
     });
+  };
+  for (const MeshBatch& batch : layer.meshes) {
+    if (batch.fine.size() != batch.instances.size() || !batch.coarse) {
+      draw(batch.kind, batch.coarse, batch.instances.data(), batch.instances.size());
+      continue;
+    }
+    fine_.clear();
+    coarse_.clear();
+    for (std::size_t i = 0; i < batch.instances.size(); ++i)
+      (batch.fine[i] ? fine_ : coarse_).push_back(batch.instances[i]);
+    draw(batch.kind, false, fine_.data(), fine_.size());
+    draw(batch.kind, true, coarse_.data(), coarse_.size());
   }
 }
 

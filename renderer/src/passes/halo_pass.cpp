@@ -11,11 +11,17 @@ void HaloPass::run(const DrawLayer& layer, RenderTargets& t, GLuint vao) {
   glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
   glViewport(0, 0, t.width, t.height);
   glDisable(GL_BLEND);
-  // The shader reads each pixel of accum once before writing it (the layer below, for the OKLab
-  // cross-fade): allowed after a texture barrier.
-  glTextureBarrier();
   glUseProgram(p);
-  bind_texture(p, "u_below", 4, t.accum);
+  if (layer.opacity < 1.0f) {
+    // The shader reads each pixel of accum once before writing it (the layer below, for the OKLab
+    // cross-fade): allowed after a texture barrier.
+    glTextureBarrier();
+    bind_texture(p, "u_below", 4, t.accum);
+  } else {
+    // An opaque layer does not read the layer below: no feedback loop, no barrier (llvmpipe flushes
+    // and waits on each).
+    bind_texture(p, "u_below", 4, t.shaded);
+  }
   bind_texture(p, "u_shaded", 0, t.shaded);
   bind_texture(p, "u_inside_halo", 1, t.inside_halo);
   bind_texture(p, "u_contour_shade", 2, t.contour_shade);

@@ -44,8 +44,11 @@ class GeometryPass {
   std::size_t queries_used_ = 0;
   gl::Program spheres_, meshes_;
   gl::VertexArray empty_vao_;
-  gl::Buffer sphere_buf_, chain_buf_, inside_buf_, contour_buf_, instance_buf_;
-  std::size_t sphere_cap_ = 0, chain_cap_ = 0, inside_cap_ = 0, contour_cap_ = 0, instance_cap_ = 0;
+  gl::Buffer sphere_buf_, chain_buf_, inside_buf_, contour_buf_;
+  std::size_t sphere_cap_ = 0, chain_cap_ = 0, inside_cap_ = 0, contour_cap_ = 0;
+  std::vector<gl::Buffer> instance_bufs_;  // one per mesh draw of a layer
+  std::vector<std::size_t> instance_caps_;
+  std::vector<MeshInstance> fine_, coarse_;  // a batch split by level of detail
   struct UnitMesh {
     gl::VertexArray vao;
     gl::Buffer vertices, indices;

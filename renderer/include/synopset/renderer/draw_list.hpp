@@ -68,8 +68,12 @@ struct MeshInstance {
 struct MeshBatch {
   MeshKind kind = MeshKind::sphere;
   std::vector<MeshInstance> instances;
-  /// Every instance is small on screen: drawn with the coarse unit mesh (a fraction of the triangles).
+  /// Small on screen: drawn with the coarse unit mesh (a fraction of the triangles), except the
+  /// instances `fine` marks.
   bool coarse = false;
+  /// Level of detail per instance, parallel to `instances` when not empty: 1 draws the instance with the
+  /// fine unit mesh although the batch is coarse (the few near the camera). Empty: `coarse` for all.
+  std::vector<std::uint8_t> fine;
   /// For picking (not uploaded): the global nucleotide index each instance belongs to, parallel to
   /// `instances`; missing entries or -1: none.
   std::vector<std::int32_t> nucleotides;
