@@ -1,26 +1,38 @@
+#include <string>
+
 #include "passes/passes.hpp"
 #include "passes/shaders.hpp"
 
 namespace synopset::renderer::passes {
 
+namespace {
+/// `source` with `#define name` after its #version line.
+std::string with_define(const char* source, const char* name) {
+  std::string s(source);
+  const std::size_t eol = s.find('\n');
+  s.insert(eol == std::string::npos ? s.size() : eol + 1, std::string("#define ") + name + "\n");
+  return s;
+}
+}  // namespace
+
 HaloPass::HaloPass()
-    : program_(gl::make_program("halo", shaders::fullscreen_vert, shaders::halo_frag, shaders::oklab_frag)) {}
+    : program_(gl::make_program("halo", shaders::fullscreen_vert, shaders::halo_frag, shaders::oklab_frag)),
+      opaque_(gl::make_program("halo_opaque", shaders::fullscreen_vert,
+                               with_define(shaders::halo_frag, "OPAQUE_LAYER").c_str())) {}
 
 void HaloPass::run(const DrawLayer& layer, RenderTargets& t, GLuint vao) {
-  const GLuint p = program_.get();
+  const bool opaque = layer.opacity >= 1.0f;
+  const GLuint p = opaque ? opaque_.get() : program_.get();
   glBindFramebuffer(GL_FRAMEBUFFER, t.accum_fbo.get());
   glViewport(0, 0, t.width, t.height);
   glDisable(GL_BLEND);
   glUseProgram(p);
-  if (layer.opacity < 1.0f) {
-    // The shader reads each pixel of accum once before writing it (the layer below, for the OKLab
-    // cross-fade): allowed after a texture barrier.
+  // The cross-fade reads each pixel of accum once before writing it (the layer below, for the OKLab
+  // blend): allowed after a texture barrier. An opaque layer reads nothing below: its variant of the
+  // shader has neither the read nor the OKLab code, and needs no barrier (llvmpipe waits on each).
+  if (!opaque) {
     glTextureBarrier();
     bind_texture(p, "u_below", 4, t.accum);
-  } else {
-    // An opaque layer does not read the layer below: no feedback loop, no barrier (llvmpipe flushes
-    // and waits on each).
-    bind_texture(p, "u_below", 4, t.shaded);
   }
   bind_texture(p, "u_shaded", 0, t.shaded);
   bind_texture(p, "u_inside_halo", 1, t.inside_halo);

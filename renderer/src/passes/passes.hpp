@@ -94,7 +94,7 @@ class HaloPass {
   void run(const DrawLayer& layer, RenderTargets& targets, GLuint vao);
 
  private:
-  gl::Program program_;
+  gl::Program program_, opaque_;  // cross-fading (OKLab over the layer below), opaque
 };
 
 /// Anti-aliasing post filter (FXAA) of the composited frame: targets.accum -> targets.aa.
