@@ -5,7 +5,10 @@ uniform sampler2D u_normal_id;
 uniform sampler2D u_depth;
 uniform vec2 u_near_far;
 uniform vec2 u_tan_half_fov;  // (tan x, tan y)
-uniform int u_samples;
+uniform int u_samples;         // <= 32
+// Per sample i: (cos, sin) of its angle on the spiral, (i + 0.5) / u_samples. The pixel's rotation is
+// applied to these, so a pixel takes two trigonometric functions instead of two per sample.
+uniform vec3 u_spiral[32];
 uniform float u_radius;       // world units
 uniform float u_intensity;
 
@@ -34,11 +37,11 @@ void main() {
   vec3 n = texelFetch(u_normal_id, p, 0).xyz * 2.0 - 1.0;
   float radius_px = u_radius * size.y / (2.0 * u_tan_half_fov.y * z0);
   float rot = 6.2831853 * fract(52.9829189 * fract(0.06711056 * float(p.x) + 0.00583715 * float(p.y)));
+  mat2 turn = mat2(cos(rot), sin(rot), -sin(rot), cos(rot));
   float sum = 0.0;
   for (int i = 0; i < u_samples; ++i) {
-    float a = (float(i) + 0.5) / float(u_samples);
-    float ang = a * 6.2831853 * 2.618 + rot;
-    vec2 off = vec2(cos(ang), sin(ang)) * max(a * radius_px, 1.0);
+    float a = u_spiral[i].z;
+    vec2 off = turn * u_spiral[i].xy * max(a * radius_px, 1.0);
     ivec2 q = clamp(p + ivec2(off), ivec2(0), ivec2(size) - 1);
     float d = texelFetch(u_depth, q, 0).r;
     if (d >= 1.0) continue;

@@ -1,4 +1,9 @@
 #include <algorithm>
+#include <array>
+#include <cmath>
+
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "passes/passes.hpp"
 #include "passes/shaders.hpp"
@@ -18,7 +23,17 @@ void AmbientOcclusionPass::run(const DrawLayer& layer, const FrameInfo& frame, R
   glProgramUniform2f(p, glGetUniformLocation(p, "u_near_far"), frame.near_far.x, frame.near_far.y);
   glProgramUniform2f(p, glGetUniformLocation(p, "u_tan_half_fov"), frame.tan_half_fov.x,
                      frame.tan_half_fov.y);
-  glProgramUniform1i(p, glGetUniformLocation(p, "u_samples"), frame.quality.ao_samples);
+  const int samples = std::clamp(frame.quality.ao_samples, 0, kMaxSamples);
+  glProgramUniform1i(p, glGetUniformLocation(p, "u_samples"), samples);
+  if (samples != spiral_samples_) {
+    std::array<glm::vec3, kMaxSamples> spiral{};
+    for (int i = 0; i < samples; ++i) {
+      const double a = (i + 0.5) / samples, angle = a * 6.2831853 * 2.618;
+      spiral[std::size_t(i)] = glm::vec3(float(std::cos(angle)), float(std::sin(angle)), float(a));
+    }
+    glProgramUniform3fv(p, glGetUniformLocation(p, "u_spiral"), kMaxSamples, glm::value_ptr(spiral[0]));
+    spiral_samples_ = samples;
+  }
   glProgramUniform1f(p, glGetUniformLocation(p, "u_radius"), std::max(layer.ao_radius, 1e-4f));
   glProgramUniform1f(p, glGetUniformLocation(p, "u_intensity"), 1.0f);
   glBindVertexArray(vao);

@@ -50,6 +50,13 @@ void build_mesh(MeshKind kind, bool coarse, std::vector<Vertex>& v, std::vector<
 
 }  // namespace
 
+std::string with_define(const char* source, const std::string& definition) {
+  std::string s(source);
+  const std::size_t eol = s.find('\n');
+  s.insert(eol == std::string::npos ? s.size() : eol + 1, "#define " + definition + "\n");
+  return s;
+}
+
 void bind_texture(GLuint program, const char* name, int unit, const gl::Texture& t) {
   glBindTextureUnit(GLuint(unit), t.get());
   glProgramUniform1i(program, glGetUniformLocation(program, name), unit);

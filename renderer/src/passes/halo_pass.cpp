@@ -1,19 +1,7 @@
-#include <string>
-
 #include "passes/passes.hpp"
 #include "passes/shaders.hpp"
 
 namespace synopset::renderer::passes {
-
-namespace {
-/// `source` with `#define name` after its #version line.
-std::string with_define(const char* source, const char* name) {
-  std::string s(source);
-  const std::size_t eol = s.find('\n');
-  s.insert(eol == std::string::npos ? s.size() : eol + 1, std::string("#define ") + name + "\n");
-  return s;
-}
-}  // namespace
 
 HaloPass::HaloPass()
     : program_(gl::make_program("halo", shaders::fullscreen_vert, shaders::halo_frag, shaders::oklab_frag)),

@@ -4,6 +4,7 @@
 // layer; then anti-aliasing of the whole frame (accum -> aa).
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "gl/gl_objects.hpp"
@@ -74,7 +75,9 @@ class AmbientOcclusionPass {
   void run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& targets, GLuint vao);
 
  private:
+  static constexpr int kMaxSamples = 32;  // ao.frag's u_spiral
   gl::Program program_;
+  int spiral_samples_ = -1;  // the sample count u_spiral holds
 };
 
 /// Lighting of the inside colour into targets.shaded.
@@ -109,5 +112,7 @@ class AntiAliasPass {
 
 /// Binds texture `t` to unit `unit` and sets sampler uniform `name`.
 void bind_texture(GLuint program, const char* name, int unit, const gl::Texture& t);
+/// `source` with `#define definition` after its #version line (shader variants).
+std::string with_define(const char* source, const std::string& definition);
 
 }  // namespace synopset::renderer::passes
