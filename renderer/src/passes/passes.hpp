@@ -4,6 +4,7 @@
 // layer; then anti-aliasing of the whole frame (accum -> aa).
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "gl/gl_objects.hpp"
@@ -44,8 +45,11 @@ class GeometryPass {
   std::size_t queries_used_ = 0;
   gl::Program spheres_, meshes_;
   gl::VertexArray empty_vao_;
-  gl::Buffer sphere_buf_, chain_buf_, inside_buf_, contour_buf_, instance_buf_;
-  std::size_t sphere_cap_ = 0, chain_cap_ = 0, inside_cap_ = 0, contour_cap_ = 0, instance_cap_ = 0;
+  gl::Buffer sphere_buf_, chain_buf_, inside_buf_, contour_buf_;
+  std::size_t sphere_cap_ = 0, chain_cap_ = 0, inside_cap_ = 0, contour_cap_ = 0;
+  std::vector<gl::Buffer> instance_bufs_;  // one per mesh draw of a layer
+  std::vector<std::size_t> instance_caps_;
+  std::vector<MeshInstance> fine_, coarse_;  // a batch split by level of detail
   struct UnitMesh {
     gl::VertexArray vao;
     gl::Buffer vertices, indices;
@@ -71,7 +75,9 @@ class AmbientOcclusionPass {
   void run(const DrawLayer& layer, const FrameInfo& frame, RenderTargets& targets, GLuint vao);
 
  private:
+  static constexpr int kMaxSamples = 32;  // ao.frag's u_spiral
   gl::Program program_;
+  int spiral_samples_ = -1;  // the sample count u_spiral holds
 };
 
 /// Lighting of the inside colour into targets.shaded.
@@ -91,7 +97,7 @@ class HaloPass {
   void run(const DrawLayer& layer, RenderTargets& targets, GLuint vao);
 
  private:
-  gl::Program program_;
+  gl::Program program_, opaque_;  // cross-fading (OKLab over the layer below), opaque
 };
 
 /// Anti-aliasing post filter (FXAA) of the composited frame: targets.accum -> targets.aa.
@@ -106,5 +112,7 @@ class AntiAliasPass {
 
 /// Binds texture `t` to unit `unit` and sets sampler uniform `name`.
 void bind_texture(GLuint program, const char* name, int unit, const gl::Texture& t);
+/// `source` with `#define definition` after its #version line (shader variants).
+std::string with_define(const char* source, const std::string& definition);
 
 }  // namespace synopset::renderer::passes
