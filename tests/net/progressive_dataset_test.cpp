@@ -89,6 +89,16 @@ struct Demo {
   }
 };
 
+/// The demo served progressively through `registry`, once ready.
+std::shared_ptr<net::Dataset> serve_ready(const Demo& demo, const net::DatasetOptions& options,
+                                          net::DatasetRegistry& registry) {
+  auto d = std::make_shared<net::Dataset>(net::discover_dataset(demo.dir), options);
+  registry.add(d);
+  registry.start_all();
+  REQUIRE(d->wait_ready(120s));
+  return d;
+}
+
 void wait_indexed(const net::Dataset& d) {
   const auto until = std::chrono::steady_clock::now() + 120s;
   while (d.progress().indexing && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(5ms);
@@ -136,11 +146,8 @@ TEST_CASE("a trajectory larger than its first index pass is served before it is 
           "[net][progressive]") {
   Demo demo;
   const auto options = demo.progressive("cache");
-  auto d = std::make_shared<net::Dataset>(net::discover_dataset(demo.dir), options);
   net::DatasetRegistry registry;
-  registry.add(d);
-  registry.start_all();
-  REQUIRE(d->wait_ready(120s));
+  auto d = serve_ready(demo, options, registry);
   const std::string frames = "/api/datasets/" + d->id() + "/frames/";
   const std::string last = std::to_string(kFrames - 1);
   analysis::SynopBondTable* table = nullptr;
@@ -274,11 +281,8 @@ TEST_CASE("the rest of a file is indexed on the reader while every worker of the
 TEST_CASE("the SynopBond table is not complete while the rest of the file is indexed", "[net][progressive]") {
   Demo demo;
   const auto options = demo.progressive("cache");
-  auto d = std::make_shared<net::Dataset>(net::discover_dataset(demo.dir), options);
   net::DatasetRegistry registry;
-  registry.add(d);
-  registry.start_all();
-  REQUIRE(d->wait_ready(120s));
+  auto d = serve_ready(demo, options, registry);
   {
     Gate reading(*options.reader);  // no index step runs meanwhile
     REQUIRE(d->frame_count() < kFrames);
