@@ -16,6 +16,7 @@ add_library(synopset_renderer STATIC
   src/level4_schematic3d.cpp
   src/dispatch.cpp
   src/image_codec.cpp
+  src/layer_rect.cpp
   src/renderer.cpp
   src/gl/egl_context.cpp
   src/gl/gl_objects.cpp

@@ -66,22 +66,30 @@ void main() {
   // Distance of the ray from the tube's axis (inside a chain) or from the sphere's centre (caps, single
   // spheres), over the radius: 1 on the silhouette. The contour band is the outer u_halo_band of it, so
   // it keeps its share of the tube's width at any zoom.
+  // NO_BAND: the variant for layers without a band (u_halo_band 0), which llvmpipe would otherwise pay
+  // for on every pixel.
+#ifndef NO_BAND
   float rho = sqrt(max(dot(off, off), 0.0)) / v_radius;
+#endif
   if (dc_len > 0.0 && cf > ch.c_min && cf < ch.c_max) {
     vec3 t = v_dc_c_view.xyz / dc_len;
     vec3 radial = n - dot(n, t) * t;
     if (dot(radial, radial) > 1e-6) n = normalize(radial);
+#ifndef NO_BAND
     vec3 across = cross(dir, t);
     float across_len = length(across);
     if (across_len > 0.05 && ch.depth_scale >= 1.0) rho = abs(dot(c, across)) / (across_len * v_radius);
+#endif
   }
   // Band edge anti-aliased over one pixel.
   float band = 0.0;
+#ifndef NO_BAND
   if (u_halo_band > 0.0) {
     float edge = 1.0 - u_halo_band;
     float pixel_rho = u_pixel_size * max(-hit.z, 1e-4) / v_radius;
     band = clamp((rho - edge) / max(pixel_rho, 1e-4) + 0.5, 0.0, 1.0);
   }
+#endif
   uint idx = ch.colour_offset + uint(clamp(floor(cf + 0.5), 0.0, float(ch.colour_count - 1u)));
   vec3 in_col = unpackUnorm4x8(inside[idx]).rgb;
   vec3 ct_col = unpackUnorm4x8(contour[idx]).rgb;

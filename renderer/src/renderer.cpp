@@ -15,6 +15,7 @@
 
 #include "gl/egl_context.hpp"
 #include "gl/gl_objects.hpp"
+#include "layer_rect.hpp"
 #include "passes/passes.hpp"
 #include "representation.hpp"
 
@@ -32,30 +33,6 @@ void APIENTRY debug_callback(GLenum, GLenum type, GLuint, GLenum severity, GLsiz
     auto* last = static_cast<std::string*>(const_cast<void*>(user));
     *last = message;
   }
-}
-
-/// Output-pixel rectangle (x0, y0, x1, y1) that the layer's primitives can cover, expanded by
-/// `margin` pixels; the whole image when it has meshes (their extent is not tracked).
-glm::ivec4 layer_rect(const DrawLayer& layer, const View& view, float margin) {
-  if (!layer.meshes.empty()) return {0, 0, view.width, view.height};
-  glm::vec2 lo(1e30f), hi(-1e30f);
-  const float ty = std::tan(0.5f * view.fov_y);
-  for (const SphereInstance& s : layer.spheres) {
-    const glm::vec3 c(s.centre_radius);
-    const float depth = view.depth_of(c);
-    if (depth <= view.near_plane) return {0, 0, view.width, view.height};
-    const glm::vec2 p = view.project(c);
-    // Silhouette bound: radius over depth, stretched off-axis (the same bound the vertex shader uses).
-    const float d = glm::length(c - view.eye);
-    const float cos_t = depth / d;
-    const float r_px = 1.1f * s.centre_radius.w / (cos_t * cos_t) * float(view.height) / (2.0f * ty * depth);
-    lo = glm::min(lo, p - r_px);
-    hi = glm::max(hi, p + r_px);
-  }
-  if (lo.x > hi.x) return {0, 0, 0, 0};
-  lo = glm::max(glm::floor(lo - margin), glm::vec2(0.0f));
-  hi = glm::min(glm::ceil(hi + margin), glm::vec2(float(view.width), float(view.height)));
-  return {int(lo.x), int(lo.y), int(std::max(hi.x, lo.x)), int(std::max(hi.y, lo.y))};
 }
 
 }  // namespace

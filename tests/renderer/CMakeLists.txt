@@ -19,6 +19,7 @@ add_executable(test_renderer
   orientation_test.cpp
   layout_fit_test.cpp
   transition_math_test.cpp
+  layer_rect_test.cpp
 )
 target_link_libraries(test_renderer PRIVATE synopset_renderer_test_scenes synopset::analysis synopset::demo synopset_test_main)
 catch_discover_tests(test_renderer PROPERTIES ${SYNOPSET_SKIP_PROPERTIES})

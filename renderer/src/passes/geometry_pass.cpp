@@ -64,6 +64,8 @@ void bind_texture(GLuint program, const char* name, int unit, const gl::Texture&
 
 GeometryPass::GeometryPass()
     : spheres_(gl::make_program("impostor", shaders::impostor_vert, shaders::impostor_frag)),
+      spheres_no_band_(gl::make_program("impostor_no_band", shaders::impostor_vert,
+                                        with_define(shaders::impostor_frag, "NO_BAND").c_str())),
       meshes_(gl::make_program("mesh", shaders::mesh_vert, shaders::mesh_frag)),
       empty_vao_(gl::make_vertex_array()) {
   for (std::size_t u = 0; u < unit_meshes_.size(); ++u) {
@@ -135,15 +137,15 @@ void GeometryPass::run(const DrawLayer& layer, const FrameInfo& frame, RenderTar
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, chain_buf_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, inside_buf_.get());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, contour_buf_.get());
-    const GLuint p = spheres_.get();
+    const float band = frame.post_processing ? std::clamp(layer.halo_band, 0.0f, kMaxHaloBand) : 0.0f;
+    const GLuint p = band > 0.0f ? spheres_.get() : spheres_no_band_.get();
     glUseProgram(p);
     glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_view"), 1, GL_FALSE, glm::value_ptr(view));
     glProgramUniformMatrix4fv(p, glGetUniformLocation(p, "u_proj"), 1, GL_FALSE, glm::value_ptr(proj));
     glProgramUniform4fv(p, glGetUniformLocation(p, "u_edges"), 1, glm::value_ptr(layer.sequential_edges));
     glProgramUniform3fv(p, glGetUniformLocation(p, "u_seq_colours"), 4,
                         glm::value_ptr(layer.sequential_colours[0]));
-    glProgramUniform1f(p, glGetUniformLocation(p, "u_halo_band"),
-                       frame.post_processing ? std::clamp(layer.halo_band, 0.0f, kMaxHaloBand) : 0.0f);
+    glProgramUniform1f(p, glGetUniformLocation(p, "u_halo_band"), band);
     glProgramUniform1f(p, glGetUniformLocation(p, "u_pixel_size"),
                        2.0f * frame.tan_half_fov.y / float(t.height));
     glBindVertexArray(empty_vao_.get());

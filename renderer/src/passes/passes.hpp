@@ -43,7 +43,7 @@ class GeometryPass {
   std::vector<gl::Query> queries_;
   std::vector<int> query_slot_;
   std::size_t queries_used_ = 0;
-  gl::Program spheres_, meshes_;
+  gl::Program spheres_, spheres_no_band_, meshes_;
   gl::VertexArray empty_vao_;
   gl::Buffer sphere_buf_, chain_buf_, inside_buf_, contour_buf_;
   std::size_t sphere_cap_ = 0, chain_cap_ = 0, inside_cap_ = 0, contour_cap_ = 0;
