@@ -17,6 +17,7 @@ add_library(synopset_renderer STATIC
   src/dispatch.cpp
   src/emphasis.cpp
   src/image_codec.cpp
+  src/layer_rect.cpp
   src/renderer.cpp
   src/gl/egl_context.cpp
   src/gl/gl_objects.cpp
