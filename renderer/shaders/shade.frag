@@ -23,7 +23,9 @@ void main() {
   vec3 h = normalize(l + vec3(0.0, 0.0, 1.0));
   float diffuse = max(dot(n, l), 0.0);
   float light = (0.38 + 0.72 * diffuse) * ao;
-  float spec = 0.22 * pow(max(dot(n, h), 0.0), 48.0) * ao;
+  float s1 = max(dot(n, h), 0.0);  // its 48th power by squaring: s^16 * s^32
+  float s2 = s1 * s1, s4 = s2 * s2, s8 = s4 * s4, s16 = s8 * s8;
+  float spec = 0.22 * s16 * (s16 * s16) * ao;
   vec3 lit = inside * light + vec3(spec);
   o_colour = vec4(mix(inside, lit, shade3d), mix(1.0, light, shade3d) * 0.5);
 }

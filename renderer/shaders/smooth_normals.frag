@@ -27,6 +27,7 @@ void main() {
   ivec2 size = textureSize(u_depth, 0);
   vec3 sum = vec3(0.0);
   float sigma_s = float(u_radius) * 0.75 + 0.25;
+  float inv_2s2 = 1.0 / (2.0 * sigma_s * sigma_s);
   for (int y = -u_radius; y <= u_radius; ++y)
     for (int x = -u_radius; x <= u_radius; ++x) {
       ivec2 q = clamp(p + ivec2(x, y), ivec2(0), size - 1);
@@ -35,8 +36,11 @@ void main() {
       if (d >= 1.0 || abs(c.a - c0.a) > 0.5 / 255.0) continue;
       vec3 n = c.xyz * 2.0 - 1.0;
       float dz = (linear_depth(d) - z0) / u_sigma_depth;
-      float w = exp(-float(x * x + y * y) / (2.0 * sigma_s * sigma_s)) * exp(-0.5 * dz * dz) *
-                pow(max(dot(n, n0), 0.0), 4.0);
+      // Spatial and depth Gaussians in one exp; the normal term's 4th power by squaring (llvmpipe pays
+      // for each transcendental on every pixel of the full preset).
+      float cn = max(dot(n, n0), 0.0);
+      cn *= cn;
+      float w = exp(-float(x * x + y * y) * inv_2s2 - 0.5 * dz * dz) * (cn * cn);
       sum += w * n;
     }
   vec3 n = length(sum) > 1e-6 ? normalize(sum) : n0;

@@ -60,6 +60,17 @@ struct Runs {
     c->send(h);
     return c;
   }
+  /// The master (view 0, with `clock`) and the follower (view 1) of comparison `name`, each past its
+  /// first frame.
+  std::pair<std::unique_ptr<WsClient>, std::unique_ptr<WsClient>> pair(
+      const std::string& name, const std::vector<std::string>& ids,
+      std::optional<p::CompareClock> clock = std::nullopt) {
+    auto master = view(name, ids, 0, clock);
+    auto follower = view(name, ids, 1);
+    REQUIRE(master->next_frame(kDeadline));
+    REQUIRE(follower->next_frame(kDeadline));
+    return {std::move(master), std::move(follower)};
+  }
   /// The frame of run `follower` in lockstep with frame `master_frame` of run `master` (analysis's own
   /// function on the datasets' steps).
   std::int64_t lockstep(const std::string& master, std::int64_t master_frame, const std::string& follower,
@@ -132,10 +143,7 @@ TEST_CASE("two assembly runs in lockstep by step: the follower shows its frame a
   runs.add("b", demo::Kind::kAssembly, 2, 40, 1500, 2000);
   runs.start();
   const std::vector<std::string> ids{"a", "b"};
-  auto master = runs.view("lock", ids, 0);
-  auto follower = runs.view("lock", ids, 1);
-  REQUIRE(master->next_frame(kDeadline));
-  REQUIRE(follower->next_frame(kDeadline));
+  auto [master, follower] = runs.pair("lock", ids);
 
   for (std::int64_t target : {60, 0, 119, 33}) {
     INFO("master frame " << target);
@@ -198,10 +206,7 @@ TEST_CASE(
   runs.add("large", demo::Kind::kAssembly, 1, 12, 1000, 1000, 400);
   runs.start();
   const std::vector<std::string> ids{"up", "down"};
-  auto master = runs.view("frac", ids, 0, p::CompareClock::fraction);
-  auto follower = runs.view("frac", ids, 1);
-  REQUIRE(master->next_frame(kDeadline));
-  REQUIRE(follower->next_frame(kDeadline));
+  auto [master, follower] = runs.pair("frac", ids, p::CompareClock::fraction);
   for (std::int64_t target : {50, 99, 25, 0}) {
     INFO("master frame " << target);
     const auto s = seek_in_lockstep(runs, *master, *follower, ids, target, analysis::CompareClock::fraction);

@@ -72,7 +72,7 @@ std::variant<HttpResponse, CompareQuery> parse_query(const std::map<std::string,
 std::optional<HttpResponse> table_unavailable(const Dataset& d, const an::SynopBondTable& t) {
   const auto p = t.progress();
   if (!p.error.empty()) return error_response(500, "bonds_failed", "dataset '" + d.id() + "': " + p.error);
-  if (p.complete && !d.progress().indexing && t.frames_done() > 0) return std::nullopt;
+  if (d.bonds_complete() && t.frames_done() > 0) return std::nullopt;
   auto r = error_response(503, "bonds_incomplete",
                           "dataset '" + d.id() + "': the SynopBond table has " + std::to_string(p.done) +
                               " of " + std::to_string(p.total) + " frames computed; retry");

@@ -48,11 +48,10 @@ DatasetFacts Stream::facts() const {
   f.frames_expected = p.frames_expected;
   if (!strands_) strands_ = std::make_shared<const playback::StrandMap>(strand_map(dataset_->topology()));
   f.strands = strands_;
-  if (const auto table = dataset_->table()) {
-    const auto bp = table->progress();
+  if (dataset_->table()) {
     f.has_table = true;
-    f.bonds_done = bp.done;
-    f.bonds_complete = bp.complete && !p.indexing;
+    f.bonds_done = p.bonds.done;
+    f.bonds_complete = p.bonds.complete;  // false while the rest of the file is indexed
   }
   return f;
 }
