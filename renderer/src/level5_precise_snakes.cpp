@@ -112,6 +112,18 @@ void add_snake_layer(const Scene& scene, const View& view, const std::vector<Str
       }
     }
   }
+  // Reserved at once: grown by doubling, these vectors were copied and faulted in again and again (half
+  // of the layer's build time at 10^5 nt).
+  std::size_t colours = 0, points = 0;
+  for (const SnakePiece& piece : pieces) {
+    colours += std::max<std::size_t>(scene.strands[std::size_t(piece.strand)].nucleotides.size(), 1);
+    points += piece.chain.points.size();
+  }
+  layer.inside_colours.reserve(colours);
+  layer.contour_colours.reserve(colours);
+  layer.colour_nucleotides.reserve(colours);
+  layer.chains.reserve(pieces.size());
+  layer.spheres.reserve(2 * points);
   for (const SnakePiece& piece : pieces) {
     std::vector<Rgba8> inside, contour;
     heatbar_colours(scene, piece.strand, inside, contour);

@@ -74,9 +74,11 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
   // of the quality preset) looks the same with the coarse unit meshes at a fraction of the triangles;
   // the nucleotide's sticks follow its ellipsoid.
   const float semi_px_world = g * style.base_semi_axes.x * quality_settings(scene.quality).resolution_scale;
+  bool all_tiny = oriented;
   auto fine_at = [&](glm::vec3 p) -> std::uint8_t {
-    return oriented && semi_px_world >= style.coarse_below_px *
-                                            view.world_per_pixel(std::max(view.depth_of(p), view.near_plane));
+    const float world_per_px = view.world_per_pixel(std::max(view.depth_of(p), view.near_plane));
+    all_tiny = all_tiny && semi_px_world < style.tiny_below_px * world_per_px;
+    return oriented && semi_px_world >= style.coarse_below_px * world_per_px;
   };
   for (std::size_t s = 0; s < scene.strands.size(); ++s) {
     const SceneStrand& strand = scene.strands[s];
@@ -154,6 +156,7 @@ AllNtCounts append_all_nt(const Scene& scene, const View& view, float growth, Dr
     const auto fine = std::size_t(std::count(batch->fine.begin(), batch->fine.end(), std::uint8_t(1)));
     batch->coarse = fine < batch->instances.size() || batch->instances.empty();
     if (fine == 0 || fine == batch->instances.size()) batch->fine.clear();
+    batch->tiny = all_tiny && batch->coarse && batch->fine.empty() && !batch->instances.empty();
   }
   layer.meshes.push_back(std::move(spheres));
   layer.meshes.push_back(std::move(sticks));

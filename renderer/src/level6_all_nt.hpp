@@ -14,6 +14,9 @@ struct AllNtStyle {
   /// A nucleotide whose ellipsoid's long semi-axis is smaller, in pixels of the internal resolution
   /// (the quality preset's), is drawn with the coarse unit meshes.
   float coarse_below_px = 8.0f;
+  /// When every ellipsoid's long semi-axis is smaller than this (10^5 nucleotides seen whole), all are
+  /// drawn with the tiny unit meshes.
+  float tiny_below_px = 2.0f;
   float base_offset = 0.25f;  ///< base ellipsoid centre = r + base_offset a1
   /// Closer to the eye than this, a base ellipsoid shows its base type colour instead of its status.
   float base_colour_distance = 25.0f;

@@ -320,3 +320,42 @@ TEST_CASE("display wrapping: periodic centre, whole small structures, box mode, 
   CHECK(glm::length(backbone_site(Model::oxdna2, f.r[0], f.a1[0], f.a3[0]) -
                     (f.r[0] - 0.34 * f.a1[0] + 0.3408 * glm::cross(f.a3[0], f.a1[0]))) < 1e-15);
 }
+
+TEST_CASE("stepping the window reads each new frame into the buffers of a frame it dropped", "[smoothing]") {
+  // At 10^5 nucleotides a frame is 12 MB: allocated, zeroed and faulted in afresh for every frame played
+  // it cost more than parsing it (issue 20 item 3).
+  const auto top = two_strands();
+  Frames data;
+  for (int f = 0; f < 80; ++f)
+    data.frames.push_back(make_frame(top, f, glm::dvec3(0.2, 0.1, 0.0) * double(f)));
+  std::size_t reads = 0, into_fresh = 0;
+  FrameProvider counting = data.provider();
+  counting.read = [&](std::size_t f, tr::Frame& out) {
+    ++reads;
+    if (out.r.capacity() < top.size()) ++into_fresh;
+    out = data.frames.at(f);
+  };
+  const int R = 4;
+  SmoothedTrajectory sm(top, counting, R);
+  sm.smoothed(10);  // the first window: every frame is new
+  const std::size_t first_window = into_fresh;
+  CHECK(first_window == reads);
+  for (std::size_t f = 11; f < 40; ++f) sm.smoothed(f);  // one new frame per step
+  sm.smoothed(70);                                       // a jump: a whole new window
+  for (std::size_t f = 69; f > 60; --f) sm.smoothed(f);  // and steps back
+  CHECK(reads > first_window + 29 + 2 * R);
+  // Only while the cache grows to its margins (2 frames each side) may a read need new buffers: at most
+  // margin + 1 reads each way before the first frame is dropped.
+  CHECK(into_fresh - first_window <= 6);
+  // Recycled buffers carry nothing over: the same frames as a fresh window's.
+  for (std::size_t f : {39, 65, 61}) {
+    INFO("frame " << f);
+    SmoothedTrajectory fresh(top, data.provider(), R);
+    const tr::Frame& expected = fresh.smoothed(f);
+    const tr::Frame& got = sm.smoothed(f);
+    for (std::size_t i = 0; i < top.size(); ++i) {
+      REQUIRE(glm::length(got.r[i] - expected.r[i]) < 1e-9);  // running sums round differently
+      REQUIRE(glm::length(got.a1[i] - expected.a1[i]) < 1e-9);
+    }
+  }
+}

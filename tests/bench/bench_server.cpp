@@ -227,8 +227,9 @@ void viewer_fps_during_video(const Args& a, Served& s) {
       b.median, b.min, b.max, i.median, i.min, i.max, b.median / i.median, j.median);
 }
 
-/// Distinct frames per second while playing [0, frames) at `speed` frames/s: frames with different numbers
-/// over the time from Play to the last frame or `limit_s` (= speed when the server keeps up).
+/// Distinct frames per second while playing [0, frames) at `speed` frames/s: the intervals between the
+/// first and the last changed frame over the time between them, to the last frame or `limit_s` (= speed
+/// when the server keeps up; the wait for the first frame after Play does not count).
 double distinct_fps(testing::WsClient& c, std::uint32_t frames, double speed, double limit_s) {
   c.send(p::Seek{0});
   while (auto h = c.next_frame(60s))
@@ -237,17 +238,21 @@ double distinct_fps(testing::WsClient& c, std::uint32_t frames, double speed, do
   const double t0 = bench::now_s();
   c.send(p::Play{});
   std::set<std::uint32_t> seen;
-  double t_last = t0;
+  double t_first = 0.0, t_last = 0.0;
   while (bench::now_s() - t0 < limit_s) {
     auto h = c.next_frame(5s);
     if (!h) break;
-    if (h->frame != 0 && seen.insert(h->frame).second) t_last = bench::now_s();
+    if (h->frame != 0 && seen.insert(h->frame).second) {
+      t_last = bench::now_s();
+      if (seen.size() == 1) t_first = t_last;
+    }
     if (h->frame + 1 >= frames) break;
   }
   c.send(p::Pause{});
   while (c.next_frame(300ms)) {
   }
-  return t_last > t0 ? static_cast<double>(seen.size()) / (t_last - t0) : 0.0;
+  return seen.size() > 1 && t_last > t_first ? static_cast<double>(seen.size() - 1) / (t_last - t_first)
+                                             : 0.0;
 }
 
 /// Milliseconds for one REST image of frame `frame` at `level` (JPEG, the default full quality); median
@@ -270,6 +275,10 @@ bench::Stats rest_image_ms(unsigned short port, const std::string& id, std::uint
 /// The server's own path at 10^5 nt (issue 20 item 3), one client, every level: distinct frames/s
 /// delivered while playing, seek -> changed frame, and a REST image. Compare with bench_levels'
 /// `L*_100000nt` figures at the same size (the renderer alone).
+// Asked a little faster than the goal (>= 5 frames/s): a server that keeps up delivers about this many;
+// one that cannot skips frames, as a viewer would see.
+constexpr double kAskedFps = 6.0;
+
 void large_levels(const Args& a, const net::DatasetOptions& dopt, net::RenderService& render) {
   net::ServerConfig cfg;
   cfg.max_frames_per_second = 1000.0;
@@ -287,11 +296,11 @@ void large_levels(const Args& a, const net::DatasetOptions& dopt, net::RenderSer
     const std::string tag = "L" + std::to_string(level) + "_100k";
     bench::Figure f;
     f.figure = "net_distinct_fps_" + tag;
-    f.value = distinct_fps(c, frames, 5.0, a.quick ? 6.0 : 10.0);
+    f.value = distinct_fps(c, frames, kAskedFps, a.quick ? 6.0 : 10.0);
     f.unit = "frames/s";
     f.goal = level <= 5 ? ">= 5 frames/s interactive (10^5 nt)" : "";
-    f.note = "one client, asked to play at 5 frames/s over " + std::to_string(frames) + " frames, " + size +
-             ", interactive preset while playing";
+    f.note = "one client, asked to play at " + std::to_string(int(kAskedFps)) + " frames/s over " +
+             std::to_string(frames) + " frames, " + size + ", interactive preset while playing";
     bench::print_figure(f);
     const auto lat = bench::stats_of(latencies(c, a.quick ? 3 : 6, frames));
     bench::Figure l;

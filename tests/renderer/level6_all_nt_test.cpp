@@ -186,3 +186,36 @@ TEST_CASE("All-NT: near nucleotides get fine meshes and far ones coarse in one v
   for (std::size_t i = 0; i < stick_fine.size(); ++i)
     CHECK(nt_fine[std::size_t(layer.meshes[1].nucleotides[i])] == int(stick_fine[i]));
 }
+
+TEST_CASE("All-NT: tiny meshes only while every ellipsoid is under tiny_below_px", "[allnt]") {
+  test::Dataset ds("oxdna-runs/duplex20-melt", "generated.top", "trajectory.dat");
+  Scene scene = test::scene_of(ds, 0, analysis::PbcMode::center);
+  scene.quality = Quality::interactive;
+  const AllNtStyle style;
+  // From 2000 units every base is under a pixel; from 35 units (interactive: half resolution) between
+  // 4 and 8 pixels: coarse, not tiny.
+  DrawLayer far_layer, middle_layer, no_tiny;
+  append_all_nt(scene, view_at(scene, 2000.0f), 1.0f, far_layer);
+  append_all_nt(scene, view_at(scene, 35.0f), 1.0f, middle_layer);
+  AllNtStyle without = style;
+  without.tiny_below_px = 0.0f;
+  append_all_nt(scene, view_at(scene, 2000.0f), 1.0f, no_tiny, without);
+  REQUIRE(far_layer.meshes.size() == 2);
+  REQUIRE(middle_layer.meshes.size() == 2);
+  for (std::size_t b = 0; b < 2; ++b) {
+    INFO("batch " << b);
+    CHECK(far_layer.meshes[b].coarse);
+    CHECK(far_layer.meshes[b].tiny);
+    CHECK(middle_layer.meshes[b].coarse);
+    CHECK_FALSE(middle_layer.meshes[b].tiny);
+    CHECK_FALSE(no_tiny.meshes[b].tiny);
+    // Only the unit mesh changes.
+    CHECK(far_layer.meshes[b].instances.size() == no_tiny.meshes[b].instances.size());
+  }
+  // Just above the limit, a single nucleotide that is not tiny keeps the whole batch coarse.
+  const View view = view_at(scene, 35.0f);
+  float smallest = 1e9f;
+  for (const MeshInstance& inst : middle_layer.meshes[0].instances)
+    smallest = std::min(smallest, ellipsoid_px(inst, view) * 0.5f);  // internal pixels (half resolution)
+  CHECK(smallest > style.tiny_below_px);
+}

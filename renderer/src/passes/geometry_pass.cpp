@@ -16,12 +16,15 @@ struct Vertex {
   glm::vec3 p, n;
 };
 
-/// Unit sphere (UV, 12 x 8; coarse 8 x 5) or unit cylinder along +z (10 sides; coarse 6, open ends).
+/// Unit sphere (UV, 12 x 8; coarse 8 x 5; tiny 6 x 3) or unit cylinder along +z (10 sides; coarse 6; tiny
+/// 4; open ends). `detail`: 0 fine, 1 coarse, 2 tiny.
 /// Few triangles: All-NT draws one sphere and three cylinders per nucleotide, each a few pixels to a
 /// few dozen wide, and the normal filter smooths the facets; 16 x 10 spheres cost llvmpipe twice the
 /// time for no visible gain.
-void build_mesh(MeshKind kind, bool coarse, std::vector<Vertex>& v, std::vector<std::uint32_t>& idx) {
-  const int seg = kind == MeshKind::sphere ? (coarse ? 8 : 12) : (coarse ? 6 : 10), rings = coarse ? 5 : 8;
+void build_mesh(MeshKind kind, int detail, std::vector<Vertex>& v, std::vector<std::uint32_t>& idx) {
+  constexpr int kSphereSeg[3] = {12, 8, 6}, kCylinderSeg[3] = {10, 6, 4}, kRings[3] = {8, 5, 3};
+  const int seg = kind == MeshKind::sphere ? kSphereSeg[detail] : kCylinderSeg[detail],
+            rings = kRings[detail];
   if (kind == MeshKind::sphere) {
     for (int r = 0; r <= rings; ++r)
       for (int s = 0; s <= seg; ++s) {
@@ -71,7 +74,7 @@ GeometryPass::GeometryPass()
   for (std::size_t u = 0; u < unit_meshes_.size(); ++u) {
     std::vector<Vertex> v;
     std::vector<std::uint32_t> idx;
-    build_mesh(MeshKind(u / 2), u % 2 == 1, v, idx);
+    build_mesh(MeshKind(u / 3), int(u % 3), v, idx);
     UnitMesh& m = unit_meshes_[u];
     m.vao = gl::make_vertex_array();
     m.vertices = gl::make_buffer();
@@ -165,13 +168,13 @@ void GeometryPass::draw_meshes(const DrawLayer& layer, const FrameInfo& frame) {
   std::size_t draws = 0;
   // Each draw reads its own instance buffer: rewriting one that a queued draw still reads would make
   // llvmpipe wait for it.
-  auto draw = [&](MeshKind kind, bool coarse, const MeshInstance* data, std::size_t count) {
+  auto draw = [&](MeshKind kind, int detail, const MeshInstance* data, std::size_t count) {
     if (count == 0) return;
     if (draws == instance_bufs_.size()) instance_bufs_.emplace_back(), instance_caps_.push_back(0);
     gl::upload(instance_bufs_[draws], instance_caps_[draws], data, count * sizeof(MeshInstance));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, instance_bufs_[draws].get());
     ++draws;
-    const UnitMesh& m = unit_meshes_[2 * std::size_t(kind) + (coarse ? 1 : 0)];
+    const UnitMesh& m = unit_meshes_[3 * std::size_t(kind) + std::size_t(detail)];
     glBindVertexArray(m.vao.get());
     counted(1, [&] {
       glDrawElementsInstanced(GL_TRIANGLES, m.index_count, GL_UNSIGNED_INT, nullptr, GLsizei(count));
@@ -179,15 +182,16 @@ void GeometryPass::draw_meshes(const DrawLayer& layer, const FrameInfo& frame) {
   };
   for (const MeshBatch& batch : layer.meshes) {
     if (batch.fine.size() != batch.instances.size() || !batch.coarse) {
-      draw(batch.kind, batch.coarse, batch.instances.data(), batch.instances.size());
+      const int detail = !batch.coarse ? 0 : batch.tiny ? 2 : 1;
+      draw(batch.kind, detail, batch.instances.data(), batch.instances.size());
       continue;
     }
     fine_.clear();
     coarse_.clear();
     for (std::size_t i = 0; i < batch.instances.size(); ++i)
       (batch.fine[i] ? fine_ : coarse_).push_back(batch.instances[i]);
-    draw(batch.kind, false, fine_.data(), fine_.size());
-    draw(batch.kind, true, coarse_.data(), coarse_.size());
+    draw(batch.kind, 0, fine_.data(), fine_.size());
+    draw(batch.kind, 1, coarse_.data(), coarse_.size());
   }
 }
 

@@ -55,7 +55,7 @@ class GeometryPass {
     gl::Buffer vertices, indices;
     int index_count = 0;
   };
-  std::array<UnitMesh, 4> unit_meshes_;  // indexed by 2 * MeshKind + coarse
+  std::array<UnitMesh, 6> unit_meshes_;  // indexed by 3 * MeshKind + detail (0 fine, 1 coarse, 2 tiny)
 };
 
 /// Trilateral filter of the normal buffer into targets.smoothed.

@@ -39,6 +39,11 @@ void SmoothedTrajectory::set_radius(int radius) {
 // Frames [first, first + count), in parallel on the provider's readers when it has them.
 std::vector<trajectory::Frame> SmoothedTrajectory::read_frames(std::size_t first, std::size_t count) {
   std::vector<trajectory::Frame> out(count);
+  for (std::size_t k = 0; k < count && !spare_.empty(); ++k) {
+    out[k] = std::move(spare_.back());
+    spare_.pop_back();
+  }
+  spare_.clear();  // none kept beyond what is read
   auto read = [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) provider_.read(first + k, out[k]);
   };
@@ -83,6 +88,7 @@ void SmoothedTrajectory::ensure_cached(std::size_t lo, std::size_t hi) {
   const bool empty = cache_.empty();
   const std::size_t first = cache_first_, last = first + cache_.size();  // [first, last)
   if (empty || hi + 1 < first || lo > last) {
+    for (auto& f : cache_) recycle(std::move(f));
     cache_.clear();
     cache_centres_.clear();
     have_sums_ = false;
@@ -96,14 +102,22 @@ void SmoothedTrajectory::ensure_cached(std::size_t lo, std::size_t hi) {
 
 void SmoothedTrajectory::trim_cache(std::size_t lo, std::size_t hi) {
   while (!cache_.empty() && cache_first_ + kMargin < lo) {
+    recycle(std::move(cache_.front()));
     cache_.pop_front();
     cache_centres_.pop_front();
     ++cache_first_;
   }
   while (!cache_.empty() && cache_first_ + cache_.size() > hi + kMargin + 1) {
+    recycle(std::move(cache_.back()));
     cache_.pop_back();
     cache_centres_.pop_back();
   }
+}
+
+// Keeps a dropped frame's buffers for the next read, at most as many as the cache held (memory stays
+// bounded by the window).
+void SmoothedTrajectory::recycle(trajectory::Frame&& f) {
+  if (spare_.size() < cache_.size()) spare_.push_back(std::move(f));
 }
 
 void SmoothedTrajectory::add_to_sums(std::size_t frame, double sign) {

@@ -8,6 +8,7 @@
 
 #include "frame_window.hpp"
 #include "synopset/analysis/display.hpp"
+#include "synopset/parallel/thread_budget.hpp"
 #include "synopset/renderer/orientation.hpp"
 #include "synopset/renderer/view.hpp"
 #include "synopset/scene/levels.hpp"
@@ -112,10 +113,17 @@ void SceneBuilder::build(const View& view, renderer::Scene& scene) {
   scene.layout2d = tmpl.layout2d;
   scene.layout3d = tmpl.layout3d;
   scene.structure_radius = tmpl.structure_radius;
-  compute_status(static_cast<std::size_t>(view.frame), scene);
   if (draws_simulation(view.level)) {
-    fill_simulated(view, scene);
+    // The pairing of this frame and the smoothed positions are independent (other members, other
+    // fields of the scene): on two workers they overlap (about 40 ms of each at 10^5 nt).
+    parallel::parallel_for(*parallel::default_budget(), 2, 1, [&](std::size_t k, std::size_t) {
+      if (k == 0)
+        compute_status(static_cast<std::size_t>(view.frame), scene);
+      else
+        fill_simulated(view, scene);
+    });
   } else {
+    compute_status(static_cast<std::size_t>(view.frame), scene);
     // The schematics draw layouts; the design structure stands for the positions (camera, radius).
     scene.positions = tmpl.design_positions;
     scene.a1.clear();

@@ -74,6 +74,9 @@ struct MeshBatch {
   /// Level of detail per instance, parallel to `instances` when not empty: 1 draws the instance with the
   /// fine unit mesh although the batch is coarse (the few near the camera). Empty: `coarse` for all.
   std::vector<std::uint8_t> fine;
+  /// Every instance tiny on screen (a coarse batch without `fine` marks): the tiny unit mesh, half the
+  /// coarse one's triangles, for all.
+  bool tiny = false;
   /// For picking (not uploaded): the global nucleotide index each instance belongs to, parallel to
   /// `instances`; missing entries or -1: none.
   std::vector<std::int32_t> nucleotides;

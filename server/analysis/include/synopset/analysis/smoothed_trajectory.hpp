@@ -65,6 +65,7 @@ class SmoothedTrajectory {
   void add_to_sums(std::size_t frame, double sign);
   void set_window(std::size_t lo, std::size_t hi);
   void trim_cache(std::size_t lo, std::size_t hi);
+  void recycle(trajectory::Frame&& f);
   const trajectory::Frame& cached(std::size_t frame) const { return cache_[frame - cache_first_]; }
 
   const trajectory::Topology& topology_;
@@ -77,6 +78,9 @@ class SmoothedTrajectory {
   bool have_sums_ = false;
   std::size_t updates_since_rebuild_ = 0;
   std::vector<glm::dvec3> sum_r_, sum_a1_, sum_a3_;
+  // Frames dropped from the cache, whose buffers the next reads fill again: at 10^5 nt a frame is 12 MB
+  // that would otherwise be allocated, zeroed and faulted in for every frame played.
+  std::vector<trajectory::Frame> spare_;
   trajectory::Frame out_, unwrapped_out_, tmp_a_, tmp_b_;
 };
 
