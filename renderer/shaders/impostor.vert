@@ -17,6 +17,7 @@ layout(std430, binding = 1) readonly buffer Chains { Chain chains[]; };
 
 uniform mat4 u_view;
 uniform mat4 u_proj;
+uniform int u_instance_base;  // first instance of this draw (draws of a layer's spheres in chunks)
 
 out vec3 v_pos_view;
 flat out vec3 v_centre_view;
@@ -25,7 +26,7 @@ flat out vec4 v_dc_c_view;
 flat out uint v_chain;
 
 void main() {
-  Sphere s = spheres[gl_InstanceID];
+  Sphere s = spheres[u_instance_base + gl_InstanceID];
   vec2 corner = vec2(float(gl_VertexID & 1) * 2.0 - 1.0, float(gl_VertexID >> 1) * 2.0 - 1.0);
   vec3 c = (u_view * vec4(s.centre_radius.xyz, 1.0)).xyz;
   float r = s.centre_radius.w;

@@ -124,6 +124,9 @@ void add_snake_layer(const Scene& scene, const View& view, const std::vector<Str
   layer.colour_nucleotides.reserve(colours);
   layer.chains.reserve(pieces.size());
   layer.spheres.reserve(2 * points);
+  // The closest spacing counts pixels of the internal resolution (the preset's), where the spheres are
+  // drawn: at half resolution far snakes (10^5 nucleotides seen whole) need 40 % fewer spheres.
+  const float internal_scale = std::max(quality_settings(scene.quality).resolution_scale, 0.25f);
   for (const SnakePiece& piece : pieces) {
     std::vector<Rgba8> inside, contour;
     heatbar_colours(scene, piece.strand, inside, contour);
@@ -136,7 +139,7 @@ void add_snake_layer(const Scene& scene, const View& view, const std::vector<Str
     }
     radius = piece.chain.radius;
     BallchainOptions options;
-    options.min_spacing_px = min_spacing_px;
+    options.min_spacing_px = min_spacing_px / internal_scale;
     append_ballchain(spec, view, layer, options);
   }
   layer.halo_band = kTubeHaloBand;
